@@ -1,0 +1,26 @@
+# iCub v2.5, the robot of Romualdi et al. (Humanoids 2018). Description and meshes come from the PyPI package
+# icub-models (CC BY-SA 4.0), installed into the environment's share/iCub; no copy is kept in this repository.
+name: iCubGazeboV2_5
+description: share://iCub/robots/iCubGazeboV2_5/model.urdf
+mesh_dir: share://iCub/meshes/simmechanics
+base_frame: root_link
+left_sole_frame: l_sole
+right_sole_frame: r_sole
+torso_frame: chest
+imu_frame: root_link
+# Collision box of the URDF's feet: 0.16 m x 0.072 m, centre 26.5 mm ahead of the sole frame.
+foot_length: 0.16
+foot_width: 0.072
+foot_offset_x: 0.0265
+foot_offset_y: 0.0
+controlled_joints: [torso_pitch, torso_roll, torso_yaw,
+                    l_shoulder_pitch, l_shoulder_roll, l_shoulder_yaw, l_elbow,
+                    r_shoulder_pitch, r_shoulder_roll, r_shoulder_yaw, r_elbow,
+                    l_hip_pitch, l_hip_roll, l_hip_yaw, l_knee, l_ankle_pitch, l_ankle_roll,
+                    r_hip_pitch, r_hip_roll, r_hip_yaw, r_knee, r_ankle_pitch, r_ankle_roll]
+home_posture_deg: [0, 0, 0,
+                   -30, 30, 0, 45,
+                   -30, 30, 0, 45,
+                   25, 0, 0, -50, -25, 0,
+                   25, 0, 0, -50, -25, 0]
+joint_velocity_limit_deg: 100

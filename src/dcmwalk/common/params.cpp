@@ -1,0 +1,287 @@
+#include "dcmwalk/common/params.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace dcmwalk {
+
+struct ConfigTree::Impl {
+  YAML::Node node;
+};
+
+namespace {
+
+std::string fmt(double x) {
+  std::ostringstream os;
+  os << std::setprecision(10) << x;
+  return os.str();
+}
+
+void mergeInto(YAML::Node dst, const YAML::Node& src) {
+  for (auto it = src.begin(); it != src.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    if (it->second.IsMap() && dst[key] && dst[key].IsMap()) {
+      mergeInto(dst[key], it->second);
+    } else {
+      dst[key] = YAML::Clone(it->second);
+    }
+  }
+}
+
+std::string scalarText(const YAML::Node& n) {
+  if (!n) return "nothing";
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "null";
+}
+
+}  // namespace
+
+bool Bounds::contains(double x) const {
+  if (!std::isfinite(x)) return false;
+  if (lo_strict ? !(x > lo) : !(x >= lo)) return false;
+  if (hi_strict ? !(x < hi) : !(x <= hi)) return false;
+  return true;
+}
+
+std::string Bounds::describe() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (!has_lo && !has_hi) return "a finite value";
+  if (has_lo && !has_hi) return std::string(lo_strict ? "> " : ">= ") + fmt(lo);
+  if (!has_lo && has_hi) return std::string(hi_strict ? "< " : "<= ") + fmt(hi);
+  return std::string("in ") + (lo_strict ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + (hi_strict ? ")" : "]");
+}
+
+// ---------------------------------------------------------------------------------------------- ConfigTree
+ConfigTree::ConfigTree() : impl(std::make_shared<Impl>()) { impl->node = YAML::Node(YAML::NodeType::Map); }
+
+ConfigTree ConfigTree::fromFile(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw ConfigError(path + ": cannot open the config file");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return fromString(ss.str(), path);
+}
+
+ConfigTree ConfigTree::fromString(const std::string& text, const std::string& origin) {
+  ConfigTree t;
+  try {
+    YAML::Node n = YAML::Load(text);
+    if (n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
+    if (!n.IsMap()) throw ConfigError(origin + ": expected a YAML map at the top level");
+    t.impl->node = n;
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(origin + ": invalid YAML: " + e.what());
+  }
+  return t;
+}
+
+void ConfigTree::applyOverride(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError(expectedGot("--set", "KEY=VALUE such as planner.step_length_max=0.3", assignment));
+  const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  YAML::Node v;
+  try {
+    v = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(key + ": cannot parse value '" + value + "': " + e.what());
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  // Rebuild the path as nested maps and merge, so that intermediate maps are created.
+  YAML::Node leaf = v;
+  for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
+    YAML::Node m(YAML::NodeType::Map);
+    m[*it] = leaf;
+    leaf = m;
+  }
+  mergeInto(impl->node, leaf);
+}
+
+void ConfigTree::merge(const ConfigTree& other) { mergeInto(impl->node, other.impl->node); }
+
+bool ConfigTree::has(const std::string& key) const { return impl->node.IsMap() && impl->node[key]; }
+
+ConfigTree ConfigTree::child(const std::string& key) const {
+  ConfigTree t;
+  if (impl->node.IsMap()) {
+    YAML::Node c = impl->node[key];
+    if (c && !c.IsMap() && !c.IsNull()) throw ConfigError(key + ": expected a section (a map), got " + scalarText(c));
+    if (c && c.IsMap()) t.impl->node = c;
+  }
+  return t;
+}
+
+std::string ConfigTree::toYaml() const {
+  YAML::Emitter e;
+  e << impl->node;
+  return e.c_str();
+}
+
+// --------------------------------------------------------------------------------------------- ParamReader
+ParamReader::ParamReader(const ConfigTree& tree, std::string prefix) : tree_(tree), prefix_(std::move(prefix)) {}
+
+std::string ParamReader::full(const char* name) const { return prefix_.empty() ? name : prefix_ + "." + name; }
+
+namespace {
+template <class T>
+bool readScalar(const YAML::Node& n, T& out) {
+  try {
+    out = n.as<T>();
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+}  // namespace
+
+void ParamReader::num(const char* name, double& x, const char* unit, Bounds b, const char* /*doc*/) {
+  seen_.emplace_back(name);
+  const YAML::Node n = tree_.impl->node[name];
+  const std::string u = std::string(unit).empty() ? "" : std::string(" ") + unit;
+  if (n) {
+    double v = 0;
+    std::string s = n.IsScalar() ? n.Scalar() : "";
+    std::transform(s.begin(), s.end(), s.begin(), ::tolower);
+    if (s == "nan" || s == ".nan") {
+      throw ConfigError(full(name) + ": expected " + b.describe() + u + ", got nan");
+    }
+    if (!n.IsScalar() || !readScalar(n, v))
+      throw ConfigError(full(name) + ": expected a number " + b.describe() + u + ", got " + scalarText(n));
+    x = v;
+  }
+  if (!b.contains(x)) throw ConfigError(full(name) + ": expected " + b.describe() + u + ", got " + fmt(x));
+}
+
+void ParamReader::num(const char* name, int& x, const char* unit, Bounds b, const char* doc) {
+  double d = x;
+  num(name, d, unit, b, doc);
+  if (d != std::floor(d)) throw ConfigError(full(name) + ": expected an integer, got " + fmt(d));
+  x = static_cast<int>(d);
+}
+
+void ParamReader::flag(const char* name, bool& x, const char* /*doc*/) {
+  seen_.emplace_back(name);
+  const YAML::Node n = tree_.impl->node[name];
+  if (n && (!n.IsScalar() || !readScalar(n, x)))
+    throw ConfigError(full(name) + ": expected true or false, got " + scalarText(n));
+}
+
+void ParamReader::text(const char* name, std::string& x, const char* /*doc*/) {
+  seen_.emplace_back(name);
+  const YAML::Node n = tree_.impl->node[name];
+  if (n) {
+    if (!n.IsScalar()) throw ConfigError(full(name) + ": expected a string, got " + scalarText(n));
+    x = n.Scalar();
+  }
+}
+
+void ParamReader::choice(const char* name, std::string& x, const std::vector<std::string>& choices,
+                         const char* doc) {
+  text(name, x, doc);
+  if (std::find(choices.begin(), choices.end(), x) == choices.end()) {
+    std::string all;
+    for (const auto& c : choices) all += (all.empty() ? "" : " | ") + c;
+    throw ConfigError(full(name) + ": expected one of " + all + ", got '" + x + "'");
+  }
+}
+
+void ParamReader::list(const char* name, std::vector<std::string>& x, const char* /*doc*/) {
+  seen_.emplace_back(name);
+  const YAML::Node n = tree_.impl->node[name];
+  if (!n) return;
+  if (!n.IsSequence()) throw ConfigError(full(name) + ": expected a list of names, got " + scalarText(n));
+  x.clear();
+  for (const auto& e : n) {
+    if (!e.IsScalar()) throw ConfigError(full(name) + ": expected a list of names, got an entry " + scalarText(e));
+    x.push_back(e.Scalar());
+  }
+}
+
+void ParamReader::nums(const char* name, std::vector<double>& x, const char* unit, Bounds b, const char* /*doc*/) {
+  seen_.emplace_back(name);
+  const YAML::Node n = tree_.impl->node[name];
+  const std::string u = std::string(unit).empty() ? "" : std::string(" ") + unit;
+  if (n) {
+    if (!n.IsSequence()) throw ConfigError(full(name) + ": expected a list of numbers, got " + scalarText(n));
+    x.clear();
+    for (const auto& e : n) {
+      double v = 0;
+      if (!e.IsScalar() || !readScalar(e, v))
+        throw ConfigError(full(name) + ": expected a list of numbers, got an entry " + scalarText(e));
+      x.push_back(v);
+    }
+  }
+  for (size_t i = 0; i < x.size(); ++i)
+    if (!b.contains(x[i]))
+      throw ConfigError(full(name) + "[" + std::to_string(i) + "]: expected " + b.describe() + u + ", got " +
+                        fmt(x[i]));
+}
+
+void ParamReader::finish() const {
+  const YAML::Node& n = tree_.impl->node;
+  if (!n.IsMap()) return;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    if (std::find(seen_.begin(), seen_.end(), key) == seen_.end()) {
+      std::string known;
+      for (const auto& s : seen_) known += (known.empty() ? "" : ", ") + s;
+      throw ConfigError(full(key.c_str()) + ": unknown field (known here: " + known + ")");
+    }
+  }
+}
+
+// --------------------------------------------------------------------------------------------- ParamWriter
+void ParamWriter::line(const std::string& body, const std::string& comment) {
+  out_ += std::string(indent_, ' ') + body;
+  if (!comment.empty()) out_ += "  # " + comment;
+  out_ += "\n";
+}
+
+namespace {
+std::string commentOf(const char* unit, const Bounds& b, const char* doc) {
+  std::string c = doc;
+  if (std::string(unit).size()) c += " [" + std::string(unit) + "]";
+  if (std::isfinite(b.lo) || std::isfinite(b.hi)) c += " (" + b.describe() + ")";
+  return c;
+}
+}  // namespace
+
+void ParamWriter::num(const char* name, double& x, const char* unit, Bounds b, const char* doc) {
+  line(std::string(name) + ": " + fmt(x), commentOf(unit, b, doc));
+}
+void ParamWriter::num(const char* name, int& x, const char* unit, Bounds b, const char* doc) {
+  line(std::string(name) + ": " + std::to_string(x), commentOf(unit, b, doc));
+}
+void ParamWriter::flag(const char* name, bool& x, const char* doc) {
+  line(std::string(name) + ": " + (x ? "true" : "false"), doc);
+}
+void ParamWriter::text(const char* name, std::string& x, const char* doc) {
+  line(std::string(name) + ": \"" + x + "\"", doc);
+}
+void ParamWriter::choice(const char* name, std::string& x, const std::vector<std::string>& choices,
+                         const char* doc) {
+  std::string all;
+  for (const auto& c : choices) all += (all.empty() ? "" : " | ") + c;
+  line(std::string(name) + ": " + x, std::string(doc) + " (" + all + ")");
+}
+void ParamWriter::list(const char* name, std::vector<std::string>& x, const char* doc) {
+  std::string body = std::string(name) + ": [";
+  for (size_t i = 0; i < x.size(); ++i) body += (i ? ", " : "") + x[i];
+  line(body + "]", doc);
+}
+void ParamWriter::nums(const char* name, std::vector<double>& x, const char* unit, Bounds b, const char* doc) {
+  std::string body = std::string(name) + ": [";
+  for (size_t i = 0; i < x.size(); ++i) body += (i ? ", " : "") + fmt(x[i]);
+  line(body + "]", commentOf(unit, b, doc));
+}
+
+}  // namespace dcmwalk

@@ -1,0 +1,164 @@
+// One schema for every parameter: each Params struct lists its fields once, in a `visit` member, with
+// name, unit, admissible range and a one-line description. The same list drives
+//   - reading and validating a YAML tree (ParamReader: unknown keys, wrong types, NaN and out-of-range values
+//     throw ConfigError "section.field: expected <range> <unit>, got <value>"),
+//   - dumping the documented default config (ParamWriter, `dcmwalk config --dump`),
+//   - validating a struct built in code (validateParams).
+//
+// A Params struct looks like
+//   struct FooParams {
+//     double gain = 2.0;
+//     template <class V> void visit(V& v) { v.num("gain", gain, "1/s", gt(0.0), "Feedback gain"); }
+//     void check() const;   // optional: cross-field conditions, throws ConfigError naming the fields
+//   };
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dcmwalk/common/error.hpp"
+
+namespace dcmwalk {
+
+/// Admissible interval of a numeric field; strict ends are open.
+struct Bounds {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_strict = false;
+  bool hi_strict = false;
+  bool contains(double x) const;
+  /// Human text such as "> 0", "in [0, 1]", "any finite value".
+  std::string describe() const;
+};
+inline Bounds anyValue() { return {}; }
+inline Bounds gt(double lo) { return {lo, std::numeric_limits<double>::infinity(), true, false}; }
+inline Bounds ge(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
+inline Bounds lt(double hi) { return {-std::numeric_limits<double>::infinity(), hi, false, true}; }
+inline Bounds le(double hi) { return {-std::numeric_limits<double>::infinity(), hi, false, false}; }
+inline Bounds closed(double lo, double hi) { return {lo, hi, false, false}; }
+inline Bounds leftOpen(double lo, double hi) { return {lo, hi, true, false}; }
+inline Bounds open(double lo, double hi) { return {lo, hi, true, true}; }
+
+/// A YAML document (or a sub-tree of one). Cheap to copy: copies share the tree.
+class ConfigTree {
+ public:
+  ConfigTree();  ///< empty map
+  static ConfigTree fromFile(const std::string& path);
+  static ConfigTree fromString(const std::string& text, const std::string& origin = "<string>");
+  /// Applies "a.b.c=value" (value parsed as YAML: numbers, lists [1, 2], strings). Throws ConfigError.
+  void applyOverride(const std::string& assignment);
+  /// Deep-merges `other` into this tree (other wins).
+  void merge(const ConfigTree& other);
+  bool has(const std::string& key) const;
+  ConfigTree child(const std::string& key) const;  ///< empty map when absent
+  std::string toYaml() const;
+  struct Impl;
+  std::shared_ptr<Impl> impl;
+};
+
+template <class P>
+concept HasCheck = requires(const P& p) { p.check(); };
+
+/// Reads fields from a ConfigTree into a Params struct, validating each one.
+class ParamReader {
+ public:
+  ParamReader(const ConfigTree& tree, std::string prefix);
+  void num(const char* name, double& x, const char* unit, Bounds b, const char* doc);
+  void num(const char* name, int& x, const char* unit, Bounds b, const char* doc);
+  void flag(const char* name, bool& x, const char* doc);
+  void text(const char* name, std::string& x, const char* doc);
+  void choice(const char* name, std::string& x, const std::vector<std::string>& choices, const char* doc);
+  void list(const char* name, std::vector<std::string>& x, const char* doc);
+  void nums(const char* name, std::vector<double>& x, const char* unit, Bounds b, const char* doc);
+  template <int N>
+  void vec(const char* name, Eigen::Matrix<double, N, 1>& x, const char* unit, Bounds b, const char* doc) {
+    std::vector<double> tmp(x.data(), x.data() + N);
+    nums(name, tmp, unit, b, doc);
+    if (static_cast<int>(tmp.size()) != N)
+      throw ConfigError(expectedGot(full(name), std::to_string(N) + " values", tmp.size()));
+    for (int i = 0; i < N; ++i) x[i] = tmp[i];
+  }
+  template <class P>
+  void section(const char* name, P& p) {
+    seen_.emplace_back(name);
+    ParamReader sub(tree_.child(name), full(name));
+    p.visit(sub);
+    sub.finish();
+    if constexpr (HasCheck<P>) p.check();
+  }
+  /// Throws on keys of this level that no field consumed.
+  void finish() const;
+  std::string full(const char* name) const;
+
+ private:
+  ConfigTree tree_;
+  std::string prefix_;
+  std::vector<std::string> seen_;
+};
+
+/// Writes a Params struct as documented YAML.
+class ParamWriter {
+ public:
+  explicit ParamWriter(int indent = 0) : indent_(indent) {}
+  void num(const char* name, double& x, const char* unit, Bounds b, const char* doc);
+  void num(const char* name, int& x, const char* unit, Bounds b, const char* doc);
+  void flag(const char* name, bool& x, const char* doc);
+  void text(const char* name, std::string& x, const char* doc);
+  void choice(const char* name, std::string& x, const std::vector<std::string>& choices, const char* doc);
+  void list(const char* name, std::vector<std::string>& x, const char* doc);
+  void nums(const char* name, std::vector<double>& x, const char* unit, Bounds b, const char* doc);
+  template <int N>
+  void vec(const char* name, Eigen::Matrix<double, N, 1>& x, const char* unit, Bounds b, const char* doc) {
+    std::vector<double> tmp(x.data(), x.data() + N);
+    nums(name, tmp, unit, b, doc);
+  }
+  template <class P>
+  void section(const char* name, P& p) {
+    line(std::string(name) + ":", "");
+    ParamWriter sub(indent_ + 2);
+    p.visit(sub);
+    out_ += sub.out_;
+  }
+  const std::string& str() const { return out_; }
+
+ private:
+  void line(const std::string& body, const std::string& comment);
+  int indent_;
+  std::string out_;
+};
+
+/// Reads `p` from `tree` (fields absent from the tree keep their defaults, which are validated too).
+template <class P>
+void readParams(P& p, const ConfigTree& tree, const std::string& prefix) {
+  ParamReader r(tree, prefix);
+  p.visit(r);
+  r.finish();
+  if constexpr (HasCheck<P>) p.check();
+}
+
+/// Validates a struct built in code (same checks as reading it from a file).
+template <class P>
+void validateParams(const P& p, const std::string& prefix) {
+  P copy = p;
+  readParams(copy, ConfigTree(), prefix);
+}
+
+template <class P>
+std::string dumpParams(const P& p) {
+  P copy = p;
+  ParamWriter w;
+  copy.visit(w);
+  return w.str();
+}
+
+/// Throws ConfigError "<field>: expected a finite value, got nan" unless every entry is finite.
+template <class Derived>
+void requireFinite(const Eigen::MatrixBase<Derived>& m, const std::string& field) {
+  if (!m.allFinite()) throw ConfigError(field + ": expected finite values, got a NaN or an infinity");
+}
+
+}  // namespace dcmwalk
