@@ -1,0 +1,102 @@
+#include "dcmwalk/estimation/state_estimator.hpp"
+
+#include <cmath>
+
+#include "dcmwalk/common/so3.hpp"
+
+namespace dcmwalk::estimation {
+
+using model::Pose;
+
+void StateEstimator::initialize(const EstimatorParams& p, const model::RobotModel& m, double omega, double dt) {
+  validateParams(p, "estimation");
+  if (!(omega > 0)) throw ConfigError(expectedGot("estimation.omega", "> 0 1/s", omega));
+  p_ = p;
+  m_ = &m;
+  data_ = std::make_unique<model::RobotData>(m);
+  d_ = data_.get();
+  imu_frame_ = m.frameIndex(m.config().imu_frame, "robot.imu_frame");
+  omega_ = omega;
+  dt_ = dt;
+  const int n = m.nJoints();
+  out_.nu = Eigen::VectorXd::Zero(6 + n);
+  out_.s = Eigen::VectorXd::Zero(n);
+  out_.s_dot = Eigen::VectorXd::Zero(n);
+  s_dot_filt_ = Eigen::VectorXd::Zero(n);
+  J_ = Eigen::MatrixXd::Zero(6, 6 + n);
+  Jcom_ = Eigen::MatrixXd::Zero(3, 6 + n);
+}
+
+void StateEstimator::reset(Anchor anchor, const Pose& W_H_anchor) {
+  out_.anchor = anchor;
+  W_H_anchor_ = W_H_anchor;
+  filt_init_ = false;
+}
+
+void StateEstimator::setAnchor(Anchor a) {
+  if (a == out_.anchor) return;
+  Pose P = a == Anchor::left ? out_.W_H_L : out_.W_H_R;
+  P.p.z() = 0.0;
+  P.R = rotZ(yawOf(P.R));  // flat on the ground
+  out_.anchor = a;
+  W_H_anchor_ = P;
+}
+
+void StateEstimator::advance() {
+  DCMWALK_DEBUG_ASSERT(in_ && m_);
+  const auto& in = *in_;
+  const auto& m = *m_;
+  auto& d = *d_;
+  out_.s = in.s;
+  if (p_.joint_velocity_cutoff_hz > 0) {
+    const double a = 1.0 - std::exp(-2.0 * M_PI * p_.joint_velocity_cutoff_hz * dt_);
+    if (!filt_init_) s_dot_filt_ = in.s_dot;
+    s_dot_filt_ += a * (in.s_dot - s_dot_filt_);
+    out_.s_dot = s_dot_filt_;
+  } else {
+    out_.s_dot = in.s_dot;
+  }
+  filt_init_ = true;
+
+  // 1) Kinematics at the identity base: B_R_imu and B_H_anchor.
+  model::update(m, d, Pose::identity(), out_.s);
+  const int anchor_frame = out_.anchor == Anchor::left ? m.leftSoleFrame() : m.rightSoleFrame();
+  const Pose B_H_imu = model::framePose(m, d, imu_frame_);
+  const Pose B_H_A = model::framePose(m, d, anchor_frame);
+
+  // 2) Base pose: orientation from the IMU, position from the anchor foot.
+  Pose& B = out_.W_H_B;
+  B.R = in.W_R_imu * B_H_imu.R.transpose();
+  B.p = W_H_anchor_.p - B.R * B_H_A.p;
+
+  // 3) Kinematics at the estimated base; base velocity from the gyro and the non-sliding anchor.
+  model::update(m, d, B, out_.s);
+  model::frameJacobian(m, d, anchor_frame, J_);
+  const Eigen::Vector3d W_omega_B = in.W_R_imu * in.imu_omega;
+  Eigen::Vector3d W_v_B = -(J_.block<3, 3>(0, 3) * W_omega_B + J_.block(0, 6, 3, m.nJoints()) * out_.s_dot);
+  out_.nu.head<3>() = W_v_B;
+  out_.nu.segment<3>(3) = W_omega_B;
+  out_.nu.tail(m.nJoints()) = out_.s_dot;
+
+  out_.W_p_com = model::comPosition(m, d);
+  model::comJacobian(m, d, Jcom_);
+  out_.W_v_com.noalias() = Jcom_ * out_.nu;
+  out_.W_xi = out_.W_p_com.head<2>() + out_.W_v_com.head<2>() / omega_;
+  out_.W_H_L = model::framePose(m, d, m.leftSoleFrame());
+  out_.W_H_R = model::framePose(m, d, m.rightSoleFrame());
+
+  // 4) ZMP from the foot wrenches: total moment about the world origin, ZMP where its horizontal part vanishes.
+  Eigen::Vector3d f = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
+  auto add = [&](const Pose& P, const model::Vector6d& w) {
+    const Eigen::Vector3d fw = P.R * w.head<3>();
+    if (fw.z() < p_.min_normal_force) return;
+    f += fw;
+    tau += P.R * w.tail<3>() + P.p.cross(fw);
+  };
+  add(out_.W_H_L, in.L_wrench);
+  add(out_.W_H_R, in.R_wrench);
+  out_.zmp_valid = f.z() > p_.min_normal_force;
+  if (out_.zmp_valid) out_.W_zmp = Eigen::Vector2d(-tau.y() / f.z(), tau.x() / f.z());
+}
+
+}  // namespace dcmwalk::estimation

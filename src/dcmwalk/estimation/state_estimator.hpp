@@ -1,0 +1,88 @@
+// State estimation for walking (the "measured" quantities of the paper's loops).
+//
+//   base orientation  W_R_B = W_R_imu * (B_R_imu)^T             (IMU orientation, kinematics B_R_imu(s))
+//   base position     W_p_B = W_p_A - W_R_B B_p_A(s)            (leg odometry: the anchor foot A, the stance
+//                                                                foot, is held fixed in the world)
+//   base velocity     W_omega_B = W_R_imu imu_omega             (gyro)
+//                     W_pdot_B from J_A,lin nu = 0              (the anchor foot does not slide)
+//   CoM               W_p_com(q), W_v_com = J_com nu
+//   DCM               xi = W_p_com,xy + W_v_com,xy / omega      (paper Sec. II-C, omega = sqrt(g / z_com))
+//   ZMP               from the two foot wrenches (force/torque at the sole frames, sole coordinates), with the
+//                     soles' estimated poses: the point of the ground plane z = 0 where the total moment of the
+//                     contact wrenches has no horizontal component.
+// The anchor switches when the caller says the other foot became the stance foot; its pose is then taken
+// from the current estimate, projected on the ground (z = 0, flat), so the estimate has no jump.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "dcmwalk/model/robot_model.hpp"
+
+namespace dcmwalk::estimation {
+
+struct EstimatorParams {
+  double min_normal_force = 5.0;  ///< below it a foot carries no weight for the ZMP [N]
+  double joint_velocity_cutoff_hz = 0.0;  ///< first-order low-pass on s_dot, 0 = off (the paper: unfiltered)
+  template <class V>
+  void visit(V& v) {
+    v.num("min_normal_force", min_normal_force, "N", gt(0.0), "Normal force below which a foot is ignored");
+    v.num("joint_velocity_cutoff_hz", joint_velocity_cutoff_hz, "Hz", ge(0.0),
+          "Low-pass cut-off on measured joint velocities (0 = unfiltered, as in the paper)");
+  }
+};
+
+/// Readings of one controller tick.
+struct SensorInput {
+  Eigen::VectorXd s;              ///< joint positions (n x 1) [rad]
+  Eigen::VectorXd s_dot;          ///< joint velocities (n x 1) [rad/s]
+  Eigen::Matrix3d W_R_imu = Eigen::Matrix3d::Identity();  ///< IMU orientation in world
+  Eigen::Vector3d imu_omega = Eigen::Vector3d::Zero();     ///< gyro, IMU coordinates [rad/s]
+  model::Vector6d L_wrench = model::Vector6d::Zero();       ///< (f, tau) on the left sole, sole coordinates
+  model::Vector6d R_wrench = model::Vector6d::Zero();       ///< (f, tau) on the right sole, sole coordinates
+};
+
+enum class Anchor { left, right };
+
+struct EstimatedState {
+  model::Pose W_H_B;
+  Eigen::VectorXd nu;  ///< (6+n x 1) world-aligned (see robot_model.hpp)
+  Eigen::VectorXd s, s_dot;
+  Eigen::Vector3d W_p_com = Eigen::Vector3d::Zero();
+  Eigen::Vector3d W_v_com = Eigen::Vector3d::Zero();
+  Eigen::Vector2d W_xi = Eigen::Vector2d::Zero();   ///< DCM on the ground plane
+  Eigen::Vector2d W_zmp = Eigen::Vector2d::Zero();  ///< measured ZMP
+  bool zmp_valid = false;
+  model::Pose W_H_L, W_H_R;  ///< estimated sole poses
+  Anchor anchor = Anchor::left;
+};
+
+class StateEstimator {
+ public:
+  /// omega = sqrt(g / z_com) [1/s] of the DCM definition.
+  void initialize(const EstimatorParams& p, const model::RobotModel& m, double omega, double dt);
+  /// Starts odometry with the anchor foot at a known world pose.
+  void reset(Anchor anchor, const model::Pose& W_H_anchor);
+  /// Makes `a` the anchor (no-op if it already is); its pose comes from the current estimate, on the ground.
+  void setAnchor(Anchor a);
+  void setInput(const SensorInput& in) { in_ = &in; }
+  /// Runs one estimate. No heap allocation.
+  void advance();
+  const EstimatedState& output() const { return out_; }
+  double omega() const { return omega_; }
+
+ private:
+  EstimatorParams p_;
+  const model::RobotModel* m_ = nullptr;
+  model::RobotData* d_ = nullptr;
+  std::unique_ptr<model::RobotData> data_;
+  const SensorInput* in_ = nullptr;
+  EstimatedState out_;
+  model::Pose W_H_anchor_;
+  Eigen::MatrixXd J_, Jcom_;
+  Eigen::VectorXd s_dot_filt_;
+  int imu_frame_ = 0;
+  double omega_ = 4.3, dt_ = 0.01;
+  bool filt_init_ = false;
+};
+
+}  // namespace dcmwalk::estimation

@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+
+#include "dcmwalk/common/so3.hpp"
+#include "dcmwalk/estimation/state_estimator.hpp"
+
+using namespace dcmwalk;
+using namespace dcmwalk::estimation;
+
+namespace {
+struct Fixture : ::testing::Test {
+  model::RobotModel m{model::RobotConfig::load("icub_v2_5")};
+  model::RobotData d{m};
+  int n = m.nJoints();
+};
+}  // namespace
+
+// Leg odometry and the non-sliding anchor give back the true base pose and base velocity when the anchor
+// foot really is still: cross-check against the kinematics used to make the readings.
+TEST_F(Fixture, LegOdometryRecoversBasePoseAndTwistWhenAnchorFootIsStill) {
+  std::srand(3);
+  model::Pose B;
+  B.p = {0.3, -0.1, 0.6};
+  B.R = model::expSO3(Eigen::Vector3d(0.05, -0.08, 0.7));
+  Eigen::VectorXd s = m.homePosture() + 0.05 * Eigen::VectorXd::Random(n);
+  Eigen::VectorXd s_dot = 0.3 * Eigen::VectorXd::Random(n);
+  model::update(m, d, B, s);
+  Eigen::MatrixXd J(6, 6 + n);
+  model::frameJacobian(m, d, m.leftSoleFrame(), J);
+  // Base twist such that the left sole does not move: J_b v_B = -J_s s_dot.
+  Eigen::VectorXd nu(6 + n);
+  nu.tail(n) = s_dot;
+  nu.head<6>() = J.leftCols<6>().fullPivLu().solve(-J.rightCols(n) * s_dot);
+  const model::Pose L = model::framePose(m, d, m.leftSoleFrame());
+  Eigen::MatrixXd Jc(3, 6 + n);
+  model::comJacobian(m, d, Jc);
+  const Eigen::Vector3d v_com = Jc * nu;
+
+  StateEstimator est;
+  est.initialize(EstimatorParams{}, m, 4.3, 0.01);
+  est.reset(Anchor::left, L);
+  SensorInput in;
+  in.s = s;
+  in.s_dot = s_dot;
+  in.W_R_imu = B.R * model::framePose(m, d, m.baseFrame()).R.transpose() * B.R;  // imu_frame = base frame
+  in.W_R_imu = B.R;
+  in.imu_omega = B.R.transpose() * nu.segment<3>(3);
+  est.setInput(in);
+  est.advance();
+  const auto& o = est.output();
+  EXPECT_LT((o.W_H_B.p - B.p).norm(), 1e-9);
+  EXPECT_LT((o.W_H_B.R - B.R).norm(), 1e-9);
+  EXPECT_LT((o.nu - nu).norm(), 1e-8);
+  EXPECT_LT((o.W_v_com - v_com).norm(), 1e-8);
+  const Eigen::Vector2d xi = model::comPosition(m, d).head<2>() + v_com.head<2>() / 4.3;
+  EXPECT_LT((o.W_xi - xi).norm(), 1e-8);
+}
+
+// The ZMP of a single-foot wrench whose moment puts the centre of pressure at a known point of the sole.
+TEST_F(Fixture, ZmpFromWrenchesEqualsKnownCentreOfPressure) {
+  StateEstimator est;
+  est.initialize(EstimatorParams{}, m, 4.3, 0.01);
+  model::update(m, d, model::Pose::identity(), m.homePosture());
+  const model::Pose L0 = model::framePose(m, d, m.leftSoleFrame());
+  model::Pose L;  // left sole at (0.1, 0.2, 0), flat, yawed
+  L.p = {0.1, 0.2, 0.0};
+  L.R = rotZ(0.3);
+  est.reset(Anchor::left, L);
+  SensorInput in;
+  in.s = m.homePosture();
+  in.s_dot = Eigen::VectorXd::Zero(n);
+  in.W_R_imu = L.R * L0.R.transpose();  // base orientation that makes the left sole flat and yawed by 0.3
+  // Force 300 N up through the point c = (0.03, -0.01) of the sole: tau = c x f in sole coordinates.
+  const Eigen::Vector3d c(0.03, -0.01, 0.0), f(0, 0, 300);
+  in.L_wrench << f, c.cross(f);
+  est.setInput(in);
+  est.advance();
+  const auto& o = est.output();
+  ASSERT_TRUE(o.zmp_valid);
+  const Eigen::Vector3d expected = o.W_H_L.p + o.W_H_L.R * c;
+  EXPECT_LT((o.W_zmp - expected.head<2>()).norm(), 1e-9);
+}
+
+TEST(EstimatorParams, NegativeMinimumForceIsRejectedNamingTheField) {
+  EstimatorParams p;
+  p.min_normal_force = -1;
+  try {
+    validateParams(p, "estimation");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("estimation.min_normal_force"), std::string::npos);
+  }
+}
