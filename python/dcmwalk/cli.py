@@ -1,17 +1,57 @@
-"""The `dcmwalk` command. Exit status: 0 success, 1 the robot fell / a run failed, 2 bad input."""
+"""The `dcmwalk` command.
+
+Exit status: 0 success; 1 the run failed (the robot fell, a solver failed for good); 2 bad input (a config
+field out of range, an unknown robot or frame, a goal or speed the planner cannot reach); 130 interrupted.
+"""
 import argparse
+import json
+import os
+import shutil
+import subprocess
 import sys
+import time
 
 from . import _core, __version__
+
+ARCHS = [("mpc", "velocity"), ("mpc", "position"), ("instantaneous", "velocity"), ("instantaneous", "position")]
 
 
 def _add_config_args(p):
     p.add_argument("--config", action="append", default=[], metavar="FILE",
-                   help="YAML config file (repeatable; later files override earlier ones)")
+                   help="YAML config file (repeatable; later files override earlier ones). "
+                        "`dcmwalk config --dump` prints every field with its unit, range and default.")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override one field, e.g. --set planner.step_length_max=0.3 (repeatable)")
 
 
+def _overrides(args, extra=()):
+    return list(extra) + list(args.set)
+
+
+def _out_dir(path):
+    os.makedirs(path, exist_ok=True)
+    return path
+
+
+def _progress(prefix):
+    """A progress callback for long C++ runs: one line, rewritten in place on a terminal."""
+    tty = sys.stderr.isatty()
+    last = [0.0]
+
+    def cb(t, total, text=""):
+        now = time.time()
+        if now - last[0] < 0.5 and t < total:
+            return
+        last[0] = now
+        msg = f"{prefix} {t:6.1f}/{total:.1f} s simulated {text}"
+        if tty:
+            print("\r" + msg + " " * 8, end="" if t < total else "\n", file=sys.stderr, flush=True)
+        elif t >= total:
+            print(msg, file=sys.stderr, flush=True)
+    return cb
+
+
+# ------------------------------------------------------------------------------------------------ commands
 def cmd_config(args):
     if args.dump:
         print(_core.default_config_yaml(), end="")
@@ -20,16 +60,190 @@ def cmd_config(args):
     return 0
 
 
+def _command_overrides(args):
+    """Scenario fields from the command-line flags shared by plan and walk."""
+    o = []
+    if args.goal is not None:
+        x, y, yaw = args.goal
+        o += ["scenario.mode=goal", f"scenario.goal_x={x}", f"scenario.goal_y={y}", f"scenario.goal_yaw_deg={yaw}"]
+    elif args.speed is not None or args.yaw_rate is not None or args.duration is not None or \
+            getattr(args, "distance", None) is not None:
+        o.append("scenario.mode=velocity")
+    if args.speed is not None:
+        o.append(f"scenario.speed={args.speed}")
+    if args.yaw_rate is not None:
+        o.append(f"scenario.yaw_rate_deg={args.yaw_rate}")
+    if args.duration is not None:
+        o.append(f"scenario.duration={args.duration}")
+    if getattr(args, "distance", None) is not None:
+        o.append(f"scenario.distance={args.distance}")
+    return o
+
+
+def cmd_plan(args):
+    from . import report
+    out = _out_dir(args.out)
+    info = _core.plan(args.config, _overrides(args, _command_overrides(args)), out)
+    fig = report.plan_figure(out, tuple(info["foot_geometry"]))
+    print(f"planned {info['n_steps']} steps over {info['duration_s']:.2f} s "
+          f"(planning took {info['plan_time_us']:.0f} us); wrote {out}/footsteps.csv, {out}/trajectory.csv, {fig}")
+    return 0
+
+
+def cmd_sim(args):
+    out = _out_dir(args.out)
+    extra = [f"scenario.realism={args.realism}", f"scenario.seed={args.seed}"]
+    summary = _core.stand(args.config, _overrides(args, extra), args.stand, args.servo, out,
+                          _progress("[sim]"))
+    print(json.dumps(summary, indent=2))
+    return 1 if summary.get("fell") else 0
+
+
+def _walk_overrides(args):
+    o = _command_overrides(args)
+    if args.dcm_controller:
+        o.append(f"dcm_controller.type={args.dcm_controller}")
+    if args.wholebody:
+        o.append(f"wholebody.mode={args.wholebody}")
+    if args.realism:
+        o.append(f"scenario.realism={args.realism}")
+    if args.seed is not None:
+        o.append(f"scenario.seed={args.seed}")
+    return _overrides(args, o)
+
+
+def cmd_walk(args):
+    from . import report
+    out = _out_dir(args.out)
+    try:
+        summary = _core.walk(args.config, _walk_overrides(args), out, None if args.quiet else _progress("[walk]"))
+    finally:
+        # Figures and the report are drawn from whatever the C++ side logged, also after a fall or Ctrl-C.
+        if not args.no_figures and os.path.exists(os.path.join(out, "log.csv")) and \
+                os.path.exists(os.path.join(out, "summary.json")):
+            geom = tuple(json.load(open(os.path.join(out, "summary.json"))).get("foot_geometry",
+                                                                                 (0.16, 0.072, 0.0265, 0.0)))
+            figs = report.walk_figures(out, geom)
+            video = None
+            if args.video:
+                from . import video as vid
+                try:
+                    video = vid.render_video(out)
+                except Exception as e:  # a missing GL stack must not lose the run's report
+                    print(f"dcmwalk: warning: no video ({e})", file=sys.stderr)
+            report.write_report(out, figs, video)
+    if not args.quiet:
+        keys = ("fell", "fall_reason", "distance_m", "mean_speed_mps", "dcm_error_rms_m", "dcm_error_max_m",
+                "com_error_rms_m", "com_error_max_m", "zmp_error_rms_m", "foot_error_rms_m", "zmp_in_polygon_ratio")
+        for k in keys:
+            if k in summary:
+                print(f"  {k:22s} {summary[k]}")
+        ct = summary.get("cycle_time_us", {}).get("total", {})
+        if ct:
+            print(f"  {'cycle_time_us':22s} median {ct['median']:.1f}  p99 {ct['p99']:.1f}")
+        print(f"wrote {out}/log.csv, {out}/summary.json, {out}/report.md")
+    return 1 if summary.get("fell") else 0
+
+
+def _bin(name):
+    here = os.path.join(os.path.dirname(__file__), "bin", f"dcmwalk-bench-{name}")
+    if os.path.exists(here):
+        return here
+    return shutil.which(f"dcmwalk-bench-{name}")
+
+
+BENCHES = {"planner": "time to plan a 20-step walk", "mpc": "DCM MPC solve time per backend (N = 200)",
+           "ik": "whole-body IK tick per backend", "plant": "real-time factor of the MuJoCo plant alone",
+           "tick": "full controller tick per architecture"}
+
+
+def cmd_bench(args):
+    exe = _bin(args.name)
+    if exe is None:
+        print(f"dcmwalk: error: benchmark executable dcmwalk-bench-{args.name} is not installed", file=sys.stderr)
+        return 2
+    rc = subprocess.call([exe] + args.extra)
+    if rc == 0 and args.name == "mpc":
+        from . import bench_osqp  # OSQP exists only as a Python wheel: timed with its own solve-time counter
+        bench_osqp.main()
+    return rc
+
+
+def cmd_benchmark(args):
+    from . import table1
+    return table1.run(args)
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="dcmwalk", description=(
-        "DCM-based walking for humanoid robots (Romualdi et al., Humanoids 2018): footstep and DCM planning, "
-        "DCM MPC / instantaneous control, ZMP-CoM control, whole-body QP-IK, on a MuJoCo plant."))
+        "DCM-based walking for humanoid robots after Romualdi et al. (Humanoids 2018): unicycle footstep and "
+        "DCM planning, DCM MPC or instantaneous DCM control, ZMP-CoM control, whole-body QP inverse kinematics "
+        "(position or velocity controlled), on a MuJoCo plant of the robot (default: iCub v2.5)."),
+        epilog="Exit status: 0 ok, 1 the robot fell or a run failed, 2 bad input.")
     p.add_argument("--version", action="version", version=f"dcmwalk {__version__}")
-    sub = p.add_subparsers(dest="command", required=True)
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
     c = sub.add_parser("config", help="print the default or the resolved configuration")
     c.add_argument("--dump", action="store_true", help="print the full default config with units and ranges")
     _add_config_args(c)
     c.set_defaults(func=cmd_config)
+
+    def add_command_args(q):
+        q.add_argument("--goal", nargs=3, type=float, metavar=("X", "Y", "YAW_DEG"),
+                       help="walk to this pose [m, m, deg] in the frame of the start pose")
+        q.add_argument("--speed", type=float, metavar="V", help="forward speed command [m/s]")
+        q.add_argument("--yaw-rate", type=float, metavar="W", help="yaw rate command [deg/s]")
+        q.add_argument("--duration", type=float, metavar="T", help="duration of the velocity command [s]")
+
+    pl = sub.add_parser("plan", help="plan footsteps, feet and DCM trajectories; write CSVs and plan.png")
+    add_command_args(pl)
+    pl.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    _add_config_args(pl)
+    pl.set_defaults(func=cmd_plan)
+
+    s = sub.add_parser("sim", help="run the simulated robot alone (standing in its home posture)")
+    s.add_argument("--stand", type=float, default=10.0, metavar="SECONDS", help="how long to stand [s]")
+    s.add_argument("--servo", choices=["position", "velocity"], default="position", help="low-level servo mode")
+    s.add_argument("--realism", choices=["ideal", "nominal", "harsh"], default="nominal")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--out", required=True, metavar="DIR")
+    _add_config_args(s)
+    s.set_defaults(func=cmd_sim)
+
+    w = sub.add_parser("walk", help="one closed-loop walk; writes log.csv, summary.json, figures, report.md")
+    w.add_argument("--dcm-controller", choices=["mpc", "instantaneous"],
+                   help="layer 2 DCM controller (default from config: instantaneous)")
+    w.add_argument("--wholebody", choices=["position", "velocity"],
+                   help="layer 3 variant (default from config: position)")
+    add_command_args(w)
+    w.add_argument("--distance", type=float, metavar="D", help="straight walk of this length [m] at --speed")
+    w.add_argument("--realism", choices=["ideal", "nominal", "harsh"])
+    w.add_argument("--seed", type=int)
+    w.add_argument("--out", default="runs/walk", metavar="DIR", help="run folder (default runs/walk)")
+    w.add_argument("--video", action="store_true", help="also render video.mp4 (headless MuJoCo)")
+    w.add_argument("--no-figures", action="store_true", help="skip figures and report (faster sweeps)")
+    w.add_argument("--quiet", action="store_true", help="no progress, no summary printout")
+    _add_config_args(w)
+    w.set_defaults(func=cmd_walk)
+
+    b = sub.add_parser("bench", help="micro-benchmarks: " + "; ".join(f"{k}: {v}" for k, v in BENCHES.items()))
+    b.add_argument("name", choices=sorted(BENCHES))
+    b.add_argument("extra", nargs=argparse.REMAINDER, help="arguments passed to the benchmark executable")
+    b.set_defaults(func=cmd_bench)
+
+    t = sub.add_parser("benchmark", help="reproduce the paper's Table I: maximum straight walking speed per "
+                                         "architecture (bisection over speed, 10 m walks, nominal realism)")
+    t.add_argument("--out", default="runs/table1", metavar="DIR")
+    t.add_argument("--distance", type=float, default=10.0, help="walk length of each trial [m]")
+    t.add_argument("--v-min", type=float, default=0.1, help="lowest speed tried [m/s]")
+    t.add_argument("--v-max", type=float, default=0.6, help="highest speed tried [m/s]")
+    t.add_argument("--tol", type=float, default=0.02, help="bisection resolution [m/s]")
+    t.add_argument("--jobs", type=int, default=2, help="parallel walks (default: 2, the cores of this machine)")
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--arch", action="append", choices=[f"{a}+{b}" for a, b in ARCHS],
+                   help="restrict to some architectures (repeatable)")
+    _add_config_args(t)
+    t.set_defaults(func=cmd_benchmark)
     return p
 
 
@@ -41,7 +255,7 @@ def main(argv=None):
         print(f"dcmwalk: error: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("dcmwalk: interrupted", file=sys.stderr)
+        print("\ndcmwalk: interrupted (the log written so far is kept)", file=sys.stderr)
         return 130
 
 
