@@ -1,0 +1,249 @@
+#include "dcmwalk/model/robot_model.hpp"
+
+#include <pinocchio/algorithm/center-of-mass.hpp>
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/jacobian.hpp>
+#include <pinocchio/algorithm/joint-configuration.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/model.hpp>
+#include <pinocchio/multibody/data.hpp>
+#include <pinocchio/multibody/model.hpp>
+#include <pinocchio/parsers/mjcf.hpp>
+#include <pinocchio/parsers/urdf.hpp>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "dcmwalk/common/so3.hpp"
+
+namespace dcmwalk::model {
+
+struct RobotModel::Impl {
+  RobotConfig config;
+  std::string file;
+  pinocchio::Model model;  // reduced, free-flyer root (joint 1)
+  std::vector<int> idx_q;  // our joint i -> Pinocchio q index
+  std::vector<int> idx_v;  // our joint i -> Pinocchio v index
+  double mass = 0.0;
+  int base_frame = -1, left_sole = -1, right_sole = -1, torso = -1;
+  Eigen::VectorXd s_min, s_max, sdot_max, s_home;
+};
+
+struct RobotData::Impl {
+  pinocchio::Data data;
+  Eigen::VectorXd q;                      // (nq) Pinocchio configuration
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J_pin;  // (6 x nv) Pinocchio-convention frame Jacobian
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J_tmp;  // (6 x nv) ours
+  Eigen::VectorXd nu;                     // (nv) our convention
+  Eigen::Matrix3d W_R_B = Eigen::Matrix3d::Identity();
+  explicit Impl(const pinocchio::Model& m) : data(m), q(pinocchio::neutral(m)), J_pin(6, m.nv), J_tmp(6, m.nv), nu(Eigen::VectorXd::Zero(m.nv)) {
+    J_pin.setZero();
+    J_tmp.setZero();
+  }
+};
+
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                                                 [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+}
+
+}  // namespace
+
+RobotModel::RobotModel(const RobotConfig& config) : impl_(std::make_unique<Impl>()) {
+  config.check();
+  Impl& I = *impl_;
+  I.config = config;
+  I.file = RobotConfig::resolvePath(config.description);
+  if (!std::filesystem::exists(I.file))
+    throw ConfigError("robot.description: cannot load '" + I.file + "': no such file");
+  pinocchio::Model full;
+  try {
+    if (endsWith(I.file, ".xml") || endsWith(I.file, ".mjcf"))
+      pinocchio::mjcf::buildModel(I.file, pinocchio::JointModelFreeFlyer(), full);
+    else
+      pinocchio::urdf::buildModel(I.file, pinocchio::JointModelFreeFlyer(), full);
+  } catch (const std::exception& e) {
+    throw ConfigError("robot.description: cannot load '" + I.file + "': " + e.what());
+  }
+  // Controlled joints exist and have one degree of freedom.
+  for (const auto& name : config.controlled_joints) {
+    if (!full.existJointName(name))
+      throw ConfigError("robot.controlled_joints: unknown joint '" + name + "' in " + I.file);
+    const auto jid = full.getJointId(name);
+    if (full.joints[jid].nq() != 1 || full.joints[jid].nv() != 1)
+      throw ConfigError("robot.controlled_joints: expected one-degree-of-freedom joints, got '" + name + "' with " +
+                        std::to_string(full.joints[jid].nv()) + " in " + I.file);
+  }
+  // Lock every other joint at 0 (neutral).
+  std::vector<pinocchio::JointIndex> locked;
+  for (pinocchio::JointIndex j = 2; j < static_cast<pinocchio::JointIndex>(full.njoints); ++j) {
+    const auto& nm = full.names[j];
+    if (std::find(config.controlled_joints.begin(), config.controlled_joints.end(), nm) ==
+        config.controlled_joints.end())
+      locked.push_back(j);
+  }
+  const Eigen::VectorXd q0 = pinocchio::neutral(full);
+  pinocchio::buildReducedModel(full, locked, q0, I.model);
+
+  const int n = static_cast<int>(config.controlled_joints.size());
+  I.idx_q.resize(n);
+  I.idx_v.resize(n);
+  I.s_min.resize(n);
+  I.s_max.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const auto jid = I.model.getJointId(config.controlled_joints[i]);
+    I.idx_q[i] = I.model.joints[jid].idx_q();
+    I.idx_v[i] = I.model.joints[jid].idx_v();
+    I.s_min[i] = I.model.lowerPositionLimit[I.idx_q[i]];
+    I.s_max[i] = I.model.upperPositionLimit[I.idx_q[i]];
+    if (!(I.s_min[i] < I.s_max[i]) || !std::isfinite(I.s_min[i]) || !std::isfinite(I.s_max[i])) {
+      I.s_min[i] = -M_PI;  // unlimited joint: +-pi
+      I.s_max[i] = M_PI;
+    }
+  }
+  I.sdot_max = Eigen::VectorXd::Constant(n, config.joint_velocity_limit_deg * M_PI / 180.0);
+  I.s_home.resize(n);
+  for (int i = 0; i < n; ++i) I.s_home[i] = config.home_posture_deg[i] * M_PI / 180.0;
+  I.mass = pinocchio::computeTotalMass(I.model);
+
+  auto frame = [&](const std::string& name, const char* field) {
+    if (!I.model.existFrame(name))
+      throw ConfigError(std::string("robot.") + field + ": unknown frame '" + name + "' in " + I.file);
+    return static_cast<int>(I.model.getFrameId(name));
+  };
+  I.base_frame = frame(config.base_frame, "base_frame");
+  I.left_sole = frame(config.left_sole_frame, "left_sole_frame");
+  I.right_sole = frame(config.right_sole_frame, "right_sole_frame");
+  I.torso = frame(config.torso_frame, "torso_frame");
+  frame(config.imu_frame, "imu_frame");
+  const auto& bf = I.model.frames[I.base_frame];
+  if (bf.parentJoint != 1 || !bf.placement.isIdentity(1e-9))
+    throw ConfigError("robot.base_frame: expected the root link of " + I.file + ", got '" + config.base_frame + "'");
+  for (int i = 0; i < n; ++i)
+    if (I.s_home[i] < I.s_min[i] - 1e-9 || I.s_home[i] > I.s_max[i] + 1e-9)
+      throw ConfigError(expectedGot("robot.home_posture_deg[" + std::to_string(i) + "] (" +
+                                        config.controlled_joints[i] + ")",
+                                    "a value in [" + std::to_string(I.s_min[i] * 180 / M_PI) + ", " +
+                                        std::to_string(I.s_max[i] * 180 / M_PI) + "] deg",
+                                    config.home_posture_deg[i]));
+}
+
+RobotModel::~RobotModel() = default;
+RobotModel::RobotModel(RobotModel&&) noexcept = default;
+RobotModel& RobotModel::operator=(RobotModel&&) noexcept = default;
+
+const RobotConfig& RobotModel::config() const { return impl_->config; }
+std::string RobotModel::descriptionFile() const { return impl_->file; }
+int RobotModel::nJoints() const { return static_cast<int>(impl_->idx_q.size()); }
+double RobotModel::totalMass() const { return impl_->mass; }
+bool RobotModel::hasFrame(const std::string& name) const { return impl_->model.existFrame(name); }
+int RobotModel::frameIndex(const std::string& name, const std::string& field) const {
+  if (!impl_->model.existFrame(name))
+    throw ConfigError(field + ": unknown frame '" + name + "' in " + impl_->file);
+  return static_cast<int>(impl_->model.getFrameId(name));
+}
+int RobotModel::baseFrame() const { return impl_->base_frame; }
+int RobotModel::leftSoleFrame() const { return impl_->left_sole; }
+int RobotModel::rightSoleFrame() const { return impl_->right_sole; }
+int RobotModel::torsoFrame() const { return impl_->torso; }
+const std::vector<std::string>& RobotModel::jointNames() const { return impl_->config.controlled_joints; }
+const Eigen::VectorXd& RobotModel::jointPositionMin() const { return impl_->s_min; }
+const Eigen::VectorXd& RobotModel::jointPositionMax() const { return impl_->s_max; }
+const Eigen::VectorXd& RobotModel::jointVelocityLimit() const { return impl_->sdot_max; }
+const Eigen::VectorXd& RobotModel::homePosture() const { return impl_->s_home; }
+
+RobotData::RobotData(const RobotModel& model) : impl_(std::make_unique<Impl>(model.impl().model)) {}
+RobotData::~RobotData() = default;
+RobotData::RobotData(RobotData&&) noexcept = default;
+RobotData& RobotData::operator=(RobotData&&) noexcept = default;
+
+void update(const RobotModel& m, RobotData& d, const Pose& W_H_B, const Eigen::Ref<const Eigen::VectorXd>& s) {
+  const auto& M = m.impl();
+  auto& D = d.impl();
+  DCMWALK_DEBUG_ASSERT(s.size() == m.nJoints());
+  D.q.head<3>() = W_H_B.p;
+  Eigen::Quaterniond quat(W_H_B.R);
+  quat.normalize();
+  D.q.segment<4>(3) = quat.coeffs();
+  for (int i = 0; i < m.nJoints(); ++i) D.q[M.idx_q[i]] = s[i];
+  D.W_R_B = quat.toRotationMatrix();
+  pinocchio::jacobianCenterOfMass(M.model, D.data, D.q, false);
+  pinocchio::updateFramePlacements(M.model, D.data);
+  D.nu.setZero();
+}
+
+void update(const RobotModel& m, RobotData& d, const Pose& W_H_B, const Eigen::Ref<const Eigen::VectorXd>& s,
+            const Vector6d& W_v_B, const Eigen::Ref<const Eigen::VectorXd>& s_dot) {
+  update(m, d, W_H_B, s);
+  auto& D = d.impl();
+  D.nu.head<6>() = W_v_B;
+  D.nu.tail(m.nJoints()) = s_dot;
+}
+
+Pose framePose(const RobotModel&, const RobotData& d, int frame) {
+  const auto& oMf = d.impl().data.oMf[frame];
+  Pose P;
+  P.p = oMf.translation();
+  P.R = oMf.rotation();
+  return P;
+}
+
+namespace {
+// Our columns from Pinocchio's: base block times blockdiag(R^T, R^T), joints permuted.
+template <class Src, class Dst>
+void convertColumns(const RobotModel& m, const Eigen::Matrix3d& W_R_B, const Src& Jp, Dst& J) {
+  const auto& M = m.impl();
+  const Eigen::Matrix3d Rt = W_R_B.transpose();
+  J.template leftCols<3>() = Jp.template leftCols<3>().lazyProduct(Rt);
+  J.template middleCols<3>(3) = Jp.template middleCols<3>(3).lazyProduct(Rt);
+  for (int i = 0; i < m.nJoints(); ++i) J.col(6 + i) = Jp.col(M.idx_v[i]);
+}
+}  // namespace
+
+void frameJacobian(const RobotModel& m, RobotData& d, int frame, Eigen::Ref<Eigen::MatrixXd> J) {
+  auto& D = d.impl();
+  DCMWALK_DEBUG_ASSERT(J.rows() == 6 && J.cols() == m.nv());
+  D.J_pin.setZero();
+  pinocchio::getFrameJacobian(m.impl().model, D.data, static_cast<pinocchio::FrameIndex>(frame),
+                              pinocchio::LOCAL_WORLD_ALIGNED, D.J_pin);
+  convertColumns(m, D.W_R_B, D.J_pin, J);
+}
+
+Vector6d frameVelocity(const RobotModel& m, RobotData& d, int frame) {
+  auto& D = d.impl();
+  D.J_pin.setZero();
+  pinocchio::getFrameJacobian(m.impl().model, D.data, static_cast<pinocchio::FrameIndex>(frame),
+                              pinocchio::LOCAL_WORLD_ALIGNED, D.J_pin);
+  convertColumns(m, D.W_R_B, D.J_pin, D.J_tmp);
+  return D.J_tmp * D.nu;
+}
+
+Eigen::Vector3d comPosition(const RobotModel&, const RobotData& d) { return d.impl().data.com[0]; }
+
+void comJacobian(const RobotModel& m, const RobotData& d, Eigen::Ref<Eigen::MatrixXd> J) {
+  DCMWALK_DEBUG_ASSERT(J.rows() == 3 && J.cols() == m.nv());
+  convertColumns(m, d.impl().W_R_B, d.impl().data.Jcom, J);
+}
+
+Eigen::Matrix3d expSO3(const Eigen::Vector3d& w) {
+  const double th = w.norm();
+  const Eigen::Matrix3d W = skew(w);
+  if (th < 1e-8) return Eigen::Matrix3d::Identity() + W + 0.5 * W * W;
+  return Eigen::Matrix3d::Identity() + std::sin(th) / th * W + (1.0 - std::cos(th)) / (th * th) * W * W;
+}
+
+void integrate(Pose& W_H_B, Eigen::Ref<Eigen::VectorXd> s, const Eigen::Ref<const Eigen::VectorXd>& nu, double dt) {
+  W_H_B.p += nu.head<3>() * dt;
+  W_H_B.R = expSO3(nu.segment<3>(3) * dt) * W_H_B.R;
+  // Re-orthonormalise (keeps R in SO(3) over long integrations).
+  Eigen::Quaterniond q(W_H_B.R);
+  q.normalize();
+  W_H_B.R = q.toRotationMatrix();
+  s += nu.tail(s.size()) * dt;
+}
+
+}  // namespace dcmwalk::model
