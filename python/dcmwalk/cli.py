@@ -92,7 +92,7 @@ def cmd_plan(args):
 
 def cmd_sim(args):
     out = _out_dir(args.out)
-    extra = [f"scenario.realism={args.realism}", f"scenario.seed={args.seed}"]
+    extra = [f"sim.profile={args.realism}", f"scenario.seed={args.seed}"]
     summary = _core.stand(args.config, _overrides(args, extra), args.stand, args.servo, out,
                           _progress("[sim]"))
     print(json.dumps(summary, indent=2))
@@ -106,7 +106,7 @@ def _walk_overrides(args):
     if args.wholebody:
         o.append(f"wholebody.mode={args.wholebody}")
     if args.realism:
-        o.append(f"scenario.realism={args.realism}")
+        o.append(f"sim.profile={args.realism}")
     if args.seed is not None:
         o.append(f"scenario.seed={args.seed}")
     return _overrides(args, o)
