@@ -18,9 +18,13 @@ controlled_joints: [torso_pitch, torso_roll, torso_yaw,
                     r_shoulder_pitch, r_shoulder_roll, r_shoulder_yaw, r_elbow,
                     l_hip_pitch, l_hip_roll, l_hip_yaw, l_knee, l_ankle_pitch, l_ankle_roll,
                     r_hip_pitch, r_hip_roll, r_hip_yaw, r_knee, r_ankle_pitch, r_ankle_roll]
+# Home posture: both soles flat and parallel to the pelvis (level base), sole frames 0.16 m apart laterally
+# (the natural width with straight legs is 0.140 m), CoM 0.530 m above the soles and over the centre of the
+# foot rectangles (26.5 mm ahead of the sole frames), arms 30 deg away from the body. Solved numerically on the
+# URDF (legs: hip pitch/roll/yaw, knee, ankle pitch/roll); checked by test_wholebody HomePosture_*.
 home_posture_deg: [0, 0, 0,
                    -30, 30, 0, 45,
                    -30, 30, 0, 45,
-                   25, 0, 0, -50, -25, 0,
-                   25, 0, 0, -50, -25, 0]
+                   18.165, 1.319, -0.433, -41.254, -23.093, -1.389,
+                   18.192, 1.319, -0.433, -41.281, -23.094, -1.389]
 joint_velocity_limit_deg: 100
