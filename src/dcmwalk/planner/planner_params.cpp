@@ -1,0 +1,61 @@
+#include "dcmwalk/planner/planner_params.hpp"
+
+#include <sstream>
+
+namespace dcmwalk::planner {
+
+namespace {
+std::string num(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+}  // namespace
+
+double PlannerParams::maxSpeed() const {
+  const double l2 = step_length_max * step_length_max - step_width_nominal * step_width_nominal;
+  return l2 > 0.0 ? std::sqrt(l2) / step_duration_min : 0.0;
+}
+
+void PlannerParams::check() const {
+  const std::string p = "planner.";
+  if (step_duration_min > step_duration_max)
+    throw ConfigError(p + "step_duration_min, " + p + "step_duration_max: expected step_duration_min <= " +
+                      "step_duration_max, got " + num(step_duration_min) + " > " + num(step_duration_max));
+  if (step_duration_nominal < step_duration_min || step_duration_nominal > step_duration_max)
+    throw ConfigError(p + "step_duration_nominal: expected in [step_duration_min, step_duration_max] = [" +
+                      num(step_duration_min) + ", " + num(step_duration_max) + "] s, got " +
+                      num(step_duration_nominal));
+  if (step_width_min > step_width_nominal)
+    throw ConfigError(p + "step_width_min, " + p + "step_width_nominal: expected step_width_min <= " +
+                      "step_width_nominal, got " + num(step_width_min) + " > " + num(step_width_nominal));
+  if (step_length_max <= step_width_nominal)
+    throw ConfigError(p + "step_length_max, " + p + "step_width_nominal: expected step_length_max > " +
+                      "step_width_nominal (the step length is the distance between the feet, at least the " +
+                      "width), got a step length " + num(step_length_max) + " below the width " +
+                      num(step_width_nominal));
+  if (unicycle_dt > 0.25 * step_duration_min)
+    throw ConfigError(p + "unicycle_dt, " + p + "step_duration_min: expected unicycle_dt <= step_duration_min / 4, got " +
+                      num(unicycle_dt) + " > " + num(0.25 * step_duration_min));
+  if (nominal_speed > maxSpeed())
+    throw ConfigError(p + "nominal_speed: expected <= sqrt(step_length_max^2 - step_width_nominal^2) / " +
+                      "step_duration_min = " + num(maxSpeed()) + " m/s, got " + num(nominal_speed));
+  if (nominal_yaw_rate * step_duration_min > stepYawMax())
+    throw ConfigError(p + "nominal_yaw_rate: expected <= step_yaw_max_deg / step_duration_min = " +
+                      num(stepYawMax() / step_duration_min) + " rad/s, got " + num(nominal_yaw_rate));
+  const double swing_min = (1.0 - double_support_ratio) * step_duration_min;
+  const double t_down = (1.0 - swing_apex_ratio) * swing_min;
+  if (landing_velocity * t_down > 3.0 * swing_height + 1e-12)
+    throw ConfigError(p + "landing_velocity, " + p + "swing_height: expected landing_velocity <= 3 swing_height / " +
+                      "((1 - swing_apex_ratio) (1 - double_support_ratio) step_duration_min) = " +
+                      num(3.0 * swing_height / t_down) + " m/s (monotonic descent), got " + num(landing_velocity));
+}
+
+void checkFootGeometry(const FootGeometry& g) {
+  if (!(std::isfinite(g.length) && g.length > 0.0)) throw ConfigError(expectedGot("foot.length", "> 0 m", g.length));
+  if (!(std::isfinite(g.width) && g.width > 0.0)) throw ConfigError(expectedGot("foot.width", "> 0 m", g.width));
+  if (!std::isfinite(g.offset_x)) throw ConfigError(expectedGot("foot.offset_x", "a finite value m", g.offset_x));
+  if (!std::isfinite(g.offset_y)) throw ConfigError(expectedGot("foot.offset_y", "a finite value m", g.offset_y));
+}
+
+}  // namespace dcmwalk::planner

@@ -1,0 +1,136 @@
+// Parameters and inputs of the trajectory-optimization layer (paper Sec. III-A): unicycle footstep planner
+// (after Dafarra et al. 2018), cubic-spline feet trajectories, DCM trajectory (eqs. 4-6 plus the cubic
+// double-support blend of Englsberger 2014) and the LIP CoM reference (eq. 3).
+//
+// Units: SI (m, s, rad) except the fields ending in _deg. Frames: W world (z up, flat ground), L/R soles.
+// Time convention: a "step duration" T_k is the time between two consecutive touchdowns; it is split into a
+// double support of double_support_ratio * T_k (right after the previous touchdown) and a swing of
+// (1 - double_support_ratio) * T_k.
+// "Step length" is the distance between the two feet (swing foot at touchdown vs. stance foot), as in the
+// unicycle planner of Dafarra et al.: it is at least the feet width, hence step_length_max > step_width_nominal.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "dcmwalk/common/params.hpp"
+
+namespace dcmwalk::planner {
+
+/// Config section "planner".
+struct PlannerParams {
+  // LIP
+  double com_height = 0.53;  ///< z0 [m], constant CoM height above the ground (omega = sqrt(g / z0))
+  double gravity = 9.81;     ///< g [m/s^2]
+  // Unicycle and its person-following controller
+  double unicycle_ref_distance = 0.10;  ///< D [m], reference point placed D ahead of the unicycle
+  double unicycle_gain = 5.0;           ///< K [1/s], gain of the reference-point tracking
+  double unicycle_dt = 0.01;            ///< [s] integration step = resolution of the impact times
+  double nominal_speed = 0.15;          ///< [m/s] forward speed used in goal mode
+  double nominal_yaw_rate = 0.3;        ///< [rad/s] yaw rate used in goal mode
+  // Footstep constraints
+  double step_length_max = 0.20;     ///< [m] max distance between the feet at touchdown
+  double step_width_min = 0.14;      ///< [m] min lateral distance of the feet (in the stance sole frame)
+  double step_width_nominal = 0.16;  ///< [m] lateral distance of the feet from the unicycle path (+-w/2)
+  double step_yaw_max_deg = 15.0;    ///< [deg] max yaw difference between the two feet
+  double step_duration_min = 0.55;   ///< T_min [s] touchdown to touchdown
+  double step_duration_max = 0.75;   ///< T_max [s]
+  double step_duration_nominal = 0.65;  ///< [s] preferred step duration (cost on time)
+  double double_support_ratio = 0.30;   ///< fraction of a step spent in double support
+  double cost_weight_time = 1.0;        ///< weight of ((T - T_nom) / T_nom)^2
+  double cost_weight_position = 1.0;    ///< weight of ((L_max - L) / L_max)^2 (prefers long steps)
+  // Swing
+  double swing_height = 0.02;      ///< [m] apex height of the swing foot above the ground
+  double swing_apex_ratio = 0.5;   ///< apex time as a fraction of the swing duration
+  double landing_velocity = 0.0;   ///< [m/s] downward sole speed at touchdown (>= 0)
+  // Start and stop
+  double initial_double_support_duration = 1.0;  ///< [s] from rest to the first lift-off
+  double final_double_support_duration = 1.0;    ///< [s] from the last touchdown to rest
+
+  template <class V>
+  void visit(V& v) {
+    v.num("com_height", com_height, "m", open(0.05, 3.0), "Constant CoM height z0 of the LIP (eq. 1)");
+    v.num("gravity", gravity, "m/s^2", open(0.0, 100.0), "Gravity g; omega = sqrt(g / z0)");
+    v.num("unicycle_ref_distance", unicycle_ref_distance, "m", open(0.0, 2.0),
+          "Distance D ahead of the unicycle of the point that follows the reference (person following)");
+    v.num("unicycle_gain", unicycle_gain, "1/s", open(0.0, 1000.0), "Gain K of the reference-point tracking");
+    v.num("unicycle_dt", unicycle_dt, "s", closed(1e-4, 0.05), "Unicycle integration step = impact-time grid");
+    v.num("nominal_speed", nominal_speed, "m/s", open(0.0, 2.0), "Forward speed of the unicycle in goal mode");
+    v.num("nominal_yaw_rate", nominal_yaw_rate, "rad/s", open(0.0, 3.0), "Yaw rate of the unicycle in goal mode");
+    v.num("step_length_max", step_length_max, "m", open(0.0, 1.0), "Max distance between the feet at touchdown");
+    v.num("step_width_min", step_width_min, "m", open(0.0, 1.0),
+          "Min lateral distance of the swing foot in the stance sole frame");
+    v.num("step_width_nominal", step_width_nominal, "m", open(0.0, 1.0),
+          "Feet placed at +-width/2 laterally from the unicycle path");
+    v.num("step_yaw_max_deg", step_yaw_max_deg, "deg", open(0.0, 90.0), "Max yaw difference between the feet");
+    v.num("step_duration_min", step_duration_min, "s", open(0.1, 10.0), "Min time between touchdowns");
+    v.num("step_duration_max", step_duration_max, "s", open(0.1, 10.0), "Max time between touchdowns");
+    v.num("step_duration_nominal", step_duration_nominal, "s", open(0.1, 10.0), "Preferred step duration");
+    v.num("double_support_ratio", double_support_ratio, "", open(0.0, 1.0),
+          "Fraction of each step duration spent in double support");
+    v.num("cost_weight_time", cost_weight_time, "", ge(0.0), "Cost weight on the step-duration error");
+    v.num("cost_weight_position", cost_weight_position, "", ge(0.0), "Cost weight on the step-length shortfall");
+    v.num("swing_height", swing_height, "m", closed(0.0, 0.5), "Apex height of the swing foot");
+    v.num("swing_apex_ratio", swing_apex_ratio, "", open(0.0, 1.0), "Apex time as a fraction of the swing");
+    v.num("landing_velocity", landing_velocity, "m/s", closed(0.0, 2.0), "Downward sole speed at touchdown");
+    v.num("initial_double_support_duration", initial_double_support_duration, "s", closed(0.1, 20.0),
+          "Double support from rest to the first lift-off");
+    v.num("final_double_support_duration", final_double_support_duration, "s", closed(0.1, 20.0),
+          "Double support from the last touchdown to rest");
+  }
+  /// Cross-field conditions; throws ConfigError naming the fields.
+  void check() const;
+
+  double omega() const { return std::sqrt(gravity / com_height); }
+  double stepYawMax() const { return step_yaw_max_deg * M_PI / 180.0; }
+  /// Highest straight-walking speed the footstep limits allow: sqrt(L_max^2 - w^2) / T_min [m/s].
+  double maxSpeed() const;
+};
+
+/// Foot rectangle in the sole frame (same convention as model::RobotConfig): length along x, width along y,
+/// centred at (offset_x, +offset_y) for the left sole and (offset_x, -offset_y) for the right one. [m]
+struct FootGeometry {
+  double length = 0.16;
+  double width = 0.072;
+  double offset_x = 0.0265;
+  double offset_y = 0.0;
+};
+
+enum class Foot : int { Left = 0, Right = 1 };
+inline Foot other(Foot f) { return f == Foot::Left ? Foot::Right : Foot::Left; }
+inline const char* footName(Foot f) { return f == Foot::Left ? "left" : "right"; }
+
+/// Pose of a sole flat on the ground: W_p (3) [m] and yaw about W z [rad].
+struct FootPose {
+  Eigen::Vector3d W_p = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+};
+
+/// A walking request. Velocity mode: unicycle forward speed v >= 0 [m/s], yaw rate [rad/s] for `duration` [s].
+/// Goal mode: reach the pose (x, y, yaw) [m, m, rad] of the unicycle (middle of the feet) in W.
+struct WalkCommand {
+  enum class Mode { Velocity, Goal } mode = Mode::Velocity;
+  double v = 0.0, yaw_rate = 0.0, duration = 0.0;
+  double goal_x = 0.0, goal_y = 0.0, goal_yaw = 0.0;
+  static WalkCommand velocity(double v, double yaw_rate, double duration) {
+    WalkCommand c;
+    c.mode = Mode::Velocity;
+    c.v = v;
+    c.yaw_rate = yaw_rate;
+    c.duration = duration;
+    return c;
+  }
+  static WalkCommand goal(double x, double y, double yaw) {
+    WalkCommand c;
+    c.mode = Mode::Goal;
+    c.goal_x = x;
+    c.goal_y = y;
+    c.goal_yaw = yaw;
+    return c;
+  }
+};
+
+/// Throws ConfigError for a bad foot geometry (field names "foot.length" ...).
+void checkFootGeometry(const FootGeometry& g);
+
+}  // namespace dcmwalk::planner

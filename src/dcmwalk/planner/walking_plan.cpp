@@ -1,0 +1,404 @@
+#include "dcmwalk/planner/walking_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dcmwalk/common/so3.hpp"
+
+namespace dcmwalk::planner {
+
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+
+/// Cubic Hermite on [0, T]: value and derivative at s.
+inline void hermite(double p0, double v0, double p1, double v1, double T, double s, double& p, double& v) {
+  const double a2 = (3.0 * (p1 - p0) - (2.0 * v0 + v1) * T) / (T * T);
+  const double a3 = (2.0 * (p0 - p1) + (v0 + v1) * T) / (T * T * T);
+  p = p0 + s * (v0 + s * (a2 + s * a3));
+  v = v0 + s * (2.0 * a2 + 3.0 * a3 * s);
+}
+
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+void rectangle(const Vec2& c, double yaw, double l, double w, std::array<Vec2, 4>& out) {
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  const double loc[4][2] = {{0.5 * l, -0.5 * w}, {0.5 * l, 0.5 * w}, {-0.5 * l, 0.5 * w}, {-0.5 * l, -0.5 * w}};
+  for (int i = 0; i < 4; ++i) out[i] = c + Vec2(cy * loc[i][0] - sy * loc[i][1], sy * loc[i][0] + cy * loc[i][1]);
+}
+
+/// Convex hull (Andrew's monotone chain) of up to 8 points, counter-clockwise, collinear points dropped.
+void hull(std::array<Vec2, 8> pts, int n, SupportPolygon& poly) {
+  std::sort(pts.begin(), pts.begin() + n, [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::array<Vec2, 17> h;
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 1e-15) --k;
+    h[k++] = pts[i];
+  }
+  for (int i = n - 2, t = k + 1; i >= 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 1e-15) --k;
+    h[k++] = pts[i];
+  }
+  poly.n = std::min(k - 1, SupportPolygon::kMax);
+  for (int i = 0; i < poly.n; ++i) poly.W_v[i] = h[i];
+}
+
+}  // namespace
+
+void SupportPolygon::halfplanes(Eigen::Matrix<double, kMax, 2>& A, Eigen::Matrix<double, kMax, 1>& b) const {
+  A.setZero();
+  b.setZero();
+  for (int i = 0; i < n; ++i) {
+    const Vec2 e = W_v[(i + 1) % n] - W_v[i];
+    const Vec2 nrm = Vec2(e.y(), -e.x()).normalized();
+    A.row(i) = nrm.transpose();
+    b[i] = nrm.dot(W_v[i]);
+  }
+}
+
+double SupportPolygon::margin(const Eigen::Vector2d& r) const {
+  double m = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    const Vec2 e = W_v[(i + 1) % n] - W_v[i];
+    const Vec2 nrm = Vec2(e.y(), -e.x()).normalized();
+    m = std::min(m, nrm.dot(W_v[i]) - nrm.dot(r));
+  }
+  return m;
+}
+
+Eigen::Vector2d WalkingPlan::rectangleCentre(Foot f, const FootPose& pose) const {
+  const double oy = f == Foot::Left ? geom_.offset_y : -geom_.offset_y;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  return pose.W_p.head<2>() + Vec2(c * geom_.offset_x - s * oy, s * geom_.offset_x + c * oy);
+}
+
+WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, const PlanStart& start,
+                               const WalkCommand& c) {
+  validateParams(p, "planner");
+  checkFootGeometry(g);
+  checkCommand(p, c);
+  requireFinite(start.W_xi, "start.W_xi");
+  requireFinite(start.W_xi_dot, "start.W_xi_dot");
+  requireFinite(start.W_p_com, "start.W_p_com");
+  WalkingPlan plan;
+  plan.params_ = p;
+  plan.geom_ = g;
+  plan.omega_ = p.omega();
+  const double om = plan.omega_;
+  plan.initial_[0] = start.left;
+  plan.initial_[1] = start.right;
+  plan.z_com_ = 0.5 * (start.left.W_p.z() + start.right.W_p.z()) + p.com_height;
+
+  FootPose feet[2] = {start.left, start.right};
+  double t_ds = 0.0;  // start of the double support before the first new lift-off
+  int next = start.next_swing;
+  if (start.has_swing) {
+    DCMWALK_CHECK(start.swing.t_touchdown > 0.0, "a kept swing must land after the merge time");
+    const int f = static_cast<int>(start.swing.foot);
+    plan.steps_.push_back(start.swing);
+    plan.swings_[f].push_back({start.swing.t_liftoff, start.swing.t_touchdown, feet[f], start.swing.pose});
+    feet[f] = start.swing.pose;
+    t_ds = start.swing.t_touchdown;
+    next = static_cast<int>(other(start.swing.foot));
+  }
+  const std::vector<Footstep> fs = planFootsteps(p, feet[0], feet[1], c, next);
+
+  // Single-support phases: lift-off, touchdown, stance foot, ZMP.
+  struct SS {
+    double t0, t1;
+    Foot stance;
+    Vec2 z;
+    int step;
+    FootPose stance_pose, swing_from;
+  };
+  std::vector<SS> ss;
+  if (start.has_swing) {
+    const Foot st = other(start.swing.foot);
+    ss.push_back({0.0, start.swing.t_touchdown, st, plan.rectangleCentre(st, start.left), 0,
+                  st == Foot::Left ? start.left : start.right, {}});
+    ss.back().z = plan.rectangleCentre(st, ss.back().stance_pose);
+  }
+  const double r = p.double_support_ratio;
+  double td_prev = t_ds, tu_prev = 0.0;
+  for (size_t k = 0; k < fs.size(); ++k) {
+    const double T = fs[k].t_touchdown - tu_prev;
+    const double lift = k == 0 ? t_ds + (start.has_swing ? r * T : start.first_ds_duration) : td_prev + r * T;
+    const double td = lift + (1.0 - r) * T;
+    Footstep step = fs[k];
+    step.t_liftoff = lift;
+    step.t_touchdown = td;
+    const int f = static_cast<int>(step.foot);
+    const Foot st = other(step.foot);
+    ss.push_back({lift, td, st, plan.rectangleCentre(st, feet[static_cast<int>(st)]),
+                  static_cast<int>(plan.steps_.size()), feet[static_cast<int>(st)], feet[f]});
+    plan.swings_[f].push_back({lift, td, feet[f], step.pose});
+    feet[f] = step.pose;
+    plan.steps_.push_back(step);
+    td_prev = td;
+    tu_prev = fs[k].t_touchdown;
+  }
+  const double t_last = ss.empty() ? 0.0 : ss.back().t1;
+  plan.t_end_ = t_last + p.final_double_support_duration;
+  const Vec2 mid_final = 0.5 * (plan.rectangleCentre(Foot::Left, feet[0]) + plan.rectangleCentre(Foot::Right, feet[1]));
+
+  // Backward recursion eq. (5) on the virtual steps (domain end s_j = middle of the next double support).
+  const int M = static_cast<int>(ss.size());
+  std::vector<Vec2> eos(M);
+  std::vector<double> send(M);
+  for (int j = 0; j < M; ++j)
+    send[j] = j + 1 < M ? 0.5 * (ss[j].t1 + ss[j + 1].t0) : ss[j].t1 + 0.5 * p.final_double_support_duration;
+  for (int j = M - 1; j >= 0; --j) {
+    if (j == M - 1) {
+      eos[j] = mid_final;
+    } else {
+      eos[j] = ss[j + 1].z + std::exp(-om * (send[j + 1] - send[j])) * (eos[j + 1] - ss[j + 1].z);
+    }
+  }
+
+  // Segments.
+  FootPose cur[2] = {start.left, start.right};
+  auto dsPolygon = [&](SupportPolygon& poly) {
+    std::array<Vec2, 8> pts;
+    std::array<Vec2, 4> q;
+    for (int f = 0; f < 2; ++f) {
+      rectangle(plan.rectangleCentre(static_cast<Foot>(f), cur[f]), cur[f].yaw, g.length, g.width, q);
+      for (int i = 0; i < 4; ++i) pts[4 * f + i] = q[i];
+    }
+    hull(pts, 8, poly);
+  };
+  Vec2 xi = start.W_xi, xid = start.W_xi_dot, com = start.W_p_com.head<2>();
+  double t = 0.0;
+  auto finishSeg = [&](Segment& s) {
+    Vec2 xp0;
+    plan.evalComXp(s, s.t0, xp0);
+    s.h = com - xp0;
+    plan.segs_.push_back(s);
+    if (std::isfinite(s.t1)) {
+      Vec2 xp1;
+      plan.evalComXp(s, s.t1, xp1);
+      com = xp1 + s.h * std::exp(-om * (s.t1 - s.t0));
+      plan.evalDcm(s, s.t1, xi, xid);
+      t = s.t1;
+    }
+  };
+  auto addCubic = [&](double t1, const Vec2& p1, const Vec2& v1, int step) {
+    Segment s;
+    s.t0 = t;
+    s.t1 = t1;
+    s.kind = 1;
+    const double T = t1 - t;
+    s.a.col(0) = xi;
+    s.a.col(1) = xid;
+    s.a.col(2) = (3.0 * (p1 - xi) - (2.0 * xid + v1) * T) / (T * T);
+    s.a.col(3) = (2.0 * (xi - p1) + (xid + v1) * T) / (T * T * T);
+    s.phase = Phase::DoubleSupport;
+    s.step = step;
+    dsPolygon(s.support);
+    finishSeg(s);
+    // Land exactly on the target (removes rounding of the cubic evaluation).
+    xi = p1;
+    xid = v1;
+  };
+  for (int j = 0; j < M; ++j) {
+    Segment s;
+    s.kind = 0;
+    s.z = ss[j].z;
+    s.t0 = ss[j].t0;
+    s.t1 = ss[j].t1;
+    if (start.has_swing && j == 0) {
+      s.c = xi - s.z;  // forward from the current state (the current plan is exponential here too)
+    } else {
+      s.c = (eos[j] - s.z) * std::exp(om * (ss[j].t0 - send[j]));
+      if (ss[j].t0 > t + 1e-12) addCubic(ss[j].t0, s.z + s.c, om * s.c, ss[j].step);
+    }
+    s.phase = ss[j].stance == Foot::Left ? Phase::LeftStance : Phase::RightStance;
+    s.step = ss[j].step;
+    std::array<Vec2, 4> q;
+    rectangle(ss[j].z, ss[j].stance_pose.yaw, g.length, g.width, q);
+    s.support.n = 4;
+    for (int i = 0; i < 4; ++i) s.support.W_v[i] = q[i];
+    finishSeg(s);
+    const int sw = static_cast<int>(other(ss[j].stance));
+    cur[sw] = plan.steps_[s.step].pose;
+  }
+  addCubic(plan.t_end_, mid_final, Vec2::Zero(), static_cast<int>(plan.steps_.size()));
+  Segment rest;
+  rest.kind = 2;
+  rest.t0 = plan.t_end_;
+  rest.t1 = std::numeric_limits<double>::infinity();
+  rest.z = mid_final;
+  rest.c.setZero();
+  rest.phase = Phase::DoubleSupport;
+  rest.step = static_cast<int>(plan.steps_.size());
+  dsPolygon(rest.support);
+  finishSeg(rest);
+  return plan;
+}
+
+int WalkingPlan::segmentAt(double t) const {
+  auto it = std::upper_bound(segs_.begin(), segs_.end(), t, [](double v, const Segment& s) { return v < s.t0; });
+  const int i = static_cast<int>(it - segs_.begin()) - 1;
+  return std::max(i, 0);
+}
+
+void WalkingPlan::evalDcm(const Segment& s, double t, Eigen::Vector2d& xi, Eigen::Vector2d& xid) const {
+  const double tau = t - s.t0;
+  if (s.kind == 0) {
+    const double e = std::exp(omega_ * tau);
+    xi = s.z + s.c * e;
+    xid = omega_ * s.c * e;
+  } else if (s.kind == 1) {
+    xi = s.a.col(0) + tau * (s.a.col(1) + tau * (s.a.col(2) + tau * s.a.col(3)));
+    xid = s.a.col(1) + tau * (2.0 * s.a.col(2) + 3.0 * tau * s.a.col(3));
+  } else {
+    xi = s.z;
+    xid.setZero();
+  }
+}
+
+void WalkingPlan::evalComXp(const Segment& s, double t, Eigen::Vector2d& xp) const {
+  const double tau = t - s.t0, w = omega_;
+  if (s.kind == 0) {
+    xp = s.z + 0.5 * s.c * std::exp(w * tau);
+  } else if (s.kind == 1) {
+    const Vec2 x = s.a.col(0) + tau * (s.a.col(1) + tau * (s.a.col(2) + tau * s.a.col(3)));
+    const Vec2 d1 = s.a.col(1) + tau * (2.0 * s.a.col(2) + 3.0 * tau * s.a.col(3));
+    const Vec2 d2 = 2.0 * s.a.col(2) + 6.0 * tau * s.a.col(3);
+    const Vec2 d3 = 6.0 * s.a.col(3);
+    xp = x - d1 / w + d2 / (w * w) - d3 / (w * w * w);
+  } else {
+    xp = s.z;
+  }
+}
+
+void WalkingPlan::dcmAt(double t, Eigen::Vector2d& W_xi, Eigen::Vector2d& W_xi_dot) const {
+  t = std::clamp(t, 0.0, t_end_);
+  evalDcm(segs_[segmentAt(t)], t, W_xi, W_xi_dot);
+}
+
+void WalkingPlan::supportAt(double t, SupportPolygon& polygon) const {
+  t = std::clamp(t, 0.0, t_end_);
+  polygon = segs_[segmentAt(t)].support;
+}
+
+void WalkingPlan::evalFoot(int f, double t, FootSample& out) const {
+  const std::vector<Swing>& sw = swings_[f];
+  auto it = std::upper_bound(sw.begin(), sw.end(), t, [](double v, const Swing& s) { return v < s.t0; });
+  const FootPose* pose = &initial_[f];
+  if (it != sw.begin()) {
+    const Swing& s = *(it - 1);
+    if (t < s.t1) {
+      const double T = s.t1 - s.t0, tau = t - s.t0, u = tau / T;
+      const double hs = u * u * (3.0 - 2.0 * u), hd = 6.0 * u * (1.0 - u) / T;
+      const Eigen::Vector3d d = s.to.W_p - s.from.W_p;
+      const double dyaw = wrapAngle(s.to.yaw - s.from.yaw);
+      const double yaw = s.from.yaw + dyaw * hs;
+      out.W_p.head<2>() = s.from.W_p.head<2>() + d.head<2>() * hs;
+      out.W_v.head<2>() = d.head<2>() * hd;
+      const double ta = params_.swing_apex_ratio * T;
+      const double za = std::max(s.from.W_p.z(), s.to.W_p.z()) + params_.swing_height;
+      double z, vz;
+      if (tau < ta) {
+        hermite(s.from.W_p.z(), 0.0, za, 0.0, ta, tau, z, vz);
+      } else {
+        hermite(za, 0.0, s.to.W_p.z(), -params_.landing_velocity, T - ta, tau - ta, z, vz);
+      }
+      out.W_p.z() = z;
+      out.W_v.z() = vz;
+      out.W_R = rotZ(yaw);
+      out.W_omega = Eigen::Vector3d(0.0, 0.0, dyaw * hd);
+      out.in_contact = false;
+      return;
+    }
+    pose = &s.to;
+  }
+  out.W_p = pose->W_p;
+  out.W_R = rotZ(pose->yaw);
+  out.W_v.setZero();
+  out.W_omega.setZero();
+  out.in_contact = true;
+}
+
+void WalkingPlan::sample(double t, PlanSample& out) const {
+  t = std::clamp(t, 0.0, t_end_);
+  const Segment& s = segs_[segmentAt(t)];
+  out.t = t;
+  evalDcm(s, t, out.W_xi, out.W_xi_dot);
+  out.W_zmp = out.W_xi - out.W_xi_dot / omega_;
+  Vec2 xp;
+  evalComXp(s, t, xp);
+  const Vec2 com = xp + s.h * std::exp(-omega_ * (t - s.t0));
+  out.W_p_com << com, z_com_;
+  out.W_v_com << -omega_ * (com - out.W_xi), 0.0;
+  evalFoot(0, t, out.feet[0]);
+  evalFoot(1, t, out.feet[1]);
+  out.support = s.support;
+  out.phase = s.phase;
+  out.step_index = s.step;
+}
+
+WalkingPlan planWalk(const PlannerParams& p, const FootGeometry& g, const FootPose& W_left, const FootPose& W_right,
+                     const WalkCommand& c) {
+  checkFootGeometry(g);
+  requireFinite(W_left.W_p, "left.W_p");
+  requireFinite(W_right.W_p, "right.W_p");
+  PlanStart st;
+  st.left = W_left;
+  st.right = W_right;
+  auto centre = [&](double sy, const FootPose& fp) {
+    const double c = std::cos(fp.yaw), s = std::sin(fp.yaw), oy = sy * g.offset_y;
+    return Vec2(fp.W_p.x() + c * g.offset_x - s * oy, fp.W_p.y() + s * g.offset_x + c * oy);
+  };
+  const Vec2 mid = 0.5 * (centre(1.0, W_left) + centre(-1.0, W_right));
+  st.W_xi = mid;
+  st.W_xi_dot.setZero();
+  st.W_p_com << mid, 0.5 * (W_left.W_p.z() + W_right.W_p.z()) + p.com_height;
+  st.first_ds_duration = p.initial_double_support_duration;
+  return WalkingPlan::build(p, g, st, c);
+}
+
+WalkingPlan replan(const WalkingPlan& cur, double t, const WalkCommand& c) {
+  t = std::clamp(t, 0.0, cur.t_end_);
+  PlanSample smp;
+  cur.sample(t, smp);
+  const WalkingPlan::Segment& seg = cur.segs_[cur.segmentAt(t)];
+  const PlannerParams& p = cur.params_;
+  PlanStart st;
+  st.W_xi = smp.W_xi;
+  st.W_xi_dot = smp.W_xi_dot;
+  st.W_p_com = smp.W_p_com;
+  FootPose feet[2];
+  for (int f = 0; f < 2; ++f) {
+    feet[f].W_p = smp.feet[f].W_p;
+    feet[f].yaw = yawOf(smp.feet[f].W_R);
+  }
+  const int n = static_cast<int>(cur.steps_.size());
+  if (seg.phase != Phase::DoubleSupport) {
+    Footstep sw = cur.steps_[seg.step];
+    const int f = static_cast<int>(sw.foot);
+    for (const auto& s : cur.swings_[f])
+      if (s.t0 <= t && t < s.t1) feet[f] = s.from;
+    sw.t_liftoff -= t;
+    sw.t_touchdown -= t;
+    st.has_swing = sw.t_touchdown > 0.0;
+    st.swing = sw;
+    if (!st.has_swing) feet[f] = sw.pose;
+    st.first_ds_duration = p.double_support_ratio * p.step_duration_min;
+  } else {
+    const double remaining = seg.t1 - t;
+    const bool stopping = seg.step >= n;
+    if (seg.step > 0 && !stopping) st.next_swing = static_cast<int>(other(cur.steps_[seg.step - 1].foot));
+    st.first_ds_duration = stopping ? std::max(remaining, p.initial_double_support_duration)
+                                    : std::max(remaining, p.double_support_ratio * p.step_duration_min);
+  }
+  st.left = feet[0];
+  st.right = feet[1];
+  return WalkingPlan::build(p, cur.geom_, st, c);
+}
+
+}  // namespace dcmwalk::planner

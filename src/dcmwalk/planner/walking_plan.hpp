@@ -1,0 +1,144 @@
+// Walking plan of the trajectory-optimization layer (paper Sec. III-A): footsteps, feet, DCM, ZMP and CoM.
+//
+// Phases (plan time t [s], t = 0 at the start): initial double support [0, t_lift_1], then for each footstep k
+// single support [t_lift_k, t_td_k] and double support [t_td_k, t_lift_k+1], final double support ending at rest.
+//
+// DCM xi (2) [m] in W, omega = sqrt(g / z0):
+//  - single support k: eq. (6)  xi(t) = r_k + exp(omega (t - t_k^eos)) (xi_k^eos - r_k), r_k the centre of the
+//    stance foot rectangle (sole frame offset (offset_x, +-offset_y)); xi_k^eos from the backward recursion
+//    eq. (5) with xi_N^eos = the middle of the final feet. The virtual step k of eqs. (4-6) spans from the middle
+//    of the double support before it to the middle of the one after it.
+//  - double support: a cubic a3 t^3 + ... + a0 matching xi and xi_dot of the neighbouring phases at both ends
+//    (C1), so r_zmp = xi - xi_dot / omega (eq. 2) is continuous. The initial one starts at rest at the middle
+//    of the feet (xi_dot = 0), the final one ends at rest at the middle of the final feet.
+//  - after the end: constant (rest).
+// CoM: com_dot = -omega (com - xi) (first row of eq. 3), solved in closed form per phase (exponential
+// particular solution in single support, polynomial one in double support), constant height z0 above the
+// ground; W_v_com = -omega (com - xi).
+// Feet: in contact a foot pose is exactly constant; in swing x, y, yaw follow cubics with zero end velocities
+// and z a C1 two-piece cubic spline with apex swing_height at swing_apex_ratio of the swing and a downward
+// landing_velocity at touchdown.
+// Support polygon: stance rectangle in single support, convex hull of both rectangles in double support,
+// counter-clockwise.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "dcmwalk/planner/footstep_planner.hpp"
+#include "dcmwalk/planner/planner_params.hpp"
+
+namespace dcmwalk::planner {
+
+enum class Phase : int { DoubleSupport = 0, LeftStance = 1, RightStance = 2 };
+
+/// Convex polygon in the ground plane of W, counter-clockwise, at most 8 vertices (no heap).
+struct SupportPolygon {
+  static constexpr int kMax = 8;
+  std::array<Eigen::Vector2d, kMax> W_v;  ///< vertices [m]
+  int n = 0;
+  /// Halfplanes A r <= b: rows [0, n) are used, outward normals (unit), the rest zero.
+  void halfplanes(Eigen::Matrix<double, kMax, 2>& A, Eigen::Matrix<double, kMax, 1>& b) const;
+  /// Signed distance of r to the boundary, > 0 inside [m].
+  double margin(const Eigen::Vector2d& r) const;
+};
+
+struct FootSample {
+  Eigen::Vector3d W_p;      ///< sole origin [m]
+  Eigen::Matrix3d W_R;      ///< sole orientation
+  Eigen::Vector3d W_v;      ///< linear velocity of the sole origin [m/s]
+  Eigen::Vector3d W_omega;  ///< angular velocity [rad/s]
+  bool in_contact = true;
+};
+
+struct PlanSample {
+  double t = 0.0;            ///< plan time [s] (clamped)
+  Eigen::Vector2d W_xi;      ///< DCM [m]
+  Eigen::Vector2d W_xi_dot;  ///< DCM velocity [m/s]
+  Eigen::Vector2d W_zmp;     ///< ZMP reference xi - xi_dot / omega [m]
+  Eigen::Vector3d W_p_com;   ///< CoM [m]
+  Eigen::Vector3d W_v_com;   ///< CoM velocity [m/s]
+  std::array<FootSample, 2> feet;  ///< [0] left, [1] right
+  SupportPolygon support;
+  Phase phase = Phase::DoubleSupport;
+  int step_index = 0;  ///< footstep in swing (single support), or the next footstep to execute (double support)
+};
+
+/// Start of a plan: feet on the ground, DCM and CoM state, an optional swing in progress (from replan).
+struct PlanStart {
+  FootPose left, right;         ///< current poses (for a foot in swing: its lift-off pose)
+  Eigen::Vector2d W_xi, W_xi_dot;
+  Eigen::Vector3d W_p_com;
+  bool has_swing = false;       ///< a footstep in progress, kept: lands at swing.t_touchdown > 0
+  Footstep swing;
+  int next_swing = -1;          ///< the foot of the first new step (-1: chosen from the command)
+  double first_ds_duration = 1.0;  ///< [s] double support before the first new lift-off
+};
+
+class WalkingPlan {
+ public:
+  double duration() const { return t_end_; }
+  double omega() const { return omega_; }
+  /// Everything at t (clamped to [0, duration]). No heap allocation.
+  void sample(double t, PlanSample& out) const;
+  /// DCM and its velocity at t (clamped) [m], [m/s]; cheap (binary search + closed form).
+  void dcmAt(double t, Eigen::Vector2d& W_xi, Eigen::Vector2d& W_xi_dot) const;
+  /// Support polygon at t (clamped).
+  void supportAt(double t, SupportPolygon& polygon) const;
+  /// Footsteps in plan time (t_liftoff, t_touchdown); after replan the kept swing is first (t_liftoff < 0).
+  const std::vector<Footstep>& footsteps() const { return steps_; }
+  /// Phase boundaries: phaseStart(i) for i in [0, numPhases()], the last one = duration().
+  int numPhases() const { return static_cast<int>(segs_.size()) - 1; }  // the last segment is the rest one
+  double phaseStart(int i) const { return segs_[i].t0; }
+  Phase phaseKind(int i) const { return segs_[i].phase; }
+  const PlannerParams& params() const { return params_; }
+  const FootGeometry& foot() const { return geom_; }
+  /// Centre of the rectangle of a foot at `pose` [m] (ZMP of its single support).
+  Eigen::Vector2d rectangleCentre(Foot f, const FootPose& pose) const;
+
+  /// Builds a plan (the footsteps from planFootsteps). Throws ConfigError / PlanError.
+  static WalkingPlan build(const PlannerParams& p, const FootGeometry& g, const PlanStart& start,
+                           const WalkCommand& c);
+
+ private:
+  struct Segment {
+    double t0 = 0.0, t1 = 0.0;
+    int kind = 0;  // 0 exponential, 1 cubic, 2 constant
+    Eigen::Vector2d z, c;  // exponential: xi = z + c exp(omega (t - t0))
+    Eigen::Matrix<double, 2, 4> a;  // cubic: xi = a0 + a1 s + a2 s^2 + a3 s^3, s = t - t0
+    Eigen::Vector2d h;     // CoM: com = xp(t) + h exp(-omega (t - t0))
+    Phase phase = Phase::DoubleSupport;
+    int step = 0;
+    SupportPolygon support;
+  };
+  struct Swing {
+    double t0, t1;
+    FootPose from, to;
+  };
+  int segmentAt(double t) const;
+  void evalDcm(const Segment& s, double t, Eigen::Vector2d& xi, Eigen::Vector2d& xid) const;
+  void evalComXp(const Segment& s, double t, Eigen::Vector2d& xp) const;
+  void evalFoot(int f, double t, FootSample& out) const;
+
+  PlannerParams params_;
+  FootGeometry geom_;
+  double omega_ = 1.0, t_end_ = 0.0, z_com_ = 0.0;
+  std::vector<Segment> segs_;
+  std::vector<Footstep> steps_;
+  FootPose initial_[2];
+  std::vector<Swing> swings_[2];
+  friend WalkingPlan replan(const WalkingPlan&, double, const WalkCommand&);
+};
+
+/// Plans a walk from both feet at rest (DCM and CoM over the middle of the foot rectangles).
+WalkingPlan planWalk(const PlannerParams& p, const FootGeometry& g, const FootPose& W_left, const FootPose& W_right,
+                     const WalkCommand& c);
+
+/// A new plan starting from time t of `current` (new plan time 0 = current time t): same DCM, DCM velocity and
+/// CoM at 0, same feet. Merge point: the new footsteps start after the next double support begins -- a swing in
+/// progress at t is kept (it lands where and when planned); in double support the remaining double support
+/// is kept (at least double_support_ratio * step_duration_min, or initial_double_support_duration when the
+/// current plan was stopping / at rest). The new command drives the unicycle from the middle of the feet.
+WalkingPlan replan(const WalkingPlan& current, double t, const WalkCommand& c);
+
+}  // namespace dcmwalk::planner
