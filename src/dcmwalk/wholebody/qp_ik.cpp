@@ -1,0 +1,273 @@
+#include "dcmwalk/wholebody/qp_ik.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dcmwalk/common/so3.hpp"
+
+namespace dcmwalk::wholebody {
+
+using model::Pose;
+
+const char* toString(IkStatus s) {
+  switch (s) {
+    case IkStatus::ok: return "ok";
+    case IkStatus::relaxed: return "relaxed";
+    case IkStatus::held: return "held";
+    case IkStatus::not_initialized: return "not_initialized";
+  }
+  return "unknown";
+}
+
+void WholeBodyParams::check() const {
+  if (relaxed_task_weight < torso_weight)
+    throw ConfigError("wholebody.relaxed_task_weight: expected >= wholebody.torso_weight (" +
+                      std::to_string(torso_weight) + "), got " + std::to_string(relaxed_task_weight));
+}
+
+void WholeBodyParams::check(const model::RobotModel& m) const {
+  validateParams(*this, "wholebody");
+  const size_t n = static_cast<size_t>(m.nJoints());
+  if (!posture_deg.empty() && posture_deg.size() != n)
+    throw ConfigError(expectedGot("wholebody.posture_deg", std::to_string(n) + " values (one per controlled joint) or none",
+                                  std::to_string(posture_deg.size()) + " values"));
+  if (!posture_weights.empty() && posture_weights.size() != n)
+    throw ConfigError(expectedGot("wholebody.posture_weights",
+                                  std::to_string(n) + " values (one per controlled joint) or none",
+                                  std::to_string(posture_weights.size()) + " values"));
+  if (!torso_frame.empty()) m.frameIndex(torso_frame, "wholebody.torso_frame");
+}
+
+WholeBodyIk::WholeBodyIk() = default;
+WholeBodyIk::~WholeBodyIk() = default;
+
+void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotModel& model) {
+  params.check(model);
+  params_ = params;
+  model_ = &model;
+  n_ = model.nJoints();
+  nv_ = model.nv();
+  velocity_mode_ = params.mode == "velocity";
+  torso_frame_ = params.torso_frame.empty() ? model.torsoFrame() : model.frameIndex(params.torso_frame);
+  data_ = std::make_unique<model::RobotData>(model);
+
+  qp::QpSettings qs;
+  qs.eps_abs = params.eps_abs;
+  qs.max_iter = params.max_iter;
+  qs.warm_start = true;
+  qp_ = qp::makeQpSolver(params.backend, qs, "wholebody.backend");
+  qp_->setup({nv_, 15, n_});
+  qp_relaxed_ = qp::makeQpSolver(params.backend, qs, "wholebody.backend");
+  qp_relaxed_->setup({nv_, 0, n_});
+
+  s_d_.resize(n_);
+  lambda_.setConstant(n_, params.posture_weight);
+  for (int i = 0; i < n_; ++i) {
+    s_d_[i] = params.posture_deg.empty() ? model.homePosture()[i] : params.posture_deg[i] * M_PI / 180.0;
+    if (!params.posture_weights.empty()) lambda_[i] *= params.posture_weights[i];
+  }
+  s_eval_.setZero(n_);
+  lo_.setZero(n_);
+  hi_.setZero(n_);
+  prev_sdot_.setZero(n_);
+  J_L_.setZero(6, nv_);
+  J_R_.setZero(6, nv_);
+  J_T_.setZero(6, nv_);
+  J_C_.setZero(3, nv_);
+  A_.setZero(15, nv_);
+  b_.setZero(15);
+  in_.s.setZero(n_);
+  in_.s_dot.setZero(n_);
+  out_ = WholeBodyOut();
+  out_.s_dot_cmd.setZero(n_);
+  out_.s_des.setZero(n_);
+  out_.nu.setZero(nv_);
+  have_state_ = false;
+  input_ok_ = false;
+  int_L_.setZero();
+  int_R_.setZero();
+  int_C_.setZero();
+}
+
+void WholeBodyIk::reset() {
+  have_state_ = false;
+  int_L_.setZero();
+  int_R_.setZero();
+  int_C_.setZero();
+}
+
+void WholeBodyIk::setInput(const WholeBodyIn& in) {
+  DCMWALK_CHECK(model_, "WholeBodyIk::setInput before initialize");
+  if (in.s.size() != n_) throw ConfigError(expectedGot("wholebody.input.s", std::to_string(n_) + " values", in.s.size()));
+  if (in.s_dot.size() != n_)
+    throw ConfigError(expectedGot("wholebody.input.s_dot", std::to_string(n_) + " values", in.s_dot.size()));
+  in_.W_H_B = in.W_H_B;
+  in_.W_v_B = in.W_v_B;
+  in_.s = in.s;
+  in_.s_dot = in.s_dot;
+  in_.W_H_L_ref = in.W_H_L_ref;
+  in_.W_H_R_ref = in.W_H_R_ref;
+  in_.W_v_L_ref = in.W_v_L_ref;
+  in_.W_v_R_ref = in.W_v_R_ref;
+  in_.W_p_com_ref = in.W_p_com_ref;
+  in_.W_v_com_ref = in.W_v_com_ref;
+  in_.W_R_T_ref = in.W_R_T_ref;
+  input_ok_ = in.W_H_B.p.allFinite() && in.W_H_B.R.allFinite() && in.W_v_B.allFinite() && in.s.allFinite() &&
+              in.s_dot.allFinite() && in.W_H_L_ref.p.allFinite() && in.W_H_L_ref.R.allFinite() &&
+              in.W_H_R_ref.p.allFinite() && in.W_H_R_ref.R.allFinite() && in.W_v_L_ref.allFinite() &&
+              in.W_v_R_ref.allFinite() && in.W_p_com_ref.allFinite() && in.W_v_com_ref.allFinite() &&
+              in.W_R_T_ref.allFinite();
+}
+
+void WholeBodyIk::prepare() {
+  const model::RobotModel& m = *model_;
+  model::RobotData& d = *data_;
+  const double dt = params_.dt;
+  if (velocity_mode_ || !have_state_) {
+    W_H_B_eval_ = in_.W_H_B;
+    s_eval_ = in_.s;
+    have_state_ = true;
+  }
+  model::update(m, d, W_H_B_eval_, s_eval_);
+
+  // Feet tasks (14).
+  auto footTask = [&](int frame, const Pose& ref, const model::Vector6d& v_ref, Eigen::Vector3d& integral,
+                      Eigen::MatrixXd& J, int row) {
+    const Pose P = model::framePose(m, d, frame);
+    const Eigen::Vector3d e_p = P.p - ref.p;
+    if (params_.foot_ki > 0.0) integral += e_p * dt;
+    model::frameJacobian(m, d, frame, J);
+    A_.middleRows<6>(row) = J;
+    b_.segment<3>(row) = v_ref.head<3>() - params_.foot_kp * e_p - params_.foot_ki * integral;
+    b_.segment<3>(row + 3) = v_ref.tail<3>() - params_.foot_ko * skVee(P.R * ref.R.transpose());
+  };
+  footTask(m.leftSoleFrame(), in_.W_H_L_ref, in_.W_v_L_ref, int_L_, J_L_, 0);
+  footTask(m.rightSoleFrame(), in_.W_H_R_ref, in_.W_v_R_ref, int_R_, J_R_, 6);
+  // CoM task.
+  const Eigen::Vector3d e_c = model::comPosition(m, d) - in_.W_p_com_ref;
+  if (params_.com_ki > 0.0) int_C_ += e_c * dt;
+  model::comJacobian(m, d, J_C_);
+  A_.middleRows<3>(12) = J_C_;
+  b_.segment<3>(12) = in_.W_v_com_ref - params_.com_kp * e_c - params_.com_ki * int_C_;
+
+  // Soft tasks (12)-(13): H = J_T^T W_T J_T + S^T Lambda S + eps I_base, g = -J_T^T W_T v_T - S^T Lambda s_dot*.
+  model::frameJacobian(m, d, torso_frame_, J_T_);
+  const Pose T = model::framePose(m, d, torso_frame_);
+  v_T_ = -params_.torso_ko * skVee(T.R * in_.W_R_T_ref.transpose());
+  const double wT = params_.torso_weight;
+  qp::QpProblem& p = qp_->problem();
+  p.H.noalias() = wT * J_T_.bottomRows<3>().transpose() * J_T_.bottomRows<3>();
+  p.g.noalias() = -wT * J_T_.bottomRows<3>().transpose() * v_T_;
+  for (int i = 0; i < 6; ++i) p.H(i, i) += params_.base_regularization;
+  for (int i = 0; i < n_; ++i) {
+    const double sdot_star = -params_.posture_gain * (s_eval_[i] - s_d_[i]);
+    p.H(6 + i, 6 + i) += lambda_[i];
+    p.g[6 + i] -= lambda_[i] * sdot_star;
+  }
+  p.A = A_;
+  p.b = b_;
+
+  // Joint velocity and position limits (15).
+  const Eigen::VectorXd& vmax = m.jointVelocityLimit();
+  for (int i = 0; i < n_; ++i) {
+    double lo = std::max(-vmax[i], (m.jointPositionMin()[i] - s_eval_[i]) / dt);
+    double hi = std::min(vmax[i], (m.jointPositionMax()[i] - s_eval_[i]) / dt);
+    lo = std::clamp(lo, -vmax[i], vmax[i]);
+    hi = std::clamp(hi, -vmax[i], vmax[i]);
+    if (lo > hi) lo = hi;
+    lo_[i] = lo;
+    hi_[i] = hi;
+  }
+  if (p.C.rows() == n_ && p.C(0, 6) != 1.0) {
+    p.C.setZero();
+    for (int i = 0; i < n_; ++i) p.C(i, 6 + i) = 1.0;
+  }
+  p.l = lo_;
+  p.u = hi_;
+}
+
+void WholeBodyIk::solveAndPost() {
+  out_.hard_relaxed = false;
+  out_.held = false;
+  bool have = false;
+  const Eigen::VectorXd* sol = nullptr;
+  if (input_ok_) {
+    out_.qp_status = qp_->solve();
+    out_.qp_iterations = qp_->iterations();
+    if (out_.qp_status == qp::QpStatus::solved && qp_->solution().allFinite()) {
+      sol = &qp_->solution();
+      have = true;
+    } else {
+      // Relax the hard tasks into heavily weighted soft ones.
+      qp::QpProblem& r = qp_relaxed_->problem();
+      const qp::QpProblem& p = qp_->problem();
+      const double w = params_.relaxed_task_weight;
+      r.H = p.H;
+      r.H.noalias() += w * A_.transpose() * A_;
+      r.g = p.g;
+      r.g.noalias() -= w * A_.transpose() * b_;
+      if (r.C.rows() == n_ && r.C(0, 6) != 1.0) {
+        r.C.setZero();
+        for (int i = 0; i < n_; ++i) r.C(i, 6 + i) = 1.0;
+      }
+      r.l = lo_;
+      r.u = hi_;
+      out_.qp_status = qp_relaxed_->solve();
+      out_.qp_iterations = qp_relaxed_->iterations();
+      if (out_.qp_status == qp::QpStatus::solved && qp_relaxed_->solution().allFinite()) {
+        sol = &qp_relaxed_->solution();
+        have = true;
+        out_.hard_relaxed = true;
+      }
+    }
+  }
+  if (have) {
+    out_.nu = *sol;
+    out_.s_dot_cmd = out_.nu.tail(n_);
+  } else {
+    out_.held = true;
+    if (velocity_mode_) {
+      out_.s_dot_cmd = prev_sdot_.cwiseMax(lo_).cwiseMin(hi_);
+      out_.nu.head<6>().setZero();
+      out_.nu.tail(n_) = out_.s_dot_cmd;
+    } else {
+      out_.s_dot_cmd.setZero();
+      out_.nu.setZero();
+    }
+  }
+  if (!out_.s_dot_cmd.allFinite()) {  // belt and braces: never a NaN to the joints
+    out_.s_dot_cmd.setZero();
+    out_.nu.setZero();
+    out_.held = true;
+  }
+  prev_sdot_ = out_.s_dot_cmd;
+  // Integrate (position mode: the desired state; velocity mode: a one-tick prediction from the measured state).
+  out_.W_H_B_des = W_H_B_eval_;
+  out_.s_des = s_eval_;
+  model::integrate(out_.W_H_B_des, out_.s_des, out_.nu, params_.dt);
+  if (!velocity_mode_) {
+    W_H_B_eval_ = out_.W_H_B_des;
+    s_eval_ = out_.s_des;
+  }
+  out_.warning = out_.hard_relaxed || out_.held;
+  out_.status = out_.held ? IkStatus::held : (out_.hard_relaxed ? IkStatus::relaxed : IkStatus::ok);
+}
+
+IkStatus WholeBodyIk::advance() {
+  DCMWALK_CHECK(model_, "WholeBodyIk::advance before initialize");
+  if (!input_ok_ && !have_state_) {
+    // NaN input before any valid state: hold zeros of velocity at the measured posture (if finite).
+    out_.s_dot_cmd.setZero();
+    out_.held = out_.warning = true;
+    out_.status = IkStatus::held;
+    return out_.status;
+  }
+  if (input_ok_) prepare();
+  else {
+    // Keep the bounds of the last tick; do not touch the model with NaNs.
+  }
+  solveAndPost();
+  return out_.status;
+}
+
+}  // namespace dcmwalk::wholebody

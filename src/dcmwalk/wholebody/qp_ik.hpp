@@ -1,0 +1,158 @@
+// Whole-body QP control layer (paper Sec. III-C, eqs. 12-16): a velocity-level inverse kinematics.
+//
+// Decision variable nu = (W_pdot_B, W_omega_B, s_dot) (6+n x 1), world-aligned (see model/robot_model.hpp).
+//   minimize   1/2 (v*_T - J_T nu)^T W_T (v*_T - J_T nu) + 1/2 (s_dot - s_dot*)^T Lambda (s_dot - s_dot*)   (12)
+//   subject to J_LF nu = v*_LF,  J_RF nu = v*_RF,  J_C nu = v*_C                                           (14)
+//              max(-s_dot_max, (s_min - s)/dt) <= s_dot <= min(s_dot_max, (s_max - s)/dt)                 (15)
+// with (J_T the angular rows of the torso frame Jacobian)
+//   v*_T  = -K_T sk(W_R_T W_R_T*^T)^vee                                                                   (12)
+//   s_dot* = -K_s (s - s_d)                                                                               (13)
+//   v*_#F = [W_pdot*_#F - K_p e_p - K_i int e_p;  W_omega*_#F - K_o sk(W_R_#F W_R*_#F^T)^vee],
+//           e_p = W_p_#F - W_p*_#F                                                                        (14)
+//   v*_C  = W_xdot*_com - K_C (W_x_com - W_x*_com) - K_Ci int (W_x_com - W_x*_com)
+// The joint position limits enter as velocity bounds that stop a joint at its limit within one tick.
+//
+// Fallbacks (never a NaN to the joints): if the QP fails, the hard tasks are relaxed into soft ones of weight
+// `relaxed_task_weight` (status relaxed, warning set); if that fails too (or the input holds NaNs) the previous
+// solution is held (status held, warning set): position mode keeps s_des and outputs s_dot_cmd = 0, velocity
+// mode repeats the previous s_dot_cmd clipped to this tick's bounds.
+//
+// Modes (paper Sec. III-C-1), one switch:
+//   velocity: the QP is evaluated at the measured state; output joint velocities s_dot_cmd (s_des = s + s_dot dt).
+//   position: the QP is evaluated at the integrated desired state (base and joints, initialised from the
+//             measured state at the first tick or after reset()); nu is integrated exactly over dt on
+//             R^3 x SO(3) x R^n; output s_des (n) [rad] and s_dot_cmd (n) [rad/s].
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dcmwalk/common/params.hpp"
+#include "dcmwalk/model/robot_model.hpp"
+#include "dcmwalk/qp/qp_solver.hpp"
+
+namespace dcmwalk::wholebody {
+
+struct WholeBodyParams {
+  std::string mode = "position";  ///< position | velocity
+  std::string backend = "proxqp"; ///< proxqp | qpoases
+  double dt = 0.01;               ///< control period [s]
+  double foot_kp = 30.0;          ///< K_p of the feet position [1/s]
+  double foot_ki = 0.0;           ///< K_i of the feet position [1/s^2]
+  double foot_ko = 30.0;          ///< K_o of the feet orientation [1/s]
+  double com_kp = 30.0;           ///< K_C [1/s]
+  double com_ki = 0.0;            ///< K_Ci [1/s^2]
+  double torso_ko = 5.0;          ///< K_T of the torso orientation [1/s]
+  double torso_weight = 10.0;     ///< W_T = torso_weight I_3 [s^2/rad^2] (cost weight)
+  double posture_gain = 5.0;      ///< K_s = posture_gain I_n [1/s]
+  double posture_weight = 1.0;    ///< Lambda = posture_weight I_n (times posture_weights[i] if given)
+  std::vector<double> posture_weights;  ///< per-joint factor on Lambda (empty: all 1)
+  std::vector<double> posture_deg;      ///< s_d per joint [deg] (empty: the robot's home posture)
+  std::string torso_frame;              ///< torso task frame ("" = the robot config's torso_frame)
+  double base_regularization = 1e-6;    ///< weight on |nu_base|^2 keeping H positive definite
+  double relaxed_task_weight = 1e4;     ///< weight of the hard tasks when relaxed after a failed solve
+  int max_iter = 1000;                  ///< QP iteration cap
+  double eps_abs = 1e-9;                ///< QP absolute tolerance
+
+  template <class V>
+  void visit(V& v) {
+    v.choice("mode", mode, {"position", "velocity"}, "Position- or velocity-controlled robot (paper Sec. III-C-1)");
+    v.choice("backend", backend, {"proxqp", "qpoases"}, "QP solver");
+    v.num("dt", dt, "s", gt(0.0), "Control period");
+    v.num("foot_kp", foot_kp, "1/s", ge(0.0), "Feet position gain K_p");
+    v.num("foot_ki", foot_ki, "1/s^2", ge(0.0), "Feet position integral gain K_i");
+    v.num("foot_ko", foot_ko, "1/s", ge(0.0), "Feet orientation gain K_o");
+    v.num("com_kp", com_kp, "1/s", ge(0.0), "CoM position gain K_C");
+    v.num("com_ki", com_ki, "1/s^2", ge(0.0), "CoM integral gain");
+    v.num("torso_ko", torso_ko, "1/s", ge(0.0), "Torso orientation gain K_T");
+    v.num("torso_weight", torso_weight, "s^2/rad^2", ge(0.0), "Torso task weight");
+    v.num("posture_gain", posture_gain, "1/s", ge(0.0), "Postural gain K_s");
+    v.num("posture_weight", posture_weight, "s^2/rad^2", gt(0.0), "Postural task weight Lambda");
+    v.nums("posture_weights", posture_weights, "-", ge(0.0), "Per-joint factors on Lambda (empty: 1)");
+    v.nums("posture_deg", posture_deg, "deg", anyValue(), "Postural reference s_d (empty: robot home posture)");
+    v.text("torso_frame", torso_frame, "Torso task frame (empty: robot.torso_frame)");
+    v.num("base_regularization", base_regularization, "-", gt(0.0), "Regularisation of the base velocity");
+    v.num("relaxed_task_weight", relaxed_task_weight, "-", gt(0.0), "Weight of hard tasks once relaxed");
+    v.num("max_iter", max_iter, "-", ge(1.0), "QP iteration cap");
+    v.num("eps_abs", eps_abs, "-", gt(0.0), "QP absolute tolerance");
+  }
+  void check() const;
+  /// Checks that need the robot: posture sizes, torso frame. Throws ConfigError naming "wholebody.<field>".
+  void check(const model::RobotModel& m) const;
+};
+
+struct WholeBodyIn {
+  // Measured state.
+  model::Pose W_H_B;                                  ///< base pose
+  model::Vector6d W_v_B = model::Vector6d::Zero();    ///< base velocity (world-aligned) [m/s, rad/s]
+  Eigen::VectorXd s;                                  ///< (n) joint positions [rad]
+  Eigen::VectorXd s_dot;                              ///< (n) joint velocities [rad/s]
+  // References.
+  model::Pose W_H_L_ref, W_H_R_ref;                   ///< left / right sole poses
+  model::Vector6d W_v_L_ref = model::Vector6d::Zero(); ///< left sole velocity (W_pdot, W_omega)
+  model::Vector6d W_v_R_ref = model::Vector6d::Zero(); ///< right sole velocity
+  Eigen::Vector3d W_p_com_ref = Eigen::Vector3d::Zero();  ///< x* (incl. the CoM height) [m]
+  Eigen::Vector3d W_v_com_ref = Eigen::Vector3d::Zero();  ///< xdot* from layer 2 [m/s]
+  Eigen::Matrix3d W_R_T_ref = Eigen::Matrix3d::Identity(); ///< torso orientation reference
+};
+
+enum class IkStatus { ok, relaxed, held, not_initialized };
+const char* toString(IkStatus s);
+
+struct WholeBodyOut {
+  Eigen::VectorXd s_dot_cmd;  ///< (n) joint velocity command [rad/s]
+  Eigen::VectorXd s_des;      ///< (n) desired joint positions [rad] (position mode: integrated)
+  model::Pose W_H_B_des;      ///< desired (integrated) base pose; velocity mode: measured + nu dt
+  Eigen::VectorXd nu;         ///< (6+n) QP solution used
+  IkStatus status = IkStatus::not_initialized;
+  bool warning = false;       ///< relaxed or held this tick
+  bool hard_relaxed = false;  ///< hard tasks were relaxed
+  bool held = false;          ///< previous solution held
+  int qp_iterations = 0;
+  qp::QpStatus qp_status = qp::QpStatus::not_setup;
+};
+
+class WholeBodyIk {
+ public:
+  WholeBodyIk();
+  ~WholeBodyIk();
+  /// Validates params against the model and allocates everything. Keeps a reference to `model`.
+  void initialize(const WholeBodyParams& params, const model::RobotModel& model);
+  /// Copies the input (no allocation). Throws ConfigError on wrong sizes.
+  void setInput(const WholeBodyIn& in);
+  /// One tick: model update, tasks, QP update and solve, integration. No heap allocation in our code.
+  IkStatus advance();
+  const WholeBodyOut& output() const { return out_; }
+  /// Position mode: the next advance() restarts the integrated state from the measured one.
+  void reset();
+  /// The first part of advance(): model update at the evaluation state, tasks, QP filled in place.
+  void prepare();
+  const WholeBodyParams& params() const { return params_; }
+  /// The state at which the last QP was evaluated (measured or integrated desired).
+  const model::Pose& evalBasePose() const { return W_H_B_eval_; }
+  const Eigen::VectorXd& evalJoints() const { return s_eval_; }
+
+ private:
+  void solveAndPost();
+  WholeBodyParams params_;
+  const model::RobotModel* model_ = nullptr;
+  std::unique_ptr<model::RobotData> data_;
+  std::unique_ptr<qp::QpSolver> qp_, qp_relaxed_;
+  WholeBodyIn in_;
+  WholeBodyOut out_;
+  bool velocity_mode_ = false;
+  bool have_state_ = false;
+  bool input_ok_ = false;
+  int n_ = 0, nv_ = 0;
+  int torso_frame_ = -1;
+  model::Pose W_H_B_eval_;
+  Eigen::VectorXd s_eval_, s_d_, lambda_, lo_, hi_, prev_sdot_;
+  Eigen::MatrixXd J_L_, J_R_, J_T_, J_C_, A_;
+  Eigen::VectorXd b_;
+  Eigen::Vector3d v_T_;
+  Eigen::Vector3d int_L_, int_R_, int_C_;
+};
+
+}  // namespace dcmwalk::wholebody
