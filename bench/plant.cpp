@@ -1,0 +1,43 @@
+// Real-time factor of the MuJoCo plant alone: 1 kHz physics, 100 Hz control, sensors on, standing in the home
+// posture (position servo). Prints a markdown table and one JSON line.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "dcmwalk/sim/plant.hpp"
+
+int main(int argc, char** argv) {
+  using namespace dcmwalk;
+  const double sim_time = argc > 1 ? std::atof(argv[1]) : 20.0;
+  const auto cfg = model::RobotConfig::load(argc > 2 ? argv[2] : "icub_v2_5");
+  struct Case {
+    const char* profile;
+    double rtf = 0, us_per_physics_step = 0;
+    bool fell = false;
+  } cases[] = {{"ideal"}, {"nominal"}};
+  for (auto& c : cases) {
+    sim::SimParams sp;
+    sp.profile = c.profile;
+    sim::Plant plant(cfg, sp, 1);
+    sim::JointCommand cmd;
+    cmd.s_des = plant.homePosture();
+    cmd.s_dot_des = Eigen::VectorXd::Zero(plant.nJoints());
+    const long ticks = std::lround(sim_time / sp.control_dt);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < ticks; ++k)
+      if (!plant.step(cmd)) break;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    c.rtf = plant.time() / wall;
+    c.us_per_physics_step = wall / (plant.time() / sp.physics_dt) * 1e6;
+    c.fell = plant.fell();
+  }
+  std::printf("| profile | simulated [s] | real-time factor | us / physics step | fell |\n|---|---|---|---|---|\n");
+  for (const auto& c : cases)
+    std::printf("| %s | %.1f | %.1f | %.1f | %s |\n", c.profile, sim_time, c.rtf, c.us_per_physics_step,
+                c.fell ? "yes" : "no");
+  std::printf("{\"bench\": \"plant\", \"sim_time_s\": %.1f, \"rtf_ideal\": %.2f, \"rtf_nominal\": %.2f, "
+              "\"us_per_step_ideal\": %.2f, \"goal_rtf\": 20, \"pass\": %s}\n",
+              sim_time, cases[0].rtf, cases[1].rtf, cases[0].us_per_physics_step,
+              cases[0].rtf >= 20 ? "true" : "false");
+  return 0;
+}

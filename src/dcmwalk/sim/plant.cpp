@@ -1,0 +1,748 @@
+// MuJoCo plant (see plant.hpp). The only translation unit (with stand_episode.cpp not needing it) that includes
+// MuJoCo headers.
+#include "dcmwalk/sim/plant.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <random>
+#include <set>
+
+#include "dcmwalk/common/so3.hpp"
+
+namespace dcmwalk::sim {
+
+namespace {
+
+struct Realism {
+  double enc_pos_sigma = 0, enc_pos_bias = 0, enc_vel_sigma = 0;
+  double ft_force_sigma = 0, ft_torque_sigma = 0, ft_force_bias = 0, ft_torque_bias = 0;
+  double gyro_sigma = 0, acc_sigma = 0;
+  int delay_ticks = 0;
+  double mass_pct = 0;
+  double fric_lo = 1, fric_hi = 1;  // multipliers of floor_friction
+};
+
+Realism realismOf(const std::string& profile) {
+  Realism r;
+  if (profile == "nominal") {
+    r = {1e-4, 2e-4, 2e-3, 0.5, 0.02, 1.0, 0.05, 1e-3, 0.02, 1, 0.02, 0.8, 1.2};
+  } else if (profile == "harsh") {
+    r = {5e-4, 2e-3, 1e-2, 2.0, 0.1, 5.0, 0.3, 5e-3, 0.1, 1, 0.05, 0.5, 0.8};
+  }
+  return r;
+}
+
+Eigen::Matrix3d mat3(const mjtNum* m9) {  // MuJoCo row-major 3x3
+  Eigen::Matrix3d R;
+  R << m9[0], m9[1], m9[2], m9[3], m9[4], m9[5], m9[6], m9[7], m9[8];
+  return R;
+}
+
+Eigen::Matrix3d quatToMat(const mjtNum* q) {
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+}
+
+struct SpecGuard {
+  mjSpec* s = nullptr;
+  ~SpecGuard() {
+    if (s) mj_deleteSpec(s);
+  }
+};
+
+}  // namespace
+
+struct Plant::Impl {
+  model::RobotConfig cfg;
+  SimParams prm;
+  Realism real;
+  std::uint64_t seed = 0;
+  std::mt19937_64 rng;
+  std::string desc_path;
+
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+
+  int n = 0;
+  std::vector<int> qadr, dadr;
+  Eigen::VectorXd home, kp, ki, kd, kv, kvi, tau_max;
+  int base_body = -1, base_qadr = 0, base_dadr = 0;
+  int site_l = -1, site_r = -1, site_imu = -1, site_torso = -1;
+  int foot_body_l = -1, foot_body_r = -1;
+  int box_l = -1, box_r = -1, floor_geom = -1;
+  int gyro_adr = -1, acc_adr = -1;
+  std::vector<char> fall_geom;  // per geom: a non-foot link geom whose floor contact means a fall
+  std::vector<double> mass0, inertia0;
+  double friction = 1.0;
+
+  // state of the episode
+  JointCommand active, pending;
+  bool have_mode = false;
+  JointCommand::Mode last_mode = JointCommand::Mode::Position;
+  Eigen::VectorXd integ;
+  bool step1_fresh = false;
+  double z0 = 0.0;
+  bool fallen = false;
+  std::string fall_reason;
+  double fall_time = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Push> pushes;
+  std::vector<int> push_body;
+
+  // biases of this episode
+  Eigen::VectorXd enc_bias;
+  Vector6d ft_bias_l = Vector6d::Zero(), ft_bias_r = Vector6d::Zero();
+
+  // samples
+  SensorReadings sens;
+  Vector6d true_l = Vector6d::Zero(), true_r = Vector6d::Zero();
+  Eigen::Vector3d cop = Eigen::Vector3d::Zero();
+  double cop_fz = 0.0;
+  Eigen::Vector3d acc_raw = Eigen::Vector3d::Zero();
+
+  std::normal_distribution<double> normal{0.0, 1.0};
+  double gauss(double sigma) { return sigma > 0 ? sigma * normal(rng) : 0.0; }
+  double uniform(double lo, double hi) {
+    if (hi <= lo) return lo;
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+
+  ~Impl() {
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+
+  void build();
+  void placeHome();
+  void resetEpisode();
+  void physicsStep();
+  void sampleForces();
+  void sampleState();
+  void checkFall();
+  Pose sitePose(int id) const {
+    Pose P;
+    P.p = Eigen::Vector3d(d->site_xpos[3 * id], d->site_xpos[3 * id + 1], d->site_xpos[3 * id + 2]);
+    P.R = mat3(d->site_xmat + 9 * id);
+    return P;
+  }
+};
+
+void Plant::Impl::build() {
+  namespace fs = std::filesystem;
+  desc_path = model::RobotConfig::resolvePath(cfg.description);
+  if (!fs::exists(desc_path))
+    throw ConfigError(expectedGot("robot.description", "an existing URDF or MJCF file", "'" + desc_path + "'"));
+  char err[1024] = {0};
+  SpecGuard g;
+  g.s = mj_parseXML(desc_path.c_str(), nullptr, err, sizeof(err));
+  if (!g.s)
+    throw ConfigError("robot.description: expected a URDF or MJCF file MuJoCo can load, got '" + desc_path +
+                      "' (" + err + ")");
+  mjSpec* s = g.s;
+
+  // Meshes: visual only; look them up by file name in mesh_dir; drop those that cannot be read.
+  const std::string mesh_dir = cfg.mesh_dir.empty() ? "" : model::RobotConfig::resolvePath(cfg.mesh_dir);
+  s->strippath = 0;
+  std::set<std::string> dropped;
+  std::vector<mjsElement*> dead_meshes;
+  for (mjsElement* e = mjs_firstElement(s, mjOBJ_MESH); e; e = mjs_nextElement(s, e)) {
+    mjsMesh* mesh = mjs_asMesh(e);
+    std::string file = mjs_getString(mesh->file);
+    const std::string base = fs::path(file.substr(file.find_last_of('/') + 1)).string();
+    std::string ext = fs::path(base).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    const fs::path full = fs::path(mesh_dir) / base;
+    const bool ok = prm.load_meshes && !mesh_dir.empty() && (ext == ".stl" || ext == ".obj" || ext == ".msh") &&
+                    fs::exists(full);
+    if (ok) {
+      mjs_setString(mesh->file, full.string().c_str());
+    } else {
+      dropped.insert(mjs_getString(mjs_getName(e)));
+      dead_meshes.push_back(e);
+    }
+  }
+  std::vector<mjsElement*> dead_geoms;
+  for (mjsElement* e = mjs_firstElement(s, mjOBJ_GEOM); e; e = mjs_nextElement(s, e)) {
+    mjsGeom* geom = mjs_asGeom(e);
+    if (geom->type == mjGEOM_MESH && dropped.count(mjs_getString(geom->meshname))) {
+      dead_geoms.push_back(e);
+      continue;
+    }
+    // Visual only; mesh geoms of links may later signal falls (contype 2, floor affinity).
+    const bool fall_sensor = prm.fall_on_body_contact && geom->type == mjGEOM_MESH;
+    geom->contype = fall_sensor ? 2 : 0;
+    geom->conaffinity = 0;
+    geom->group = 1;
+  }
+  for (auto* e : dead_geoms) mjs_delete(s, e);
+  for (auto* e : dead_meshes) mjs_delete(s, e);
+
+  // Joints: controlled ones get damping/armature, the others are removed (rigid at 0).
+  std::set<std::string> controlled(cfg.controlled_joints.begin(), cfg.controlled_joints.end());
+  std::set<std::string> found;
+  std::vector<mjsElement*> dead_joints;
+  std::map<std::string, double> effort;
+  for (mjsElement* e = mjs_firstElement(s, mjOBJ_JOINT); e; e = mjs_nextElement(s, e)) {
+    mjsJoint* j = mjs_asJoint(e);
+    const std::string name = mjs_getString(mjs_getName(e));
+    if (j->type == mjJNT_FREE) continue;
+    if (!controlled.count(name)) {
+      dead_joints.push_back(e);
+      continue;
+    }
+    if (j->type != mjJNT_HINGE && j->type != mjJNT_SLIDE)
+      throw ConfigError("robot.controlled_joints: expected 1-DOF joints, got '" + name + "' of another type");
+    found.insert(name);
+    for (double& c : j->damping) c = 0.0;
+    j->damping[0] = cfg.joint_damping;
+    j->armature = cfg.joint_armature;
+    j->frictionloss = 0.0;
+    if (j->actfrcrange[1] > 0) effort[name] = j->actfrcrange[1];
+  }
+  for (const auto& name : cfg.controlled_joints)
+    if (!found.count(name))
+      throw ConfigError("robot.controlled_joints: expected joints of " + desc_path + ", got unknown joint '" +
+                        name + "'");
+  for (auto* e : dead_joints) mjs_delete(s, e);
+
+  // Frames: links (bodies) of the description, or sites of an MJCF.
+  auto addFrameSite = [&](const std::string& frame, const char* field, const std::string& site_name) -> mjsBody* {
+    if (mjsBody* b = mjs_findBody(s, frame.c_str())) {
+      mjsSite* site = mjs_addSite(b, nullptr);
+      mjs_setName(site->element, site_name.c_str());
+      site->size[0] = 0.005;
+      site->group = 3;
+      return b;
+    }
+    if (mjsElement* e = mjs_findElement(s, mjOBJ_SITE, frame.c_str())) {
+      mjsSite* src = mjs_asSite(e);
+      mjsBody* b = mjs_getParent(e);
+      mjsSite* site = mjs_addSite(b, nullptr);
+      mjs_setName(site->element, site_name.c_str());
+      for (int k = 0; k < 3; ++k) site->pos[k] = src->pos[k];
+      for (int k = 0; k < 4; ++k) site->quat[k] = src->quat[k];
+      site->group = 3;
+      return nullptr;  // foot boxes need a body frame equal to the sole: handled below
+    }
+    throw ConfigError(std::string("robot.") + field + ": expected a frame of " + desc_path + ", got unknown frame '" +
+                      frame + "'");
+  };
+  mjsBody* base = mjs_findBody(s, cfg.base_frame.c_str());
+  if (!base)
+    throw ConfigError("robot.base_frame: expected a link of " + desc_path + ", got unknown frame '" +
+                      cfg.base_frame + "'");
+  mjsBody* lb = addFrameSite(cfg.left_sole_frame, "left_sole_frame", "dcm_l_sole");
+  mjsBody* rb = addFrameSite(cfg.right_sole_frame, "right_sole_frame", "dcm_r_sole");
+  addFrameSite(cfg.imu_frame, "imu_frame", "dcm_imu");
+  addFrameSite(cfg.torso_frame, "torso_frame", "dcm_torso");
+  if (!lb || !rb)
+    throw ConfigError("robot.left_sole_frame: expected sole frames that are links of the description");
+
+  // Free-floating base.
+  bool has_free = false;
+  for (mjsElement* e = mjs_firstChild(base, mjOBJ_JOINT, 0); e; e = mjs_nextChild(base, e, 0))
+    if (mjs_asJoint(e)->type == mjJNT_FREE) has_free = true;
+  if (!has_free) {
+    mjsJoint* fj = mjs_addFreeJoint(base);
+    mjs_setName(fj->element, "dcm_floating_base");
+  }
+
+  // Foot collision boxes: bottom face on the sole plane.
+  const double h = prm.foot_box_height;
+  auto addBox = [&](mjsBody* b, double sign, const char* name) {
+    mjsGeom* box = mjs_addGeom(b, nullptr);
+    mjs_setName(box->element, name);
+    box->type = mjGEOM_BOX;
+    box->size[0] = 0.5 * cfg.foot_length;
+    box->size[1] = 0.5 * cfg.foot_width;
+    box->size[2] = 0.5 * h;
+    box->pos[0] = cfg.foot_offset_x;
+    box->pos[1] = sign * cfg.foot_offset_y;
+    box->pos[2] = 0.5 * h;
+    box->quat[0] = 1;
+    box->quat[1] = box->quat[2] = box->quat[3] = 0;
+    box->contype = 1;
+    box->conaffinity = 0;
+    box->condim = 3;
+    box->mass = 0;
+    box->density = 0;
+    box->group = 2;
+    box->rgba[0] = 0.2f, box->rgba[1] = 0.6f, box->rgba[2] = 0.9f, box->rgba[3] = 0.4f;
+  };
+  addBox(lb, +1.0, "dcm_l_foot_box");
+  addBox(rb, -1.0, "dcm_r_foot_box");
+
+  // Floor.
+  mjsBody* world = mjs_findBody(s, "world");
+  mjsGeom* floor = mjs_addGeom(world, nullptr);
+  mjs_setName(floor->element, "dcm_floor");
+  floor->type = mjGEOM_PLANE;
+  floor->size[0] = floor->size[1] = 0;
+  floor->size[2] = 0.05;
+  floor->contype = 0;
+  floor->conaffinity = 3;
+  floor->condim = 3;
+  floor->friction[0] = prm.floor_friction;
+
+  // IMU sensors.
+  mjsSensor* gyro = mjs_addSensor(s);
+  gyro->type = mjSENS_GYRO;
+  gyro->objtype = mjOBJ_SITE;
+  mjs_setString(gyro->objname, "dcm_imu");
+  mjs_setName(gyro->element, "dcm_gyro");
+  mjsSensor* acc = mjs_addSensor(s);
+  acc->type = mjSENS_ACCELEROMETER;
+  acc->objtype = mjOBJ_SITE;
+  mjs_setString(acc->objname, "dcm_imu");
+  mjs_setName(acc->element, "dcm_acc");
+
+  // Compiler and options.
+  s->compiler.inertiafromgeom = mjINERTIAFROMGEOM_FALSE;
+  s->compiler.fusestatic = 1;
+  s->compiler.discardvisual = 0;
+  s->option.timestep = prm.physics_dt;
+
+  m = mj_compile(s, nullptr);
+  if (!m)
+    throw ConfigError("robot.description: expected a model MuJoCo can compile, got '" + desc_path + "' (" +
+                      mjs_getError(s) + ")");
+  d = mj_makeData(m);
+
+  // Indices.
+  n = static_cast<int>(cfg.controlled_joints.size());
+  qadr.resize(n);
+  dadr.resize(n);
+  tau_max.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, cfg.controlled_joints[i].c_str());
+    DCMWALK_CHECK(j >= 0, "joint lost in compilation: " << cfg.controlled_joints[i]);
+    qadr[i] = m->jnt_qposadr[j];
+    dadr[i] = m->jnt_dofadr[j];
+    if (!cfg.torque_limits.empty()) {
+      tau_max[i] = cfg.torque_limits[i];
+    } else if (effort.count(cfg.controlled_joints[i])) {
+      tau_max[i] = effort[cfg.controlled_joints[i]];
+    } else {
+      throw ConfigError("robot.torque_limits: expected limits (the description has no effort limit for '" +
+                        cfg.controlled_joints[i] + "'), got none");
+    }
+  }
+  base_body = mj_name2id(m, mjOBJ_BODY, cfg.base_frame.c_str());
+  DCMWALK_CHECK(base_body >= 0 && m->body_jntadr[base_body] >= 0, "base body has no free joint");
+  const int fj = m->body_jntadr[base_body];
+  DCMWALK_CHECK(m->jnt_type[fj] == mjJNT_FREE, "first joint of the base is not free");
+  base_qadr = m->jnt_qposadr[fj];
+  base_dadr = m->jnt_dofadr[fj];
+  site_l = mj_name2id(m, mjOBJ_SITE, "dcm_l_sole");
+  site_r = mj_name2id(m, mjOBJ_SITE, "dcm_r_sole");
+  site_imu = mj_name2id(m, mjOBJ_SITE, "dcm_imu");
+  site_torso = mj_name2id(m, mjOBJ_SITE, "dcm_torso");
+  box_l = mj_name2id(m, mjOBJ_GEOM, "dcm_l_foot_box");
+  box_r = mj_name2id(m, mjOBJ_GEOM, "dcm_r_foot_box");
+  floor_geom = mj_name2id(m, mjOBJ_GEOM, "dcm_floor");
+  foot_body_l = m->site_bodyid[site_l];
+  foot_body_r = m->site_bodyid[site_r];
+  gyro_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "dcm_gyro")];
+  acc_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "dcm_acc")];
+  fall_geom.assign(m->ngeom, 0);
+  for (int gi = 0; gi < m->ngeom; ++gi) {
+    if (m->geom_contype[gi] != 2) continue;
+    const int b = m->geom_bodyid[gi];
+    if (b == foot_body_l || b == foot_body_r) {
+      m->geom_contype[gi] = 0;
+    } else {
+      fall_geom[gi] = 1;
+    }
+  }
+  mass0.assign(m->body_mass, m->body_mass + m->nbody);
+  inertia0.assign(m->body_inertia, m->body_inertia + 3 * m->nbody);
+
+  // Gains: per-joint lists override the scalar defaults.
+  auto gains = [&](const std::vector<double>& per_joint, double scalar) {
+    Eigen::VectorXd k = Eigen::VectorXd::Constant(n, scalar);
+    if (!per_joint.empty()) k = Eigen::Map<const Eigen::VectorXd>(per_joint.data(), n);
+    return k;
+  };
+  kp = gains(cfg.position_kp, prm.position_kp);
+  ki = gains(cfg.position_ki, prm.position_ki);
+  kd = gains(cfg.position_kd, prm.position_kd);
+  kv = gains(cfg.velocity_kp, prm.velocity_kp);
+  kvi = gains(cfg.velocity_ki, prm.velocity_ki);
+  home.resize(n);
+  for (int i = 0; i < n; ++i) home[i] = cfg.home_posture_deg[i] * M_PI / 180.0;
+}
+
+void Plant::Impl::placeHome() {
+  mju_zero(d->qvel, m->nv);
+  for (int k = 0; k < m->nq; ++k) d->qpos[k] = m->qpos0[k];
+  double* qb = d->qpos + base_qadr;
+  qb[0] = qb[1] = qb[2] = 0;
+  qb[3] = 1;
+  qb[4] = qb[5] = qb[6] = 0;
+  for (int i = 0; i < n; ++i) d->qpos[qadr[i]] = home[i];
+  mj_kinematics(m, d);
+  // Level the left sole (heading kept along x): R_B' = Rz(yaw_L) R_L^T R_B.
+  const Eigen::Matrix3d R_L = mat3(d->site_xmat + 9 * site_l);
+  const Eigen::Matrix3d R_B = mat3(d->xmat + 9 * base_body);
+  const Eigen::Matrix3d R_B_new = rotZ(0.0) * R_L.transpose() * R_B;
+  Eigen::Quaterniond qn(R_B_new);
+  qb[3] = qn.w(), qb[4] = qn.x(), qb[5] = qn.y(), qb[6] = qn.z();
+  mj_kinematics(m, d);
+  // Lowest corner of the foot boxes at z = 0, soles centred on the origin in x, y.
+  double zmin = std::numeric_limits<double>::infinity();
+  for (int gid : {box_l, box_r}) {
+    const Eigen::Matrix3d R = mat3(d->geom_xmat + 9 * gid);
+    const Eigen::Vector3d c(d->geom_xpos[3 * gid], d->geom_xpos[3 * gid + 1], d->geom_xpos[3 * gid + 2]);
+    const Eigen::Vector3d hs(m->geom_size[3 * gid], m->geom_size[3 * gid + 1], m->geom_size[3 * gid + 2]);
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d corner(k & 1 ? hs.x() : -hs.x(), k & 2 ? hs.y() : -hs.y(), k & 4 ? hs.z() : -hs.z());
+      zmin = std::min(zmin, (c + R * corner).z());
+    }
+  }
+  const Eigen::Vector3d mid = 0.5 * (Eigen::Vector3d(d->site_xpos + 3 * site_l) + Eigen::Vector3d(d->site_xpos + 3 * site_r));
+  qb[0] -= mid.x();
+  qb[1] -= mid.y();
+  qb[2] -= zmin;
+}
+
+void Plant::Impl::resetEpisode() {
+  rng.seed(seed);
+  normal.reset();
+  mj_resetData(m, d);
+  // Model perturbations (the controller keeps the nominal model).
+  friction = prm.floor_friction * uniform(real.fric_lo, real.fric_hi);
+  for (int gid : {floor_geom, box_l, box_r}) m->geom_friction[3 * gid] = friction;
+  for (int b = 1; b < m->nbody; ++b) {
+    const double f = 1.0 + uniform(-real.mass_pct, real.mass_pct);
+    m->body_mass[b] = mass0[b] * f;
+    for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] = inertia0[3 * b + k] * f;
+  }
+  mj_setConst(m, d);
+  enc_bias.resize(n);
+  for (int i = 0; i < n; ++i) enc_bias[i] = uniform(-real.enc_pos_bias, real.enc_pos_bias);
+  for (int k = 0; k < 3; ++k) {
+    ft_bias_l[k] = uniform(-real.ft_force_bias, real.ft_force_bias);
+    ft_bias_r[k] = uniform(-real.ft_force_bias, real.ft_force_bias);
+    ft_bias_l[3 + k] = uniform(-real.ft_torque_bias, real.ft_torque_bias);
+    ft_bias_r[3 + k] = uniform(-real.ft_torque_bias, real.ft_torque_bias);
+  }
+
+  placeHome();
+  mj_forward(m, d);
+  step1_fresh = true;
+  z0 = d->xpos[3 * base_body + 2];
+  fallen = false;
+  fall_reason.clear();
+  fall_time = std::numeric_limits<double>::quiet_NaN();
+  active.mode = JointCommand::Mode::Position;
+  active.s_des = home;
+  active.s_dot_des = Eigen::VectorXd::Zero(n);
+  pending = active;
+  last_mode = active.mode;
+  integ = Eigen::VectorXd::Zero(n);
+  sens = SensorReadings{};
+  sens.s.resize(n);
+  sens.s_dot.resize(n);
+  sampleForces();
+  sampleState();
+}
+
+void Plant::Impl::physicsStep() {
+  if (!step1_fresh) mj_step1(m, d);
+  step1_fresh = false;
+  // Pushes.
+  for (int b : push_body) mju_zero(d->xfrc_applied + 6 * b, 6);
+  for (size_t k = 0; k < pushes.size(); ++k) {
+    const Push& p = pushes[k];
+    if (d->time >= p.t_start - 1e-12 && d->time < p.t_start + p.duration - 1e-12)
+      for (int a = 0; a < 3; ++a) d->xfrc_applied[6 * push_body[k] + a] += p.W_force[a];
+  }
+  // Servo torques at the physics rate.
+  const double dt = m->opt.timestep;
+  const bool pos_mode = active.mode == JointCommand::Mode::Position;
+  for (int i = 0; i < n; ++i) {
+    const double q = d->qpos[qadr[i]], qd = d->qvel[dadr[i]];
+    double tau;
+    if (pos_mode) {
+      const double e = active.s_des[i] - q;
+      integ[i] += e * dt;
+      if (ki[i] > 0) integ[i] = std::clamp(integ[i], -tau_max[i] / ki[i], tau_max[i] / ki[i]);
+      tau = kp[i] * e + ki[i] * integ[i] + kd[i] * (active.s_dot_des[i] - qd);
+    } else {
+      const double e = active.s_dot_des[i] - qd;
+      integ[i] += e * dt;
+      if (kvi[i] > 0) integ[i] = std::clamp(integ[i], -tau_max[i] / kvi[i], tau_max[i] / kvi[i]);
+      tau = kv[i] * e + kvi[i] * integ[i];
+    }
+    d->qfrc_applied[dadr[i]] = std::clamp(tau, -tau_max[i], tau_max[i]);
+  }
+  const int bad_before = d->warning[mjWARN_BADQACC].number;
+  mj_step2(m, d);
+  if (d->warning[mjWARN_BADQACC].number != bad_before && !fallen) {
+    fallen = true;
+    fall_reason = "numerical instability";
+    fall_time = d->time;
+  }
+  if (!fallen && prm.fall_on_body_contact) {
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      const int g0 = con.geom[0], g1 = con.geom[1];
+      if (g0 < 0 || g1 < 0) continue;
+      if ((g0 == floor_geom && fall_geom[g1]) || (g1 == floor_geom && fall_geom[g0])) {
+        fallen = true;
+        fall_reason = std::string("link '") + mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g0 == floor_geom ? g1 : g0]) +
+                      "' touched the floor";
+        fall_time = d->time;
+        break;
+      }
+    }
+  }
+}
+
+void Plant::Impl::sampleForces() {
+  // Ground wrenches on the feet from the contact forces of the last step (consistent contact set/positions).
+  Eigen::Vector3d fL = Eigen::Vector3d::Zero(), tL = Eigen::Vector3d::Zero();
+  Eigen::Vector3d fR = Eigen::Vector3d::Zero(), tR = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d pL(d->site_xpos + 3 * site_l), pR(d->site_xpos + 3 * site_r);
+  Eigen::Vector3d cop_num = Eigen::Vector3d::Zero();
+  double fz_sum = 0.0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.efc_address < 0) continue;
+    const int g0 = con.geom[0], g1 = con.geom[1];
+    int foot = -1;
+    double sign = 0;
+    if (g0 == floor_geom && (g1 == box_l || g1 == box_r)) foot = g1, sign = +1;  // force on geom[1]
+    else if (g1 == floor_geom && (g0 == box_l || g0 == box_r)) foot = g0, sign = -1;
+    if (foot < 0) continue;
+    mjtNum f6[6];
+    mj_contactForce(m, d, c, f6);
+    const Eigen::Matrix3d F = mat3(con.frame);  // rows: normal, tangent 1, tangent 2
+    const Eigen::Vector3d f = sign * (F.transpose() * Eigen::Vector3d(f6[0], f6[1], f6[2]));
+    const Eigen::Vector3d tq = sign * (F.transpose() * Eigen::Vector3d(f6[3], f6[4], f6[5]));
+    const Eigen::Vector3d p(con.pos);
+    if (foot == box_l) {
+      fL += f;
+      tL += (p - pL).cross(f) + tq;
+    } else {
+      fR += f;
+      tR += (p - pR).cross(f) + tq;
+    }
+    cop_num += f.z() * p;
+    fz_sum += f.z();
+  }
+  const Eigen::Matrix3d RL = mat3(d->site_xmat + 9 * site_l), RR = mat3(d->site_xmat + 9 * site_r);
+  true_l << RL.transpose() * fL, RL.transpose() * tL;
+  true_r << RR.transpose() * fR, RR.transpose() * tR;
+  cop_fz = fz_sum;
+  if (fz_sum > 1e-6) cop = cop_num / fz_sum;
+  acc_raw = Eigen::Vector3d(d->sensordata + acc_adr);
+}
+
+void Plant::Impl::sampleState() {
+  sens.t = d->time;
+  for (int i = 0; i < n; ++i) {
+    sens.s[i] = d->qpos[qadr[i]] + enc_bias[i] + gauss(real.enc_pos_sigma);
+    sens.s_dot[i] = d->qvel[dadr[i]] + gauss(real.enc_vel_sigma);
+  }
+  sens.W_R_imu = mat3(d->site_xmat + 9 * site_imu);
+  for (int k = 0; k < 3; ++k) {
+    sens.imu_omega[k] = d->sensordata[gyro_adr + k] + gauss(real.gyro_sigma);
+    sens.imu_acc[k] = acc_raw[k] + gauss(real.acc_sigma);
+  }
+  for (int k = 0; k < 6; ++k) {
+    const double sig = k < 3 ? real.ft_force_sigma : real.ft_torque_sigma;
+    sens.L_f_left[k] = true_l[k] + ft_bias_l[k] + gauss(sig);
+    sens.R_f_right[k] = true_r[k] + ft_bias_r[k] + gauss(sig);
+  }
+  // Contacts with hysteresis on the measured normal force.
+  auto hyst = [&](bool was, double fz) {
+    if (was) return fz >= prm.contact_off_force;
+    return fz > prm.contact_on_force;
+  };
+  sens.left_contact = hyst(sens.left_contact, sens.L_f_left[2]);
+  sens.right_contact = hyst(sens.right_contact, sens.R_f_right[2]);
+  // ZMP on the floor plane z = 0 from the measured wrenches, transported to the world origin.
+  Eigen::Vector3d f = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
+  auto add = [&](int site, const Vector6d& w) {
+    const Pose P = sitePose(site);
+    const Eigen::Vector3d fw = P.R * w.head<3>();
+    f += fw;
+    tau += P.R * w.tail<3>() + P.p.cross(fw);
+  };
+  const bool use_l = sens.L_f_left[2] > 0.0, use_r = sens.R_f_right[2] > 0.0;
+  if (use_l) add(site_l, sens.L_f_left);
+  if (use_r) add(site_r, sens.R_f_right);
+  if (f.z() > std::max(1.0, prm.contact_off_force)) {
+    const Eigen::Vector3d z(-tau.y() / f.z(), tau.x() / f.z(), 0.0);
+    if (z.allFinite()) {
+      sens.W_p_zmp = z;
+      sens.zmp_valid = true;
+    } else {
+      sens.zmp_valid = false;
+    }
+  } else {
+    sens.zmp_valid = false;
+  }
+  checkFall();
+}
+
+void Plant::Impl::checkFall() {
+  if (fallen) return;
+  const double z = d->xpos[3 * base_body + 2];
+  const double tilt = std::acos(std::clamp(d->xmat[9 * base_body + 8], -1.0, 1.0)) * 180.0 / M_PI;
+  bool finite = true;
+  for (int k = 0; k < m->nq; ++k) finite = finite && std::isfinite(d->qpos[k]);
+  if (!finite) {
+    fallen = true;
+    fall_reason = "numerical instability";
+  } else if (z < z0 - prm.fall_height_drop) {
+    fallen = true;
+    fall_reason = "base height " + std::to_string(z) + " m below " + std::to_string(z0 - prm.fall_height_drop) + " m";
+  } else if (tilt > prm.fall_tilt_deg) {
+    fallen = true;
+    fall_reason = "base tilt " + std::to_string(tilt) + " deg above " + std::to_string(prm.fall_tilt_deg) + " deg";
+  }
+  if (fallen) fall_time = d->time;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+
+Plant::Plant(const model::RobotConfig& robot, const SimParams& params, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>()) {
+  validateParams(params, "sim");
+  validateParams(robot, "robot");
+  impl_->cfg = robot;
+  impl_->prm = params;
+  impl_->real = realismOf(params.profile);
+  impl_->seed = seed;
+  impl_->build();
+  impl_->resetEpisode();
+}
+Plant::~Plant() = default;
+Plant::Plant(Plant&&) noexcept = default;
+Plant& Plant::operator=(Plant&&) noexcept = default;
+
+void Plant::reset() { impl_->resetEpisode(); }
+
+bool Plant::step(const JointCommand& cmd) {
+  Impl& I = *impl_;
+  if (I.fallen) return false;
+  if (cmd.s_des.size() != I.n)
+    throw ConfigError(expectedGot("command.s_des", std::to_string(I.n) + " values", cmd.s_des.size()));
+  if (cmd.s_dot_des.size() != I.n)
+    throw ConfigError(expectedGot("command.s_dot_des", std::to_string(I.n) + " values", cmd.s_dot_des.size()));
+  const bool finite = cmd.s_des.allFinite() && cmd.s_dot_des.allFinite();
+  if (finite) {
+    if (I.real.delay_ticks > 0) {
+      I.active = I.pending;
+      I.pending = cmd;
+    } else {
+      I.active = cmd;
+    }
+  } else if (I.real.delay_ticks > 0) {
+    I.active = I.pending;  // a NaN command is dropped: hold the last good one
+  }
+  if (I.active.mode != I.last_mode) {
+    I.integ.setZero();
+    I.last_mode = I.active.mode;
+  }
+  const int substeps = I.prm.substeps();
+  for (int k = 0; k < substeps && !I.fallen; ++k) I.physicsStep();
+  I.sampleForces();
+  mj_step1(I.m, I.d);
+  I.step1_fresh = true;
+  I.sampleState();
+  return !I.fallen;
+}
+
+const SensorReadings& Plant::sensors() const { return impl_->sens; }
+
+void Plant::addPush(const Push& p) {
+  const int b = mj_name2id(impl_->m, mjOBJ_BODY, p.body.c_str());
+  if (b < 0)
+    throw ConfigError("push.body: expected a moving link of " + impl_->desc_path + ", got unknown body '" + p.body +
+                      "'");
+  if (!(p.duration >= 0.0) || !std::isfinite(p.t_start) || !p.W_force.allFinite())
+    throw ConfigError(expectedGot("push.duration", ">= 0 s with finite force and start time", p.duration));
+  impl_->pushes.push_back(p);
+  impl_->push_body.push_back(b);
+}
+void Plant::clearPushes() {
+  for (int b : impl_->push_body) mju_zero(impl_->d->xfrc_applied + 6 * b, 6);
+  impl_->pushes.clear();
+  impl_->push_body.clear();
+}
+
+bool Plant::fell() const { return impl_->fallen; }
+const std::string& Plant::fallReason() const { return impl_->fall_reason; }
+double Plant::fallTime() const { return impl_->fall_time; }
+double Plant::time() const { return impl_->d->time; }
+int Plant::nJoints() const { return impl_->n; }
+const std::vector<std::string>& Plant::jointNames() const { return impl_->cfg.controlled_joints; }
+const Eigen::VectorXd& Plant::homePosture() const { return impl_->home; }
+
+Pose Plant::basePose() const {
+  const Impl& I = *impl_;
+  Pose P;
+  const double* q = I.d->qpos + I.base_qadr;
+  P.p = Eigen::Vector3d(q[0], q[1], q[2]);
+  P.R = quatToMat(q + 3);
+  return P;
+}
+Vector6d Plant::baseTwist() const {
+  const Impl& I = *impl_;
+  const double* v = I.d->qvel + I.base_dadr;
+  Vector6d t;
+  t << Eigen::Vector3d(v[0], v[1], v[2]), basePose().R * Eigen::Vector3d(v[3], v[4], v[5]);
+  return t;
+}
+Eigen::VectorXd Plant::jointPositions() const {
+  Eigen::VectorXd s(impl_->n);
+  for (int i = 0; i < impl_->n; ++i) s[i] = impl_->d->qpos[impl_->qadr[i]];
+  return s;
+}
+Eigen::VectorXd Plant::jointVelocities() const {
+  Eigen::VectorXd s(impl_->n);
+  for (int i = 0; i < impl_->n; ++i) s[i] = impl_->d->qvel[impl_->dadr[i]];
+  return s;
+}
+Eigen::Vector3d Plant::comPosition() const { return Eigen::Vector3d(impl_->d->subtree_com); }
+double Plant::totalMass() const { return impl_->m->body_subtreemass[0]; }
+Pose Plant::leftSolePose() const { return impl_->sitePose(impl_->site_l); }
+Pose Plant::rightSolePose() const { return impl_->sitePose(impl_->site_r); }
+Pose Plant::framePose(const std::string& frame) const {
+  const Impl& I = *impl_;
+  if (frame == I.cfg.base_frame) return basePose();
+  if (frame == I.cfg.left_sole_frame) return I.sitePose(I.site_l);
+  if (frame == I.cfg.right_sole_frame) return I.sitePose(I.site_r);
+  if (frame == I.cfg.imu_frame) return I.sitePose(I.site_imu);
+  if (frame == I.cfg.torso_frame) return I.sitePose(I.site_torso);
+  const int b = mj_name2id(I.m, mjOBJ_BODY, frame.c_str());
+  if (b < 0) throw ConfigError("frame: expected a kept frame or a moving link, got unknown frame '" + frame + "'");
+  Pose P;
+  P.p = Eigen::Vector3d(I.d->xpos + 3 * b);
+  P.R = mat3(I.d->xmat + 9 * b);
+  return P;
+}
+Eigen::Vector3d Plant::contactCoP() const { return impl_->cop; }
+double Plant::contactNormalForce() const { return impl_->cop_fz; }
+void Plant::setConfiguration(const Pose& W_H_B, const Eigen::Ref<const Eigen::VectorXd>& s) {
+  Impl& I = *impl_;
+  if (s.size() != I.n) throw ConfigError(expectedGot("s", std::to_string(I.n) + " values", s.size()));
+  mju_zero(I.d->qvel, I.m->nv);
+  double* q = I.d->qpos + I.base_qadr;
+  const Eigen::Quaterniond qu(W_H_B.R);
+  q[0] = W_H_B.p.x(), q[1] = W_H_B.p.y(), q[2] = W_H_B.p.z();
+  q[3] = qu.w(), q[4] = qu.x(), q[5] = qu.y(), q[6] = qu.z();
+  for (int i = 0; i < I.n; ++i) I.d->qpos[I.qadr[i]] = s[i];
+  mj_forward(I.m, I.d);
+  I.step1_fresh = true;
+}
+const SimParams& Plant::params() const { return impl_->prm; }
+double Plant::frictionCoefficient() const { return impl_->friction; }
+
+}  // namespace dcmwalk::sim

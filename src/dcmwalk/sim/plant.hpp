@@ -1,0 +1,141 @@
+// The simulated humanoid (MuJoCo), seen by the controller through sensors and joint commands.
+//
+// Model: built at run time from RobotConfig::description (URDF or MJCF): a free joint on the base link, the
+// controlled joints with the config's damping and armature, every other joint removed (rigid at 0), the
+// description's meshes as visual geoms only (looked up by file name in mesh_dir; missing ones are dropped),
+// one collision box per foot (foot_length x foot_width x sim.foot_box_height, centred at
+// (foot_offset_x, +-foot_offset_y) in the sole frame, bottom face on the sole plane z = 0), a floor plane z = 0.
+// Sole, torso and IMU frames are kept as MuJoCo sites.
+//
+// Timing: step() advances one control tick = control_dt / physics_dt physics steps; the command is held
+// over the tick (and, under the nominal/harsh profiles, applied one tick late). Torques are computed at the
+// physics rate by the servo of the command's mode (see sim_params.hpp) and saturated at the torque limit
+// (RobotConfig::torque_limits, else the description's effort limits).
+//
+// Sensors (sampled at the end of each tick): encoders s, s_dot (n x 1) [rad, rad/s]; IMU at imu_frame
+// (W_R_imu, angular velocity and proper linear acceleration in the IMU frame); foot wrenches = the wrench the
+// ground exerts on each foot, about the sole origin, in the sole frame, ordered (force [N]; torque [N m]), from
+// MuJoCo's contact forces; the ZMP on the floor plane from the two wrenches (world); contact flags with
+// hysteresis on the measured normal force.
+//
+// Falls: base height drop > sim.fall_height_drop, tilt > sim.fall_tilt_deg, a non-foot link touching the floor,
+// or a numerical instability: the episode ends (step() returns false) with fallReason() and fallTime().
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dcmwalk/model/robot_config.hpp"
+#include "dcmwalk/model/robot_model.hpp"
+#include "dcmwalk/sim/sim_params.hpp"
+
+namespace dcmwalk::sim {
+
+using model::Pose;
+using model::Vector6d;
+
+struct JointCommand {
+  enum class Mode { Position, Velocity };
+  Mode mode = Mode::Position;
+  Eigen::VectorXd s_des;      ///< (n x 1) [rad] desired joint positions (position mode)
+  Eigen::VectorXd s_dot_des;  ///< (n x 1) [rad/s] desired joint velocities (feed-forward / velocity mode)
+};
+
+struct SensorReadings {
+  double t = 0.0;             ///< [s] simulated time of the sample
+  Eigen::VectorXd s;          ///< (n x 1) [rad] encoder positions
+  Eigen::VectorXd s_dot;      ///< (n x 1) [rad/s] encoder velocities
+  Eigen::Matrix3d W_R_imu = Eigen::Matrix3d::Identity();  ///< IMU orientation in world
+  Eigen::Vector3d imu_omega = Eigen::Vector3d::Zero();    ///< [rad/s] angular velocity, IMU frame
+  Eigen::Vector3d imu_acc = Eigen::Vector3d::Zero();      ///< [m/s^2] proper acceleration (a - g), IMU frame
+  Vector6d L_f_left = Vector6d::Zero();   ///< ground wrench on the left foot (force; torque about L) in L
+  Vector6d R_f_right = Vector6d::Zero();  ///< ground wrench on the right foot in R
+  Eigen::Vector3d W_p_zmp = Eigen::Vector3d::Zero();  ///< [m] measured ZMP on the floor (last valid value)
+  bool zmp_valid = false;     ///< total normal force large enough for a ZMP
+  bool left_contact = false;  ///< hysteresis on the left normal force
+  bool right_contact = false;
+};
+
+/// A force applied at the CoM of a body (a link name of the description) during [t_start, t_start + duration).
+struct Push {
+  std::string body = "chest";
+  Eigen::Vector3d W_force = Eigen::Vector3d::Zero();  ///< [N] world frame
+  double t_start = 0.0;                               ///< [s]
+  double duration = 0.0;                              ///< [s]
+};
+
+class Plant {
+ public:
+  /// Builds the MuJoCo model and resets to the home posture. Throws ConfigError naming the faulty field.
+  Plant(const model::RobotConfig& robot, const SimParams& params, std::uint64_t seed = 0);
+  ~Plant();
+  Plant(Plant&&) noexcept;
+  Plant& operator=(Plant&&) noexcept;
+
+  /// Home posture, feet resting on the floor, zero velocity, t = 0; re-draws every random quantity from the
+  /// seed (same seed -> same episode). Keeps the pushes.
+  void reset();
+  /// One control tick. Returns false once the robot has fallen (then the state no longer advances).
+  /// Sizes are checked (ConfigError); a command with NaNs is ignored (the previous one is held).
+  bool step(const JointCommand& cmd);
+  const SensorReadings& sensors() const;
+
+  // Pushes.
+  void addPush(const Push& p);  ///< throws ConfigError "push.body: ..." on an unknown body
+  void clearPushes();
+
+  // Falls.
+  bool fell() const;
+  const std::string& fallReason() const;  ///< "" when not fallen
+  double fallTime() const;                ///< [s], NaN when not fallen
+
+  // Ground truth (current state).
+  double time() const;
+  int nJoints() const;
+  const std::vector<std::string>& jointNames() const;
+  const Eigen::VectorXd& homePosture() const;  ///< (n x 1) [rad]
+  Pose basePose() const;                       ///< W_H_B
+  Vector6d baseTwist() const;                  ///< (W_pdot_B; W_omega_B), world-aligned (model convention)
+  Eigen::VectorXd jointPositions() const;      ///< true s (n x 1)
+  Eigen::VectorXd jointVelocities() const;     ///< true s_dot (n x 1)
+  Eigen::Vector3d comPosition() const;         ///< W_p_com from MuJoCo [m]
+  double totalMass() const;                    ///< [kg] (perturbed under nominal/harsh)
+  Pose leftSolePose() const;                   ///< W_H_L
+  Pose rightSolePose() const;                  ///< W_H_R
+  Pose framePose(const std::string& frame) const;  ///< a kept frame: sole, torso, imu or base frame names
+  /// Centre of pressure of MuJoCo's contact forces with the floor at the last sample (world) and the total
+  /// normal force [N]; computed directly from the contact points (independent of the F/T path).
+  Eigen::Vector3d contactCoP() const;
+  double contactNormalForce() const;
+  /// Sets a configuration (zero velocity) and updates kinematics only: for comparisons with the model layer.
+  void setConfiguration(const Pose& W_H_B, const Eigen::Ref<const Eigen::VectorXd>& s);
+  const SimParams& params() const;
+  double frictionCoefficient() const;  ///< floor friction drawn for this episode
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Result of a standing episode.
+struct StandResult {
+  bool fell = false;
+  std::string fall_reason;
+  double fall_time = 0.0;         ///< [s] (0 when not fallen)
+  double duration_s = 0.0;        ///< simulated time reached [s]
+  double real_time_factor = 0.0;  ///< simulated time / wall time of the loop
+};
+
+/// Stands the robot in its home posture (position servo, s_des = home, s_dot_des = 0) for duration_s, with the
+/// given pushes, writing out_dir/log.csv as it goes (time, base pose, measured joint positions, F/T readings,
+/// measured ZMP; flushed at the end and on a fall) and out_dir/summary.json (fell, fall_reason, duration_s,
+/// real_time_factor). Creates out_dir. Throws ConfigError on bad input.
+StandResult runStandingEpisode(const model::RobotConfig& robot, const SimParams& params, std::uint64_t seed,
+                               double duration_s, const std::string& out_dir,
+                               const std::vector<Push>& pushes = {});
+
+}  // namespace dcmwalk::sim

@@ -1,0 +1,79 @@
+// Parameters of the simulated plant (section "sim" of the config).
+//
+// Timing: physics at 1/physics_dt (default 1 kHz), controller at 1/control_dt (default 100 Hz);
+// control_dt must be an integer multiple of physics_dt.
+// Low-level servos (torques computed at the physics rate from the held command, saturated at the torque limit):
+//   position: tau = kp (s_des - s) + ki int(s_des - s) dt + kd (s_dot_des - s_dot)
+//   velocity: tau = kv (s_dot_des - s_dot) + kvi int(s_dot_des - s_dot) dt
+// The scalar gains here apply to every controlled joint unless RobotConfig's per-joint lists
+// (position_kp, position_ki, position_kd, velocity_kp, velocity_ki) are non-empty; those override them.
+// Realism profiles (every random draw from the plant's seed):
+//   ideal:   no noise, no bias, no delay, nominal masses, floor friction = floor_friction
+//   nominal: small encoder/F-T noise and bias, one-tick actuation delay, masses/inertias +-2 %,
+//            friction floor_friction * U[0.8, 1.2]
+//   harsh:   larger noise and bias, one-tick delay, masses/inertias +-5 %, friction floor_friction * U[0.5, 0.8]
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <string>
+
+#include "dcmwalk/common/params.hpp"
+
+namespace dcmwalk::sim {
+
+struct SimParams {
+  double physics_dt = 0.001;  ///< [s] physics step
+  double control_dt = 0.01;   ///< [s] controller period, integer multiple of physics_dt
+  std::string profile = "ideal";
+  double floor_friction = 1.0;  ///< [-] sliding friction coefficient of the floor (nominal value)
+  double position_kp = 1000.0;  ///< [N m/rad]
+  double position_ki = 200.0;   ///< [N m/(rad s)]
+  double position_kd = 10.0;    ///< [N m s/rad]
+  double velocity_kp = 10.0;    ///< [N m s/rad]
+  double velocity_ki = 1000.0;  ///< [N m/rad]
+  double foot_box_height = 0.02;   ///< [m] thickness of the foot collision box (bottom face at the sole frame)
+  double contact_on_force = 15.0;  ///< [N] normal force above which a foot becomes in contact
+  double contact_off_force = 5.0;  ///< [N] normal force below which a foot leaves contact
+  double fall_height_drop = 0.25;  ///< [m] base height loss (w.r.t. the initial height) that counts as a fall
+  double fall_tilt_deg = 45.0;     ///< [deg] base tilt (z axis from vertical) that counts as a fall
+  bool fall_on_body_contact = true;  ///< a link other than the feet touching the floor counts as a fall
+  bool load_meshes = true;           ///< load the description's meshes (visual only) when they can be found
+
+  template <class V>
+  void visit(V& v) {
+    v.num("physics_dt", physics_dt, "s", open(0.0, 0.1), "Physics time step");
+    v.num("control_dt", control_dt, "s", open(0.0, 1.0), "Controller period (integer multiple of physics_dt)");
+    v.choice("profile", profile, {"ideal", "nominal", "harsh"}, "Realism profile (noise, bias, delay, masses)");
+    v.num("floor_friction", floor_friction, "-", gt(0.0), "Floor sliding friction coefficient (nominal)");
+    v.num("position_kp", position_kp, "N m/rad", ge(0.0), "Position servo P gain (default for every joint)");
+    v.num("position_ki", position_ki, "N m/(rad s)", ge(0.0), "Position servo I gain (default)");
+    v.num("position_kd", position_kd, "N m s/rad", ge(0.0), "Position servo D gain (default)");
+    v.num("velocity_kp", velocity_kp, "N m s/rad", ge(0.0), "Velocity servo P gain (default)");
+    v.num("velocity_ki", velocity_ki, "N m/rad", ge(0.0), "Velocity servo I gain (default)");
+    v.num("foot_box_height", foot_box_height, "m", gt(0.0), "Thickness of the foot collision box");
+    v.num("contact_on_force", contact_on_force, "N", gt(0.0), "Contact hysteresis: on above this normal force");
+    v.num("contact_off_force", contact_off_force, "N", ge(0.0), "Contact hysteresis: off below this normal force");
+    v.num("fall_height_drop", fall_height_drop, "m", gt(0.0), "Base height loss that counts as a fall");
+    v.num("fall_tilt_deg", fall_tilt_deg, "deg", open(0.0, 180.0), "Base tilt that counts as a fall");
+    v.flag("fall_on_body_contact", fall_on_body_contact, "Non-foot link touching the floor counts as a fall");
+    v.flag("load_meshes", load_meshes, "Load the description's meshes (visual only) when found");
+  }
+
+  /// Number of physics steps per control tick (valid after check()).
+  int substeps() const { return static_cast<int>(std::lround(control_dt / physics_dt)); }
+
+  void check() const {
+    const double r = control_dt / physics_dt;
+    if (std::lround(r) < 1 || std::abs(r - std::round(r)) > 1e-9 * std::max(1.0, r))
+      throw ConfigError(expectedGot("sim.control_dt", "an integer multiple of sim.physics_dt = " +
+                                                          std::to_string(physics_dt) + " s",
+                                    control_dt));
+    if (contact_off_force >= contact_on_force)
+      throw ConfigError(expectedGot("sim.contact_off_force", "< sim.contact_on_force = " +
+                                                                 std::to_string(contact_on_force) + " N",
+                                    contact_off_force));
+  }
+};
+
+}  // namespace dcmwalk::sim

@@ -1,0 +1,246 @@
+// Tests of the MuJoCo plant: standing, sensors, consistency with the model layer, determinism, pushes, errors.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dcmwalk/model/robot_model.hpp"
+#include "dcmwalk/sim/plant.hpp"
+
+using namespace dcmwalk;
+using namespace dcmwalk::sim;
+
+namespace {
+
+model::RobotConfig icub() { return model::RobotConfig::load("icub_v2_5"); }
+
+JointCommand holdHome(const Plant& p) {
+  JointCommand c;
+  c.mode = JointCommand::Mode::Position;
+  c.s_des = p.homePosture();
+  c.s_dot_des = Eigen::VectorXd::Zero(p.nJoints());
+  return c;
+}
+
+std::string slurp(const std::string& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string tmpDir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("dcmwalk_sim_test_" + std::to_string(::getpid()) + "_" + name);
+  std::filesystem::remove_all(d);
+  return d.string();
+}
+
+template <class F>
+std::string configErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "<no ConfigError>";
+}
+
+}  // namespace
+
+TEST(Plant, StartsWithFeetBoxesOnTheFloorAndSolesLevel) {
+  Plant p(icub(), SimParams{}, 1);
+  const Pose L = p.leftSolePose(), R = p.rightSolePose();
+  EXPECT_NEAR(L.p.z(), 0.0, 1e-5);  // lowest box corner at 0; the URDF legs differ by microns
+  EXPECT_NEAR(R.p.z(), 0.0, 1e-5);
+  EXPECT_NEAR(L.R(2, 2), 1.0, 1e-9);
+  EXPECT_NEAR(R.R(2, 2), 1.0, 1e-6);
+  EXPECT_GT(p.totalMass(), 20.0);
+  EXPECT_EQ(p.nJoints(), 23);
+}
+
+TEST(Plant, StandsTenSecondsWithPositionServo) {
+  Plant p(icub(), SimParams{}, 1);
+  const JointCommand c = holdHome(p);
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(p.step(c));  // settle 0.5 s
+  const Eigen::Vector3d p0 = p.basePose().p;
+  while (p.time() < 10.0 - 1e-9) ASSERT_TRUE(p.step(c)) << p.fallReason();
+  EXPECT_FALSE(p.fell());
+  EXPECT_LT((p.basePose().p - p0).norm(), 5e-3);
+  EXPECT_TRUE(p.sensors().left_contact);
+  EXPECT_TRUE(p.sensors().right_contact);
+  EXPECT_LT((p.jointPositions() - p.homePosture()).cwiseAbs().maxCoeff(), 0.02);
+}
+
+TEST(Plant, StandsTenSecondsWithVelocityServoAndOuterPositionLoop) {
+  Plant p(icub(), SimParams{}, 1);
+  JointCommand c = holdHome(p);
+  c.mode = JointCommand::Mode::Velocity;
+  const double K = 10.0;  // [1/s] outer position loop of the "controller"
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+  while (p.time() < 10.0 - 1e-9) {
+    c.s_dot_des = K * (p.homePosture() - p.sensors().s);
+    ASSERT_TRUE(p.step(c)) << p.fallReason();
+    if (std::abs(p.time() - 0.5) < 1e-9) p0 = p.basePose().p;
+  }
+  EXPECT_FALSE(p.fell());
+  EXPECT_LT((p.basePose().p - p0).norm(), 5e-3);
+  EXPECT_LT((p.jointPositions() - p.homePosture()).cwiseAbs().maxCoeff(), 0.05);
+}
+
+TEST(Plant, ZmpFromFootWrenchesEqualsContactCentreOfPressureInStaticStance) {
+  Plant p(icub(), SimParams{}, 1);
+  const JointCommand c = holdHome(p);
+  for (int k = 0; k < 200; ++k) {
+    ASSERT_TRUE(p.step(c));
+    if (k < 50) continue;
+    const SensorReadings& s = p.sensors();
+    ASSERT_TRUE(s.zmp_valid);
+    EXPECT_LT((s.W_p_zmp.head<2>() - p.contactCoP().head<2>()).norm(), 2e-3) << "t = " << s.t;
+  }
+  // Static balance: total normal force = weight, and the CoP is under the CoM.
+  const SensorReadings& s = p.sensors();
+  EXPECT_NEAR(s.L_f_left[2] + s.R_f_right[2], p.totalMass() * 9.81, 0.02 * p.totalMass() * 9.81);
+  EXPECT_LT((s.W_p_zmp.head<2>() - p.comPosition().head<2>()).norm(), 5e-3);
+}
+
+TEST(Plant, ComSolePosesAndMassEqualThoseOfTheModelLayer) {
+  const auto cfg = icub();
+  Plant p(cfg, SimParams{}, 1);
+  model::RobotModel rm(cfg);
+  model::RobotData rd(rm);
+  EXPECT_NEAR(p.totalMass(), rm.totalMass(), 1e-6);
+  Pose B;
+  B.p = Eigen::Vector3d(0.1, -0.2, 0.6);
+  B.R = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  Eigen::VectorXd s = p.homePosture();
+  for (int i = 0; i < s.size(); ++i) s[i] += 0.05 * std::sin(1.0 + i);
+  for (int trial = 0; trial < 2; ++trial) {
+    p.setConfiguration(B, s);
+    model::update(rm, rd, B, s);
+    EXPECT_LT((p.comPosition() - model::comPosition(rm, rd)).norm(), 1e-6);
+    const Pose Lm = model::framePose(rm, rd, rm.leftSoleFrame()), Rm = model::framePose(rm, rd, rm.rightSoleFrame());
+    EXPECT_LT((p.leftSolePose().p - Lm.p).norm(), 1e-6);
+    EXPECT_LT((p.rightSolePose().p - Rm.p).norm(), 1e-6);
+    EXPECT_LT((p.leftSolePose().R - Lm.R).norm(), 1e-6);
+    EXPECT_LT((p.rightSolePose().R - Rm.R).norm(), 1e-6);
+    B = p.basePose();  // second trial: the home stance the plant starts in
+    p.reset();
+    B = p.basePose();
+    s = p.jointPositions();
+  }
+}
+
+TEST(Plant, SameSeedGivesIdenticalLogsAndDifferentSeedsDiffer) {
+  SimParams sp;
+  sp.profile = "nominal";
+  const auto cfg = icub();
+  const std::string a = tmpDir("a"), b = tmpDir("b"), c = tmpDir("c");
+  runStandingEpisode(cfg, sp, 7, 1.0, a);
+  runStandingEpisode(cfg, sp, 7, 1.0, b);
+  runStandingEpisode(cfg, sp, 8, 1.0, c);
+  const std::string la = slurp(a + "/log.csv"), lb = slurp(b + "/log.csv"), lc = slurp(c + "/log.csv");
+  EXPECT_GT(la.size(), 1000u);
+  EXPECT_EQ(la, lb);
+  EXPECT_NE(la, lc);
+  EXPECT_NE(slurp(a + "/summary.json").find("\"fell\": false"), std::string::npos);
+  for (const auto& d : {a, b, c}) std::filesystem::remove_all(d);
+}
+
+TEST(Plant, ResetReplaysTheSameEpisode) {
+  SimParams sp;
+  sp.profile = "harsh";
+  Plant p(icub(), sp, 3);
+  const JointCommand c = holdHome(p);
+  for (int k = 0; k < 30; ++k) p.step(c);
+  const Eigen::VectorXd s1 = p.sensors().s;
+  p.reset();
+  for (int k = 0; k < 30; ++k) p.step(c);
+  EXPECT_EQ(s1, p.sensors().s);
+}
+
+TEST(Plant, SurvivesA40NPushOnTheTorsoUnderNominal) {
+  SimParams sp;
+  sp.profile = "nominal";
+  Plant p(icub(), sp, 11);
+  p.addPush({icub().torso_frame, Eigen::Vector3d(40, 0, 0), 1.0, 0.2});
+  const JointCommand c = holdHome(p);
+  while (p.time() < 4.0 - 1e-9) ASSERT_TRUE(p.step(c)) << p.fallReason();
+  EXPECT_FALSE(p.fell());
+}
+
+TEST(Plant, A400NPushOnTheTorsoIsReportedAsAFall) {
+  SimParams sp;
+  sp.profile = "nominal";
+  const std::string dir = tmpDir("fall");
+  const StandResult r =
+      runStandingEpisode(icub(), sp, 11, 5.0, dir, {Push{icub().torso_frame, Eigen::Vector3d(400, 0, 0), 1.0, 0.2}});
+  EXPECT_TRUE(r.fell);
+  EXPECT_FALSE(r.fall_reason.empty());
+  EXPECT_GT(r.fall_time, 1.0);
+  EXPECT_LT(r.duration_s, 5.0);
+  EXPECT_NE(slurp(dir + "/summary.json").find("\"fell\": true"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Plant, BadInputGivesConfigErrorNamingTheCause) {
+  auto cfg = icub();
+  {
+    auto c = cfg;
+    c.controlled_joints[0] = "no_such_joint";
+    EXPECT_NE(configErrorOf([&] { Plant p(c, SimParams{}); }).find("no_such_joint"), std::string::npos);
+  }
+  {
+    auto c = cfg;
+    c.imu_frame = "no_such_frame";
+    const auto e = configErrorOf([&] { Plant p(c, SimParams{}); });
+    EXPECT_NE(e.find("robot.imu_frame"), std::string::npos) << e;
+    EXPECT_NE(e.find("no_such_frame"), std::string::npos) << e;
+  }
+  {
+    SimParams sp;
+    sp.control_dt = 0.0105;
+    EXPECT_NE(configErrorOf([&] { Plant p(cfg, sp); }).find("sim.control_dt"), std::string::npos);
+  }
+  {
+    SimParams sp;
+    sp.position_kd = -1;
+    EXPECT_NE(configErrorOf([&] { Plant p(cfg, sp); }).find("sim.position_kd"), std::string::npos);
+  }
+  {
+    auto c = cfg;
+    c.position_kp.assign(c.controlled_joints.size(), 100.0);
+    c.position_kp[3] = -5;
+    EXPECT_NE(configErrorOf([&] { Plant p(c, SimParams{}); }).find("robot.position_kp"), std::string::npos);
+  }
+  {
+    const std::string bad = tmpDir("bad") + ".urdf";
+    std::ofstream(bad) << "<robot name='x'><link name='a'/><joint name='j' type='revolute'><parent link='a'/>"
+                          "<child link='nowhere'/></joint></robot>";
+    auto c = cfg;
+    c.description = bad;
+    EXPECT_NE(configErrorOf([&] { Plant p(c, SimParams{}); }).find("robot.description"), std::string::npos);
+    std::filesystem::remove(bad);
+    c.description = "/nonexistent/model.urdf";
+    EXPECT_NE(configErrorOf([&] { Plant p(c, SimParams{}); }).find("robot.description"), std::string::npos);
+  }
+  {
+    Plant p(cfg, SimParams{});
+    EXPECT_NE(configErrorOf([&] { p.addPush({"no_body", Eigen::Vector3d::Zero(), 0, 1}); }).find("push.body"),
+              std::string::npos);
+    JointCommand c = holdHome(p);
+    c.s_des.resize(3);
+    EXPECT_NE(configErrorOf([&] { p.step(c); }).find("command.s_des"), std::string::npos);
+  }
+}
+
+TEST(Plant, MissingMeshesFallBackToNoVisualsInsteadOfFailing) {
+  auto cfg = icub();
+  cfg.mesh_dir = "/nonexistent/meshes";
+  Plant p(cfg, SimParams{}, 1);
+  const JointCommand c = holdHome(p);
+  for (int k = 0; k < 100; ++k) ASSERT_TRUE(p.step(c));
+}
