@@ -237,6 +237,10 @@ WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, co
   rest.step = static_cast<int>(plan.steps_.size());
   dsPolygon(rest.support);
   finishSeg(rest);
+  // The CoM converges to the resting DCM as exp(-omega t): extend the plan until it is within 1e-6 m, so that
+  // the CoM reference (clamped at duration()) is at rest too.
+  const double lag = plan.segs_.back().h.norm();
+  if (lag > 1e-6) plan.t_end_ += std::log(lag / 1e-6) / om;
   return plan;
 }
 

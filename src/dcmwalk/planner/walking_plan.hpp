@@ -11,7 +11,7 @@
 //  - double support: a cubic a3 t^3 + ... + a0 matching xi and xi_dot of the neighbouring phases at both ends
 //    (C1), so r_zmp = xi - xi_dot / omega (eq. 2) is continuous. The initial one starts at rest at the middle
 //    of the feet (xi_dot = 0), the final one ends at rest at the middle of the final feet.
-//  - after the end: constant (rest).
+//  - after the final double support: constant (rest); the plan lasts until the CoM has settled on it.
 // CoM: com_dot = -omega (com - xi) (first row of eq. 3), solved in closed form per phase (exponential
 // particular solution in single support, polynomial one in double support), constant height z0 above the
 // ground; W_v_com = -omega (com - xi).
@@ -87,7 +87,8 @@ class WalkingPlan {
   void supportAt(double t, SupportPolygon& polygon) const;
   /// Footsteps in plan time (t_liftoff, t_touchdown); after replan the kept swing is first (t_liftoff < 0).
   const std::vector<Footstep>& footsteps() const { return steps_; }
-  /// Phase boundaries: phaseStart(i) for i in [0, numPhases()], the last one = duration().
+  /// Phase boundaries: phaseStart(i) for i in [0, numPhases()]; the last one is the time the DCM comes to rest
+  /// (end of the final double support); duration() adds the CoM settling (CoM within 1e-6 m of the DCM).
   int numPhases() const { return static_cast<int>(segs_.size()) - 1; }  // the last segment is the rest one
   double phaseStart(int i) const { return segs_[i].t0; }
   Phase phaseKind(int i) const { return segs_[i].phase; }

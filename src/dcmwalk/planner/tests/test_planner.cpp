@@ -178,6 +178,12 @@ TEST(Walk, EndsAtRestWithDcmOverMiddleOfFinalFeet) {
                                      w.rectangleCentre(Foot::Right, w.footsteps().back().foot == Foot::Right ? w.footsteps().back().pose : w.footsteps()[w.footsteps().size() - 2].pose));
   EXPECT_LT((s.W_xi - mid).norm(), 1e-12);
   EXPECT_LT((s.W_zmp - mid).norm(), 1e-12);
+  EXPECT_LT((s.W_p_com.head<2>() - mid).norm(), 1e-5);  // the CoM has settled too
+  EXPECT_LT(s.W_v_com.norm(), 1e-4);
+  Eigen::Vector2d xi, xid;
+  w.dcmAt(w.phaseStart(w.numPhases()), xi, xid);  // DCM at rest from the end of the final double support
+  EXPECT_LT((xi - mid).norm(), 1e-12);
+  EXPECT_LT(xid.norm(), 1e-12);
   w.sample(0.0, s);
   EXPECT_LT(s.W_xi_dot.norm(), 1e-12);  // and starts at rest
   EXPECT_TRUE(s.feet[0].in_contact && s.feet[1].in_contact);
