@@ -1,0 +1,333 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+
+#include "dcmwalk/common/so3.hpp"
+#include "walk_reference.hpp"
+
+// Heap allocation counter for this test binary (counts only while g_count_allocs is set).
+static std::atomic<bool> g_count_allocs{false};
+static std::atomic<long> g_allocs{0};
+void* operator new(std::size_t n) {
+  if (g_count_allocs.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace dcmwalk;
+using namespace dcmwalk::model;
+using namespace dcmwalk::wholebody;
+using dcmwalk::wholebody::walkref::Standing;
+using dcmwalk::wholebody::walkref::WalkReference;
+
+namespace {
+
+const RobotModel& icub() {
+  static RobotModel m(RobotConfig::load("icub_v2_5"));
+  return m;
+}
+
+double angleDeg(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) {
+  return Eigen::AngleAxisd(A * B.transpose()).angle() * 180.0 / M_PI;
+}
+
+WholeBodyIn standingInput(const Standing& st) {
+  WholeBodyIn in;
+  in.W_H_B = st.W_H_B;
+  in.s = st.s;
+  in.s_dot = Eigen::VectorXd::Zero(st.s.size());
+  in.W_H_L_ref = st.W_H_L;
+  in.W_H_R_ref = st.W_H_R;
+  in.W_p_com_ref = st.W_p_com;
+  in.W_R_T_ref = st.W_R_T;
+  return in;
+}
+
+struct WalkErrors {
+  double foot_pos = 0, foot_deg = 0, com = 0, limit_violation = 0;
+  int not_ok = 0, ticks = 0;
+};
+
+// Runs the walk; the "robot" is the kinematic model integrated exactly: in position mode the measured state is
+// the IK's desired state, in velocity mode the IK's nu is integrated from the measured state.
+WalkErrors runWalk(const std::string& mode, const std::string& backend) {
+  const RobotModel& m = icub();
+  RobotData d(m);
+  const Standing st = walkref::standingAtHome(m);
+  const WalkReference ref(st);
+  WholeBodyParams p;
+  p.mode = mode;
+  p.backend = backend;
+  WholeBodyIk ik;
+  ik.initialize(p, m);
+  WholeBodyIn in = standingInput(st);
+  Pose W_H_B = st.W_H_B;
+  Eigen::VectorXd s = st.s;
+  WalkErrors e;
+  Eigen::VectorXd nu = Eigen::VectorXd::Zero(m.nv());
+  for (double t = 0.0; t < ref.duration(); t += p.dt) {
+    in.W_H_B = W_H_B;
+    in.s = s;
+    in.s_dot = nu.tail(m.nJoints());
+    in.W_v_B = nu.head<6>();
+    ref.fill(t, in);
+    ik.setInput(in);
+    if (ik.advance() != IkStatus::ok) ++e.not_ok;
+    const WholeBodyOut& o = ik.output();
+    nu = o.nu;
+    if (mode == "position") {
+      W_H_B = o.W_H_B_des;
+      s = o.s_des;
+    } else {
+      integrate(W_H_B, s, o.nu, p.dt);
+    }
+    // Compare the new state with the reference at t + dt.
+    WholeBodyIn r;
+    ref.fill(t + p.dt, r);
+    update(m, d, W_H_B, s);
+    const Pose L = framePose(m, d, m.leftSoleFrame()), R = framePose(m, d, m.rightSoleFrame());
+    e.foot_pos = std::max({e.foot_pos, (L.p - r.W_H_L_ref.p).norm(), (R.p - r.W_H_R_ref.p).norm()});
+    e.foot_deg = std::max({e.foot_deg, angleDeg(L.R, r.W_H_L_ref.R), angleDeg(R.R, r.W_H_R_ref.R)});
+    e.com = std::max(e.com, (comPosition(m, d) - r.W_p_com_ref).norm());
+    for (int i = 0; i < m.nJoints(); ++i)
+      e.limit_violation = std::max({e.limit_violation, s[i] - m.jointPositionMax()[i], m.jointPositionMin()[i] - s[i]});
+    ++e.ticks;
+  }
+  std::printf("[walk %s/%s] %d ticks: max foot pos err %.3g mm, foot ori err %.3g deg, CoM err %.3g mm, "
+              "limit violation %.3g rad, not ok %d\n",
+              mode.c_str(), backend.c_str(), e.ticks, e.foot_pos * 1e3, e.foot_deg, e.com * 1e3, e.limit_violation,
+              e.not_ok);
+  return e;
+}
+
+}  // namespace
+
+TEST(HomePosture, SolesFlatFeet16cmApartCom53cmHighOverFeetCentre) {
+  const RobotModel& m = icub();
+  const Standing st = walkref::standingAtHome(m);
+  // Both soles flat and parallel: the left is world-aligned by construction, the right must be too.
+  EXPECT_LT(angleDeg(st.W_H_R.R, Eigen::Matrix3d::Identity()), 0.05);
+  EXPECT_NEAR(st.W_H_L.p.z(), st.W_H_R.p.z(), 1e-4);
+  EXPECT_NEAR(st.W_H_L.p.x(), st.W_H_R.p.x(), 1e-4);
+  // The pelvis is level (base z axis vertical).
+  EXPECT_NEAR(st.W_H_B.R(2, 2), 1.0, 1e-6);
+  const double width = st.W_H_L.p.y() - st.W_H_R.p.y();
+  const double h = st.W_p_com.z() - st.W_H_L.p.z();
+  const double dx = st.W_p_com.x() - (st.W_H_L.p.x() + m.config().foot_offset_x);
+  std::printf("[home] feet width %.4f m, CoM height above soles %.4f m, CoM x - foot centre %.4f m, CoM y %.4f m\n",
+              width, h, dx, st.W_p_com.y());
+  EXPECT_NEAR(width, 0.16, 1e-3);
+  EXPECT_NEAR(h, 0.53, 1e-3);
+  EXPECT_NEAR(dx, 0.0, 1e-3);
+  EXPECT_NEAR(st.W_p_com.y(), 0.0, 1e-3);
+}
+
+TEST(WholeBodyIk, PositionModeTracksWalkWithin1mmAndHalfDegree) {
+  for (const std::string backend : {"proxqp", "qpoases"}) {
+    const WalkErrors e = runWalk("position", backend);
+    EXPECT_LT(e.foot_pos, 1e-3) << backend;
+    EXPECT_LT(e.foot_deg, 0.5) << backend;
+    EXPECT_LT(e.com, 1e-3) << backend;
+    EXPECT_LE(e.limit_violation, 1e-9) << backend;
+    EXPECT_EQ(e.not_ok, 0) << backend;
+  }
+}
+
+TEST(WholeBodyIk, VelocityModeTracksWalkOnExactlyIntegratedKinematics) {
+  const WalkErrors e = runWalk("velocity", "proxqp");
+  EXPECT_LT(e.foot_pos, 1e-3);
+  EXPECT_LT(e.foot_deg, 0.5);
+  EXPECT_LT(e.com, 1e-3);
+  EXPECT_LE(e.limit_violation, 1e-9);
+  EXPECT_EQ(e.not_ok, 0);
+}
+
+TEST(WholeBodyIk, PostureTaskBringsJointsToHomeWithFeetFixed) {
+  const RobotModel& m = icub();
+  const Standing st = walkref::standingAtHome(m);
+  WholeBodyParams p;
+  WholeBodyIk ik;
+  ik.initialize(p, m);
+  WholeBodyIn in = standingInput(st);
+  // Perturb every joint by up to 8 deg (inside the limits).
+  for (int i = 0; i < m.nJoints(); ++i)
+    in.s[i] = std::clamp(st.s[i] + 0.14 * std::sin(1.7 * i + 0.3), m.jointPositionMin()[i] + 0.01,
+                         m.jointPositionMax()[i] - 0.01);
+  const double err0 = (in.s - st.s).norm();
+  int relaxed = 0;
+  for (int k = 0; k < 600; ++k) {
+    ik.setInput(in);
+    const IkStatus s = ik.advance();
+    ASSERT_NE(s, IkStatus::held) << k;  // the first ticks may relax the feet tasks (initial errors of cm)
+    relaxed += s == IkStatus::relaxed;
+    if (k >= 100) EXPECT_EQ(s, IkStatus::ok) << k;
+  }
+  const double err = (ik.output().s_des - m.homePosture()).norm();
+  std::printf("[posture] |s - s_home| from %.3g rad to %.3g rad in 6 s (%d relaxed ticks at the start)\n", err0,
+              err, relaxed);
+  EXPECT_LT(err, 1e-3);
+}
+
+TEST(WholeBodyIk, JointPositionLimitsStopWithinOneTick) {
+  const RobotModel& m = icub();
+  const Standing st = walkref::standingAtHome(m);
+  WholeBodyParams p;
+  const int elbow = 6;  // l_elbow
+  ASSERT_EQ(m.jointNames()[elbow], "l_elbow");
+  p.posture_deg.assign(m.config().home_posture_deg.begin(), m.config().home_posture_deg.end());
+  p.posture_deg[elbow] = m.jointPositionMax()[elbow] * 180 / M_PI + 30.0;  // beyond the limit
+  p.posture_gain = 50.0;
+  WholeBodyIk ik;
+  ik.initialize(p, m);
+  WholeBodyIn in = standingInput(st);
+  double max_s = -1e9;
+  for (int k = 0; k < 300; ++k) {
+    ik.setInput(in);
+    ik.advance();
+    max_s = std::max(max_s, ik.output().s_des[elbow]);
+    EXPECT_LE(std::abs(ik.output().s_dot_cmd[elbow]), m.jointVelocityLimit()[elbow] + 1e-6);
+  }
+  EXPECT_LE(max_s, m.jointPositionMax()[elbow] + 1e-7);
+  EXPECT_NEAR(max_s, m.jointPositionMax()[elbow], 1e-4);
+}
+
+TEST(WholeBodyIk, UnreachableFootReferenceRelaxesOrHoldsWithWarningAndNoNan) {
+  const RobotModel& m = icub();
+  const Standing st = walkref::standingAtHome(m);
+  for (const std::string backend : {"proxqp", "qpoases"}) {
+    WholeBodyParams p;
+    p.backend = backend;
+    WholeBodyIk ik;
+    ik.initialize(p, m);
+    WholeBodyIn in = standingInput(st);
+    in.W_H_L_ref.p.x() += 1.0;  // a metre ahead: out of reach and far beyond the joint speed limits
+    bool warned = false;
+    for (int k = 0; k < 50; ++k) {
+      ik.setInput(in);
+      const IkStatus s = ik.advance();
+      warned = warned || ik.output().warning;
+      EXPECT_NE(s, IkStatus::ok) << backend << " tick " << k;
+      ASSERT_TRUE(ik.output().s_des.allFinite());
+      ASSERT_TRUE(ik.output().s_dot_cmd.allFinite());
+      for (int i = 0; i < m.nJoints(); ++i) {
+        EXPECT_LE(ik.output().s_des[i], m.jointPositionMax()[i] + 1e-7);
+        EXPECT_GE(ik.output().s_des[i], m.jointPositionMin()[i] - 1e-7);
+      }
+    }
+    EXPECT_TRUE(warned) << backend;
+  }
+}
+
+TEST(WholeBodyIk, NanInputHoldsPreviousSolutionWithWarning) {
+  const RobotModel& m = icub();
+  const Standing st = walkref::standingAtHome(m);
+  for (const std::string mode : {"position", "velocity"}) {
+    WholeBodyParams p;
+    p.mode = mode;
+    WholeBodyIk ik;
+    ik.initialize(p, m);
+    WholeBodyIn in = standingInput(st);
+    ik.setInput(in);
+    ASSERT_EQ(ik.advance(), IkStatus::ok);
+    const Eigen::VectorXd s_before = ik.output().s_des;
+    in.W_p_com_ref.x() = std::nan("");
+    ik.setInput(in);
+    EXPECT_EQ(ik.advance(), IkStatus::held);
+    EXPECT_TRUE(ik.output().warning);
+    EXPECT_TRUE(ik.output().s_des.allFinite());
+    EXPECT_TRUE(ik.output().s_dot_cmd.allFinite());
+    if (mode == "position") EXPECT_LT((ik.output().s_des - s_before).norm(), 1e-12);
+  }
+}
+
+TEST(WholeBodyIk, BadInputSizesAreConfigErrors) {
+  const RobotModel& m = icub();
+  WholeBodyIk ik;
+  ik.initialize(WholeBodyParams(), m);
+  WholeBodyIn in = standingInput(walkref::standingAtHome(m));
+  in.s.resize(5);
+  EXPECT_THROW(ik.setInput(in), ConfigError);
+}
+
+TEST(WholeBodyParams, CheckNamesTheOffendingField) {
+  const RobotModel& m = icub();
+  auto expectError = [&](WholeBodyParams p, const std::string& field) {
+    try {
+      WholeBodyIk ik;
+      ik.initialize(p, m);
+      ADD_FAILURE() << "no error for " << field;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  WholeBodyParams p;
+  p.foot_kp = -1.0;
+  expectError(p, "wholebody.foot_kp");
+  p = WholeBodyParams();
+  p.torso_weight = -2.0;
+  expectError(p, "wholebody.torso_weight");
+  p = WholeBodyParams();
+  p.posture_deg = {0, 0, 0};
+  expectError(p, "wholebody.posture_deg");
+  p = WholeBodyParams();
+  p.torso_frame = "no_such_frame";
+  expectError(p, "wholebody.torso_frame: unknown frame 'no_such_frame'");
+  p = WholeBodyParams();
+  p.mode = "torque";
+  expectError(p, "wholebody.mode");
+  p = WholeBodyParams();
+  p.backend = "osqp";
+  expectError(p, "wholebody.backend");
+  // Read from a YAML tree through the same schema.
+  WholeBodyParams q;
+  EXPECT_THROW(readParams(q, ConfigTree::fromString("posture_gain: -3"), "wholebody"), ConfigError);
+  WholeBodyParams q2;
+  readParams(q2, ConfigTree::fromString("mode: velocity\nbackend: qpoases"), "wholebody");
+  EXPECT_EQ(q2.mode, "velocity");
+}
+
+TEST(WholeBodyIk, ControlTickMakesNoHeapAllocationInOurCode) {
+  const RobotModel& m = icub();
+  const Standing st = walkref::standingAtHome(m);
+  const WalkReference ref(st);
+  for (const std::string backend : {"proxqp", "qpoases"}) {
+    WholeBodyParams p;
+    p.backend = backend;
+    WholeBodyIk ik;
+    ik.initialize(p, m);
+    WholeBodyIn in = standingInput(st);
+    long prepare_allocs = 0, advance_allocs = 0, setinput_allocs = 0;
+    for (int k = 0; k < 300; ++k) {
+      ref.fill(k * p.dt, in);
+      const bool count = k >= 10;
+      g_allocs = 0;
+      g_count_allocs = count;
+      ik.setInput(in);
+      g_count_allocs = false;
+      setinput_allocs += g_allocs;
+      g_allocs = 0;
+      g_count_allocs = count;
+      ik.prepare();  // model update, task Jacobians, QP filled in place
+      g_count_allocs = false;
+      prepare_allocs += g_allocs;
+      g_allocs = 0;
+      g_count_allocs = count;
+      ik.advance();  // the whole tick, QP solve included
+      g_count_allocs = false;
+      advance_allocs += g_allocs;
+    }
+    std::printf("[alloc %s] over 290 ticks: setInput %ld, prepare %ld, whole advance (incl. QP solve) %ld\n",
+                backend.c_str(), setinput_allocs, prepare_allocs, advance_allocs);
+    EXPECT_EQ(setinput_allocs, 0) << backend;
+    EXPECT_EQ(prepare_allocs, 0) << backend;
+  }
+}
