@@ -1,0 +1,83 @@
+// Time of one whole-body IK tick (model update, task Jacobians, QP update and solve, integration) for the
+// default robot following a walking-like reference (10 steps, position mode), ProxQP and qpOASES in one run.
+// Prints a markdown table and one JSON line.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "dcmwalk/wholebody/qp_ik.hpp"
+#include "dcmwalk/wholebody/tests/walk_reference.hpp"
+
+using namespace dcmwalk;
+
+namespace {
+struct Stats {
+  double median_us = 0, p99_us = 0, mean_iter = 0;
+  int ticks = 0, not_ok = 0;
+};
+
+Stats run(const model::RobotModel& m, const std::string& backend, int repeats) {
+  const auto st = wholebody::walkref::standingAtHome(m);
+  const wholebody::walkref::WalkReference ref(st);
+  std::vector<double> us;
+  Stats s;
+  double iters = 0;
+  for (int r = 0; r < repeats; ++r) {
+    wholebody::WholeBodyParams p;
+    p.backend = backend;
+    wholebody::WholeBodyIk ik;
+    ik.initialize(p, m);
+    wholebody::WholeBodyIn in;
+    in.W_H_B = st.W_H_B;
+    in.s = st.s;
+    in.s_dot = Eigen::VectorXd::Zero(m.nJoints());
+    for (double t = 0.0; t < ref.duration(); t += p.dt) {
+      ref.fill(t, in);
+      ik.setInput(in);
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto status = ik.advance();
+      const auto t1 = std::chrono::steady_clock::now();
+      us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      s.not_ok += status != wholebody::IkStatus::ok;
+      iters += ik.output().qp_iterations;
+      in.W_H_B = ik.output().W_H_B_des;
+      in.s = ik.output().s_des;
+      in.s_dot = ik.output().s_dot_cmd;
+    }
+  }
+  std::sort(us.begin(), us.end());
+  s.ticks = static_cast<int>(us.size());
+  s.median_us = us[us.size() / 2];
+  s.p99_us = us[std::min(us.size() - 1, static_cast<size_t>(0.99 * us.size()))];
+  s.mean_iter = iters / s.ticks;
+  return s;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  const model::RobotModel m(model::RobotConfig::load("icub_v2_5"));
+  std::vector<std::string> backends = {"proxqp", "qpoases"};
+  std::vector<Stats> res;
+  for (const auto& b : backends) {
+    try {
+      res.push_back(run(m, b, repeats));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: %s\n", b.c_str(), e.what());
+      res.push_back(Stats{});
+    }
+  }
+  std::printf("| backend | ticks | median [us] | p99 [us] | mean QP iterations | ticks not ok |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (size_t i = 0; i < backends.size(); ++i)
+    std::printf("| %s | %d | %.1f | %.1f | %.1f | %d |\n", backends[i].c_str(), res[i].ticks, res[i].median_us,
+                res[i].p99_us, res[i].mean_iter, res[i].not_ok);
+  std::printf("{\"bench\": \"ik\", \"robot\": \"icub_v2_5\", \"n\": %d", m.nJoints());
+  for (size_t i = 0; i < backends.size(); ++i)
+    std::printf(", \"%s\": {\"median_us\": %.2f, \"p99_us\": %.2f, \"ticks\": %d, \"not_ok\": %d}", backends[i].c_str(),
+                res[i].median_us, res[i].p99_us, res[i].ticks, res[i].not_ok);
+  std::printf(", \"ratio_qpoases_over_proxqp\": %.3f}\n", res[0].median_us > 0 ? res[1].median_us / res[0].median_us : 0.0);
+  return 0;
+}
