@@ -122,6 +122,10 @@ struct Plant::Impl {
   void sampleForces();
   void sampleState();
   void checkFall();
+  void applyServoDamping(JointCommand::Mode mode) {
+    for (int i = 0; i < n; ++i)
+      m->dof_damping[dadr[i]] = cfg.joint_damping + (mode == JointCommand::Mode::Position ? kd[i] : kv[i]);
+  }
   Pose sitePose(int id) const {
     Pose P;
     P.p = Eigen::Vector3d(d->site_xpos[3 * id], d->site_xpos[3 * id + 1], d->site_xpos[3 * id + 2]);
@@ -442,6 +446,7 @@ void Plant::Impl::resetEpisode() {
   active.s_dot_des = Eigen::VectorXd::Zero(n);
   pending = active;
   last_mode = active.mode;
+  applyServoDamping(active.mode);
   integ = Eigen::VectorXd::Zero(n);
   sens = SensorReadings{};
   sens.s.resize(n);
@@ -460,24 +465,29 @@ void Plant::Impl::physicsStep() {
     if (d->time >= p.t_start - 1e-12 && d->time < p.t_start + p.duration - 1e-12)
       for (int a = 0; a < 3; ++a) d->xfrc_applied[6 * push_body[k] + a] += p.W_force[a];
   }
-  // Servo torques at the physics rate.
+  // Servo torques at the physics rate. The velocity-feedback part (-kd s_dot, resp. -kv s_dot) is applied
+  // through MuJoCo's implicit joint damping (dof_damping = joint_damping + gain, see applyServoDamping), which
+  // keeps stiff servos stable on light joints; the explicit part is saturated so that the total stays within
+  // the torque limit at the current velocity.
   const double dt = m->opt.timestep;
   const bool pos_mode = active.mode == JointCommand::Mode::Position;
   for (int i = 0; i < n; ++i) {
     const double q = d->qpos[qadr[i]], qd = d->qvel[dadr[i]];
-    double tau;
+    double tau, damp;
     if (pos_mode) {
       const double e = active.s_des[i] - q;
       integ[i] += e * dt;
       if (ki[i] > 0) integ[i] = std::clamp(integ[i], -tau_max[i] / ki[i], tau_max[i] / ki[i]);
-      tau = kp[i] * e + ki[i] * integ[i] + kd[i] * (active.s_dot_des[i] - qd);
+      tau = kp[i] * e + ki[i] * integ[i] + kd[i] * active.s_dot_des[i];
+      damp = kd[i] * qd;
     } else {
       const double e = active.s_dot_des[i] - qd;
       integ[i] += e * dt;
       if (kvi[i] > 0) integ[i] = std::clamp(integ[i], -tau_max[i] / kvi[i], tau_max[i] / kvi[i]);
-      tau = kv[i] * e + kvi[i] * integ[i];
+      tau = kv[i] * active.s_dot_des[i] + kvi[i] * integ[i];
+      damp = kv[i] * qd;
     }
-    d->qfrc_applied[dadr[i]] = std::clamp(tau, -tau_max[i], tau_max[i]);
+    d->qfrc_applied[dadr[i]] = std::clamp(tau, -tau_max[i] + damp, tau_max[i] + damp);
   }
   const int bad_before = d->warning[mjWARN_BADQACC].number;
   mj_step2(m, d);
@@ -649,6 +659,7 @@ bool Plant::step(const JointCommand& cmd) {
   if (I.active.mode != I.last_mode) {
     I.integ.setZero();
     I.last_mode = I.active.mode;
+    I.applyServoDamping(I.active.mode);
   }
   const int substeps = I.prm.substeps();
   for (int k = 0; k < substeps && !I.fallen; ++k) I.physicsStep();

@@ -5,6 +5,7 @@
 // Low-level servos (torques computed at the physics rate from the held command, saturated at the torque limit):
 //   position: tau = kp (s_des - s) + ki int(s_des - s) dt + kd (s_dot_des - s_dot)
 //   velocity: tau = kv (s_dot_des - s_dot) + kvi int(s_dot_des - s_dot) dt
+// (the -kd s_dot / -kv s_dot parts act through MuJoCo's implicit joint damping, for stability on light joints)
 // The scalar gains here apply to every controlled joint unless RobotConfig's per-joint lists
 // (position_kp, position_ki, position_kd, velocity_kp, velocity_ki) are non-empty; those override them.
 // Realism profiles (every random draw from the plant's seed):
@@ -30,8 +31,8 @@ struct SimParams {
   double position_kp = 1000.0;  ///< [N m/rad]
   double position_ki = 200.0;   ///< [N m/(rad s)]
   double position_kd = 10.0;    ///< [N m s/rad]
-  double velocity_kp = 10.0;    ///< [N m s/rad]
-  double velocity_ki = 1000.0;  ///< [N m/rad]
+  double velocity_kp = 50.0;   ///< [N m s/rad]
+  double velocity_ki = 200.0;   ///< [N m/rad]
   double foot_box_height = 0.02;   ///< [m] thickness of the foot collision box (bottom face at the sole frame)
   double contact_on_force = 15.0;  ///< [N] normal force above which a foot becomes in contact
   double contact_off_force = 5.0;  ///< [N] normal force below which a foot leaves contact
