@@ -755,5 +755,9 @@ void Plant::setConfiguration(const Pose& W_H_B, const Eigen::Ref<const Eigen::Ve
 }
 const SimParams& Plant::params() const { return impl_->prm; }
 double Plant::frictionCoefficient() const { return impl_->friction; }
+Plant::ModelInfo Plant::modelInfo() const {
+  const mjModel* m = impl_->m;
+  return {m->nmesh, m->nbody, m->ngeom, m->nv};
+}
 
 }  // namespace dcmwalk::sim

@@ -114,6 +114,11 @@ class Plant {
   void setConfiguration(const Pose& W_H_B, const Eigen::Ref<const Eigen::VectorXd>& s);
   const SimParams& params() const;
   double frictionCoefficient() const;  ///< floor friction drawn for this episode
+  /// Sizes of the compiled MuJoCo model (diagnostics): meshes loaded, bodies after fixed-joint fusion, dofs.
+  struct ModelInfo {
+    int n_meshes = 0, n_bodies = 0, n_geoms = 0, nv = 0;
+  };
+  ModelInfo modelInfo() const;
 
   struct Impl;
 

@@ -73,6 +73,11 @@ TEST(Plant, StandsTenSecondsWithPositionServo) {
   EXPECT_TRUE(p.sensors().left_contact);
   EXPECT_TRUE(p.sensors().right_contact);
   EXPECT_LT((p.jointPositions() - p.homePosture()).cwiseAbs().maxCoeff(), 0.02);
+  // At rest the IMU measures gravity's reaction and no rotation.
+  const SensorReadings& s = p.sensors();
+  EXPECT_LT((s.W_R_imu * s.imu_acc - Eigen::Vector3d(0, 0, 9.81)).norm(), 0.05);
+  EXPECT_LT(s.imu_omega.norm(), 1e-2);
+  EXPECT_LT((s.W_R_imu - p.framePose(icub().imu_frame).R).norm(), 1e-12);
 }
 
 TEST(Plant, StandsTenSecondsWithVelocityServoAndOuterPositionLoop) {
@@ -186,6 +191,29 @@ TEST(Plant, A400NPushOnTheTorsoIsReportedAsAFall) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Plant, ALinkOtherThanTheFeetTouchingTheFloorIsReportedAsAFall) {
+  SimParams sp;
+  sp.profile = "nominal";
+  sp.fall_tilt_deg = 179;  // only the body-contact check can end the episode early
+  sp.fall_height_drop = 10;
+  Plant p(icub(), sp, 11);
+  p.addPush({icub().torso_frame, Eigen::Vector3d(400, 0, 0), 1.0, 0.2});
+  const JointCommand c = holdHome(p);
+  while (p.time() < 5.0 - 1e-9 && p.step(c)) {
+  }
+  ASSERT_TRUE(p.fell());
+  EXPECT_NE(p.fallReason().find("touched the floor"), std::string::npos) << p.fallReason();
+  EXPECT_NEAR(p.fallTime(), p.time(), 1e-2);
+}
+
+TEST(Plant, MeshesAreLoadedAsVisualsAndFixedLinksAreFused) {
+  Plant p(icub(), SimParams{}, 1);
+  const auto info = p.modelInfo();
+  EXPECT_GT(info.n_meshes, 20);
+  EXPECT_LT(info.n_bodies, 60);      // the URDF's 200+ links, fused across fixed joints
+  EXPECT_EQ(info.nv, 6 + 23);        // free base + controlled joints; the others are rigid
+}
+
 TEST(Plant, BadInputGivesConfigErrorNamingTheCause) {
   auto cfg = icub();
   {
@@ -243,4 +271,5 @@ TEST(Plant, MissingMeshesFallBackToNoVisualsInsteadOfFailing) {
   Plant p(cfg, SimParams{}, 1);
   const JointCommand c = holdHome(p);
   for (int k = 0; k < 100; ++k) ASSERT_TRUE(p.step(c));
+  EXPECT_EQ(p.modelInfo().n_meshes, 0);
 }
