@@ -214,6 +214,59 @@ TEST(Plant, MeshesAreLoadedAsVisualsAndFixedLinksAreFused) {
   EXPECT_EQ(info.nv, 6 + 23);        // free base + controlled joints; the others are rigid
 }
 
+TEST(Plant, NominalProfileAppliesCommandsOneControlTickLate) {
+  for (const char* profile : {"ideal", "nominal"}) {
+    SimParams sp;
+    sp.profile = profile;
+    Plant p(icub(), sp, 5);
+    JointCommand c = holdHome(p);
+    for (int k = 0; k < 20; ++k) p.step(c);
+    const int elbow = 6;  // l_elbow
+    ASSERT_EQ(p.jointNames()[elbow], "l_elbow");
+    const double q0 = p.jointPositions()[elbow];
+    c.s_des[elbow] += 0.3;
+    p.step(c);
+    const double moved1 = p.jointPositions()[elbow] - q0;
+    p.step(c);
+    const double moved2 = p.jointPositions()[elbow] - q0;
+    if (std::string(profile) == "ideal") {
+      EXPECT_GT(moved1, 0.02) << profile;
+    } else {
+      EXPECT_LT(std::abs(moved1), 2e-3) << profile;
+      EXPECT_GT(moved2, 0.02) << profile;
+    }
+  }
+}
+
+TEST(Plant, ControlTickAdvancesControlDtWithAConfigurablePhysicsStep) {
+  SimParams sp;
+  sp.physics_dt = 0.002;
+  sp.control_dt = 0.006;
+  Plant p(icub(), sp, 1);
+  const JointCommand c = holdHome(p);
+  for (int k = 1; k <= 300; ++k) {
+    ASSERT_TRUE(p.step(c)) << p.fallReason();
+    ASSERT_NEAR(p.sensors().t, k * 0.006, 1e-9);
+  }
+  EXPECT_TRUE(p.sensors().left_contact && p.sensors().right_contact);
+}
+
+TEST(Plant, FloorFrictionIsDrawnFromTheProfileRangeBySeed) {
+  SimParams sp;
+  sp.profile = "harsh";
+  sp.floor_friction = 1.0;
+  Plant a(icub(), sp, 1), b(icub(), sp, 2), a2(icub(), sp, 1);
+  for (const Plant* p : {&a, &b}) {
+    EXPECT_GE(p->frictionCoefficient(), 0.5);
+    EXPECT_LE(p->frictionCoefficient(), 0.8);
+  }
+  EXPECT_NE(a.frictionCoefficient(), b.frictionCoefficient());
+  EXPECT_EQ(a.frictionCoefficient(), a2.frictionCoefficient());
+  EXPECT_NE(a.totalMass(), b.totalMass());  // masses perturbed per seed
+  sp.profile = "ideal";
+  EXPECT_EQ(Plant(icub(), sp, 3).frictionCoefficient(), 1.0);
+}
+
 TEST(Plant, BadInputGivesConfigErrorNamingTheCause) {
   auto cfg = icub();
   {
