@@ -256,6 +256,12 @@ class SparseProxBackend final : public DcmMpc::Backend {
     }
     qp_->solve();
     out.iterations = static_cast<int>(qp_->results.info.iter);
+    if (qp_->results.info.status != proxsuite::proxqp::QPSolverOutput::PROXQP_SOLVED) {  // retry cold
+      qp_->settings.initial_guess = proxsuite::proxqp::InitialGuessStatus::NO_INITIAL_GUESS;
+      qp_->solve();
+      qp_->settings.initial_guess = proxsuite::proxqp::InitialGuessStatus::WARM_START_WITH_PREVIOUS_RESULT;
+      out.iterations += static_cast<int>(qp_->results.info.iter);
+    }
     if (qp_->results.info.status != proxsuite::proxqp::QPSolverOutput::PROXQP_SOLVED || !qp_->results.x.allFinite()) {
       initialized_ = false;
       return false;

@@ -1,5 +1,6 @@
 #include "dcmwalk/simplified/polygon.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 
