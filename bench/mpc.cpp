@@ -1,0 +1,108 @@
+// Benchmark of the DCM MPC (paper eqs. 8-10), N = 200, T = 0.01 s, over a 10 s walk from the planner
+// (1000 ticks, polygon switching between single and double support): median and 99th percentile solve
+// time per backend, measured in one run. Slow generic backends run on a consecutive window of ticks.
+// Usage: dcmwalk-bench-mpc [max_ticks_dense] [export_file]  (export_file: the instances, for the OSQP script)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "dcmwalk/planner/walking_plan.hpp"
+#include "dcmwalk/simplified/dcm_mpc.hpp"
+
+using namespace dcmwalk;
+using namespace dcmwalk::simplified;
+
+int main(int argc, char** argv) {
+  const int dense_ticks = argc > 1 ? std::atoi(argv[1]) : 100;
+  const std::string export_file = argc > 2 ? argv[2] : "";
+  planner::FootPose l, r;
+  l.W_p = {0, 0.08, 0};
+  r.W_p = {0, -0.08, 0};
+  const auto plan = planner::planWalk(planner::PlannerParams(), planner::FootGeometry(), l, r,
+                                      planner::WalkCommand::velocity(0.2, 0.0, 9.0));
+  const double om = plan.omega();
+  DcmMpcParams base;
+  const int N = base.horizon, ticks = 1000;
+  // Instances: reference and polygon at t = k T; measured DCM = reference + a small deterministic offset.
+  std::vector<DcmMpcIn> inst;
+  {
+    DcmMpc tmp;
+    tmp.initialize(base);
+    for (int k = 0; k < ticks; ++k) {
+      DcmMpcIn in = tmp.makeInput();
+      const double t = k * base.T;
+      in.omega = om;
+      for (int j = 0; j <= N; ++j) {
+        Eigen::Vector2d x, xd;
+        plan.dcmAt(t + j * base.T, x, xd);
+        in.W_xi_ref.col(j) = x;
+      }
+      in.W_xi = in.W_xi_ref.col(0) + Eigen::Vector2d(0.004 * std::sin(3 * t), 0.006 * std::cos(2 * t));
+      planner::SupportPolygon sp;
+      plan.supportAt(t, sp);
+      sp.halfplanes(in.support[0].A, in.support[0].b);
+      in.support[0].n = sp.n;
+      inst.push_back(in);
+    }
+  }
+  struct Row {
+    std::string name;
+    int n = 0, fallbacks = 0, active = 0;
+    double med = 0, p99 = 0;
+  };
+  std::vector<Row> rows;
+  const int w0 = 300;  // window start for the slow backends
+  for (const std::string be : {"ours", "proxqp_sparse", "proxqp_dense", "qpoases"}) {
+    DcmMpcParams p = base;
+    p.backend = be;
+    p.eps = 1e-6;
+    DcmMpc m;
+    m.initialize(p);
+    const bool slow = be == "proxqp_dense" || be == "qpoases";
+    const int k0 = slow ? w0 : 0, k1 = slow ? std::min(ticks, w0 + dense_ticks) : ticks;
+    std::vector<double> us;
+    Row row;
+    row.name = be;
+    Eigen::Vector2d r_prev = inst[k0].W_xi_ref.col(0);
+    for (int k = k0; k < k1; ++k) {
+      DcmMpcIn& in = inst[k];
+      in.W_r_prev = r_prev;
+      m.setInput(in);
+      const auto a = std::chrono::steady_clock::now();
+      const DcmStatus st = m.advance();
+      const auto b = std::chrono::steady_clock::now();
+      us.push_back(std::chrono::duration<double, std::micro>(b - a).count());
+      row.fallbacks += st == DcmStatus::fallback;
+      row.active += st == DcmStatus::clamped;
+      r_prev = m.output().W_r_zmp;
+    }
+    std::sort(us.begin(), us.end());
+    row.n = static_cast<int>(us.size());
+    row.med = us[us.size() / 2];
+    row.p99 = us[std::min(us.size() - 1, static_cast<size_t>(0.99 * us.size()))];
+    rows.push_back(row);
+  }
+  if (!export_file.empty()) {  // the first-step QP instances (ours' r_prev sequence), one per line
+    std::ofstream f(export_file);
+    f << N << " " << base.T << " " << om << "\n";
+    for (const auto& in : inst) {
+      f << in.W_xi.transpose() << " " << in.W_r_prev.transpose() << " " << in.support[0].n;
+      for (int i = 0; i < in.support[0].n; ++i) f << " " << in.support[0].A.row(i) << " " << in.support[0].b[i];
+      for (int j = 0; j <= N; ++j) f << " " << in.W_xi_ref.col(j).transpose();
+      f << "\n";
+    }
+  }
+  std::printf("| backend | ticks | median [us] | p99 [us] | median / ours | constraint active | fallbacks |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const auto& r : rows)
+    std::printf("| %s | %d | %.1f | %.1f | %.1f | %d | %d |\n", r.name.c_str(), r.n, r.med, r.p99, r.med / rows[0].med,
+                r.active, r.fallbacks);
+  std::printf("{\"bench\": \"mpc\", \"N\": %d", N);
+  for (const auto& r : rows)
+    std::printf(", \"%s\": {\"ticks\": %d, \"median_us\": %.2f, \"p99_us\": %.2f}", r.name.c_str(), r.n, r.med, r.p99);
+  std::printf("}\n");
+  return 0;
+}
