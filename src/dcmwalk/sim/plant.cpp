@@ -222,14 +222,19 @@ void Plant::Impl::build() {
       return b;
     }
     if (mjsElement* e = mjs_findElement(s, mjOBJ_SITE, frame.c_str())) {
+      // An MJCF site: a static child body at the site's pose (fused back at compile time) carries our site
+      // and, for the soles, the foot box.
       mjsSite* src = mjs_asSite(e);
-      mjsBody* b = mjs_getParent(e);
+      mjsBody* b = mjs_addBody(mjs_getParent(e), nullptr);
+      mjs_setName(b->element, ("dcm_frame_" + frame).c_str());
+      for (int k = 0; k < 3; ++k) b->pos[k] = src->pos[k];
+      for (int k = 0; k < 4; ++k) b->quat[k] = src->quat[k];
+      b->alt = src->alt;
       mjsSite* site = mjs_addSite(b, nullptr);
       mjs_setName(site->element, site_name.c_str());
-      for (int k = 0; k < 3; ++k) site->pos[k] = src->pos[k];
-      for (int k = 0; k < 4; ++k) site->quat[k] = src->quat[k];
+      site->size[0] = 0.005;
       site->group = 3;
-      return nullptr;  // foot boxes need a body frame equal to the sole: handled below
+      return b;
     }
     throw ConfigError(std::string("robot.") + field + ": expected a frame of " + desc_path + ", got unknown frame '" +
                       frame + "'");
@@ -242,8 +247,6 @@ void Plant::Impl::build() {
   mjsBody* rb = addFrameSite(cfg.right_sole_frame, "right_sole_frame", "dcm_r_sole");
   addFrameSite(cfg.imu_frame, "imu_frame", "dcm_imu");
   addFrameSite(cfg.torso_frame, "torso_frame", "dcm_torso");
-  if (!lb || !rb)
-    throw ConfigError("robot.left_sole_frame: expected sole frames that are links of the description");
 
   // Free-floating base.
   bool has_free = false;
@@ -755,9 +758,14 @@ void Plant::setConfiguration(const Pose& W_H_B, const Eigen::Ref<const Eigen::Ve
 }
 const SimParams& Plant::params() const { return impl_->prm; }
 double Plant::frictionCoefficient() const { return impl_->friction; }
+Eigen::VectorXd Plant::qpos() const {
+  return Eigen::Map<const Eigen::VectorXd>(impl_->d->qpos, impl_->m->nq);
+}
+int Plant::nq() const { return impl_->m->nq; }
+void Plant::saveModel(const std::string& path) const { mj_saveModel(impl_->m, path.c_str(), nullptr, 0); }
 Plant::ModelInfo Plant::modelInfo() const {
   const mjModel* m = impl_->m;
-  return {m->nmesh, m->nbody, m->ngeom, m->nv};
+  return {static_cast<int>(m->nmesh), static_cast<int>(m->nbody), static_cast<int>(m->ngeom), static_cast<int>(m->nv)};
 }
 
 }  // namespace dcmwalk::sim

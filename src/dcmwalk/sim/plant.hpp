@@ -114,6 +114,11 @@ class Plant {
   void setConfiguration(const Pose& W_H_B, const Eigen::Ref<const Eigen::VectorXd>& s);
   const SimParams& params() const;
   double frictionCoefficient() const;  ///< floor friction drawn for this episode
+  /// Generalized positions of the MuJoCo model (nq x 1): for replaying a run (video).
+  Eigen::VectorXd qpos() const;
+  int nq() const;
+  /// Writes the compiled MuJoCo model (binary .mjb) for replays; throws std::runtime_error on failure.
+  void saveModel(const std::string& path) const;
   /// Sizes of the compiled MuJoCo model (diagnostics): meshes loaded, bodies after fixed-joint fusion, dofs.
   struct ModelInfo {
     int n_meshes = 0, n_bodies = 0, n_geoms = 0, nv = 0;

@@ -267,6 +267,49 @@ TEST(Plant, FloorFrictionIsDrawnFromTheProfileRangeBySeed) {
   EXPECT_EQ(Plant(icub(), sp, 3).frictionCoefficient(), 1.0);
 }
 
+TEST(Plant, BuildsFromAnMjcfDescriptionWithSoleSites) {
+  const std::string file = tmpDir("mjcf") + ".xml";
+  std::ofstream(file) << R"(<mujoco model="biped">
+  <worldbody>
+    <body name="pelvis" pos="0 0 1">
+      <inertial pos="0 0 0" mass="10" diaginertia="0.1 0.1 0.1"/>
+      <body name="l_leg" pos="0 0.1 0">
+        <joint name="l_hip" type="hinge" axis="0 1 0" range="-1 1"/>
+        <inertial pos="0 0 -0.25" mass="2" diaginertia="0.05 0.05 0.01"/>
+        <site name="l_foot_sole" pos="0 0 -0.5" euler="0 0 0"/>
+      </body>
+      <body name="r_leg" pos="0 -0.1 0">
+        <joint name="r_hip" type="hinge" axis="0 1 0" range="-1 1"/>
+        <inertial pos="0 0 -0.25" mass="2" diaginertia="0.05 0.05 0.01"/>
+        <site name="r_foot_sole" pos="0 0 -0.5"/>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>)";
+  model::RobotConfig c;
+  c.description = file;
+  c.mesh_dir = "";
+  c.base_frame = "pelvis";
+  c.left_sole_frame = "l_foot_sole";
+  c.right_sole_frame = "r_foot_sole";
+  c.torso_frame = "pelvis";
+  c.imu_frame = "pelvis";
+  c.foot_length = 0.2;
+  c.foot_width = 0.1;
+  c.foot_offset_x = 0.0;
+  c.controlled_joints = {"l_hip", "r_hip"};
+  c.home_posture_deg = {0, 0};
+  c.torque_limits = {100, 100};
+  Plant p(c, SimParams{}, 1);
+  EXPECT_NEAR(p.leftSolePose().p.z(), 0.0, 1e-9);
+  EXPECT_NEAR(p.basePose().p.z(), 0.5, 1e-9);
+  EXPECT_NEAR(p.totalMass(), 14.0, 1e-9);
+  const JointCommand cmd = holdHome(p);
+  for (int k = 0; k < 100; ++k) ASSERT_TRUE(p.step(cmd)) << p.fallReason();
+  EXPECT_NEAR(p.sensors().L_f_left[2] + p.sensors().R_f_right[2], 14.0 * 9.81, 0.5);
+  std::filesystem::remove(file);
+}
+
 TEST(Plant, BadInputGivesConfigErrorNamingTheCause) {
   auto cfg = icub();
   {
