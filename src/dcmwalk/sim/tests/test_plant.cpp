@@ -65,8 +65,7 @@ TEST(Plant, StartsWithFeetBoxesOnTheFloorAndSolesLevel) {
 TEST(Plant, StandsTenSecondsWithPositionServo) {
   Plant p(icub(), SimParams{}, 1);
   const JointCommand c = holdHome(p);
-  for (int k = 0; k < 50; ++k) ASSERT_TRUE(p.step(c));  // settle 0.5 s
-  const Eigen::Vector3d p0 = p.basePose().p;
+  const Eigen::Vector3d p0 = p.basePose().p;  // drift measured from the initial placement
   while (p.time() < 10.0 - 1e-9) ASSERT_TRUE(p.step(c)) << p.fallReason();
   EXPECT_FALSE(p.fell());
   EXPECT_LT((p.basePose().p - p0).norm(), 5e-3);
@@ -85,11 +84,10 @@ TEST(Plant, StandsTenSecondsWithVelocityServoAndOuterPositionLoop) {
   JointCommand c = holdHome(p);
   c.mode = JointCommand::Mode::Velocity;
   const double K = 10.0;  // [1/s] outer position loop of the "controller"
-  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d p0 = p.basePose().p;
   while (p.time() < 10.0 - 1e-9) {
     c.s_dot_des = K * (p.homePosture() - p.sensors().s);
     ASSERT_TRUE(p.step(c)) << p.fallReason();
-    if (std::abs(p.time() - 0.5) < 1e-9) p0 = p.basePose().p;
   }
   EXPECT_FALSE(p.fell());
   EXPECT_LT((p.basePose().p - p0).norm(), 5e-3);
