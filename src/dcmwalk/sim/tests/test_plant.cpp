@@ -308,6 +308,30 @@ TEST(Plant, BuildsFromAnMjcfDescriptionWithSoleSites) {
   std::filesystem::remove(file);
 }
 
+TEST(Plant, FootContactFlagsHaveHysteresisOnTheNormalForce) {
+  // on above 300 N, off below 5 N; standing loads each foot with about 160 N, inside the band.
+  SimParams sp;
+  sp.contact_on_force = 300;
+  sp.contact_off_force = 5;
+  Plant still(icub(), sp, 1), dropped(icub(), sp, 1);
+  Pose B = dropped.basePose();
+  B.p.z() += 0.03;  // 3 cm drop: the impact exceeds 300 N per foot
+  dropped.setConfiguration(B, dropped.homePosture());
+  const JointCommand c = holdHome(still);
+  bool airborne_seen_off = false;
+  for (int k = 0; k < 200; ++k) {
+    ASSERT_TRUE(still.step(c));
+    ASSERT_TRUE(dropped.step(c));
+    if (k == 0) airborne_seen_off = !dropped.sensors().left_contact && !dropped.sensors().right_contact;
+  }
+  EXPECT_TRUE(airborne_seen_off);
+  EXPECT_FALSE(still.sensors().left_contact);  // never above the on threshold
+  EXPECT_FALSE(still.sensors().right_contact);
+  for (const Plant* p : {&still, &dropped}) EXPECT_GT(p->sensors().L_f_left[2], 100.0);
+  EXPECT_TRUE(dropped.sensors().left_contact);  // switched on at impact, stays on inside the band
+  EXPECT_TRUE(dropped.sensors().right_contact);
+}
+
 TEST(Plant, BadInputGivesConfigErrorNamingTheCause) {
   auto cfg = icub();
   {
