@@ -42,7 +42,7 @@ file(GLOB MUJOCO_LIB "${DCMWALK_SITE}/mujoco/libmujoco.so.*")
 if(MUJOCO_LIB)
   list(GET MUJOCO_LIB 0 MUJOCO_LIB)
   add_library(mujoco::mujoco SHARED IMPORTED)
-  set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_LOCATION "${MUJOCO_LIB}" IMPORTED_NO_SONAME ON
+  set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_LOCATION "${MUJOCO_LIB}"
     INTERFACE_INCLUDE_DIRECTORIES "${DCMWALK_SITE}/mujoco/include")
   get_filename_component(MUJOCO_LIBDIR "${MUJOCO_LIB}" DIRECTORY)
 else()

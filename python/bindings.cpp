@@ -1,20 +1,68 @@
 // Python bindings of the dcmwalk core (nanobind). Python drives and reports; every computation runs in C++.
+// Results come back as JSON text (the same text the C++ side writes to summary.json).
 #include <nanobind/nanobind.h>
+#include <nanobind/stl/function.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
 #include "dcmwalk/app/config.hpp"
+#include "dcmwalk/app/walk_runner.hpp"
 
 namespace nb = nanobind;
+using namespace dcmwalk;
+
+namespace {
+/// Wraps a Python progress callable; returns false (stop) once Ctrl-C is pending, leaving the error set.
+app::Progress progressOf(nb::object cb, bool& interrupted) {
+  return [cb, &interrupted](double t, double total) {
+    if (PyErr_CheckSignals() != 0) {
+      interrupted = true;
+      return false;
+    }
+    if (!cb.is_none()) cb(t, total);
+    return true;
+  };
+}
+}  // namespace
 
 NB_MODULE(_core, m) {
   m.doc() = "dcmwalk C++ core";
-  nb::exception<dcmwalk::ConfigError>(m, "ConfigError", PyExc_ValueError);
-  nb::exception<dcmwalk::PlanError>(m, "PlanError", PyExc_ValueError);
+  nb::exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
+  nb::exception<PlanError>(m, "PlanError", PyExc_ValueError);
   m.def("version", [] { return std::string("0.1.0"); });
-  m.def("default_config_yaml", &dcmwalk::app::defaultConfigYaml,
+  m.def("default_config_yaml", &app::defaultConfigYaml,
         "The full default config as documented YAML (every field: value, unit, range, description).");
-  m.def("resolve_config", &dcmwalk::app::resolveConfigYaml, nb::arg("files"), nb::arg("overrides"),
+  m.def("resolve_config", &app::resolveConfigYaml, nb::arg("files"), nb::arg("overrides"),
         "Reads and validates config files and KEY=VALUE overrides; returns the resolved config as YAML. "
         "Raises ConfigError naming the field on bad input.");
+  m.def(
+      "plan_json",
+      [](const std::vector<std::string>& files, const std::vector<std::string>& overrides, const std::string& out) {
+        return app::runPlan(app::loadConfig(files, overrides), out);
+      },
+      nb::arg("files"), nb::arg("overrides"), nb::arg("out_dir"),
+      "Plans the scenario's walk; writes footsteps.csv and trajectory.csv; returns JSON info.");
+  m.def(
+      "stand_json",
+      [](const std::vector<std::string>& files, const std::vector<std::string>& overrides, double duration,
+         const std::string& servo, const std::string& out, nb::object cb) {
+        bool interrupted = false;
+        std::string s = app::runStand(app::loadConfig(files, overrides), duration, servo, out,
+                                      progressOf(cb, interrupted));
+        if (interrupted) throw nb::python_error();
+        return s;
+      },
+      nb::arg("files"), nb::arg("overrides"), nb::arg("duration"), nb::arg("servo"), nb::arg("out_dir"),
+      nb::arg("progress") = nb::none(), "Stands the simulated robot; writes log.csv and summary.json.");
+  m.def(
+      "walk_json",
+      [](const std::vector<std::string>& files, const std::vector<std::string>& overrides, const std::string& out,
+         nb::object cb) {
+        bool interrupted = false;
+        app::WalkResult r = app::runWalk(app::loadConfig(files, overrides), out, progressOf(cb, interrupted));
+        if (interrupted) throw nb::python_error();  // KeyboardInterrupt; log and summary are on disk
+        return r.summary_json;
+      },
+      nb::arg("files"), nb::arg("overrides"), nb::arg("out_dir"), nb::arg("progress") = nb::none(),
+      "One closed-loop walk; writes log.csv, summary.json, footsteps.csv, config.yaml; returns the summary.");
 }

@@ -83,7 +83,7 @@ def _command_overrides(args):
 def cmd_plan(args):
     from . import report
     out = _out_dir(args.out)
-    info = _core.plan(args.config, _overrides(args, _command_overrides(args)), out)
+    info = json.loads(_core.plan_json(args.config, _overrides(args, _command_overrides(args)), out))
     fig = report.plan_figure(out, tuple(info["foot_geometry"]))
     print(f"planned {info['n_steps']} steps over {info['duration_s']:.2f} s "
           f"(planning took {info['plan_time_us']:.0f} us); wrote {out}/footsteps.csv, {out}/trajectory.csv, {fig}")
@@ -93,8 +93,8 @@ def cmd_plan(args):
 def cmd_sim(args):
     out = _out_dir(args.out)
     extra = [f"sim.profile={args.realism}", f"scenario.seed={args.seed}"]
-    summary = _core.stand(args.config, _overrides(args, extra), args.stand, args.servo, out,
-                          _progress("[sim]"))
+    summary = json.loads(_core.stand_json(args.config, _overrides(args, extra), args.stand, args.servo, out,
+                                          _progress("[sim]")))
     print(json.dumps(summary, indent=2))
     return 1 if summary.get("fell") else 0
 
@@ -116,7 +116,8 @@ def cmd_walk(args):
     from . import report
     out = _out_dir(args.out)
     try:
-        summary = _core.walk(args.config, _walk_overrides(args), out, None if args.quiet else _progress("[walk]"))
+        summary = json.loads(_core.walk_json(args.config, _walk_overrides(args), out,
+                                             None if args.quiet else _progress("[walk]")))
     finally:
         # Figures and the report are drawn from whatever the C++ side logged, also after a fall or Ctrl-C.
         if not args.no_figures and os.path.exists(os.path.join(out, "log.csv")) and \

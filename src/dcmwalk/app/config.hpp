@@ -1,6 +1,5 @@
 // The whole configuration of a run: one YAML file whose sections mirror the source folders.
-//   robot: <name or file>    planner: ...   dcm_controller: ...   zmp_com: ...   wholebody: ...   sim: ...
-//   scenario: ...
+//   robot: <name or file>   planner   dcm_controller   zmp_com   wholebody   estimation   sim   scenario
 // Fields absent from the file keep their defaults; `dcmwalk config --dump` prints them all with units,
 // ranges and one-line descriptions (generated from the same schema that validates them).
 #pragma once
@@ -9,18 +8,76 @@
 #include <vector>
 
 #include "dcmwalk/common/params.hpp"
+#include "dcmwalk/estimation/state_estimator.hpp"
 #include "dcmwalk/model/robot_config.hpp"
+#include "dcmwalk/planner/planner_params.hpp"
+#include "dcmwalk/sim/sim_params.hpp"
+#include "dcmwalk/simplified/dcm_params.hpp"
+#include "dcmwalk/simplified/zmp_com.hpp"
+#include "dcmwalk/wholebody/qp_ik.hpp"
 
 namespace dcmwalk::app {
 
-/// Top-level config. Sections are added here as the layers provide their Params structs.
+/// What to do in a run (section "scenario").
+struct ScenarioParams {
+  std::string mode = "velocity";  ///< velocity | goal
+  double speed = 0.2;             ///< forward speed command [m/s] (velocity mode)
+  double yaw_rate_deg = 0.0;      ///< yaw rate command [deg/s] (velocity mode)
+  double distance = 2.0;          ///< walk length [m]: duration = distance / speed (velocity mode, when > 0)
+  double duration = 10.0;         ///< duration of the velocity command [s] when distance = 0
+  double goal_x = 1.0, goal_y = 0.0, goal_yaw_deg = 0.0;  ///< goal pose (goal mode) [m, m, deg]
+  double stand_before = 1.0;      ///< standing before the walk starts [s]
+  double stand_after = 1.5;       ///< standing after the plan ends [s]
+  int seed = 0;                   ///< seed of every random draw of the plant
+  bool log_joints = true;         ///< log desired and measured joint positions
+  double push_time = -1.0;        ///< time of a push [s] (< 0: none)
+  Eigen::Vector3d push_force{0.0, 40.0, 0.0};  ///< push force, world frame [N]
+  double push_duration = 0.2;     ///< [s]
+  std::string push_body = "chest";  ///< link the push is applied to
+
+  template <class V>
+  void visit(V& v) {
+    v.choice("mode", mode, {"velocity", "goal"}, "Walk by a velocity command or to a goal pose");
+    v.num("speed", speed, "m/s", ge(0.0), "Forward speed command (velocity mode)");
+    v.num("yaw_rate_deg", yaw_rate_deg, "deg/s", anyValue(), "Yaw rate command (velocity mode)");
+    v.num("distance", distance, "m", ge(0.0), "Walk length; sets the command duration (0: use duration)");
+    v.num("duration", duration, "s", gt(0.0), "Command duration when distance is 0");
+    v.num("goal_x", goal_x, "m", anyValue(), "Goal x (goal mode)");
+    v.num("goal_y", goal_y, "m", anyValue(), "Goal y (goal mode)");
+    v.num("goal_yaw_deg", goal_yaw_deg, "deg", anyValue(), "Goal yaw (goal mode)");
+    v.num("stand_before", stand_before, "s", ge(0.0), "Standing time before walking");
+    v.num("stand_after", stand_after, "s", ge(0.0), "Standing time after the plan ends");
+    v.num("seed", seed, "-", ge(0), "Seed of every random draw of the plant");
+    v.flag("log_joints", log_joints, "Log desired and measured joint positions");
+    v.num("push_time", push_time, "s", anyValue(), "Time of a push (< 0: no push)");
+    v.vec("push_force", push_force, "N", anyValue(), "Push force in the world frame");
+    v.num("push_duration", push_duration, "s", ge(0.0), "Push duration");
+    v.text("push_body", push_body, "Link the push is applied to");
+  }
+};
+
+/// Top-level config.
 struct Config {
   std::string robot = "icub_v2_5";
+  planner::PlannerParams planner;
+  simplified::DcmControllerParams dcm_controller;
+  simplified::ZmpComParams zmp_com;
+  wholebody::WholeBodyParams wholebody;
+  estimation::EstimatorParams estimation;
+  sim::SimParams sim;
+  ScenarioParams scenario;
   model::RobotConfig robot_config;  ///< loaded from `robot` (not a YAML section of its own)
 
   template <class V>
   void visit(V& v) {
     v.text("robot", robot, "Robot config: a name under data/robots (icub_v2_5) or a path to a YAML file");
+    v.section("planner", planner);
+    v.section("dcm_controller", dcm_controller);
+    v.section("zmp_com", zmp_com);
+    v.section("wholebody", wholebody);
+    v.section("estimation", estimation);
+    v.section("sim", sim);
+    v.section("scenario", scenario);
   }
 };
 

@@ -41,7 +41,6 @@ TEST_F(Fixture, LegOdometryRecoversBasePoseAndTwistWhenAnchorFootIsStill) {
   SensorInput in;
   in.s = s;
   in.s_dot = s_dot;
-  in.W_R_imu = B.R * model::framePose(m, d, m.baseFrame()).R.transpose() * B.R;  // imu_frame = base frame
   in.W_R_imu = B.R;
   in.imu_omega = B.R.transpose() * nu.segment<3>(3);
   est.setInput(in);

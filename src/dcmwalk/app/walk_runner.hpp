@@ -1,0 +1,46 @@
+// The closed loop of the paper's architecture (Fig. 2) around the simulated robot, and the commands built on it.
+//
+// One controller tick (control_dt, 100 Hz by default), in this order:
+//   sensors (encoders, IMU, foot F/T)  -> estimation (base by leg odometry + IMU, CoM, DCM, ZMP)
+//   coordinator: phase (standing, walking, standing again), plan time, plan sample
+//   layer 2: DCM controller (instantaneous eq. 7 | MPC eqs. 8-10) -> desired ZMP
+//            ZMP-CoM controller (eq. 11, walking/standing gains blended) -> CoM velocity command
+//   layer 3: whole-body QP-IK (eqs. 12-16), position or velocity variant -> joint command
+//   plant step (the command is held over the tick).
+// Everything is logged row by row (log.csv), flushed on a fall, on an interrupt and at the end.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "dcmwalk/app/config.hpp"
+#include "dcmwalk/planner/walking_plan.hpp"
+
+namespace dcmwalk::app {
+
+/// Called every few simulated tenths of a second with (simulated time, total time); returning false stops the
+/// run (an interrupt): the log and summary written so far are kept.
+using Progress = std::function<bool(double, double)>;
+
+struct WalkResult {
+  bool fell = false;
+  bool interrupted = false;
+  std::string fall_reason;
+  std::string summary_json;  ///< the text of summary.json
+};
+
+/// The walking command of the scenario (checked: finite, reachable within the planner limits).
+planner::WalkCommand scenarioCommand(const Config& c);
+
+/// `dcmwalk plan`: plans from the robot's home stance, writes footsteps.csv and trajectory.csv (100 Hz) in
+/// out_dir; returns a JSON text with n_steps, duration_s, plan_time_us, foot_geometry.
+std::string runPlan(const Config& c, const std::string& out_dir);
+
+/// `dcmwalk sim --stand T`: the plant alone in its home posture; returns the summary JSON text.
+std::string runStand(const Config& c, double duration_s, const std::string& servo, const std::string& out_dir,
+                     const Progress& progress);
+
+/// `dcmwalk walk`: one closed-loop walk. Throws ConfigError/PlanError before anything runs on bad input.
+WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& progress);
+
+}  // namespace dcmwalk::app
