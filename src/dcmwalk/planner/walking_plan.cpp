@@ -127,7 +127,8 @@ WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, co
   double td_prev = t_ds, tu_prev = 0.0;
   for (size_t k = 0; k < fs.size(); ++k) {
     const double T = fs[k].t_touchdown - tu_prev;
-    const double lift = k == 0 ? t_ds + (start.has_swing ? r * T : start.first_ds_duration) : td_prev + r * T;
+    const double lift = k == 0 ? t_ds + (start.has_swing ? std::max(r * T, start.first_ds_duration) : start.first_ds_duration)
+                               : td_prev + r * T;
     const double td = lift + (1.0 - r) * T;
     Footstep step = fs[k];
     step.t_liftoff = lift;
@@ -241,6 +242,7 @@ WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, co
   // the CoM reference (clamped at duration()) is at rest too.
   const double lag = plan.segs_.back().h.norm();
   if (lag > 1e-6) plan.t_end_ += std::log(lag / 1e-6) / om;
+  DCMWALK_CHECK(std::isfinite(plan.t_end_) && plan.t_end_ >= 0.0, "plan duration " << plan.t_end_);
   return plan;
 }
 
@@ -392,11 +394,13 @@ WalkingPlan replan(const WalkingPlan& cur, double t, const WalkCommand& c) {
     st.has_swing = sw.t_touchdown > 0.0;
     st.swing = sw;
     if (!st.has_swing) feet[f] = sw.pose;
-    st.first_ds_duration = p.double_support_ratio * p.step_duration_min;
+    // The current plan is stopping (this swing brings the feet side by side): restart from a full initial
+    // double support after it lands.
+    st.first_ds_duration = seg.step >= n - 2 ? p.initial_double_support_duration : 0.0;
   } else {
-    const double remaining = seg.t1 - t;
+    const double remaining = std::isfinite(seg.t1) ? seg.t1 - t : 0.0;  // the rest segment has no end
     const bool stopping = seg.step >= n;
-    if (seg.step > 0 && !stopping) st.next_swing = static_cast<int>(other(cur.steps_[seg.step - 1].foot));
+    if (!stopping) st.next_swing = static_cast<int>(cur.steps_[seg.step].foot);  // keep the alternation / the DCM shift already under way
     st.first_ds_duration = stopping ? std::max(remaining, p.initial_double_support_duration)
                                     : std::max(remaining, p.double_support_ratio * p.step_duration_min);
   }

@@ -72,7 +72,7 @@ struct PlanStart {
   bool has_swing = false;       ///< a footstep in progress, kept: lands at swing.t_touchdown > 0
   Footstep swing;
   int next_swing = -1;          ///< the foot of the first new step (-1: chosen from the command)
-  double first_ds_duration = 1.0;  ///< [s] double support before the first new lift-off
+  double first_ds_duration = 1.0;  ///< [s] double support before the first new lift-off (with a kept swing: min of it)
 };
 
 class WalkingPlan {
@@ -139,7 +139,8 @@ WalkingPlan planWalk(const PlannerParams& p, const FootGeometry& g, const FootPo
 /// CoM at 0, same feet. Merge point: the new footsteps start after the next double support begins -- a swing in
 /// progress at t is kept (it lands where and when planned); in double support the remaining double support
 /// is kept (at least double_support_ratio * step_duration_min, or initial_double_support_duration when the
-/// current plan was stopping / at rest). The new command drives the unicycle from the middle of the feet.
+/// current plan was stopping / at rest; the same after a kept swing that ends the current walk). The foot of
+/// the next planned footstep stays the next swing foot. The new command drives the unicycle from the middle of the feet.
 WalkingPlan replan(const WalkingPlan& current, double t, const WalkCommand& c);
 
 }  // namespace dcmwalk::planner
