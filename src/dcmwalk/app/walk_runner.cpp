@@ -210,9 +210,23 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
     plant.addPush(p);
   }
   plant.reset();
+  {  // one tick holding the home posture, so that every sensor has been sampled once
+    sim::JointCommand hold;
+    hold.s_des = plant.homePosture();
+    hold.s_dot_des = Eigen::VectorXd::Zero(n);
+    plant.step(hold);
+  }
+  const double t0_plant = plant.time();
   const model::Pose L0 = plant.leftSolePose(), R0 = plant.rightSolePose();
   const planner::FootGeometry geom = footGeometry(c.robot_config);
   const planner::WalkingPlan plan = planner::planWalk(c.planner, geom, flat(L0), flat(R0), cmd);
+  if (std::getenv("DCMWALK_DEBUG")) {
+    planner::PlanSample s0;
+    plan.sample(0.0, s0);
+    std::fprintf(stderr, "L0 %g %g %g yaw %g R0 %g %g %g yaw %g  xi0 %g %g steps %zu dur %g\n", L0.p.x(), L0.p.y(),
+                 L0.p.z(), yawOf(L0.R), R0.p.x(), R0.p.y(), R0.p.z(), yawOf(R0.R), s0.W_xi.x(), s0.W_xi.y(),
+                 plan.footsteps().size(), plan.duration());
+  }
 
   estimation::StateEstimator est;
   est.initialize(c.estimation, m, omega, dt);
@@ -268,6 +282,12 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
   const int c_sxmin = log.column("support_x_min"), c_sxmax = log.column("support_x_max");
   const int c_symin = log.column("support_y_min"), c_symax = log.column("support_y_max");
   const auto c_base_true = xyz("base", "true"), c_base_est = xyz("base", "est");
+  const auto c_lf_true = xyz("lfoot", "true"), c_rf_true = xyz("rfoot", "true");
+  const int c_lf_roll = log.column("lfoot_roll_true_deg"), c_lf_pitch = log.column("lfoot_pitch_true_deg");
+  const int c_rf_roll = log.column("rfoot_roll_true_deg"), c_rf_pitch = log.column("rfoot_pitch_true_deg");
+  const int c_tilt_true = log.column("base_tilt_true_deg"), c_tilt_est = log.column("base_tilt_est_deg");
+  const int c_roll_true = log.column("base_roll_true_deg"), c_pitch_true = log.column("base_pitch_true_deg");
+  const int c_roll_des = log.column("base_roll_des_deg"), c_pitch_des = log.column("base_pitch_des_deg");
   const int c_lc = log.column("contact_left"), c_rc = log.column("contact_right");
   const int c_ikst = log.column("ik_status"), c_dcmst = log.column("dcm_status");
   const int c_t_est = log.column("t_est_us"), c_t_plan = log.column("t_plan_us"), c_t_dcm = log.column("t_dcm_us"),
@@ -305,6 +325,13 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
   zin.dt = dt;
   Eigen::Vector2d zmp_des_prev = Eigen::Vector2d::Zero();
   bool first = true;
+  // Torso orientation reference: the torso's orientation at the start relative to the feet heading, turned
+  // with the planned feet heading (the torso frame of a description need not be aligned with the world).
+  Eigen::Matrix3d F_R_T = Eigen::Matrix3d::Identity();
+  model::RobotData md(m);
+  const bool open_loop = std::getenv("DCMWALK_OPEN_LOOP") != nullptr;
+  const int torso_frame =
+      wbp.torso_frame.empty() ? m.torsoFrame() : m.frameIndex(wbp.torso_frame, "wholebody.torso_frame");
 
   const double t_start = c.scenario.stand_before;
   const double t_total = t_start + plan.duration() + c.scenario.stand_after;
@@ -483,7 +510,16 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
       wbin.W_v_R_ref << ps.feet[1].W_v, ps.feet[1].W_omega;
       wbin.W_p_com_ref << zo.W_x_des, ps.W_p_com.z();
       wbin.W_v_com_ref << zo.W_x_dot_des, ps.W_v_com.z();
-      wbin.W_R_T_ref = rotZ(0.5 * (yawOf(ps.feet[0].W_R) + yawOf(ps.feet[1].W_R)));
+      if (open_loop) {
+        wbin.W_p_com_ref = ps.W_p_com;
+        wbin.W_v_com_ref = ps.W_v_com;
+      }
+      if (first) {
+        model::update(m, md, es.W_H_B, es.s);
+        const double yaw0 = 0.5 * (yawOf(es.W_H_L.R) + yawOf(es.W_H_R.R));
+        F_R_T = rotZ(-yaw0) * model::framePose(m, md, torso_frame).R;
+      }
+      wbin.W_R_T_ref = rotZ(0.5 * (yawOf(ps.feet[0].W_R) + yawOf(ps.feet[1].W_R))) * F_R_T;
       ik.setInput(wbin);
       const auto ist = ik.advance();
       if (ik.output().warning) ++ik_warnings;
@@ -545,6 +581,31 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
       }
       const Eigen::Vector3d bt = plant.basePose().p;
       for (int a = 0; a < 3; ++a) log.set(c_base_true[a], bt[a]);
+      {
+        const Eigen::Vector3d lt = plant.leftSolePose().p, rt = plant.rightSolePose().p;
+        for (int a = 0; a < 3; ++a) {
+          log.set(c_lf_true[a], lt[a]);
+          log.set(c_rf_true[a], rt[a]);
+        }
+        auto rp = [](const Eigen::Matrix3d& R, int col_roll, int col_pitch, CsvLog& lg) {
+          const Eigen::Matrix3d R0 = rotZ(-yawOf(R)) * R;
+          lg.set(col_roll, std::atan2(R0(2, 1), R0(2, 2)) * 180.0 / M_PI);
+          lg.set(col_pitch, std::asin(std::clamp(-R0(2, 0), -1.0, 1.0)) * 180.0 / M_PI);
+        };
+        rp(plant.leftSolePose().R, c_lf_roll, c_lf_pitch, log);
+        rp(plant.rightSolePose().R, c_rf_roll, c_rf_pitch, log);
+      }
+      {
+        const Eigen::Matrix3d Rt = plant.basePose().R, Re = es.W_H_B.R;
+        const Eigen::Matrix3d Rt0 = rotZ(-yawOf(Rt)) * Rt;  // heading removed
+        log.set(c_tilt_true, std::acos(std::clamp(Rt(2, 2), -1.0, 1.0)) * 180.0 / M_PI);
+        log.set(c_tilt_est, std::acos(std::clamp(Re(2, 2), -1.0, 1.0)) * 180.0 / M_PI);
+        log.set(c_roll_true, std::atan2(Rt0(2, 1), Rt0(2, 2)) * 180.0 / M_PI);
+        log.set(c_pitch_true, std::asin(std::clamp(-Rt0(2, 0), -1.0, 1.0)) * 180.0 / M_PI);
+        const Eigen::Matrix3d Rd = ik.output().W_H_B_des.R, Rd0 = rotZ(-yawOf(Rd)) * Rd;
+        log.set(c_roll_des, std::atan2(Rd0(2, 1), Rd0(2, 2)) * 180.0 / M_PI);
+        log.set(c_pitch_des, std::asin(std::clamp(-Rd0(2, 0), -1.0, 1.0)) * 180.0 / M_PI);
+      }
       double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
       for (int i = 0; i < ps.support.n; ++i) {
         xmin = std::min(xmin, ps.support.W_v[i].x());
@@ -584,7 +645,7 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
         break;
       }
     }
-    t = plant.time();
+    t = plant.time() - t0_plant;
     if (progress && !result.interrupted) progress(t_total, t_total);
   } catch (...) {
     result.interrupted = true;

@@ -43,6 +43,7 @@ struct PlannerParams {
   double swing_height = 0.02;      ///< [m] apex height of the swing foot above the ground
   double swing_apex_ratio = 0.5;   ///< apex time as a fraction of the swing duration
   double landing_velocity = 0.0;   ///< [m/s] downward sole speed at touchdown (>= 0)
+  double swing_horizontal_ratio = 0.8;  ///< fraction of the swing over which x, y, yaw move (then straight down)
   // Start and stop
   double initial_double_support_duration = 1.0;  ///< [s] from rest to the first lift-off
   double final_double_support_duration = 1.0;    ///< [s] from the last touchdown to rest
@@ -73,6 +74,8 @@ struct PlannerParams {
     v.num("swing_height", swing_height, "m", closed(0.0, 0.5), "Apex height of the swing foot");
     v.num("swing_apex_ratio", swing_apex_ratio, "", open(0.0, 1.0), "Apex time as a fraction of the swing");
     v.num("landing_velocity", landing_velocity, "m/s", closed(0.0, 2.0), "Downward sole speed at touchdown");
+    v.num("swing_horizontal_ratio", swing_horizontal_ratio, "", leftOpen(0.1, 1.0),
+          "Fraction of the swing over which the foot moves horizontally; it then comes straight down");
     v.num("initial_double_support_duration", initial_double_support_duration, "s", closed(0.1, 20.0),
           "Double support from rest to the first lift-off");
     v.num("final_double_support_duration", final_double_support_duration, "s", closed(0.1, 20.0),

@@ -299,8 +299,11 @@ void WalkingPlan::evalFoot(int f, double t, FootSample& out) const {
   if (it != sw.begin()) {
     const Swing& s = *(it - 1);
     if (t < s.t1) {
-      const double T = s.t1 - s.t0, tau = t - s.t0, u = tau / T;
-      const double hs = u * u * (3.0 - 2.0 * u), hd = 6.0 * u * (1.0 - u) / T;
+      const double T = s.t1 - s.t0, tau = t - s.t0;
+      // x, y and yaw move during the first swing_horizontal_ratio of the swing, so that the foot comes down
+      // vertically (a foot that touches the ground early does not scuff it).
+      const double Th = params_.swing_horizontal_ratio * T, u = std::min(1.0, tau / Th);
+      const double hs = u * u * (3.0 - 2.0 * u), hd = tau < Th ? 6.0 * u * (1.0 - u) / Th : 0.0;
       const Eigen::Vector3d d = s.to.W_p - s.from.W_p;
       const double dyaw = wrapAngle(s.to.yaw - s.from.yaw);
       const double yaw = s.from.yaw + dyaw * hs;

@@ -274,6 +274,8 @@ void Plant::Impl::build() {
     box->contype = 1;
     box->conaffinity = 0;
     box->condim = 3;
+    box->solref[0] = prm.contact_timeconst;  // contact stiffness: the sole's compliance
+    box->solref[1] = prm.contact_dampratio;
     box->mass = 0;
     box->density = 0;
     box->group = 2;
@@ -311,6 +313,12 @@ void Plant::Impl::build() {
   s->compiler.fusestatic = 1;
   s->compiler.discardvisual = 0;
   s->option.timestep = prm.physics_dt;
+  // Friction: elliptic cones with a high impedance ratio make MuJoCo's soft contacts stick instead of creeping
+  // (with the defaults, a loaded foot creeps by millimetres per step, which a stiff position-controlled robot
+  // turns into internal forces between its feet); optional no-slip iterations remove the residual creep.
+  s->option.cone = prm.contact_cone == "elliptic" ? mjCONE_ELLIPTIC : mjCONE_PYRAMIDAL;
+  s->option.impratio = prm.contact_impratio;
+  s->option.noslip_iterations = prm.noslip_iterations;
 
   m = mj_compile(s, nullptr);
   if (!m)

@@ -40,6 +40,11 @@ struct SimParams {
   double fall_tilt_deg = 45.0;     ///< [deg] base tilt (z axis from vertical) that counts as a fall
   bool fall_on_body_contact = true;  ///< a link other than the feet touching the floor counts as a fall
   bool load_meshes = true;           ///< load the description's meshes (visual only) when they can be found
+  std::string contact_cone = "elliptic";  ///< friction cone of MuJoCo's contacts: elliptic | pyramidal
+  double contact_impratio = 10.0;   ///< [-] ratio of frictional to normal constraint impedance (> 1: less slip)
+  int noslip_iterations = 0;        ///< MuJoCo no-slip solver iterations (0: off)
+  double contact_timeconst = 0.02;  ///< [s] time constant of the feet contacts (MuJoCo solref; larger: softer sole)
+  double contact_dampratio = 1.0;   ///< [-] damping ratio of the feet contacts (MuJoCo solref)
 
   template <class V>
   void visit(V& v) {
@@ -59,6 +64,13 @@ struct SimParams {
     v.num("fall_tilt_deg", fall_tilt_deg, "deg", open(0.0, 180.0), "Base tilt that counts as a fall");
     v.flag("fall_on_body_contact", fall_on_body_contact, "Non-foot link touching the floor counts as a fall");
     v.flag("load_meshes", load_meshes, "Load the description's meshes (visual only) when found");
+    v.choice("contact_cone", contact_cone, {"elliptic", "pyramidal"}, "Friction cone of the contacts");
+    v.num("contact_impratio", contact_impratio, "-", closed(1.0, 1000.0),
+          "Frictional/normal impedance ratio of the contacts (higher: feet slip less)");
+    v.num("noslip_iterations", noslip_iterations, "-", closed(0, 100), "No-slip solver iterations (0: off)");
+    v.num("contact_timeconst", contact_timeconst, "s", closed(0.002, 0.5),
+          "Time constant of the feet contacts (larger: softer soles)");
+    v.num("contact_dampratio", contact_dampratio, "-", closed(0.1, 10.0), "Damping ratio of the feet contacts");
   }
 
   /// Number of physics steps per control tick (valid after check()).
