@@ -185,6 +185,11 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
   }
 
   std::vector<Footstep> steps;
+  // A command that leaves the unicycle where it is (a goal at the current pose, a zero speed) needs no step.
+  bool stays = true;
+  for (const auto& u : U)
+    stays = stays && std::hypot(u.x - U.front().x, u.y - U.front().y) < 1e-3 && std::abs(wrapAngle(u.theta - th0)) < 1e-3;
+  if (stays && at_final(0) && at_final(1)) return steps;
   int prev = 0;
   while (!(prev >= last && at_final(0) && at_final(1))) {
     if (steps.size() > 20000) throw PlanError("command: the walk needs more than 20000 footsteps");
