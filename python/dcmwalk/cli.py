@@ -158,7 +158,34 @@ BENCHES = {"planner": "time to plan a 20-step walk", "mpc": "DCM MPC solve time 
            "tick": "full controller tick per architecture"}
 
 
+def bench_tick(args):
+    """Full controller tick (estimation, plan sampling, layer 2, layer 3) per architecture, as timed by the C++
+    loop during a short closed-loop walk (the plant's own stepping is not included)."""
+    import tempfile
+    rows = []
+    for dcm, wb in ARCHS:
+        out = tempfile.mkdtemp(prefix=f"dcmwalk-tick-{dcm}-{wb}-")
+        s = json.loads(_core.walk_json([], [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "scenario.speed=0.15",
+                                            "scenario.distance=0.6", "scenario.log_joints=false"], out, None))
+        ct = s["cycle_time_us"]
+        rows.append((dcm, wb, ct, s))
+    print("| DCM controller | whole-body | ticks | total median [us] | total p99 [us] | estimation | plan previews | "
+          "DCM ctrl | ZMP-CoM | QP-IK | robot fell |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for dcm, wb, ct, s in rows:
+        med = lambda k: ct[k]["median"]  # noqa: E731
+        print(f"| {dcm} | {wb} | {int(round(s['duration_s'] / 0.01))} | {ct['total']['median']:.1f} | "
+              f"{ct['total']['p99']:.1f} | {med('estimation'):.1f} | {med('planner'):.1f} | "
+              f"{med('dcm_controller'):.1f} | {med('zmp_com'):.1f} | {med('wholebody'):.1f} | {s['fell']} |")
+    print(json.dumps({"bench": "tick", "results": [
+        {"dcm_controller": d, "wholebody": w, "median_us": c["total"]["median"], "p99_us": c["total"]["p99"]}
+        for d, w, c, _ in rows]}))
+    return 0
+
+
 def cmd_bench(args):
+    if args.name == "tick":
+        return bench_tick(args)
     exe = _bin(args.name)
     if exe is None:
         print(f"dcmwalk: error: benchmark executable dcmwalk-bench-{args.name} is not installed", file=sys.stderr)

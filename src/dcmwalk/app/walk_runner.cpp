@@ -137,11 +137,16 @@ std::string runPlan(const Config& c, const std::string& out_dir) {
   // Home stance with the base such that the mid-feet point is the world origin.
   model::update(m, d, model::Pose::identity(), m.homePosture());
   const model::Pose L = model::framePose(m, d, m.leftSoleFrame()), R = model::framePose(m, d, m.rightSoleFrame());
+  // Turn the stance so that the robot faces +x with the middle of the feet at the origin.
   planner::FootPose fl = flat(L), fr = flat(R);
   const Eigen::Vector3d mid = 0.5 * (fl.W_p + fr.W_p);
-  fl.W_p -= mid;
-  fr.W_p -= mid;
-  fl.W_p.z() = fr.W_p.z() = 0.0;
+  const double heading = std::atan2(std::sin(fl.yaw) + std::sin(fr.yaw), std::cos(fl.yaw) + std::cos(fr.yaw));
+  const Eigen::Matrix3d Rz = rotZ(-heading);
+  for (planner::FootPose* f : {&fl, &fr}) {
+    f->W_p = Rz * (f->W_p - mid);
+    f->W_p.z() = 0.0;
+    f->yaw = wrapAngle(f->yaw - heading);
+  }
   const auto t0 = Clock::now();
   const auto plan = planner::planWalk(c.planner, footGeometry(c.robot_config), fl, fr, cmd);
   const double t_plan = us(t0, Clock::now());

@@ -1,0 +1,54 @@
+"""Closed-loop runs as a user sees them: falls and interrupts keep the log, the figures and the summary."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+DCMWALK = [sys.executable, "-m", "dcmwalk.cli"]
+
+
+def test_a_fall_ends_the_run_with_status_1_and_keeps_log_figures_and_summary(tmp_path):
+    out = tmp_path / "fall"
+    # A 400 N shove on the standing robot's torso knocks it over (the plant's fall detection reports it).
+    p = subprocess.run(DCMWALK + ["walk", "--speed", "0.2", "--distance", "1", "--out", str(out),
+                                  "--set", "scenario.push_time=0.5", "--set", "scenario.push_force=[0,400,0]",
+                                  "--set", "scenario.push_duration=0.2", "--quiet"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 1, p.stderr
+    s = json.load(open(out / "summary.json"))
+    assert s["fell"] is True and s["fall_reason"] and 0.5 < s["fall_time_s"] < 3.0
+    assert (out / "log.csv").stat().st_size > 1000
+    for fig in ("dcm.png", "zmp.png", "com.png", "left_foot.png", "topview.png", "report.md"):
+        assert (out / fig).exists(), fig
+
+
+def test_ctrl_c_keeps_the_log_and_summary_and_exits_130(tmp_path):
+    out = tmp_path / "int"
+    proc = subprocess.Popen(DCMWALK + ["walk", "--speed", "0.1", "--distance", "3", "--out", str(out),
+                                       "--no-figures"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and not (out / "log.csv").exists():
+        time.sleep(0.1)
+    time.sleep(1.0)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    s = json.load(open(out / "summary.json"))
+    assert s["interrupted"] is True
+    with open(out / "log.csv") as f:
+        rows = f.read().strip().splitlines()
+    assert len(rows) > 10
+
+
+def test_standing_in_closed_loop_holds_the_dcm_within_a_centimetre(tmp_path):
+    # The full stack (estimation, layer 2, layer 3, plant) balancing the robot, velocity-controlled variant.
+    for dcm in ("mpc", "instantaneous"):
+        out = tmp_path / dcm
+        subprocess.run(DCMWALK + ["walk", "--dcm-controller", dcm, "--wholebody", "velocity", "--goal", "0", "0", "0",
+                                  "--out", str(out), "--no-figures", "--quiet",
+                                  "--set", "scenario.stand_before=3"], check=True, timeout=600)
+        s = json.load(open(out / "summary.json"))
+        assert s["fell"] is False and s["n_steps"] == 0
+        assert s["dcm_error_max_m"] < 0.01 and s["com_error_max_m"] < 0.01, s
