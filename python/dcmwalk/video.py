@@ -3,6 +3,23 @@ renderer (headless EGL, or OSMesa) and encodes them with the ffmpeg shipped by i
 import os
 
 
+def _grid(scene, cx, cy, half=3.0, step=0.5):
+    """Adds grid lines on the floor around (cx, cy) to the scene, so that progress is visible."""
+    import numpy as np
+    import mujoco
+    x0, y0 = np.floor((cx - half) / step) * step, np.floor((cy - half) / step) * step
+    for k in range(int(2 * half / step) + 1):
+        for a, b in (((x0 + k * step, y0, 0.001), (x0 + k * step, y0 + 2 * half, 0.001)),
+                     ((x0, y0 + k * step, 0.001), (x0 + 2 * half, y0 + k * step, 0.001))):
+            if scene.ngeom >= scene.maxgeom:
+                return
+            g = scene.geoms[scene.ngeom]
+            mujoco.mjv_initGeom(g, mujoco.mjtGeom.mjGEOM_LINE, np.zeros(3), np.zeros(3), np.zeros(9),
+                                np.array([0.3, 0.3, 0.35, 1.0], dtype=np.float32))
+            mujoco.mjv_connector(g, mujoco.mjtGeom.mjGEOM_LINE, 2.0, np.array(a), np.array(b))
+            scene.ngeom += 1
+
+
 def render_video(run_dir, fps=25, width=640, height=480, path=None):
     model_path = os.path.join(run_dir, "model.mjb")
     qpos_path = os.path.join(run_dir, "qpos.csv")
@@ -14,6 +31,12 @@ def render_video(run_dir, fps=25, width=640, height=480, path=None):
     import imageio.v2 as imageio
 
     model = mujoco.MjModel.from_binary_path(model_path)
+    # Looks only: a lit scene and a light floor with a 0.5 m grid drawn from the logged positions below.
+    model.vis.headlight.ambient[:] = [0.45, 0.45, 0.45]
+    model.vis.headlight.diffuse[:] = [0.6, 0.6, 0.6]
+    floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "dcm_floor")
+    if floor >= 0:
+        model.geom_rgba[floor] = [0.82, 0.84, 0.86, 1.0]
     data = mujoco.MjData(model)
     qpos = np.loadtxt(qpos_path, delimiter=",", skiprows=1, ndmin=2)
     if qpos.shape[0] == 0:
@@ -37,6 +60,7 @@ def render_video(run_dir, fps=25, width=640, height=480, path=None):
             mujoco.mj_forward(model, data)
             cam.lookat[:] = [data.qpos[0], data.qpos[1], 0.45]
             renderer.update_scene(data, camera=cam)
+            _grid(renderer.scene, data.qpos[0], data.qpos[1])
             writer.append_data(renderer.render())
     finally:
         writer.close()
