@@ -4,6 +4,9 @@ project(dcmwalk VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Pinocchio's CMake config brings OpenMP (-fopenmp); Eigen would then run GEMMs on OpenMP threads inside our
+# control loop. Keep Eigen single-threaded everywhere (OpenMP is still linked through pinocchio's target).
+add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -49,7 +52,11 @@ else()
   find_package(mujoco REQUIRED)  # Debian fallback: libmujoco-dev (needs libqhull-dev)
 endif()
 set(CMAKE_BUILD_RPATH "${MUJOCO_LIBDIR};${DCMWALK_SITE}/cmeel.prefix/lib")
-set(CMAKE_INSTALL_RPATH "${MUJOCO_LIBDIR};${DCMWALK_SITE}/cmeel.prefix/lib")
+# Installed into site-packages (the wheel): dcmwalk/_core*.so and dcmwalk/bin/dcmwalk-bench-*. Relative entries
+# first (they find mujoco/ and cmeel.prefix/lib of whatever site-packages they are installed in), then the
+# absolute ones of the environment we built against.
+set(CMAKE_INSTALL_RPATH "\$ORIGIN/../mujoco;\$ORIGIN/../cmeel.prefix/lib;${MUJOCO_LIBDIR};${DCMWALK_SITE}/cmeel.prefix/lib")
+set(DCMWALK_BIN_INSTALL_RPATH "\$ORIGIN/../../mujoco;\$ORIGIN/../../cmeel.prefix/lib;${MUJOCO_LIBDIR};${DCMWALK_SITE}/cmeel.prefix/lib")
 
 
 if(DCMWALK_BUILD_TESTS)
@@ -108,7 +115,8 @@ if(DCMWALK_BUILD_BENCH)
     get_filename_component(n "${b}" NAME_WE)
     add_executable(bench_${n} "${b}")
     target_link_libraries(bench_${n} PRIVATE dcmwalk_app)
-    set_target_properties(bench_${n} PROPERTIES OUTPUT_NAME "dcmwalk-bench-${n}")
+    set_target_properties(bench_${n} PROPERTIES OUTPUT_NAME "dcmwalk-bench-${n}"
+      INSTALL_RPATH "${DCMWALK_BIN_INSTALL_RPATH}")
     if(DCMWALK_BUILD_PYTHON)
       install(TARGETS bench_${n} RUNTIME DESTINATION dcmwalk/bin)
     endif()

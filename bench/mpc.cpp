@@ -1,7 +1,12 @@
 // Benchmark of the DCM MPC (paper eqs. 8-10), N = 200, T = 0.01 s, over a 10 s walk from the planner
 // (1000 ticks, polygon switching between single and double support): median and 99th percentile solve
 // time per backend, measured in one run. Slow generic backends run on a consecutive window of ticks.
-// Usage: dcmwalk-bench-mpc [max_ticks_dense] [export_file]  (export_file: the instances, for the OSQP script)
+// Usage: dcmwalk-bench-mpc [max_ticks_dense] [export_file] [backends]
+//   export_file: the instances, for the OSQP script ("" for none); backends: comma-separated subset of
+//   ours,proxqp_sparse,proxqp_dense,qpoases (default all; ours always runs first: it is the baseline).
+// Export format (text, whitespace separated): a header line "N T omega q_x q_y r_x r_y qN_x qN_y"; then one line
+// per tick: xi(2) r_prev(2) n, n x (a_x a_y b), (N+1) x xi_ref(2), r0_ours(2). r_prev is ours' r_0 of the
+// previous tick (the sequence ours solved), r0_ours ours' solution of that instance.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -18,6 +23,7 @@ using namespace dcmwalk::simplified;
 int main(int argc, char** argv) {
   const int dense_ticks = argc > 1 ? std::atoi(argv[1]) : 100;
   const std::string export_file = argc > 2 ? argv[2] : "";
+  const std::string only = argc > 3 ? "," + std::string(argv[3]) + "," : "";
   planner::FootPose l, r;
   l.W_p = {0, 0.08, 0};
   r.W_p = {0, -0.08, 0};
@@ -55,7 +61,9 @@ int main(int argc, char** argv) {
   };
   std::vector<Row> rows;
   const int w0 = 300;  // window start for the slow backends
+  std::vector<Eigen::Vector2d> ours_r_prev(ticks), ours_r0(ticks);  // for the export (not timed)
   for (const std::string be : {"ours", "proxqp_sparse", "proxqp_dense", "qpoases"}) {
+    if (be != "ours" && !only.empty() && only.find("," + be + ",") == std::string::npos) continue;
     DcmMpcParams p = base;
     p.backend = be;
     p.eps = 1e-6;
@@ -78,6 +86,7 @@ int main(int argc, char** argv) {
       row.fallbacks += st == DcmStatus::fallback;
       row.active += st == DcmStatus::clamped;
       r_prev = m.output().W_r_zmp;
+      if (be == "ours") ours_r_prev[k] = in.W_r_prev, ours_r0[k] = r_prev;
     }
     std::sort(us.begin(), us.end());
     row.n = static_cast<int>(us.size());
@@ -87,12 +96,15 @@ int main(int argc, char** argv) {
   }
   if (!export_file.empty()) {  // the first-step QP instances (ours' r_prev sequence), one per line
     std::ofstream f(export_file);
-    f << N << " " << base.T << " " << om << "\n";
-    for (const auto& in : inst) {
-      f << in.W_xi.transpose() << " " << in.W_r_prev.transpose() << " " << in.support[0].n;
+    f.precision(17);
+    f << N << " " << base.T << " " << om << " " << base.q.transpose() << " " << base.r.transpose() << " "
+      << base.q_final.transpose() << "\n";
+    for (int k = 0; k < ticks; ++k) {
+      const DcmMpcIn& in = inst[k];
+      f << in.W_xi.transpose() << " " << ours_r_prev[k].transpose() << " " << in.support[0].n;
       for (int i = 0; i < in.support[0].n; ++i) f << " " << in.support[0].A.row(i) << " " << in.support[0].b[i];
       for (int j = 0; j <= N; ++j) f << " " << in.W_xi_ref.col(j).transpose();
-      f << "\n";
+      f << " " << ours_r0[k].transpose() << "\n";
     }
   }
   std::printf("| backend | ticks | median [us] | p99 [us] | median / ours | constraint active | fallbacks |\n");
