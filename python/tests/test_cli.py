@@ -39,7 +39,7 @@ def test_config_dump_reads_back_as_a_valid_config(tmp_path):
 
 def test_out_of_range_field_is_refused_with_field_range_and_value():
     p = run("config", "--set", "planner.step_length_max=-0.1", check=2)
-    assert "planner.step_length_max: expected > 0 m, got -0.1" in p.stderr
+    assert "planner.step_length_max: expected in (0, 1) m, got -0.1" in p.stderr
 
 
 def test_unknown_field_and_unknown_robot_are_refused():
