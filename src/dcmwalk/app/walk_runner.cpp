@@ -288,6 +288,8 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
   const int c_symin = log.column("support_y_min"), c_symax = log.column("support_y_max");
   const auto c_base_true = xyz("base", "true"), c_base_est = xyz("base", "est");
   const auto c_lf_true = xyz("lfoot", "true"), c_rf_true = xyz("rfoot", "true");
+  const auto c_com_true = xyz("com", "true");
+  const auto c_cop_true = xy("zmp", "true");
   const int c_lf_roll = log.column("lfoot_roll_true_deg"), c_lf_pitch = log.column("lfoot_pitch_true_deg");
   const int c_rf_roll = log.column("rfoot_roll_true_deg"), c_rf_pitch = log.column("rfoot_pitch_true_deg");
   const int c_tilt_true = log.column("base_tilt_true_deg"), c_tilt_est = log.column("base_tilt_est_deg");
@@ -586,6 +588,12 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
       }
       const Eigen::Vector3d bt = plant.basePose().p;
       for (int a = 0; a < 3; ++a) log.set(c_base_true[a], bt[a]);
+      {  // ground truth: MuJoCo CoM and the CoP of the floor contact forces
+        const Eigen::Vector3d ct = plant.comPosition(), pt = plant.contactCoP();
+        const bool cop_ok = plant.contactNormalForce() > 1.0;
+        for (int a = 0; a < 3; ++a) log.set(c_com_true[a], ct[a]);
+        for (int a = 0; a < 2; ++a) log.set(c_cop_true[a], cop_ok ? pt[a] : NAN);
+      }
       {
         const Eigen::Vector3d lt = plant.leftSolePose().p, rt = plant.rightSolePose().p;
         for (int a = 0; a < 3; ++a) {

@@ -84,6 +84,8 @@ struct Plant::Impl {
   bool have_mode = false;
   JointCommand::Mode last_mode = JointCommand::Mode::Position;
   Eigen::VectorXd integ;
+  Eigen::VectorXd s_ref_from;  // position reference at the start of the tick (interpolation)
+  double ramp = 1.0;           // fraction of the tick reached at the current physics step
   bool step1_fresh = false;
   double z0 = 0.0;
   bool fallen = false;
@@ -101,6 +103,8 @@ struct Plant::Impl {
   Vector6d true_l = Vector6d::Zero(), true_r = Vector6d::Zero();
   Eigen::Vector3d cop = Eigen::Vector3d::Zero();
   double cop_fz = 0.0;
+  Eigen::Vector3d cop_mean = Eigen::Vector3d::Zero();  // tick average of the contact CoP (diagnostics)
+  Vector6d mean_l = Vector6d::Zero(), mean_r = Vector6d::Zero();  // tick averages of the true wrenches
   Eigen::Vector3d acc_raw = Eigen::Vector3d::Zero();
 
   std::normal_distribution<double> normal{0.0, 1.0};
@@ -459,10 +463,15 @@ void Plant::Impl::resetEpisode() {
   last_mode = active.mode;
   applyServoDamping(active.mode);
   integ = Eigen::VectorXd::Zero(n);
+  s_ref_from = home;
+  ramp = 1.0;
   sens = SensorReadings{};
   sens.s.resize(n);
   sens.s_dot.resize(n);
   sampleForces();
+  mean_l = true_l;
+  mean_r = true_r;
+  cop_mean = cop;
   sampleState();
 }
 
@@ -486,7 +495,10 @@ void Plant::Impl::physicsStep() {
     const double q = d->qpos[qadr[i]], qd = d->qvel[dadr[i]];
     double tau, damp;
     if (pos_mode) {
-      const double e = active.s_des[i] - q;
+      const double s_ref = prm.position_interpolation && s_ref_from.size() == n
+                               ? s_ref_from[i] + ramp * (active.s_des[i] - s_ref_from[i])
+                               : active.s_des[i];
+      const double e = s_ref - q;
       integ[i] += e * dt;
       if (ki[i] > 0) integ[i] = std::clamp(integ[i], -tau_max[i] / ki[i], tau_max[i] / ki[i]);
       tau = kp[i] * e + ki[i] * integ[i] + kd[i] * active.s_dot_des[i];
@@ -576,8 +588,10 @@ void Plant::Impl::sampleState() {
   }
   for (int k = 0; k < 6; ++k) {
     const double sig = k < 3 ? real.ft_force_sigma : real.ft_torque_sigma;
-    sens.L_f_left[k] = true_l[k] + ft_bias_l[k] + gauss(sig);
-    sens.R_f_right[k] = true_r[k] + ft_bias_r[k] + gauss(sig);
+    const double wl = prm.ft_tick_average ? mean_l[k] : true_l[k];
+    const double wr = prm.ft_tick_average ? mean_r[k] : true_r[k];
+    sens.L_f_left[k] = wl + ft_bias_l[k] + gauss(sig);
+    sens.R_f_right[k] = wr + ft_bias_r[k] + gauss(sig);
   }
   // Contacts with hysteresis on the measured normal force.
   auto hyst = [&](bool was, double fz) {
@@ -657,6 +671,9 @@ bool Plant::step(const JointCommand& cmd) {
   if (cmd.s_dot_des.size() != I.n)
     throw ConfigError(expectedGot("command.s_dot_des", std::to_string(I.n) + " values", cmd.s_dot_des.size()));
   const bool finite = cmd.s_des.allFinite() && cmd.s_dot_des.allFinite();
+  // The reference ramp starts from where the last one ended (the held command's s_des; in velocity mode the
+  // measured position it carried).
+  I.s_ref_from = I.active.s_des;
   if (finite) {
     if (I.real.delay_ticks > 0) {
       I.active = I.pending;
@@ -673,7 +690,26 @@ bool Plant::step(const JointCommand& cmd) {
     I.applyServoDamping(I.active.mode);
   }
   const int substeps = I.prm.substeps();
-  for (int k = 0; k < substeps && !I.fallen; ++k) I.physicsStep();
+  Vector6d sum_l = Vector6d::Zero(), sum_r = Vector6d::Zero();
+  Eigen::Vector3d cop_num = Eigen::Vector3d::Zero();
+  double fz_num = 0.0;
+  int ns = 0;
+  if (I.active.mode != JointCommand::Mode::Position) I.s_ref_from = I.active.s_des;
+  for (int k = 0; k < substeps && !I.fallen; ++k) {
+    I.ramp = static_cast<double>(k + 1) / substeps;
+    I.physicsStep();
+    I.sampleForces();
+    sum_l += I.true_l;
+    sum_r += I.true_r;
+    cop_num += I.cop_fz * I.cop;
+    fz_num += I.cop_fz;
+    ++ns;
+  }
+  if (ns > 0) {
+    I.mean_l = sum_l / ns;
+    I.mean_r = sum_r / ns;
+    if (fz_num > 1e-6) I.cop_mean = cop_num / fz_num;
+  }
   I.sampleForces();
   mj_step1(I.m, I.d);
   I.step1_fresh = true;
@@ -750,7 +786,7 @@ Pose Plant::framePose(const std::string& frame) const {
   P.R = mat3(I.d->xmat + 9 * b);
   return P;
 }
-Eigen::Vector3d Plant::contactCoP() const { return impl_->cop; }
+Eigen::Vector3d Plant::contactCoP() const { return impl_->prm.ft_tick_average ? impl_->cop_mean : impl_->cop; }
 double Plant::contactNormalForce() const { return impl_->cop_fz; }
 void Plant::setConfiguration(const Pose& W_H_B, const Eigen::Ref<const Eigen::VectorXd>& s) {
   Impl& I = *impl_;

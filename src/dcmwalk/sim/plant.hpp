@@ -107,7 +107,8 @@ class Plant {
   Pose rightSolePose() const;                  ///< W_H_R
   Pose framePose(const std::string& frame) const;  ///< a kept frame: sole, torso, imu or base frame names
   /// Centre of pressure of MuJoCo's contact forces with the floor at the last sample (world) and the total
-  /// normal force [N]; computed directly from the contact points (independent of the F/T path).
+  /// normal force [N]; computed directly from the contact points (independent of the F/T path). With
+  /// sim.ft_tick_average the CoP is averaged over the tick (force-weighted), as the F/T wrenches are.
   Eigen::Vector3d contactCoP() const;
   double contactNormalForce() const;
   /// Sets a configuration (zero velocity) and updates kinematics only: for comparisons with the model layer.

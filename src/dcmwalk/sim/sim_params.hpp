@@ -45,6 +45,16 @@ struct SimParams {
   int noslip_iterations = 0;        ///< MuJoCo no-slip solver iterations (0: off)
   double contact_timeconst = 0.02;  ///< [s] time constant of the feet contacts (MuJoCo solref; larger: softer sole)
   double contact_dampratio = 1.0;   ///< [-] damping ratio of the feet contacts (MuJoCo solref)
+  /// F/T wrenches (and the ZMP from them) averaged over the physics steps of the control tick (an anti-alias
+  /// box filter of the sensor boards) instead of the last physics step. Measured: the command changes once
+  /// per tick, each change excites a transient of the servos and the contacts that is sampled at the same
+  /// phase every tick, so the last-step ZMP is biased: open loop, initial double support, the planned ZMP
+  /// goes to -0.01 m, the tick average follows it (-0.008..-0.011) but the last sample reads +0.02..+0.05 m
+  /// (run /tmp/a4, t 1.1-1.3 s). The ZMP-CoM controller feeds this ZMP back (eq. 11).
+  bool ft_tick_average = true;
+  /// Position servo reference ramped linearly over the tick from the previous s_des to the new one (the
+  /// reference interpolation of the joint boards) instead of a step every control tick.
+  bool position_interpolation = true;
 
   template <class V>
   void visit(V& v) {
@@ -71,6 +81,9 @@ struct SimParams {
     v.num("contact_timeconst", contact_timeconst, "s", closed(0.002, 0.5),
           "Time constant of the feet contacts (larger: softer soles)");
     v.num("contact_dampratio", contact_dampratio, "-", closed(0.1, 10.0), "Damping ratio of the feet contacts");
+    v.flag("ft_tick_average", ft_tick_average, "F/T wrenches averaged over the control tick (else last physics step)");
+    v.flag("position_interpolation", position_interpolation,
+           "Position reference ramped over the tick from the previous one (else held)");
   }
 
   /// Number of physics steps per control tick (valid after check()).
