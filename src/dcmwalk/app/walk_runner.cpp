@@ -224,7 +224,15 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
   const double t0_plant = plant.time();
   const model::Pose L0 = plant.leftSolePose(), R0 = plant.rightSolePose();
   const planner::FootGeometry geom = footGeometry(c.robot_config);
-  const planner::WalkingPlan plan = planner::planWalk(c.planner, geom, flat(L0), flat(R0), cmd);
+  planner::WalkCommand wcmd = cmd;
+  if (wcmd.mode == planner::WalkCommand::Mode::Goal) {  // the goal is given in the frame of the start stance
+    const planner::FootPose fl0 = flat(L0), fr0 = flat(R0);
+    const Eigen::Vector3d mid = 0.5 * (fl0.W_p + fr0.W_p);
+    const double h = std::atan2(std::sin(fl0.yaw) + std::sin(fr0.yaw), std::cos(fl0.yaw) + std::cos(fr0.yaw));
+    const Eigen::Vector3d g = rotZ(h) * Eigen::Vector3d(cmd.goal_x, cmd.goal_y, 0.0);
+    wcmd = planner::WalkCommand::goal(mid.x() + g.x(), mid.y() + g.y(), wrapAngle(cmd.goal_yaw + h));
+  }
+  const planner::WalkingPlan plan = planner::planWalk(c.planner, geom, flat(L0), flat(R0), wcmd);
   if (std::getenv("DCMWALK_DEBUG")) {
     planner::PlanSample s0;
     plan.sample(0.0, s0);

@@ -39,6 +39,7 @@ TEST(EstimatorOnPlant, StandingEstimateMatchesSimulatorGroundTruth) {
     EXPECT_LT((o.W_p_com - plant.comPosition()).norm(), tol_p) << "tick " << k;
     EXPECT_LT((o.W_v_com.head<2>()).norm(), 0.05) << "tick " << k;
     ASSERT_TRUE(o.zmp_valid);
+    if (k < 5) continue;  // the first ticks after the reset: the F/T sample lags the contact forces by 1 ms
     EXPECT_LT((o.W_zmp - sr.W_p_zmp.head<2>()).norm(), 2e-3) << "tick " << k;
     EXPECT_LT((o.W_zmp - plant.contactCoP().head<2>()).norm(), 3e-3) << "tick " << k;
     if (k == 99) {
