@@ -345,6 +345,7 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
   Eigen::Matrix3d F_R_T = Eigen::Matrix3d::Identity();
   model::RobotData md(m);
   const bool open_loop = std::getenv("DCMWALK_OPEN_LOOP") != nullptr;
+  const bool odometry_anchor = std::getenv("DCMWALK_ODOMETRY_ANCHOR") != nullptr;
   const int torso_frame =
       wbp.torso_frame.empty() ? m.torsoFrame() : m.frameIndex(wbp.torso_frame, "wholebody.torso_frame");
 
@@ -453,8 +454,20 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
       sin.R_wrench = sr.R_f_right;
       const double tp = std::max(0.0, t - t_start);
       plan.sample(tp, ps);
-      if (ps.phase == planner::Phase::LeftStance) est.setAnchor(estimation::Anchor::left);
-      if (ps.phase == planner::Phase::RightStance) est.setAnchor(estimation::Anchor::right);
+      // The new stance foot becomes the anchor at its planned footstep pose, not at its odometry estimate.
+      // Measured (10 m, 0.2 m/s): with the odometry anchor both feet drift ~1 mm inward per step in the
+      // estimate (and in truth: left sole y 0.080 -> 0.059 m after 25 steps) while the position-mode IK keeps
+      // them on the plan in its own integrated world; layers 2-3 then disagree by the accumulated drift and
+      // the robot falls sideways after 20-30 steps. Anchoring on the plan keeps the estimate, the DCM/ZMP
+      // references and the IK in one frame (the jump at each switch is one step's landing error, mm).
+      // DCMWALK_ODOMETRY_ANCHOR=1 restores the odometry anchor (diagnostics).
+      if (odometry_anchor) {
+        if (ps.phase == planner::Phase::LeftStance) est.setAnchor(estimation::Anchor::left);
+        if (ps.phase == planner::Phase::RightStance) est.setAnchor(estimation::Anchor::right);
+      } else {
+        if (ps.phase == planner::Phase::LeftStance) est.setAnchor(estimation::Anchor::left, poseOf(ps.feet[0]));
+        if (ps.phase == planner::Phase::RightStance) est.setAnchor(estimation::Anchor::right, poseOf(ps.feet[1]));
+      }
       est.setInput(sin);
       est.advance();
       const auto& es = est.output();

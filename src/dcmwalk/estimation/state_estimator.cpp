@@ -42,6 +42,15 @@ void StateEstimator::setAnchor(Anchor a) {
   W_H_anchor_ = P;
 }
 
+void StateEstimator::setAnchor(Anchor a, const Pose& W_H_anchor) {
+  if (a == out_.anchor) return;
+  Pose P = W_H_anchor;
+  P.p.z() = 0.0;
+  P.R = rotZ(yawOf(P.R));
+  out_.anchor = a;
+  W_H_anchor_ = P;
+}
+
 void StateEstimator::advance() {
   DCMWALK_DEBUG_ASSERT(in_ && m_);
   const auto& in = *in_;

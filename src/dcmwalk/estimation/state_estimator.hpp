@@ -64,6 +64,9 @@ class StateEstimator {
   void reset(Anchor anchor, const model::Pose& W_H_anchor);
   /// Makes `a` the anchor (no-op if it already is); its pose comes from the current estimate, on the ground.
   void setAnchor(Anchor a);
+  /// Makes `a` the anchor (no-op if it already is) at a given world pose (e.g. the planned footstep), put flat
+  /// on the ground: the estimate then lives in the frame of the plan instead of accumulating odometry drift.
+  void setAnchor(Anchor a, const model::Pose& W_H_anchor);
   void setInput(const SensorInput& in) { in_ = &in; }
   /// Runs one estimate. No heap allocation.
   void advance();
