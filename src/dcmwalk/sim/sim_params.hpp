@@ -28,9 +28,13 @@ struct SimParams {
   double control_dt = 0.01;   ///< [s] controller period, integer multiple of physics_dt
   std::string profile = "ideal";
   double floor_friction = 1.0;  ///< [-] sliding friction coefficient of the floor (nominal value)
-  double position_kp = 1000.0;  ///< [N m/rad]
-  double position_ki = 200.0;   ///< [N m/(rad s)]
-  double position_kd = 10.0;    ///< [N m s/rad]
+  // Stiff position servo (a geared, position-controlled joint). Measured at 0.2 m/s: with kp 1000 / kd 10
+  // the stance hip roll sags ~1 deg, the swing foot lands 1.3 cm short/inward and 0.1 s early and every
+  // architecture falls after 3-4 steps; with kp 20000 / kd 200 (and the reflected rotor inertia of the robot
+  // config's joint_armature) the feet track to ~1 mm and the walk lasts 6-10 m.
+  double position_kp = 20000.0;  ///< [N m/rad]
+  double position_ki = 200.0;    ///< [N m/(rad s)]
+  double position_kd = 200.0;    ///< [N m s/rad]
   double velocity_kp = 50.0;   ///< [N m s/rad]
   double velocity_ki = 200.0;   ///< [N m/rad]
   double foot_box_height = 0.02;   ///< [m] thickness of the foot collision box (bottom face at the sole frame)
@@ -43,7 +47,9 @@ struct SimParams {
   std::string contact_cone = "elliptic";  ///< friction cone of MuJoCo's contacts: elliptic | pyramidal
   double contact_impratio = 10.0;   ///< [-] ratio of frictional to normal constraint impedance (> 1: less slip)
   int noslip_iterations = 0;        ///< MuJoCo no-slip solver iterations (0: off)
-  double contact_timeconst = 0.02;  ///< [s] time constant of the feet contacts (MuJoCo solref; larger: softer sole)
+  // 0.005 s (stiffer soles): measured, with 0.02 s the stance foot rocks on the soft contact (+-0.5 deg)
+  // and softer values (0.05, 0.1) fell earlier; 0.005 walked 10 m where 0.02 fell at 8 s.
+  double contact_timeconst = 0.005;  ///< [s] time constant of the feet contacts (MuJoCo solref; larger: softer sole)
   double contact_dampratio = 1.0;   ///< [-] damping ratio of the feet contacts (MuJoCo solref)
   /// F/T wrenches (and the ZMP from them) averaged over the physics steps of the control tick (an anti-alias
   /// box filter of the sensor boards) instead of the last physics step. Measured: the command changes once

@@ -27,4 +27,9 @@ home_posture_deg: [0, 0, 0,
                    -30, 30, 0, 45,
                    18.165, 1.319, -0.433, -41.254, -23.093, -1.389,
                    18.192, 1.319, -0.433, -41.281, -23.094, -1.389]
-joint_velocity_limit_deg: 100
+# IK joint speed limit: 290 deg/s (the URDF's lower leg limit, 5.1 rad/s). Measured: with 100 deg/s the swing
+# knee and hip pitch saturate at 0.2 m/s, the QP then jerks the stance leg and the torso (+-15 rad/s^2 steps
+# in the desired accelerations) and the stance CoP jumps to the foot edges.
+joint_velocity_limit_deg: 290
+# Reflected rotor inertia of the geared joints [kg m^2]; needed for the stiff position servo (sim defaults).
+joint_armature: 0.05
