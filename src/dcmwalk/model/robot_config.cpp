@@ -29,6 +29,7 @@ void RobotConfig::check() const {
   sized(velocity_kp, "velocity_kp", true);
   sized(velocity_ki, "velocity_ki", true);
   sized(torque_limits, "torque_limits", true);
+  sized(posture_weights, "posture_weights", true);
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
       if (controlled_joints[i] == controlled_joints[j])

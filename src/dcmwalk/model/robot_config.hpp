@@ -33,6 +33,9 @@ struct RobotConfig {
   std::vector<std::string> controlled_joints;
   /// Home posture, one value per controlled joint [deg]. Joints of the description not listed are held at 0.
   std::vector<double> home_posture_deg;
+  /// Per-joint factors on the IK's postural weight (empty: all 1): how much moving a joint away from the home
+  /// posture costs relative to the others (e.g. torso and arms stiffer than the legs).
+  std::vector<double> posture_weights;
   /// Joint velocity limit used by the whole-body QP [deg/s] (the paper's simulations: 100).
   double joint_velocity_limit_deg = 100.0;
   /// Low-level servo gains, one value per controlled joint (empty: use the scalar default for all).
@@ -62,6 +65,7 @@ struct RobotConfig {
     v.num("foot_offset_y", foot_offset_y, "m", anyValue(), "Foot rectangle centre along y (mirrored for right)");
     v.list("controlled_joints", controlled_joints, "Joints the controller drives, in order");
     v.nums("home_posture_deg", home_posture_deg, "deg", anyValue(), "Home posture per controlled joint");
+    v.nums("posture_weights", posture_weights, "-", ge(0.0), "IK postural weight factor per joint (empty: 1)");
     v.num("joint_velocity_limit_deg", joint_velocity_limit_deg, "deg/s", gt(0.0), "Joint speed limit of the IK");
     v.nums("position_kp", position_kp, "N m/rad", ge(0.0), "Position servo P gain per joint");
     v.nums("position_ki", position_ki, "N m/(rad s)", ge(0.0), "Position servo I gain per joint");

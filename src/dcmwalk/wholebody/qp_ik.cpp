@@ -64,7 +64,11 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
   lambda_.setConstant(n_, params.posture_weight);
   for (int i = 0; i < n_; ++i) {
     s_d_[i] = params.posture_deg.empty() ? model.homePosture()[i] : params.posture_deg[i] * M_PI / 180.0;
-    if (!params.posture_weights.empty()) lambda_[i] *= params.posture_weights[i];
+    if (!params.posture_weights.empty()) {
+      lambda_[i] *= params.posture_weights[i];
+    } else if (!model.config().posture_weights.empty()) {
+      lambda_[i] *= model.config().posture_weights[i];
+    }
   }
   s_eval_.setZero(n_);
   lo_.setZero(n_);

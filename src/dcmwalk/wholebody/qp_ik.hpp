@@ -44,11 +44,14 @@ struct WholeBodyParams {
   double foot_ko = 30.0;          ///< K_o of the feet orientation [1/s]
   double com_kp = 30.0;           ///< K_C [1/s]
   double com_ki = 0.0;            ///< K_Ci [1/s^2]
-  double torso_ko = 5.0;          ///< K_T of the torso orientation [1/s]
-  double torso_weight = 10.0;     ///< W_T = torso_weight I_3 [s^2/rad^2] (cost weight)
+  double torso_ko = 10.0;         ///< K_T of the torso orientation [1/s]
+  // Torso weight and gain: measured on iCub at 0.2 m/s, the orientation task with weight 10 and gain 5 let the
+  // IK roll/pitch the pelvis by +-7 deg each step (hip hiking is cheaper in joint-velocity norm), which made every
+  // architecture fall within 4 steps; weight 100, gain 10 (with the pelvis as torso frame) keep it within 1-2 deg.
+  double torso_weight = 100.0;    ///< W_T = torso_weight I_3 [s^2/rad^2] (cost weight)
   double posture_gain = 5.0;      ///< K_s = posture_gain I_n [1/s]
   double posture_weight = 1.0;    ///< Lambda = posture_weight I_n (times posture_weights[i] if given)
-  std::vector<double> posture_weights;  ///< per-joint factor on Lambda (empty: all 1)
+  std::vector<double> posture_weights;  ///< per-joint factor on Lambda (empty: the robot config's, else all 1)
   std::vector<double> posture_deg;      ///< s_d per joint [deg] (empty: the robot's home posture)
   std::string torso_frame;              ///< torso task frame ("" = the robot config's torso_frame)
   double base_regularization = 1e-6;    ///< weight on |nu_base|^2 keeping H positive definite
@@ -70,7 +73,7 @@ struct WholeBodyParams {
     v.num("torso_weight", torso_weight, "s^2/rad^2", ge(0.0), "Torso task weight");
     v.num("posture_gain", posture_gain, "1/s", ge(0.0), "Postural gain K_s");
     v.num("posture_weight", posture_weight, "s^2/rad^2", gt(0.0), "Postural task weight Lambda");
-    v.nums("posture_weights", posture_weights, "-", ge(0.0), "Per-joint factors on Lambda (empty: 1)");
+    v.nums("posture_weights", posture_weights, "-", ge(0.0), "Per-joint factors on Lambda (empty: robot.posture_weights, else 1)");
     v.nums("posture_deg", posture_deg, "deg", anyValue(), "Postural reference s_d (empty: robot home posture)");
     v.text("torso_frame", torso_frame, "Torso task frame (empty: robot.torso_frame)");
     v.num("base_regularization", base_regularization, "-", gt(0.0), "Regularisation of the base velocity");

@@ -6,7 +6,11 @@ mesh_dir: share://iCub/meshes/simmechanics
 base_frame: root_link
 left_sole_frame: l_sole
 right_sole_frame: r_sole
-torso_frame: chest
+# The orientation task of the whole-body QP regulates the pelvis (root_link). Measured at 0.2 m/s: with the chest
+# frame the IK rolled/pitched the pelvis by +-7 deg every step (hip hiking, with the torso joints compensating), and
+# every architecture fell within 4 steps; with the pelvis (and the posture weights below) it stays within 1-2 deg
+# and both position-controlled architectures walk 10 m.
+torso_frame: root_link
 imu_frame: root_link
 # Collision box of the URDF's feet: 0.16 m x 0.072 m, centre 26.5 mm ahead of the sole frame.
 foot_length: 0.16
@@ -27,6 +31,12 @@ home_posture_deg: [0, 0, 0,
                    -30, 30, 0, 45,
                    18.165, 1.319, -0.433, -41.254, -23.093, -1.389,
                    18.192, 1.319, -0.433, -41.281, -23.094, -1.389]
+# Postural weight factors: torso and arms cost more to move than the legs, so the legs do the walking.
+posture_weights: [10, 10, 10,
+                  5, 5, 5, 5,
+                  5, 5, 5, 5,
+                  1, 1, 1, 1, 1, 1,
+                  1, 1, 1, 1, 1, 1]
 # IK joint speed limit: 290 deg/s (the URDF's lower leg limit, 5.1 rad/s). Measured: with 100 deg/s the swing
 # knee and hip pitch saturate at 0.2 m/s, the QP then jerks the stance leg and the torso (+-15 rad/s^2 steps
 # in the desired accelerations) and the stance CoP jumps to the foot edges.

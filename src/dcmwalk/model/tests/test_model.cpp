@@ -235,6 +235,6 @@ TEST(RobotModel, JointLimitsAndHomePostureComeFromDescriptionAndConfig) {
   ASSERT_EQ(m.jointNames()[knee], "l_knee");
   EXPECT_NEAR(m.jointPositionMin()[knee], -2.1642082724729685, 1e-12);
   EXPECT_NEAR(m.jointPositionMax()[knee], 0.06981317007977318, 1e-12);
-  EXPECT_NEAR(m.jointVelocityLimit()[0], 100.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(m.jointVelocityLimit()[0], m.config().joint_velocity_limit_deg * M_PI / 180.0, 1e-12);
   EXPECT_NEAR(m.homePosture()[knee], m.config().home_posture_deg[knee] * M_PI / 180.0, 1e-12);
 }
