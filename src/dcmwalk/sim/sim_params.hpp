@@ -35,8 +35,11 @@ struct SimParams {
   double position_kp = 20000.0;  ///< [N m/rad]
   double position_ki = 200.0;    ///< [N m/(rad s)]
   double position_kd = 200.0;    ///< [N m s/rad]
-  double velocity_kp = 50.0;   ///< [N m s/rad]
-  double velocity_ki = 200.0;   ///< [N m/rad]
+  // Velocity servo: its integral gain is the stiffness against the integrated velocity command. Measured at
+  // 0.2 m/s: with (50, 200) the stance hip sagged and both velocity-controlled architectures fell within 0.6 m;
+  // with (100, 5000) both walk 10 m (DCM error max 2.6 / 2.1 cm, CoM error max 1.0 / 0.7 cm).
+  double velocity_kp = 100.0;   ///< [N m s/rad]
+  double velocity_ki = 5000.0;  ///< [N m/rad]
   double foot_box_height = 0.02;   ///< [m] thickness of the foot collision box (bottom face at the sole frame)
   double contact_on_force = 15.0;  ///< [N] normal force above which a foot becomes in contact
   double contact_off_force = 5.0;  ///< [N] normal force below which a foot leaves contact
