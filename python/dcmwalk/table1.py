@@ -67,9 +67,14 @@ def _search(arch, args, out, log):
     return lo, best
 
 
+FAST_GAIT = os.path.join(os.path.dirname(__file__), "data", "presets", "fast_gait.yaml")
+
+
 def run(args):
     from .cli import ARCHS
     out = args.out
+    if not args.config:  # planner limits that admit the whole speed range of the search (up to 0.6 m/s)
+        args.config = [FAST_GAIT]
     os.makedirs(out, exist_ok=True)
     archs = [a for a in ARCHS if not args.arch or f"{a[0]}+{a[1]}" in args.arch]
     t0 = time.time()
@@ -108,8 +113,9 @@ def run(args):
         w.writeheader()
         w.writerows(rows)
     lines = [
-        "# Table I: maximum straight walking speed (10 m, nominal realism)", "",
-        f"Bisection over the commanded speed in [{args.v_min}, {args.v_max}] m/s, resolution {args.tol} m/s; "
+        f"# Table I: maximum straight walking speed ({args.distance:g} m, nominal realism)", "",
+        f"Bisection over the commanded speed in [{args.v_min}, {args.v_max}] m/s, resolution {args.tol} m/s, "
+        f"config {', '.join(os.path.basename(c) for c in args.config)}, seed {args.seed}; "
         f"tracking errors and cycle times at the highest speed walked. Paper: Romualdi et al., Humanoids 2018, "
         "Table I (real iCub).", "",
         "| DCM controller | whole-body | max speed [m/s] | paper [m/s] | DCM err RMS / max [cm] | CoM err RMS [cm] | "
