@@ -52,3 +52,43 @@ def test_standing_in_closed_loop_holds_the_dcm_within_a_centimetre(tmp_path):
         s = json.load(open(out / "summary.json"))
         assert s["fell"] is False and s["n_steps"] == 0
         assert s["dcm_error_max_m"] < 0.01 and s["com_error_max_m"] < 0.01, s
+
+
+import pytest  # noqa: E402
+
+ARCHS = [("mpc", "velocity"), ("mpc", "position"), ("instantaneous", "velocity"), ("instantaneous", "position")]
+
+
+def _walk(tmp_path, name, *args):
+    out = tmp_path / name
+    p = subprocess.run(DCMWALK + ["walk", "--out", str(out), "--no-figures", "--quiet"] + list(args),
+                       capture_output=True, text=True, timeout=900)
+    s = json.load(open(out / "summary.json"))
+    return p.returncode, s
+
+
+@pytest.mark.parametrize("dcm,wb", ARCHS)
+def test_six_steps_at_0_2_mps_under_nominal_realism_within_the_papers_error_bounds(tmp_path, dcm, wb):
+    # The paper's bounds (Sec. IV-A): DCM error below 5 cm and CoM error below 2 cm, at every tick.
+    rc, s = _walk(tmp_path, f"{dcm}-{wb}", "--dcm-controller", dcm, "--wholebody", wb, "--speed", "0.2",
+                  "--distance", "0.65", "--realism", "nominal", "--seed", "0")
+    assert rc == 0 and s["fell"] is False, s.get("fall_reason")
+    assert s["n_steps"] >= 6
+    assert s["dcm_error_max_m"] < 0.05 and s["com_error_max_m"] < 0.02, s
+    assert s["distance_m"] > 0.55
+
+
+@pytest.mark.parametrize("dcm,wb", ARCHS)
+def test_arc_of_radius_1_5_m_through_90_degrees_ends_at_rest(tmp_path, dcm, wb):
+    # 0.2 m/s with a yaw rate of 0.2 / 1.5 rad/s for a quarter circle.
+    yaw_rate_deg = 0.2 / 1.5 * 180 / 3.141592653589793
+    rc, s = _walk(tmp_path, f"arc-{dcm}-{wb}", "--dcm-controller", dcm, "--wholebody", wb, "--speed", "0.2",
+                  "--yaw-rate", f"{yaw_rate_deg:.4f}", "--distance", f"{1.5 * 3.141592653589793 / 2:.4f}")
+    assert rc == 0 and s["fell"] is False, s.get("fall_reason")
+    assert s["dcm_error_max_m"] < 0.05 and s["com_error_max_m"] < 0.02, s
+    with open(tmp_path / f"arc-{dcm}-{wb}" / "log.csv") as f:
+        header = f.readline().strip().split(",")
+        last = f.readlines()[-1].strip().split(",")
+    row = dict(zip(header, map(float, last)))
+    # At rest at the end: the measured DCM on the planned one within 1 cm.
+    assert abs(row["dcm_x_meas"] - row["dcm_x_des"]) < 0.01 and abs(row["dcm_y_meas"] - row["dcm_y_des"]) < 0.01
