@@ -34,6 +34,7 @@ struct ScenarioParams {
   Eigen::Vector3d push_force{0.0, 40.0, 0.0};  ///< push force, world frame [N]
   double push_duration = 0.2;     ///< [s]
   std::string push_body = "chest";  ///< link the push is applied to
+  bool feedforward_only = false;  ///< ablation: layer 2 bypassed, the IK tracks the planned CoM (no DCM feedback)
 
   template <class V>
   void visit(V& v) {
@@ -53,6 +54,8 @@ struct ScenarioParams {
     v.vec("push_force", push_force, "N", anyValue(), "Push force in the world frame");
     v.num("push_duration", push_duration, "s", ge(0.0), "Push duration");
     v.text("push_body", push_body, "Link the push is applied to");
+    v.flag("feedforward_only", feedforward_only,
+           "Ablation: bypass layer 2 (the IK tracks the planned CoM, no DCM/ZMP feedback)");
   }
 };
 

@@ -233,13 +233,6 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
     wcmd = planner::WalkCommand::goal(mid.x() + g.x(), mid.y() + g.y(), wrapAngle(cmd.goal_yaw + h));
   }
   const planner::WalkingPlan plan = planner::planWalk(c.planner, geom, flat(L0), flat(R0), wcmd);
-  if (std::getenv("DCMWALK_DEBUG")) {
-    planner::PlanSample s0;
-    plan.sample(0.0, s0);
-    std::fprintf(stderr, "L0 %g %g %g yaw %g R0 %g %g %g yaw %g  xi0 %g %g steps %zu dur %g\n", L0.p.x(), L0.p.y(),
-                 L0.p.z(), yawOf(L0.R), R0.p.x(), R0.p.y(), R0.p.z(), yawOf(R0.R), s0.W_xi.x(), s0.W_xi.y(),
-                 plan.footsteps().size(), plan.duration());
-  }
 
   estimation::StateEstimator est;
   est.initialize(c.estimation, m, omega, dt);
@@ -344,8 +337,8 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
   // with the planned feet heading (the torso frame of a description need not be aligned with the world).
   Eigen::Matrix3d F_R_T = Eigen::Matrix3d::Identity();
   model::RobotData md(m);
-  const bool open_loop = std::getenv("DCMWALK_OPEN_LOOP") != nullptr;
-  const bool odometry_anchor = std::getenv("DCMWALK_ODOMETRY_ANCHOR") != nullptr;
+  const bool open_loop = c.scenario.feedforward_only;
+  const bool odometry_anchor = c.estimation.anchor == "odometry";
   const int torso_frame =
       wbp.torso_frame.empty() ? m.torsoFrame() : m.frameIndex(wbp.torso_frame, "wholebody.torso_frame");
 
@@ -460,7 +453,7 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
       // them on the plan in its own integrated world; layers 2-3 then disagree by the accumulated drift and
       // the robot falls sideways after 20-30 steps. Anchoring on the plan keeps the estimate, the DCM/ZMP
       // references and the IK in one frame (the jump at each switch is one step's landing error, mm).
-      // DCMWALK_ODOMETRY_ANCHOR=1 restores the odometry anchor (diagnostics).
+      // estimation.anchor = odometry restores the odometry anchor (diagnostics).
       if (odometry_anchor) {
         if (ps.phase == planner::Phase::LeftStance) est.setAnchor(estimation::Anchor::left);
         if (ps.phase == planner::Phase::RightStance) est.setAnchor(estimation::Anchor::right);

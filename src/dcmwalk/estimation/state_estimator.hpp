@@ -23,11 +23,17 @@ namespace dcmwalk::estimation {
 struct EstimatorParams {
   double min_normal_force = 5.0;  ///< below it a foot carries no weight for the ZMP [N]
   double joint_velocity_cutoff_hz = 0.0;  ///< first-order low-pass on s_dot, 0 = off (the paper: unfiltered)
+  /// Pose given to a new stance foot when it becomes the odometry anchor: "planned" (its planned footstep: the
+  /// estimate, the references and the position-mode IK stay in one frame; measured: with "odometry" the estimated
+  /// soles drift ~1 mm/step from the plan) or "odometry" (its current estimate, projected on the ground).
+  std::string anchor = "planned";
   template <class V>
   void visit(V& v) {
     v.num("min_normal_force", min_normal_force, "N", gt(0.0), "Normal force below which a foot is ignored");
     v.num("joint_velocity_cutoff_hz", joint_velocity_cutoff_hz, "Hz", ge(0.0),
           "Low-pass cut-off on measured joint velocities (0 = unfiltered, as in the paper)");
+    v.choice("anchor", anchor, {"planned", "odometry"},
+             "Pose of a new stance foot in leg odometry: its planned footstep or its current estimate");
   }
 };
 
