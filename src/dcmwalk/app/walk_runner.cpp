@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -125,7 +126,24 @@ planner::WalkCommand scenarioCommand(const Config& c) {
     const double duration = s.distance > 0 ? s.distance / s.speed : s.duration;
     cmd = planner::WalkCommand::velocity(s.speed, s.yaw_rate_deg * M_PI / 180.0, duration);
   }
-  planner::checkCommand(c.planner, cmd);
+  // The planner names its command fields (command.v, ...); the user typed the scenario's (--speed, ...).
+  auto rename = [](std::string msg) {
+    static const std::pair<const char*, const char*> names[] = {
+        {"command.v", "scenario.speed (--speed)"},         {"command.yaw_rate", "scenario.yaw_rate_deg (--yaw-rate)"},
+        {"command.duration", "scenario.duration"},         {"command.goal_x", "scenario.goal_x (--goal)"},
+        {"command.goal_y", "scenario.goal_y (--goal)"},    {"command.goal_yaw", "scenario.goal_yaw_deg (--goal)"}};
+    for (const auto& [from, to] : names)
+      if (msg.rfind(from, 0) == 0 && (msg.size() == std::strlen(from) || msg[std::strlen(from)] == ':'))
+        return std::string(to) + msg.substr(std::strlen(from));
+    return msg;
+  };
+  try {
+    planner::checkCommand(c.planner, cmd);
+  } catch (const PlanError& e) {
+    throw PlanError(rename(e.what()));
+  } catch (const ConfigError& e) {
+    throw ConfigError(rename(e.what()));
+  }
   return cmd;
 }
 
@@ -183,14 +201,8 @@ std::string runStand(const Config& c, double duration_s, const std::string& serv
     throw ConfigError(expectedGot("--servo", "position or velocity", servo));
   ensureDir(out_dir);
   (void)progress;
-  sim::StandResult r;
-  if (servo == "position") {
-    r = sim::runStandingEpisode(c.robot_config, c.sim, static_cast<std::uint64_t>(c.scenario.seed), duration_s,
-                                out_dir);
-  } else {
-    throw ConfigError("--servo velocity: standing episodes run with the position servo; the velocity servo is "
-                      "exercised by `dcmwalk walk --wholebody velocity`");
-  }
+  sim::runStandingEpisode(c.robot_config, c.sim, static_cast<std::uint64_t>(c.scenario.seed), duration_s, out_dir,
+                          {}, servo == "position" ? sim::JointCommand::Mode::Position : sim::JointCommand::Mode::Velocity);
   std::ifstream f(out_dir + "/summary.json");
   std::stringstream ss;
   ss << f.rdbuf();

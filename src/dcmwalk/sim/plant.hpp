@@ -141,12 +141,14 @@ struct StandResult {
   double real_time_factor = 0.0;  ///< simulated time / wall time of the loop
 };
 
-/// Stands the robot in its home posture (position servo, s_des = home, s_dot_des = 0) for duration_s, with the
+/// Stands the robot in its home posture (position servo: s_des = home, s_dot_des = 0; velocity servo: s_dot_des =
+/// 10 (home - s)) for duration_s, with the
 /// given pushes, writing out_dir/log.csv as it goes (time, base pose, measured joint positions, F/T readings,
 /// measured ZMP; flushed at the end and on a fall) and out_dir/summary.json (fell, fall_reason, duration_s,
 /// real_time_factor). Creates out_dir. Throws ConfigError on bad input.
 StandResult runStandingEpisode(const model::RobotConfig& robot, const SimParams& params, std::uint64_t seed,
                                double duration_s, const std::string& out_dir,
-                               const std::vector<Push>& pushes = {});
+                               const std::vector<Push>& pushes = {},
+                               JointCommand::Mode servo = JointCommand::Mode::Position);
 
 }  // namespace dcmwalk::sim

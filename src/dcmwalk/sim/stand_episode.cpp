@@ -21,7 +21,8 @@ std::string jsonEscape(const std::string& s) {
 }  // namespace
 
 StandResult runStandingEpisode(const model::RobotConfig& robot, const SimParams& params, std::uint64_t seed,
-                               double duration_s, const std::string& out_dir, const std::vector<Push>& pushes) {
+                               double duration_s, const std::string& out_dir, const std::vector<Push>& pushes,
+                               JointCommand::Mode servo) {
   if (!(duration_s > 0.0) || !std::isfinite(duration_s))
     throw ConfigError(expectedGot("duration_s", "> 0 s", duration_s));
   namespace fs = std::filesystem;
@@ -60,13 +61,15 @@ StandResult runStandingEpisode(const model::RobotConfig& robot, const SimParams&
   };
 
   JointCommand cmd;
-  cmd.mode = JointCommand::Mode::Position;
+  cmd.mode = servo;
   cmd.s_des = plant.homePosture();
   cmd.s_dot_des = Eigen::VectorXd::Zero(plant.nJoints());
+  const double k_hold = 10.0;  // [1/s] velocity servo: s_dot_des = k_hold (s_home - s), as a controller would
   const long ticks = std::lround(duration_s / params.control_dt);
   writeRow();
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < ticks; ++k) {
+    if (servo == JointCommand::Mode::Velocity) cmd.s_dot_des = k_hold * (plant.homePosture() - plant.sensors().s);
     const bool alive = plant.step(cmd);
     writeRow();
     if (!alive) {
