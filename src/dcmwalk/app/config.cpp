@@ -1,11 +1,27 @@
 #include "dcmwalk/app/config.hpp"
 
+#include <cstdlib>
+#include <filesystem>
+
 namespace dcmwalk::app {
 
+std::string architecturePresetPath(const std::string& dcm_controller, const std::string& wholebody) {
+  const char* env = std::getenv("DCMWALK_DATA_DIR");
+  const std::string data = (env && *env) ? env : std::string(DCMWALK_SOURCE_DIR) + "/python/dcmwalk/data";
+  return data + "/architectures/" + dcm_controller + "_" + wholebody + ".yaml";
+}
+
 Config loadConfig(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
+  ConfigTree user;
+  for (const auto& f : files) user.merge(ConfigTree::fromFile(f));
+  for (const auto& o : overrides) user.applyOverride(o);
+  // The user's choice of architecture selects its gain preset, which goes below the user's own values.
+  Config probe;
+  readParams(probe, user, "");
   ConfigTree tree;
-  for (const auto& f : files) tree.merge(ConfigTree::fromFile(f));
-  for (const auto& o : overrides) tree.applyOverride(o);
+  const std::string preset = architecturePresetPath(probe.dcm_controller.type, probe.wholebody.mode);
+  if (std::filesystem::exists(preset)) tree.merge(ConfigTree::fromFile(preset));
+  tree.merge(user);
   Config c;
   readParams(c, tree, "");
   c.robot_config = model::RobotConfig::load(c.robot);
@@ -13,7 +29,10 @@ Config loadConfig(const std::vector<std::string>& files, const std::vector<std::
 }
 
 std::string dumpConfig(const Config& c) {
-  return "# dcmwalk configuration. Units in brackets, admissible ranges in parentheses.\n" + dumpParams(c);
+  return "# dcmwalk configuration. Units in brackets, admissible ranges in parentheses.\n"
+         "# Built-in defaults; the gain preset of the chosen architecture (data/architectures/<type>_<mode>.yaml)\n"
+         "# goes on top of them, then config files, then --set overrides.\n" +
+         dumpParams(c);
 }
 
 std::string defaultConfigYaml() { return dumpConfig(Config{}); }

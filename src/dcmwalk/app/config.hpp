@@ -84,7 +84,11 @@ struct Config {
   }
 };
 
-/// Reads files in order (later ones override), then KEY=VALUE overrides, validates, loads the robot config.
+/// Path of the gain preset of an architecture: <data>/architectures/<dcm_controller>_<wholebody>.yaml.
+std::string architecturePresetPath(const std::string& dcm_controller, const std::string& wholebody);
+
+/// Reads files in order (later ones override), then KEY=VALUE overrides; puts the chosen architecture's gain
+/// preset (if any) below them; validates; loads the robot config.
 Config loadConfig(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
 std::string defaultConfigYaml();
 std::string resolveConfigYaml(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
