@@ -1,6 +1,7 @@
 #include "dcmwalk/model/robot_model.hpp"
 
 #include <pinocchio/algorithm/center-of-mass.hpp>
+#include <pinocchio/algorithm/centroidal.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
@@ -37,8 +38,9 @@ struct RobotData::Impl {
   Eigen::Matrix<double, 6, Eigen::Dynamic> J_pin;  // (6 x nv) Pinocchio-convention frame Jacobian
   Eigen::Matrix<double, 6, Eigen::Dynamic> J_tmp;  // (6 x nv) ours
   Eigen::VectorXd nu;                     // (nv) our convention
+  Eigen::VectorXd v_pin;                  // (nv) Pinocchio convention
   Eigen::Matrix3d W_R_B = Eigen::Matrix3d::Identity();
-  explicit Impl(const pinocchio::Model& m) : data(m), q(pinocchio::neutral(m)), J_pin(6, m.nv), J_tmp(6, m.nv), nu(Eigen::VectorXd::Zero(m.nv)) {
+  explicit Impl(const pinocchio::Model& m) : data(m), q(pinocchio::neutral(m)), J_pin(6, m.nv), J_tmp(6, m.nv), nu(Eigen::VectorXd::Zero(m.nv)), v_pin(Eigen::VectorXd::Zero(m.nv)) {
     J_pin.setZero();
     J_tmp.setZero();
   }
@@ -227,6 +229,29 @@ Eigen::Vector3d comPosition(const RobotModel&, const RobotData& d) { return d.im
 void comJacobian(const RobotModel& m, const RobotData& d, Eigen::Ref<Eigen::MatrixXd> J) {
   DCMWALK_DEBUG_ASSERT(J.rows() == 3 && J.cols() == m.nv());
   convertColumns(m, d.impl().W_R_B, d.impl().data.Jcom, J);
+}
+
+void centroidalMomentumMatrix(const RobotModel& m, RobotData& d, Eigen::Ref<Eigen::MatrixXd> A) {
+  auto& D = d.impl();
+  DCMWALK_DEBUG_ASSERT(A.rows() == 6 && A.cols() == m.nv());
+  // data.Ag: h_G = Ag v_pin, at the CoM with world-aligned axes; its base columns act on the base-local twist.
+  pinocchio::computeCentroidalMap(m.impl().model, D.data, D.q);
+  convertColumns(m, D.W_R_B, D.data.Ag, A);
+}
+
+Vector6d centroidalMomentum(const RobotModel& m, RobotData& d) {
+  const auto& M = m.impl();
+  auto& D = d.impl();
+  // nu_pin = blockdiag(W_R_B^T, W_R_B^T, I) nu, joints permuted into Pinocchio's order.
+  D.v_pin.setZero();
+  D.v_pin.head<3>() = D.W_R_B.transpose() * D.nu.head<3>();
+  D.v_pin.segment<3>(3) = D.W_R_B.transpose() * D.nu.segment<3>(3);
+  for (int i = 0; i < m.nJoints(); ++i) D.v_pin[M.idx_v[i]] = D.nu[6 + i];
+  const auto& hg = pinocchio::computeCentroidalMomentum(M.model, D.data, D.q, D.v_pin);
+  Vector6d h;
+  h.head<3>() = hg.linear();
+  h.tail<3>() = hg.angular();
+  return h;
 }
 
 Eigen::Matrix3d expSO3(const Eigen::Vector3d& w) {

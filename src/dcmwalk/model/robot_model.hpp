@@ -106,6 +106,16 @@ Eigen::Vector3d comPosition(const RobotModel& m, const RobotData& d);
 /// J_com (3 x 6+n): W_pdot_com = J_com nu. Writes into J (must be 3 x nv).
 void comJacobian(const RobotModel& m, const RobotData& d, Eigen::Ref<Eigen::MatrixXd> J);
 
+/// Centroidal momentum matrix A_G (6 x 6+n), world-aligned (Orin & Goswami's CMM in our nu convention):
+///   h_G = (W_l, W_k_G) = A_G nu, W_l = m W_pdot_com total linear momentum [kg m/s], W_k_G the angular momentum
+///   about the CoM in world coordinates [kg m^2/s]. Rows 0-2 equal m J_com; rows 3-5 are the angular part.
+/// Evaluated at the configuration of the last update (recomputes the kinematics: one extra pass). No allocation.
+/// Writes into A (must be 6 x nv).
+void centroidalMomentumMatrix(const RobotModel& m, RobotData& d, Eigen::Ref<Eigen::MatrixXd> A);
+/// h_G (6 x 1) at the configuration and nu of the last update, by Pinocchio's independent forward pass over body
+/// velocities (computeCentroidalMomentum), for checks and logging. No allocation.
+Vector6d centroidalMomentum(const RobotModel& m, RobotData& d);
+
 /// Exact integration of a constant world-aligned velocity nu over dt on Q = R^3 x SO(3) x R^n:
 /// W_p_B += W_pdot_B dt, W_R_B = exp(skew(W_omega_B) dt) W_R_B, s += s_dot dt. In place, no allocation.
 void integrate(Pose& W_H_B, Eigen::Ref<Eigen::VectorXd> s, const Eigen::Ref<const Eigen::VectorXd>& nu, double dt);

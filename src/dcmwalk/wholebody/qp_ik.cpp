@@ -36,6 +36,9 @@ void WholeBodyParams::check(const model::RobotModel& m) const {
                                   std::to_string(n) + " values (one per controlled joint) or none",
                                   std::to_string(posture_weights.size()) + " values"));
   if (!torso_frame.empty()) m.frameIndex(torso_frame, "wholebody.torso_frame");
+  if (angular_momentum_axes.size() != 3)
+    throw ConfigError(expectedGot("wholebody.angular_momentum_axes", "3 values (world x, y, z)",
+                                  std::to_string(angular_momentum_axes.size()) + " values"));
 }
 
 WholeBodyIk::WholeBodyIk() = default;
@@ -79,6 +82,10 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
   J_T_.setZero(6, nv_);
   J_C_.setZero(3, nv_);
   A_.setZero(15, nv_);
+  A_G_.setZero(6, nv_);
+  DA_k_.setZero(3, nv_);
+  int_k_.setZero();
+  k_ref_.setZero();
   b_.setZero(15);
   in_.s.setZero(n_);
   in_.s_dot.setZero(n_);
@@ -95,6 +102,7 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
 
 void WholeBodyIk::reset() {
   have_state_ = false;
+  int_k_.setZero();
   int_L_.setZero();
   int_R_.setZero();
   int_C_.setZero();
@@ -167,6 +175,15 @@ void WholeBodyIk::prepare() {
     const double sdot_star = -params_.posture_gain * (s_eval_[i] - s_d_[i]);
     p.H(6 + i, 6 + i) += lambda_[i];
     p.g[6 + i] -= lambda_[i] * sdot_star;
+  }
+  // Centroidal angular momentum task: H += w_k A_k^T D_k A_k, g -= w_k A_k^T D_k k*.
+  if (params_.angular_momentum_weight > 0.0) {
+    model::centroidalMomentumMatrix(m, d, A_G_);
+    const double wk = params_.angular_momentum_weight;
+    for (int a = 0; a < 3; ++a) DA_k_.row(a) = params_.angular_momentum_axes[a] * A_G_.row(3 + a);
+    k_ref_ = -params_.angular_momentum_gain * int_k_;
+    p.H.noalias() += wk * A_G_.bottomRows<3>().transpose() * DA_k_;
+    p.g.noalias() -= wk * DA_k_.transpose() * k_ref_;
   }
   p.A = A_;
   p.b = b_;
@@ -245,6 +262,10 @@ void WholeBodyIk::solveAndPost() {
     out_.held = true;
   }
   prev_sdot_ = out_.s_dot_cmd;
+  if (params_.angular_momentum_weight > 0.0) {
+    out_.W_k_com.noalias() = A_G_.bottomRows<3>() * out_.nu;
+    int_k_ += out_.W_k_com * params_.dt;
+  }
   // Integrate (position mode: the desired state; velocity mode: a one-tick prediction from the measured state).
   out_.W_H_B_des = W_H_B_eval_;
   out_.s_des = s_eval_;

@@ -12,6 +12,13 @@
 //   v*_C  = W_xdot*_com - K_C (W_x_com - W_x*_com) - K_Ci int (W_x_com - W_x*_com)
 // The joint position limits enter as velocity bounds that stop a joint at its limit within one tick.
 //
+// Optional centroidal angular momentum task (not in the paper; off by default, angular_momentum_weight = 0):
+//   + 1/2 w_k (A_k nu - k*)^T D_k (A_k nu - k*),   k* = -K_k int_0^t k dt,   D_k = diag(angular_momentum_axes)
+// with A_k the angular rows of the centroidal momentum matrix (model::centroidalMomentumMatrix, world-aligned,
+// about the CoM), k = A_k nu the angular momentum of the QP solution [kg m^2/s] and its integral accumulated
+// from the solutions (reset by reset()). The LIP of layer 2 assumes k = 0; the swing leg violates it and the
+// task lets the arms and the trunk counter it.
+//
 // Fallbacks (never a NaN to the joints): if the QP fails, the hard tasks are relaxed into soft ones of weight
 // `relaxed_task_weight` (status relaxed, warning set); if that fails too (or the input holds NaNs) the previous
 // solution is held (status held, warning set): position mode keeps s_des and outputs s_dot_cmd = 0, velocity
@@ -56,6 +63,9 @@ struct WholeBodyParams {
   std::string torso_frame;              ///< torso task frame ("" = the robot config's torso_frame)
   double base_regularization = 1e-6;    ///< weight on |nu_base|^2 keeping H positive definite
   double relaxed_task_weight = 1e4;     ///< weight of the hard tasks when relaxed after a failed solve
+  double angular_momentum_weight = 0.0;  ///< w_k [s^2/(kg^2 m^4)] (0: task off)
+  std::vector<double> angular_momentum_axes = {1.0, 1.0, 1.0};  ///< D_k diagonal (world x, y, z)
+  double angular_momentum_gain = 0.0;   ///< K_k on the integral of k [1/s] (0: k* = 0)
   int max_iter = 1000;                  ///< QP iteration cap
   double eps_abs = 1e-9;                ///< QP absolute tolerance
 
@@ -78,6 +88,12 @@ struct WholeBodyParams {
     v.text("torso_frame", torso_frame, "Torso task frame (empty: robot.torso_frame)");
     v.num("base_regularization", base_regularization, "-", gt(0.0), "Regularisation of the base velocity");
     v.num("relaxed_task_weight", relaxed_task_weight, "-", gt(0.0), "Weight of hard tasks once relaxed");
+    v.num("angular_momentum_weight", angular_momentum_weight, "s^2/(kg^2 m^4)", ge(0.0),
+          "Weight of the centroidal angular momentum task (0: off)");
+    v.nums("angular_momentum_axes", angular_momentum_axes, "-", ge(0.0),
+           "Per-axis factors (world x, y, z) of the angular momentum task (3 values)");
+    v.num("angular_momentum_gain", angular_momentum_gain, "1/s", ge(0.0),
+          "Gain on the integrated angular momentum: k* = -K int k dt (0: k* = 0)");
     v.num("max_iter", max_iter, "-", ge(1.0), "QP iteration cap");
     v.num("eps_abs", eps_abs, "-", gt(0.0), "QP absolute tolerance");
   }
@@ -115,6 +131,7 @@ struct WholeBodyOut {
   bool held = false;          ///< previous solution held
   int qp_iterations = 0;
   qp::QpStatus qp_status = qp::QpStatus::not_setup;
+  Eigen::Vector3d W_k_com = Eigen::Vector3d::Zero();  ///< A_k nu of the solution [kg m^2/s] (task on only)
 };
 
 class WholeBodyIk {
@@ -156,6 +173,8 @@ class WholeBodyIk {
   Eigen::VectorXd b_;
   Eigen::Vector3d v_T_;
   Eigen::Vector3d int_L_, int_R_, int_C_;
+  Eigen::MatrixXd A_G_, DA_k_;  // (6 x nv) centroidal momentum matrix, (3 x nv) D_k A_k
+  Eigen::Vector3d int_k_ = Eigen::Vector3d::Zero(), k_ref_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace dcmwalk::wholebody

@@ -148,6 +148,69 @@ TEST(RobotModel, ComJacobianMatchesFiniteDifferencesOfCom) {
   }
 }
 
+TEST(RobotModel, CentroidalMomentumMatrixMatchesBodyVelocityForwardPass) {
+  // A_G nu (composite-inertia map, computeCentroidalMap) against the momentum summed from the body velocities
+  // (computeCentroidalMomentum with our nu converted to Pinocchio's base-local twist); linear rows against m J_com.
+  const RobotModel& m = icub();
+  RobotData d(m);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g;
+  Eigen::MatrixXd A(6, m.nv()), Jc(3, m.nv());
+  for (int trial = 0; trial < 8; ++trial) {
+    const State x = randomState(rng, m);
+    Eigen::VectorXd nu(m.nv());
+    for (int i = 0; i < m.nv(); ++i) nu[i] = g(rng);
+    update(m, d, x.W_H_B, x.s, nu.head<6>(), nu.tail(m.nJoints()));
+    centroidalMomentumMatrix(m, d, A);
+    comJacobian(m, d, Jc);
+    const Vector6d h_fwd = centroidalMomentum(m, d);
+    const Vector6d h_map = A * nu;
+    EXPECT_LT((h_map - h_fwd).norm(), 1e-10 * std::max(1.0, h_fwd.norm())) << trial;
+    EXPECT_LT((A.topRows<3>() - m.totalMass() * Jc).norm(), 1e-10) << trial;
+    // The extra kinematics pass leaves the CoM and frame placements of the update unchanged.
+    update(m, d, x.W_H_B, x.s);
+    const Eigen::Vector3d c = comPosition(m, d);
+    centroidalMomentumMatrix(m, d, A);
+    EXPECT_LT((comPosition(m, d) - c).norm(), 1e-12);
+  }
+}
+
+TEST(RobotModel, CentroidalMomentumIsWorldAlignedAndAboutTheCom) {
+  // (1) A pure base translation carries no angular momentum about the CoM and linear momentum m v.
+  // (2) Rotating the whole robot and its velocity by R_w (world-aligned nu: base velocities rotate, joint ones
+  //     do not) rotates both momenta by R_w; translating it changes nothing (momentum about the CoM).
+  const RobotModel& m = icub();
+  RobotData d(m);
+  std::mt19937 rng(9);
+  std::normal_distribution<double> g;
+  Eigen::MatrixXd A(6, m.nv());
+  for (int trial = 0; trial < 5; ++trial) {
+    const State x = randomState(rng, m);
+    update(m, d, x.W_H_B, x.s);
+    centroidalMomentumMatrix(m, d, A);
+    Eigen::VectorXd nu = Eigen::VectorXd::Zero(m.nv());
+    nu.head<3>() = Eigen::Vector3d(g(rng), g(rng), g(rng));
+    const Vector6d h_t = A * nu;
+    EXPECT_LT(h_t.tail<3>().norm(), 1e-10);
+    EXPECT_LT((h_t.head<3>() - m.totalMass() * nu.head<3>()).norm(), 1e-10);
+
+    for (int i = 0; i < m.nv(); ++i) nu[i] = g(rng);
+    const Vector6d h = A * nu;
+    const Eigen::Matrix3d Rw = expSO3(Eigen::Vector3d(g(rng), g(rng), g(rng)));
+    Pose B2;
+    B2.R = Rw * x.W_H_B.R;
+    B2.p = Rw * x.W_H_B.p + Eigen::Vector3d(g(rng), g(rng), g(rng));
+    Eigen::VectorXd nu2 = nu;
+    nu2.head<3>() = Rw * nu.head<3>();
+    nu2.segment<3>(3) = Rw * nu.segment<3>(3);
+    update(m, d, B2, x.s);
+    centroidalMomentumMatrix(m, d, A);
+    const Vector6d h2 = A * nu2;
+    EXPECT_LT((h2.head<3>() - Rw * h.head<3>()).norm(), 1e-10 * std::max(1.0, h.norm())) << trial;
+    EXPECT_LT((h2.tail<3>() - Rw * h.tail<3>()).norm(), 1e-10 * std::max(1.0, h.norm())) << trial;
+  }
+}
+
 TEST(RobotModel, BaseVelocityIsWorldAligned) {
   // A pure base translation (world x) moves every frame by the same world velocity; a pure base rotation about
   // world z moves the base origin not at all.

@@ -54,12 +54,13 @@ WholeBodyIn standingInput(const Standing& st) {
 
 struct WalkErrors {
   double foot_pos = 0, foot_deg = 0, com = 0, limit_violation = 0;
+  double k_max = 0, k_rms = 0;  // centroidal angular momentum of the solutions [kg m^2/s] (world x and y)
   int not_ok = 0, ticks = 0;
 };
 
 // Runs the walk; the "robot" is the kinematic model integrated exactly: in position mode the measured state is
 // the IK's desired state, in velocity mode the IK's nu is integrated from the measured state.
-WalkErrors runWalk(const std::string& mode, const std::string& backend) {
+WalkErrors runWalk(const std::string& mode, const std::string& backend, double k_weight = 0.0) {
   const RobotModel& m = icub();
   RobotData d(m);
   const Standing st = walkref::standingAtHome(m);
@@ -67,9 +68,11 @@ WalkErrors runWalk(const std::string& mode, const std::string& backend) {
   WholeBodyParams p;
   p.mode = mode;
   p.backend = backend;
+  p.angular_momentum_weight = k_weight;
   WholeBodyIk ik;
   ik.initialize(p, m);
   WholeBodyIn in = standingInput(st);
+  Eigen::MatrixXd A_G(6, m.nv());
   Pose W_H_B = st.W_H_B;
   Eigen::VectorXd s = st.s;
   WalkErrors e;
@@ -84,6 +87,12 @@ WalkErrors runWalk(const std::string& mode, const std::string& backend) {
     if (ik.advance() != IkStatus::ok) ++e.not_ok;
     const WholeBodyOut& o = ik.output();
     nu = o.nu;
+    // Angular momentum about the CoM of the solution, at the state the QP was evaluated at.
+    update(m, d, ik.evalBasePose(), ik.evalJoints());
+    centroidalMomentumMatrix(m, d, A_G);
+    const Eigen::Vector3d k = A_G.bottomRows<3>() * nu;
+    e.k_max = std::max(e.k_max, k.head<2>().norm());
+    e.k_rms += k.head<2>().squaredNorm();
     if (mode == "position") {
       W_H_B = o.W_H_B_des;
       s = o.s_des;
@@ -102,10 +111,11 @@ WalkErrors runWalk(const std::string& mode, const std::string& backend) {
       e.limit_violation = std::max({e.limit_violation, s[i] - m.jointPositionMax()[i], m.jointPositionMin()[i] - s[i]});
     ++e.ticks;
   }
-  std::printf("[walk %s/%s] %d ticks: max foot pos err %.3g mm, foot ori err %.3g deg, CoM err %.3g mm, "
-              "limit violation %.3g rad, not ok %d\n",
-              mode.c_str(), backend.c_str(), e.ticks, e.foot_pos * 1e3, e.foot_deg, e.com * 1e3, e.limit_violation,
-              e.not_ok);
+  e.k_rms = std::sqrt(e.k_rms / std::max(1, e.ticks));
+  std::printf("[walk %s/%s w_k=%g] %d ticks: max foot pos err %.3g mm, foot ori err %.3g deg, CoM err %.3g mm, "
+              "limit violation %.3g rad, not ok %d, |k_xy| max %.4f rms %.4f kg m^2/s\n",
+              mode.c_str(), backend.c_str(), k_weight, e.ticks, e.foot_pos * 1e3, e.foot_deg, e.com * 1e3,
+              e.limit_violation, e.not_ok, e.k_max, e.k_rms);
   return e;
 }
 
@@ -149,6 +159,22 @@ TEST(WholeBodyIk, VelocityModeTracksWalkOnExactlyIntegratedKinematics) {
   EXPECT_LT(e.com, 1e-3);
   EXPECT_LE(e.limit_violation, 1e-9);
   EXPECT_EQ(e.not_ok, 0);
+}
+
+TEST(WholeBodyIk, AngularMomentumTaskReducesCentroidalAngularMomentumAndKeepsTracking) {
+  // The same walk with the task off and on: the hard tasks still track within 1 mm, and the roll/pitch angular
+  // momentum about the CoM (recomputed here from the solution) drops.
+  for (const std::string mode : {"position", "velocity"}) {
+    const WalkErrors off = runWalk(mode, "proxqp", 0.0);
+    const WalkErrors on = runWalk(mode, "proxqp", 1000.0);
+    EXPECT_LT(on.foot_pos, 1e-3) << mode;
+    EXPECT_LT(on.foot_deg, 0.5) << mode;
+    EXPECT_LT(on.com, 1e-3) << mode;
+    EXPECT_LE(on.limit_violation, 1e-9) << mode;
+    EXPECT_EQ(on.not_ok, 0) << mode;
+    EXPECT_GT(off.k_rms, 0.0) << mode;
+    EXPECT_LT(on.k_rms, 0.7 * off.k_rms) << mode;
+  }
 }
 
 TEST(WholeBodyIk, PostureTaskBringsJointsToHomeWithFeetFixed) {
@@ -203,9 +229,10 @@ TEST(WholeBodyIk, JointPositionLimitsStopWithinOneTick) {
 TEST(WholeBodyIk, UnreachableFootReferenceRelaxesOrHoldsWithWarningAndNoNan) {
   const RobotModel& m = icub();
   const Standing st = walkref::standingAtHome(m);
-  for (const std::string backend : {"proxqp", "qpoases"}) {
+  for (const std::string backend : {"proxqp", "qpoases", "proxqp+k"}) {
     WholeBodyParams p;
-    p.backend = backend;
+    p.backend = backend == "proxqp+k" ? "proxqp" : backend;
+    if (backend == "proxqp+k") p.angular_momentum_weight = 10.0, p.angular_momentum_gain = 1.0;  // task on
     WholeBodyIk ik;
     ik.initialize(p, m);
     WholeBodyIn in = standingInput(st);
@@ -287,6 +314,12 @@ TEST(WholeBodyParams, CheckNamesTheOffendingField) {
   p = WholeBodyParams();
   p.backend = "osqp";
   expectError(p, "wholebody.backend");
+  p = WholeBodyParams();
+  p.angular_momentum_axes = {1, 1};
+  expectError(p, "wholebody.angular_momentum_axes");
+  p = WholeBodyParams();
+  p.angular_momentum_weight = -1.0;
+  expectError(p, "wholebody.angular_momentum_weight");
   // Read from a YAML tree through the same schema.
   WholeBodyParams q;
   EXPECT_THROW(readParams(q, ConfigTree::fromString("posture_gain: -3"), "wholebody"), ConfigError);
@@ -299,9 +332,10 @@ TEST(WholeBodyIk, ControlTickMakesNoHeapAllocationInOurCode) {
   const RobotModel& m = icub();
   const Standing st = walkref::standingAtHome(m);
   const WalkReference ref(st);
-  for (const std::string backend : {"proxqp", "qpoases"}) {
+  for (const std::string backend : {"proxqp", "qpoases", "proxqp+k"}) {
     WholeBodyParams p;
-    p.backend = backend;
+    p.backend = backend == "proxqp+k" ? "proxqp" : backend;
+    if (backend == "proxqp+k") p.angular_momentum_weight = 10.0, p.angular_momentum_gain = 1.0;  // task on
     WholeBodyIk ik;
     ik.initialize(p, m);
     WholeBodyIn in = standingInput(st);
