@@ -21,15 +21,26 @@ std::string fmt(double x) {
   return os.str();
 }
 
+// Deep merge of src into dst (src wins). Written with fresh handles only: assigning one YAML::Node handle to another
+// re-points every handle sharing the old node (yaml-cpp's reference semantics), which can create cycles.
 void mergeInto(YAML::Node dst, const YAML::Node& src) {
   for (auto it = src.begin(); it != src.end(); ++it) {
     const std::string key = it->first.as<std::string>();
-    if (it->second.IsMap() && dst[key] && dst[key].IsMap()) {
-      mergeInto(dst[key], it->second);
+    const YAML::Node sub = it->second;
+    if (sub.IsMap() && dst[key] && dst[key].IsMap()) {
+      mergeInto(dst[key], sub);
     } else {
-      dst[key] = YAML::Clone(it->second);
+      dst[key] = YAML::Clone(sub);
     }
   }
+}
+
+/// {parts[i]: {parts[i+1]: ... value}} built from fresh nodes.
+YAML::Node nest(const std::vector<std::string>& parts, size_t i, const YAML::Node& value) {
+  if (i == parts.size()) return YAML::Clone(value);
+  YAML::Node m(YAML::NodeType::Map);
+  m[parts[i]] = nest(parts, i + 1, value);
+  return m;
 }
 
 std::string scalarText(const YAML::Node& n) {
@@ -96,24 +107,23 @@ void ConfigTree::applyOverride(const std::string& assignment) {
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-  // Rebuild the path as nested maps and merge, so that intermediate maps are created.
-  YAML::Node leaf = v;
-  for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
-    YAML::Node m(YAML::NodeType::Map);
-    m[*it] = leaf;
-    leaf = m;
-  }
-  mergeInto(impl->node, leaf);
+  for (const auto& p : parts)
+    if (p.empty()) throw ConfigError(expectedGot("--set", "KEY=VALUE with a dotted KEY such as a.b.c", assignment));
+  mergeInto(impl->node, nest(parts, 0, v));
 }
 
 void ConfigTree::merge(const ConfigTree& other) { mergeInto(impl->node, other.impl->node); }
 
-bool ConfigTree::has(const std::string& key) const { return impl->node.IsMap() && impl->node[key]; }
+bool ConfigTree::has(const std::string& key) const {
+  const YAML::Node& n = impl->node;  // const operator[] inserts nothing
+  return n.IsMap() && n[key];
+}
 
 ConfigTree ConfigTree::child(const std::string& key) const {
   ConfigTree t;
   if (impl->node.IsMap()) {
-    YAML::Node c = impl->node[key];
+    const YAML::Node& n = impl->node;  // const operator[] inserts nothing
+    YAML::Node c = n[key];
     if (c && !c.IsMap() && !c.IsNull()) throw ConfigError(key + ": expected a section (a map), got " + scalarText(c));
     if (c && c.IsMap()) t.impl->node = c;
   }
@@ -145,7 +155,7 @@ bool readScalar(const YAML::Node& n, T& out) {
 
 void ParamReader::num(const char* name, double& x, const char* unit, Bounds b, const char* /*doc*/) {
   seen_.emplace_back(name);
-  const YAML::Node n = tree_.impl->node[name];
+  const YAML::Node n = static_cast<const YAML::Node&>(tree_.impl->node)[name];  // const: no insertion
   const std::string u = std::string(unit).empty() ? "" : std::string(" ") + unit;
   if (n) {
     double v = 0;
@@ -170,14 +180,14 @@ void ParamReader::num(const char* name, int& x, const char* unit, Bounds b, cons
 
 void ParamReader::flag(const char* name, bool& x, const char* /*doc*/) {
   seen_.emplace_back(name);
-  const YAML::Node n = tree_.impl->node[name];
+  const YAML::Node n = static_cast<const YAML::Node&>(tree_.impl->node)[name];  // const: no insertion
   if (n && (!n.IsScalar() || !readScalar(n, x)))
     throw ConfigError(full(name) + ": expected true or false, got " + scalarText(n));
 }
 
 void ParamReader::text(const char* name, std::string& x, const char* /*doc*/) {
   seen_.emplace_back(name);
-  const YAML::Node n = tree_.impl->node[name];
+  const YAML::Node n = static_cast<const YAML::Node&>(tree_.impl->node)[name];  // const: no insertion
   if (n) {
     if (!n.IsScalar()) throw ConfigError(full(name) + ": expected a string, got " + scalarText(n));
     x = n.Scalar();
@@ -196,7 +206,7 @@ void ParamReader::choice(const char* name, std::string& x, const std::vector<std
 
 void ParamReader::list(const char* name, std::vector<std::string>& x, const char* /*doc*/) {
   seen_.emplace_back(name);
-  const YAML::Node n = tree_.impl->node[name];
+  const YAML::Node n = static_cast<const YAML::Node&>(tree_.impl->node)[name];  // const: no insertion
   if (!n) return;
   if (!n.IsSequence()) throw ConfigError(full(name) + ": expected a list of names, got " + scalarText(n));
   x.clear();
@@ -208,7 +218,7 @@ void ParamReader::list(const char* name, std::vector<std::string>& x, const char
 
 void ParamReader::nums(const char* name, std::vector<double>& x, const char* unit, Bounds b, const char* /*doc*/) {
   seen_.emplace_back(name);
-  const YAML::Node n = tree_.impl->node[name];
+  const YAML::Node n = static_cast<const YAML::Node&>(tree_.impl->node)[name];  // const: no insertion
   const std::string u = std::string(unit).empty() ? "" : std::string(" ") + unit;
   if (n) {
     if (!n.IsSequence()) throw ConfigError(full(name) + ": expected a list of numbers, got " + scalarText(n));

@@ -75,3 +75,35 @@ TEST(Params, DumpThenReadRoundTripsDefaults) {
   readParams(back, ConfigTree::fromString(text), "");
   EXPECT_DOUBLE_EQ(back.length, 0.45);
 }
+
+namespace {
+struct Deep {
+  Outer outer;
+  Inner other;
+  double top = 1.0;
+  template <class V>
+  void visit(V& v) {
+    v.num("top", top, "", anyValue(), "A top-level number");
+    v.section("outer", outer);
+    v.section("other", other);
+  }
+};
+}  // namespace
+
+TEST(Params, ThreeLevelOverridesMergeIntoAFileTreeWithoutTouchingSiblings) {
+  ConfigTree base = ConfigTree::fromString("top: 2\nouter: {length: 0.4, inner: {gain: 3}}\nother: {gain: 4}");
+  ConfigTree user;
+  user.applyOverride("outer.inner.gain=9");
+  user.applyOverride("outer.count=5");
+  user.applyOverride("other.gain=6");
+  Deep probe;  // reading a tree must leave it unchanged (yaml-cpp's non-const operator[] inserts keys)
+  readParams(probe, user, "");
+  base.merge(user);
+  Deep d;
+  readParams(d, base, "");
+  EXPECT_DOUBLE_EQ(d.top, 2.0);
+  EXPECT_DOUBLE_EQ(d.outer.length, 0.4);
+  EXPECT_DOUBLE_EQ(d.outer.inner.gain, 9.0);
+  EXPECT_EQ(d.outer.count, 5);
+  EXPECT_DOUBLE_EQ(d.other.gain, 6.0);
+}
