@@ -31,6 +31,7 @@ void StateEstimator::reset(Anchor anchor, const Pose& W_H_anchor) {
   out_.anchor = anchor;
   W_H_anchor_ = W_H_anchor;
   filt_init_ = false;
+  zmp_filt_init_ = false;
 }
 
 void StateEstimator::setAnchor(Anchor a) {
@@ -105,7 +106,18 @@ void StateEstimator::advance() {
   add(out_.W_H_L, in.L_wrench);
   add(out_.W_H_R, in.R_wrench);
   out_.zmp_valid = f.z() > p_.min_normal_force;
-  if (out_.zmp_valid) out_.W_zmp = Eigen::Vector2d(-tau.y() / f.z(), tau.x() / f.z());
+  if (out_.zmp_valid) {
+    const Eigen::Vector2d z(-tau.y() / f.z(), tau.x() / f.z());
+    if (p_.zmp_cutoff_hz > 0) {
+      const double a = 1.0 - std::exp(-2.0 * M_PI * p_.zmp_cutoff_hz * dt_);
+      if (!zmp_filt_init_) zmp_filt_ = z;
+      zmp_filt_ += a * (z - zmp_filt_);
+      zmp_filt_init_ = true;
+      out_.W_zmp = zmp_filt_;
+    } else {
+      out_.W_zmp = z;
+    }
+  }
 }
 
 }  // namespace dcmwalk::estimation

@@ -27,11 +27,20 @@ struct EstimatorParams {
   /// estimate, the references and the position-mode IK stay in one frame; measured: with "odometry" the estimated
   /// soles drift ~1 mm/step from the plan) or "odometry" (its current estimate, projected on the ground).
   std::string anchor = "planned";
+  /// First-order low-pass on the measured ZMP [Hz], 0 = off. Measured: the ZMP-CoM loop (eq. 11) closes through
+  /// the robot's CoM acceleration within one 10 ms tick (stiff servos), so its per-tick gain is about
+  /// K_zmp / (omega^2 dt) = 2.7 for K_zmp = 0.5: unfiltered, the standing robot's CoP oscillates with a 4.5 cm
+  /// standard deviation at the tick rate (1 mm with K_zmp <= 0.15, which is too weak for walking). A 10 Hz
+  /// filter removes it (1.0 mm) and keeps the walking gains: 10 m at 0.2 m/s under nominal for all four
+  /// architectures with DCM error max 1.8-3.3 cm (was 2.5-3.7 cm).
+  double zmp_cutoff_hz = 10.0;
   template <class V>
   void visit(V& v) {
     v.num("min_normal_force", min_normal_force, "N", gt(0.0), "Normal force below which a foot is ignored");
     v.num("joint_velocity_cutoff_hz", joint_velocity_cutoff_hz, "Hz", ge(0.0),
           "Low-pass cut-off on measured joint velocities (0 = unfiltered, as in the paper)");
+    v.num("zmp_cutoff_hz", zmp_cutoff_hz, "Hz", ge(0.0),
+          "Low-pass cut-off on the measured ZMP (0 = unfiltered)");
     v.choice("anchor", anchor, {"planned", "odometry"},
              "Pose of a new stance foot in leg odometry: its planned footstep or its current estimate");
   }
@@ -92,6 +101,8 @@ class StateEstimator {
   int imu_frame_ = 0;
   double omega_ = 4.3, dt_ = 0.01;
   bool filt_init_ = false;
+  bool zmp_filt_init_ = false;
+  Eigen::Vector2d zmp_filt_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace dcmwalk::estimation
