@@ -9,3 +9,9 @@ planner:
   # Step timing by the time cost alone at low speeds (0.6 s steps, as with the defaults), longer then quicker
   # steps only when the speed needs them.
   cost_weight_position: 0.05
+  # Short double supports and a swing whose horizontal motion spans the whole swing: the swing leg then moves
+  # with lower accelerations, so its momentum (which the LIP ignores) pushes the stance CoP less. Measured with
+  # mpc+position, 10 m, nominal: at 0.25 m/s DS 30 % falls at 13.5 s, DS 20 % walks; at 0.40 m/s DS 5 % with the
+  # full-swing horizontal motion walks (DCM error max 5.0 cm), DS 10 % falls at 4.9 s.
+  double_support_ratio: 0.05
+  swing_horizontal_ratio: 1.0
