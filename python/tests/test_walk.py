@@ -92,3 +92,13 @@ def test_arc_of_radius_1_5_m_through_90_degrees_ends_at_rest(tmp_path, dcm, wb):
     row = dict(zip(header, map(float, last)))
     # At rest at the end: the measured DCM on the planned one within 1 cm.
     assert abs(row["dcm_x_meas"] - row["dcm_x_des"]) < 0.01 and abs(row["dcm_y_meas"] - row["dcm_y_des"]) < 0.01
+
+
+def test_a_new_command_is_merged_while_walking_by_replanning(tmp_path):
+    # 0.1 m/s for 1 m, then at 5 s a new command, 0.2 m/s for 5 s: merged at the next double support.
+    rc, s = _walk(tmp_path, "change", "--speed", "0.1", "--distance", "1.0", "--realism", "nominal",
+                  "--set", "scenario.change_time=5", "--set", "scenario.change_speed=0.2",
+                  "--set", "scenario.change_duration=5")
+    assert rc == 0 and s["fell"] is False and s["replanned"] is True, s.get("fall_reason")
+    assert s["dcm_error_max_m"] < 0.05 and s["com_error_max_m"] < 0.02
+    assert 1.2 < s["distance_m"] < 1.7  # about 0.4 m in the first 5 s, then 1.0 m

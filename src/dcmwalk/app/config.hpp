@@ -34,6 +34,10 @@ struct ScenarioParams {
   Eigen::Vector3d push_force{0.0, 40.0, 0.0};  ///< push force, world frame [N]
   double push_duration = 0.2;     ///< [s]
   std::string push_body = "chest";  ///< link the push is applied to
+  double change_time = -1.0;      ///< time after the walk start of a new velocity command [s] (< 0: none)
+  double change_speed = 0.2;      ///< forward speed of the new command [m/s]
+  double change_yaw_rate_deg = 0.0;  ///< yaw rate of the new command [deg/s]
+  double change_duration = 5.0;   ///< duration of the new command [s]
   bool feedforward_only = false;  ///< ablation: layer 2 bypassed, the IK tracks the planned CoM (no DCM feedback)
 
   template <class V>
@@ -54,6 +58,11 @@ struct ScenarioParams {
     v.vec("push_force", push_force, "N", anyValue(), "Push force in the world frame");
     v.num("push_duration", push_duration, "s", ge(0.0), "Push duration");
     v.text("push_body", push_body, "Link the push is applied to");
+    v.num("change_time", change_time, "s", anyValue(),
+          "Time after the walk starts at which a new velocity command is merged by replanning (< 0: none)");
+    v.num("change_speed", change_speed, "m/s", ge(0.0), "Forward speed of the new command");
+    v.num("change_yaw_rate_deg", change_yaw_rate_deg, "deg/s", anyValue(), "Yaw rate of the new command");
+    v.num("change_duration", change_duration, "s", gt(0.0), "Duration of the new command");
     v.flag("feedforward_only", feedforward_only,
            "Ablation: bypass layer 2 (the IK tracks the planned CoM, no DCM/ZMP feedback)");
   }

@@ -94,13 +94,35 @@ void footCorners(const model::RobotConfig& rc, const model::Pose& P, bool left, 
     }
 }
 
-void writeFootsteps(const planner::WalkingPlan& plan, const std::string& path) {
+void writeFootsteps(const std::vector<planner::Footstep>& steps, const std::string& path) {
   std::ofstream f(path);
   if (!f) throw ConfigError("--out: cannot write " + path);
   f << "foot,x,y,yaw,t_touchdown\n";
-  for (const auto& s : plan.footsteps())
+  for (const auto& s : steps)
     f << planner::footName(s.foot) << "," << s.pose.W_p.x() << "," << s.pose.W_p.y() << "," << s.pose.yaw << ","
       << s.t_touchdown << "\n";
+}
+
+/// Renames the planner's command fields in an error to the scenario's (what the user typed).
+std::string renameCommandFields(std::string msg, const char* prefix) {
+  static const std::pair<const char*, const char*> names[] = {
+      {"command.v", "speed"},         {"command.yaw_rate", "yaw_rate_deg"}, {"command.duration", "duration"},
+      {"command.goal_x", "goal_x"},   {"command.goal_y", "goal_y"},         {"command.goal_yaw", "goal_yaw_deg"}};
+  for (const auto& [from, to] : names)
+    if (msg.rfind(from, 0) == 0 && (msg.size() == std::strlen(from) || msg[std::strlen(from)] == ':'))
+      return std::string(prefix) + to + msg.substr(std::strlen(from));
+  return msg;
+}
+
+/// checkCommand with errors naming the scenario fields (prefix such as "scenario." or "scenario.change_").
+void checkScenarioCommand(const planner::PlannerParams& p, const planner::WalkCommand& cmd, const char* prefix) {
+  try {
+    planner::checkCommand(p, cmd);
+  } catch (const PlanError& e) {
+    throw PlanError(renameCommandFields(e.what(), prefix));
+  } catch (const ConfigError& e) {
+    throw ConfigError(renameCommandFields(e.what(), prefix));
+  }
 }
 
 void ensureDir(const std::string& dir) {
@@ -126,24 +148,7 @@ planner::WalkCommand scenarioCommand(const Config& c) {
     const double duration = s.distance > 0 ? s.distance / s.speed : s.duration;
     cmd = planner::WalkCommand::velocity(s.speed, s.yaw_rate_deg * M_PI / 180.0, duration);
   }
-  // The planner names its command fields (command.v, ...); the user typed the scenario's (--speed, ...).
-  auto rename = [](std::string msg) {
-    static const std::pair<const char*, const char*> names[] = {
-        {"command.v", "scenario.speed (--speed)"},         {"command.yaw_rate", "scenario.yaw_rate_deg (--yaw-rate)"},
-        {"command.duration", "scenario.duration"},         {"command.goal_x", "scenario.goal_x (--goal)"},
-        {"command.goal_y", "scenario.goal_y (--goal)"},    {"command.goal_yaw", "scenario.goal_yaw_deg (--goal)"}};
-    for (const auto& [from, to] : names)
-      if (msg.rfind(from, 0) == 0 && (msg.size() == std::strlen(from) || msg[std::strlen(from)] == ':'))
-        return std::string(to) + msg.substr(std::strlen(from));
-    return msg;
-  };
-  try {
-    planner::checkCommand(c.planner, cmd);
-  } catch (const PlanError& e) {
-    throw PlanError(rename(e.what()));
-  } catch (const ConfigError& e) {
-    throw ConfigError(rename(e.what()));
-  }
+  checkScenarioCommand(c.planner, cmd, "scenario.");
   return cmd;
 }
 
@@ -169,7 +174,7 @@ std::string runPlan(const Config& c, const std::string& out_dir) {
   const auto plan = planner::planWalk(c.planner, footGeometry(c.robot_config), fl, fr, cmd);
   const double t_plan = us(t0, Clock::now());
   ensureDir(out_dir);
-  writeFootsteps(plan, out_dir + "/footsteps.csv");
+  writeFootsteps(plan.footsteps(), out_dir + "/footsteps.csv");
   std::ofstream f(out_dir + "/trajectory.csv");
   f << "t,dcm_x,dcm_y,zmp_x,zmp_y,com_x,com_y,com_z,lfoot_x,lfoot_y,lfoot_z,rfoot_x,rfoot_y,rfoot_z\n";
   planner::PlanSample ps;
@@ -244,7 +249,13 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
     const Eigen::Vector3d g = rotZ(h) * Eigen::Vector3d(cmd.goal_x, cmd.goal_y, 0.0);
     wcmd = planner::WalkCommand::goal(mid.x() + g.x(), mid.y() + g.y(), wrapAngle(cmd.goal_yaw + h));
   }
-  const planner::WalkingPlan plan = planner::planWalk(c.planner, geom, flat(L0), flat(R0), wcmd);
+  planner::WalkingPlan plan = planner::planWalk(c.planner, geom, flat(L0), flat(R0), wcmd);
+  // A command change while walking (scenario.change_*): checked now, merged by replanning when its time comes.
+  const bool has_change = c.scenario.change_time >= 0.0;
+  const planner::WalkCommand change_cmd = planner::WalkCommand::velocity(
+      c.scenario.change_speed, c.scenario.change_yaw_rate_deg * M_PI / 180.0, c.scenario.change_duration);
+  if (has_change) checkScenarioCommand(c.planner, change_cmd, "scenario.change_");
+  std::vector<planner::Footstep> all_steps = plan.footsteps();  // in walk time (plan time of the first plan)
 
   estimation::StateEstimator est;
   est.initialize(c.estimation, m, omega, dt);
@@ -275,7 +286,7 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
   const bool position_mode = wbp.mode == "position";
 
   ensureDir(out_dir);
-  writeFootsteps(plan, out_dir + "/footsteps.csv");
+  writeFootsteps(all_steps, out_dir + "/footsteps.csv");
   {
     std::ofstream f(out_dir + "/config.yaml");
     f << dumpConfig(c);
@@ -354,9 +365,12 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
   const int torso_frame =
       wbp.torso_frame.empty() ? m.torsoFrame() : m.frameIndex(wbp.torso_frame, "wholebody.torso_frame");
 
-  const double t_start = c.scenario.stand_before;
-  const double t_total = t_start + plan.duration() + c.scenario.stand_after;
-  const int ticks = static_cast<int>(std::ceil(t_total / dt - 1e-9));
+  const double t_walk0 = c.scenario.stand_before;  // walk start (time 0 of the first plan)
+  double t_start = t_walk0;                         // time 0 of the current plan
+  double t_total = t_start + plan.duration() + c.scenario.stand_after;
+  bool replanned = false;
+  const int ticks = static_cast<int>(std::ceil(
+      (t_total + (has_change ? c.scenario.change_duration + 10.0 : 0.0)) / dt - 1e-9));  // reserve bound
   std::vector<double> e_dcm, e_com, e_zmp, e_foot, tt_est, tt_plan, tt_dcm, tt_zc, tt_ik, tt_tot;
   e_dcm.reserve(ticks);
   e_com.reserve(ticks);
@@ -378,9 +392,9 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
     const Eigen::Vector3d base1 = plant.basePose().p;
     const double dist = (base1 - base0).head<2>().norm();
     double t_walk = 0.0;
-    if (!plan.footsteps().empty()) {
-      const double t_first = plan.footsteps().front().t_liftoff, t_last = plan.footsteps().back().t_touchdown;
-      const double t_reached = std::min(t - t_start, t_last);
+    if (!all_steps.empty()) {  // walk time of the first lift-off and of the last touchdown
+      const double t_first = all_steps.front().t_liftoff, t_last = all_steps.back().t_touchdown;
+      const double t_reached = std::min(t - t_walk0, t_last);
       t_walk = std::max(0.0, t_reached - t_first);
     }
     auto rms = [](const std::vector<double>& v) {
@@ -419,7 +433,8 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
         .num("seed", c.scenario.seed)
         .str("command", c.scenario.mode)
         .num("commanded_speed_mps", c.scenario.mode == "velocity" ? c.scenario.speed : NAN)
-        .num("n_steps", static_cast<double>(plan.footsteps().size()))
+        .num("n_steps", static_cast<double>(all_steps.size()))
+        .flag("replanned", replanned)
         .num("duration_s", t)
         .num("distance_m", dist)
         .num("mean_speed_mps", t_walk > 0 ? dist / t_walk : 0.0)
@@ -446,8 +461,23 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
   };
 
   try {
-    for (int k = 0; k < ticks; ++k) {
+    for (int k = 0; k * dt < t_total - 1e-9; ++k) {
       t = k * dt;
+      // ---- coordinator: merge a new command by replanning from the current plan state ----
+      if (has_change && !replanned && t >= t_walk0 + c.scenario.change_time) {
+        const double shift = t - t_walk0;  // walk time of the new plan's time 0
+        plan = planner::replan(plan, t - t_start, change_cmd);
+        t_start = t;
+        t_total = t_start + plan.duration() + c.scenario.stand_after;
+        while (!all_steps.empty() && all_steps.back().t_touchdown > shift) all_steps.pop_back();
+        for (planner::Footstep f : plan.footsteps()) {
+          f.t_liftoff += shift;
+          f.t_touchdown += shift;
+          if (f.t_touchdown > shift) all_steps.push_back(f);
+        }
+        writeFootsteps(all_steps, out_dir + "/footsteps.csv");
+        replanned = true;
+      }
       const sim::SensorReadings& sr = plant.sensors();
       const auto tick0 = Clock::now();
       // ---- estimation ----
