@@ -53,10 +53,7 @@ def _finish(fig, axes, path, title):
     axes[-1].set_xlabel("time [s]")
     axes[0].legend(loc="best", fontsize=8)
     fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def figure_pairs(log, out, name, title, rows):
@@ -102,11 +99,7 @@ def figure_joints(log, out):
         ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=7)
     fig.suptitle("Joint tracking [deg]")
-    fig.tight_layout()
-    path = os.path.join(out, "joints.png")
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return _save(fig, os.path.join(out, "joints.png"), dpi=100)
 
 
 def _footprint(ax, x, y, yaw, geom, color):
@@ -119,40 +112,44 @@ def _footprint(ax, x, y, yaw, geom, color):
     ax.plot(p[:, 0], p[:, 1], color=color, lw=1)
 
 
-def figure_topview(out, log=None, steps=None, geom=(0.16, 0.072, 0.0265, 0.0), plan=None, name="topview.png",
-                   title="Top view: footsteps, DCM, ZMP and CoM"):
-    fig, ax = plt.subplots(figsize=(9, 5))
-    if steps is not None and "x" in steps:
-        for f, x, y, yaw in zip(steps["foot"], steps["x"], steps["y"], steps["yaw"]):
-            oy = geom[3] if f == "left" else -geom[3]
-            _footprint(ax, x, y, yaw, (geom[0], geom[1], geom[2], oy), "tab:green" if f == "left" else "tab:red")
-    src = plan if plan is not None else log
-    if src is not None:
-        if plan is not None:
-            ax.plot(plan["dcm_x"], plan["dcm_y"], color="tab:blue", lw=1.2, label="DCM")
-            ax.plot(plan["zmp_x"], plan["zmp_y"], color="tab:purple", lw=0.9, label="ZMP")
-            ax.plot(plan["com_x"], plan["com_y"], color="k", lw=1.0, label="CoM")
-        else:
-            for base, color, lab in (("dcm", "tab:blue", "DCM"), ("com", "k", "CoM")):
-                if _has(log, f"{base}_x_des", f"{base}_y_des"):
-                    ax.plot(log[f"{base}_x_des"], log[f"{base}_y_des"], color=color, lw=1, ls="--",
-                            label=f"{lab} desired")
-                if _has(log, f"{base}_x_meas", f"{base}_y_meas"):
-                    ax.plot(log[f"{base}_x_meas"], log[f"{base}_y_meas"], color=color, lw=1,
-                            label=f"{lab} measured", alpha=0.7)
-            if _has(log, "base_x_true", "base_y_true"):
-                ax.plot(log["base_x_true"], log["base_y_true"], color="tab:orange", lw=1, label="base path")
+def _save(fig, path, dpi=110):
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return path
+
+
+def _draw_steps(ax, steps, geom):
+    """Footprints (green: left, red: right) from a footsteps.csv table."""
+    for f, x, y, yaw in zip(steps["foot"], steps["x"], steps["y"], steps["yaw"]):
+        oy = geom[3] if f == "left" else -geom[3]
+        _footprint(ax, x, y, yaw, (geom[0], geom[1], geom[2], oy), "tab:green" if f == "left" else "tab:red")
+
+
+def _ground_axes(ax, title):
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="best")
     ax.set_title(title)
-    fig.tight_layout()
-    path = os.path.join(out, name)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+
+
+def figure_topview(out, log, steps=None, geom=(0.16, 0.072, 0.0265, 0.0)):
+    """topview.png of a walk: footprints, desired and measured DCM and CoM, the true base path."""
+    fig, ax = plt.subplots(figsize=(9, 5))
+    if steps is not None and "x" in steps:
+        _draw_steps(ax, steps, geom)
+    for base, color, lab in (("dcm", "tab:blue", "DCM"), ("com", "k", "CoM")):
+        if _has(log, f"{base}_x_des", f"{base}_y_des"):
+            ax.plot(log[f"{base}_x_des"], log[f"{base}_y_des"], color=color, lw=1, ls="--", label=f"{lab} desired")
+        if _has(log, f"{base}_x_meas", f"{base}_y_meas"):
+            ax.plot(log[f"{base}_x_meas"], log[f"{base}_y_meas"], color=color, lw=1, label=f"{lab} measured",
+                    alpha=0.7)
+    if _has(log, "base_x_true", "base_y_true"):
+        ax.plot(log["base_x_true"], log["base_y_true"], color="tab:orange", lw=1, label="base path")
+    _ground_axes(ax, "Top view: footsteps, DCM and CoM")
+    return _save(fig, os.path.join(out, "topview.png"))
 
 
 def plan_figure(out, geom):
@@ -161,18 +158,12 @@ def plan_figure(out, geom):
     steps = read_csv(os.path.join(out, "footsteps.csv"))
     fig = plt.figure(figsize=(10, 8))
     ax = fig.add_subplot(2, 1, 1)
-    for f, x, y, yaw in zip(steps["foot"], steps["x"], steps["y"], steps["yaw"]):
-        oy = geom[3] if f == "left" else -geom[3]
-        _footprint(ax, x, y, yaw, (geom[0], geom[1], geom[2], oy), "tab:green" if f == "left" else "tab:red")
+    if "x" in steps:
+        _draw_steps(ax, steps, geom)
     ax.plot(plan["dcm_x"], plan["dcm_y"], color="tab:blue", lw=1.2, label="DCM")
     ax.plot(plan["zmp_x"], plan["zmp_y"], color="tab:purple", lw=0.9, label="ZMP")
     ax.plot(plan["com_x"], plan["com_y"], color="k", lw=1.0, label="CoM")
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    ax.set_title("Plan seen from above (green: left foot, red: right foot)")
+    _ground_axes(ax, "Plan seen from above (green: left foot, red: right foot)")
     for k, a in enumerate("xy"):
         axa = fig.add_subplot(4, 1, 3 + k)
         axa.plot(plan["t"], plan[f"dcm_{a}"], color="tab:blue", label="DCM")
@@ -183,11 +174,7 @@ def plan_figure(out, geom):
         if k == 0:
             axa.legend(fontsize=8, ncol=3)
     axa.set_xlabel("time [s]")
-    fig.tight_layout()
-    path = os.path.join(out, "plan.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, os.path.join(out, "plan.png"))
 
 
 def walk_figures(out, geom=(0.16, 0.072, 0.0265, 0.0)):
@@ -207,7 +194,7 @@ def walk_figures(out, geom=(0.16, 0.072, 0.0265, 0.0)):
     ]
     steps_path = os.path.join(out, "footsteps.csv")
     steps = read_csv(steps_path) if os.path.exists(steps_path) else None
-    figs.append(figure_topview(out, log=log, steps=steps, geom=geom))
+    figs.append(figure_topview(out, log, steps=steps, geom=geom))
     return [f for f in figs if f]
 
 

@@ -137,6 +137,15 @@ simplified::HalfPlanes halfplanes(const planner::SupportPolygon& p) {
 
 }  // namespace
 
+void readSensors(const sim::SensorReadings& sr, estimation::SensorInput& in) {
+  in.s = sr.s;
+  in.s_dot = sr.s_dot;
+  in.W_R_imu = sr.W_R_imu;
+  in.imu_omega = sr.imu_omega;
+  in.L_wrench = sr.L_f_left;
+  in.R_wrench = sr.R_f_right;
+}
+
 planner::WalkCommand scenarioCommand(const Config& c) {
   const auto& s = c.scenario;
   planner::WalkCommand cmd;
@@ -481,12 +490,7 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
       const sim::SensorReadings& sr = plant.sensors();
       const auto tick0 = Clock::now();
       // ---- estimation ----
-      sin.s = sr.s;
-      sin.s_dot = sr.s_dot;
-      sin.W_R_imu = sr.W_R_imu;
-      sin.imu_omega = sr.imu_omega;
-      sin.L_wrench = sr.L_f_left;
-      sin.R_wrench = sr.R_f_right;
+      readSensors(sr, sin);
       const double tp = std::max(0.0, t - t_start);
       plan.sample(tp, ps);
       // The new stance foot becomes the anchor at its planned footstep pose, not at its odometry estimate.

@@ -14,7 +14,9 @@
 #include <string>
 
 #include "dcmwalk/app/config.hpp"
+#include "dcmwalk/estimation/state_estimator.hpp"
 #include "dcmwalk/planner/walking_plan.hpp"
+#include "dcmwalk/sim/plant.hpp"
 
 namespace dcmwalk::app {
 
@@ -28,6 +30,10 @@ struct WalkResult {
   std::string fall_reason;
   std::string summary_json;  ///< the text of summary.json
 };
+
+/// The robot's readings as the estimator takes them (encoders, IMU, foot wrenches in the sole frames). No allocation
+/// once `in` has the robot's sizes.
+void readSensors(const sim::SensorReadings& sr, estimation::SensorInput& in);
 
 /// The walking command of the scenario (checked: finite, reachable within the planner limits).
 planner::WalkCommand scenarioCommand(const Config& c);

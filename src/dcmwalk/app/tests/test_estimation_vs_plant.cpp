@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "dcmwalk/app/config.hpp"
+#include "dcmwalk/app/walk_runner.hpp"
 #include "dcmwalk/common/so3.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
 #include "dcmwalk/sim/plant.hpp"
@@ -25,12 +26,7 @@ TEST(EstimatorOnPlant, StandingEstimateMatchesSimulatorGroundTruth) {
   for (int k = 0; k < 100; ++k) {
     ASSERT_TRUE(plant.step(cmd));
     const auto& sr = plant.sensors();
-    in.s = sr.s;
-    in.s_dot = sr.s_dot;
-    in.W_R_imu = sr.W_R_imu;
-    in.imu_omega = sr.imu_omega;
-    in.L_wrench = sr.L_f_left;
-    in.R_wrench = sr.R_f_right;
+    app::readSensors(sr, in);
     est.setInput(in);
     est.advance();
     const auto& o = est.output();

@@ -1,5 +1,7 @@
 // Tests of the MuJoCo plant: standing, sensors, consistency with the model layer, determinism, pushes, errors.
 #include <gtest/gtest.h>
+
+#include "dcmwalk/common/test_support.hpp"
 #include <unistd.h>
 
 #include <Eigen/Geometry>
@@ -39,15 +41,7 @@ std::string tmpDir(const std::string& name) {
   return d.string();
 }
 
-template <class F>
-std::string configErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "<no ConfigError>";
-}
+using dcmwalk::testing::configErrorOf;
 
 }  // namespace
 
