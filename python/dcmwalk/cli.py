@@ -75,6 +75,8 @@ def _command_overrides(args):
         o.append(f"scenario.yaw_rate_deg={args.yaw_rate}")
     if args.duration is not None:
         o.append(f"scenario.duration={args.duration}")
+        if getattr(args, "distance", None) is None:
+            o.append("scenario.distance=0")  # the duration sets the walk, not the default distance
     if getattr(args, "distance", None) is not None:
         o.append(f"scenario.distance={args.distance}")
     return o
