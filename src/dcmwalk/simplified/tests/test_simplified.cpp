@@ -2,6 +2,8 @@
 // tolerance as the reference), the controllers' validation, and closed-loop walks on a LIP plant.
 #include <gtest/gtest.h>
 
+#include "dcmwalk/common/test_support.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -31,15 +33,7 @@ using Eigen::Vector2d;
 
 namespace {
 
-template <class F>
-std::string configErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using dcmwalk::testing::configErrorOf;
 
 HalfPlanes randomPolygon(std::mt19937& rng, const Vector2d& centre) {
   std::uniform_real_distribution<double> u(0, 1);
@@ -437,4 +431,132 @@ TEST(ClosedLoopLip, SidewaysDcmKickRecoveredWithinOneSecond) {
     EXPECT_GT(r.min_margin, -1e-6) << type;
     std::cout << type << ": max DCM deviation from the unkicked walk, from 1 s after the kick on: " << dev << " m\n";
   }
+}
+
+// --------------------------------------------------------------- closed loop on a LIP, infeasible reference
+namespace {
+
+struct InfeasibleResult {
+  double mpc_violation = -1e9;      ///< max over ticks of the polygon violation of the MPC's r_0 [m]
+  double inst_violation = -1e9;     ///< same for the unclamped instantaneous law at the same states [m]
+  double realized_margin = 1e9;     ///< min over substeps of the LIP ZMP's margin in the polygon [m]
+  double inst_run_violation = -1e9; ///< max violation of the desired ZMP in the run driven by that law [m]
+  double final_dcm_error = 0;       ///< |xi - xi_ref| at the end of the run [m]
+  int ticks_out = 0;                ///< ticks of the MPC run at which the instantaneous law left the polygon
+};
+
+/// A planned 0.2 m/s walk on the LIP of walk() (closed form, ZMP = first-order lag tau of the desired ZMP),
+/// with a lateral offset `dy` added to the DCM reference over plan times [t0, t1). `type` drives the loop:
+/// "mpc" (default DcmMpcParams: constraint on r_0 only) or "instantaneous" (eq. 7, no clamp).
+InfeasibleResult walkWithOffset(const std::string& type, double dy, double t0, double t1, double tau = 0.01) {
+  using namespace dcmwalk::planner;
+  FootPose l, r;
+  l.W_p = {0, 0.08, 0};
+  r.W_p = {0, -0.08, 0};
+  const WalkingPlan plan = planWalk(PlannerParams(), FootGeometry(), l, r, WalkCommand::velocity(0.2, 0.0, 8.0));
+  const double om = plan.omega(), dt = 0.01;
+  auto offset = [&](double t) { return Vector2d(0.0, t >= t0 && t < t1 ? dy : 0.0); };
+  DcmMpc mpc;
+  const DcmMpcParams mp;  // defaults
+  mpc.initialize(mp);
+  DcmMpcIn mi = mpc.makeInput();
+  DcmInstantaneous inst;
+  DcmInstantaneousParams ip;  // clamp_to_polygon = false by default: the plain law
+  inst.initialize(ip, om);
+  ZmpCom zc;
+  zc.initialize(ZmpComParams{}, om);
+  PlanSample s;
+  plan.sample(0, s);
+  Vector2d xi = s.W_xi, x = s.W_p_com.head<2>(), zmp = s.W_zmp, r_prev = s.W_zmp;
+  zc.reset(x, true);
+  InfeasibleResult res;
+  SupportPolygon sp;
+  for (double t = 0; t < plan.duration() + 1.0; t += dt) {
+    plan.sample(t, s);
+    plan.supportAt(t, sp);
+    EXPECT_EQ(sp.n, s.support.n);
+    const HalfPlanes P = HalfPlanes::fromVertices(sp.W_v.data(), sp.n, "support");
+    DcmInstantaneousIn ii;
+    ii.W_xi = xi;
+    ii.W_xi_ref = s.W_xi + offset(t);
+    ii.W_xi_ref_dot = s.W_xi_dot;  // the offset is piecewise constant
+    ii.support = P;
+    ii.dt = dt;
+    Vector2d r_des;
+    if (type == "mpc") {
+      mi.omega = om;
+      mi.W_xi = xi;
+      mi.W_r_prev = r_prev;
+      for (int k = 0; k <= mp.horizon; ++k) {
+        Vector2d xr, xrd;
+        plan.dcmAt(t + k * mp.T, xr, xrd);
+        mi.W_xi_ref.col(k) = xr + offset(t + k * mp.T);
+      }
+      mi.support[0] = P;
+      mpc.setInput(mi);
+      EXPECT_NE(mpc.advance(), DcmStatus::fallback) << "t=" << t;
+      r_des = mpc.output().W_r_zmp;
+      res.mpc_violation = std::max(res.mpc_violation, P.violation(r_des));
+      EXPECT_TRUE(P.contains(r_des, 1e-6)) << "t=" << t << " r_0=" << r_des.transpose();
+      // Control: the instantaneous law (eq. 7, stateless evaluation) at the very same state and reference.
+      const Vector2d r_inst = inst.law(ii, false);
+      res.inst_violation = std::max(res.inst_violation, P.violation(r_inst));
+      if (!P.contains(r_inst, 1e-6)) ++res.ticks_out;
+    } else {
+      inst.setInput(ii);
+      inst.advance();
+      r_des = inst.output().W_r_zmp;
+      res.inst_run_violation = std::max(res.inst_run_violation, P.violation(r_des));
+    }
+    r_prev = r_des;
+    ZmpComIn zi;
+    zi.W_x = x;
+    zi.W_x_ref = s.W_p_com.head<2>();
+    zi.W_x_dot_ref = s.W_v_com.head<2>();
+    zi.W_r_ref = r_des;
+    zi.W_r = zmp;
+    zi.dt = dt;
+    zc.setInput(zi);
+    EXPECT_TRUE(zc.advance());
+    const double h = 0.001;
+    for (int j = 0; j < 10; ++j) {
+      zmp += (1 - std::exp(-h / tau)) * (r_des - zmp);
+      const Vector2d xi0 = xi;
+      xi = zmp + std::exp(om * h) * (xi0 - zmp);
+      const Vector2d C = x - zmp - 0.5 * (xi0 - zmp);
+      x = zmp + 0.5 * (xi0 - zmp) * std::exp(om * h) + C * std::exp(-om * h);
+      res.realized_margin = std::min(res.realized_margin, sp.margin(zmp));
+      if (type == "mpc") EXPECT_TRUE(P.contains(zmp, 1e-6)) << "t=" << t + (j + 1) * h << " zmp=" << zmp.transpose();
+    }
+    Vector2d xr, xrd;
+    plan.dcmAt(t + dt, xr, xrd);
+    res.final_dcm_error = (xi - xr).norm();
+  }
+  return res;
+}
+
+}  // namespace
+
+TEST(ClosedLoopLip, MpcKeepsZmpInsidePolygonWhenReferenceWouldPushItOut) {
+  // A 20 cm lateral offset on the DCM reference over [3.0, 3.05) s of the walk: no ZMP in the support polygon
+  // can make the DCM follow it. The instantaneous law then asks for a ZMP outside the polygon (control case, at
+  // the MPC run's states and in its own run); the MPC's r_0 stays inside at every tick, so does the LIP's ZMP,
+  // and the walk recovers. Measured with this setup: r_0 stays inside (<= 1e-12 m) for every window
+  // tried (0.02-1 s, 15-25 cm, both sides), but from 0.1 s on the MPC (constraint on r_0 only, 2 s preview of
+  // the offset) carries the DCM out of the polygon and the LIP falls; and when the saturated r_0 is on the swing
+  // foot's side at a lift-off, the lagged LIP ZMP is outside the new single-support polygon for a few ms.
+  const double dy = 0.20, t0 = 3.0, t1 = 3.05;
+  const InfeasibleResult m = walkWithOffset("mpc", dy, t0, t1);
+  const InfeasibleResult i = walkWithOffset("instantaneous", dy, t0, t1);
+  EXPECT_GT(m.inst_violation, 0.05);
+  EXPECT_GT(m.ticks_out, 0);
+  EXPECT_GT(i.inst_run_violation, 0.05);
+  EXPECT_LE(m.mpc_violation, 1e-6);
+  EXPECT_GT(m.realized_margin, -1e-6);
+  EXPECT_LT(m.final_dcm_error, 1e-3);  // recovered: the DCM stayed capturable
+  std::cout << "offset " << dy << " m over [" << t0 << ", " << t1 << ") s: instantaneous law out of the polygon by up to "
+            << m.inst_violation << " m (" << m.ticks_out << " ticks) at the MPC run's states, " << i.inst_run_violation
+            << " m in its own run; MPC r_0 max violation " << m.mpc_violation << " m, LIP ZMP min margin "
+            << m.realized_margin << " m; final DCM error mpc " << m.final_dcm_error << " m, instantaneous "
+            << i.final_dcm_error << " m\n";
 }
