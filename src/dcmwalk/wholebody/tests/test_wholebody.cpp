@@ -7,6 +7,7 @@
 #include <new>
 
 #include "dcmwalk/common/so3.hpp"
+#include "dcmwalk/planner/walking_plan.hpp"
 #include "walk_reference.hpp"
 
 // Heap allocation counter for this test binary (counts only while g_count_allocs is set).
@@ -364,4 +365,133 @@ TEST(WholeBodyIk, ControlTickMakesNoHeapAllocationInOurCode) {
     EXPECT_EQ(setinput_allocs, 0) << backend;
     EXPECT_EQ(prepare_allocs, 0) << backend;
   }
+}
+
+TEST(WholeBodyIk, PositionModeTracksAPlannedTenStepWalk) {
+  // The CoM and feet references of a walk from the planner layer (default PlannerParams, 0.2 m/s for 6 s), fed
+  // straight to the position-mode IK on the kinematic model alone (the IK integrates its own state exactly).
+  const RobotModel& m = icub();
+  RobotData d(m);
+  // Home stance as in the walk runner's plan mode: the sole poses at the home posture, turned flat, facing +x
+  // with the middle of the feet at the origin.
+  update(m, d, Pose::identity(), m.homePosture());
+  const Pose B_H_L = framePose(m, d, m.leftSoleFrame()), B_H_R = framePose(m, d, m.rightSoleFrame());
+  const double yl = yawOf(B_H_L.R), yr = yawOf(B_H_R.R);
+  const double heading = std::atan2(std::sin(yl) + std::sin(yr), std::cos(yl) + std::cos(yr));
+  const Eigen::Vector3d mid = 0.5 * (B_H_L.p + B_H_R.p);
+  Pose W_H_Lflat;  // the flat left sole in the turned stance
+  W_H_Lflat.p = rotZ(-heading) * (B_H_L.p - mid);
+  W_H_Lflat.p.z() = 0.0;
+  W_H_Lflat.R = rotZ(wrapAngle(yl - heading));
+  // The base pose that puts the left sole exactly there; the right one follows from the home posture.
+  Pose W_H_B;
+  W_H_B.R = W_H_Lflat.R * B_H_L.R.transpose();
+  W_H_B.p = W_H_Lflat.p - W_H_B.R * B_H_L.p;
+  Eigen::VectorXd s = m.homePosture();
+  update(m, d, W_H_B, s);
+  const Pose L0 = framePose(m, d, m.leftSoleFrame()), R0 = framePose(m, d, m.rightSoleFrame());
+  auto flat = [](const Pose& P) {
+    planner::FootPose f;
+    f.W_p = P.p;
+    f.W_p.z() = 0.0;
+    f.yaw = yawOf(P.R);
+    return f;
+  };
+  planner::FootGeometry geom;
+  geom.length = m.config().foot_length;
+  geom.width = m.config().foot_width;
+  geom.offset_x = m.config().foot_offset_x;
+  geom.offset_y = m.config().foot_offset_y;
+  const planner::WalkingPlan plan =
+      planner::planWalk(planner::PlannerParams(), geom, flat(L0), flat(R0), planner::WalkCommand::velocity(0.2, 0.0, 6.0));
+  const int n_steps = static_cast<int>(plan.footsteps().size());
+  EXPECT_GE(n_steps, 9);
+  EXPECT_LE(n_steps, 13);
+
+  WholeBodyParams p;  // position mode, defaults
+  WholeBodyIk ik;
+  ik.initialize(p, m);
+  // Torso reference as in the walk runner: the torso frame's start orientation relative to the feet heading,
+  // turned with the planned feet heading.
+  const int torso = p.torso_frame.empty() ? m.torsoFrame() : m.frameIndex(p.torso_frame);
+  const Eigen::Matrix3d F_R_T = rotZ(-0.5 * (yawOf(L0.R) + yawOf(R0.R))) * framePose(m, d, torso).R;
+  auto poseOf = [](const planner::FootSample& f) {
+    Pose P;
+    P.p = f.W_p;
+    P.R = f.W_R;
+    return P;
+  };
+  auto fillRef = [&](double t, WholeBodyIn& in) {
+    planner::PlanSample ps;
+    plan.sample(t, ps);
+    in.W_H_L_ref = poseOf(ps.feet[0]);
+    in.W_H_R_ref = poseOf(ps.feet[1]);
+    in.W_v_L_ref << ps.feet[0].W_v, ps.feet[0].W_omega;
+    in.W_v_R_ref << ps.feet[1].W_v, ps.feet[1].W_omega;
+    in.W_p_com_ref = ps.W_p_com;
+    in.W_v_com_ref = ps.W_v_com;
+    in.W_R_T_ref = rotZ(0.5 * (yawOf(ps.feet[0].W_R) + yawOf(ps.feet[1].W_R))) * F_R_T;
+  };
+  {
+    WholeBodyIn r;
+    fillRef(0.0, r);
+    std::printf("[planned walk] %d footsteps, %.2f s; start errors: feet %.3g / %.3g mm, %.3g / %.3g deg, CoM %.3g mm\n",
+                n_steps, plan.duration(), (L0.p - r.W_H_L_ref.p).norm() * 1e3, (R0.p - r.W_H_R_ref.p).norm() * 1e3,
+                angleDeg(L0.R, r.W_H_L_ref.R), angleDeg(R0.R, r.W_H_R_ref.R),
+                (comPosition(m, d) - r.W_p_com_ref).norm() * 1e3);
+  }
+  WholeBodyIn in;
+  in.s_dot = Eigen::VectorXd::Zero(m.nJoints());
+  WalkErrors e;
+  double a_max = 0;
+  const int ticks = static_cast<int>(std::ceil(plan.duration() / p.dt));
+  for (int k = 0; k < ticks; ++k) {
+    const double t = k * p.dt;
+    in.W_H_B = W_H_B;
+    in.s = s;
+    fillRef(t, in);
+    ik.setInput(in);
+    if (ik.advance() != IkStatus::ok) ++e.not_ok;
+    W_H_B = ik.output().W_H_B_des;
+    s = ik.output().s_des;
+    in.s_dot = ik.output().s_dot_cmd;
+    in.W_v_B = ik.output().nu.head<6>();
+    // The new state against the reference at t + dt, at every tick.
+    WholeBodyIn r;
+    fillRef(t + p.dt, r);
+    update(m, d, W_H_B, s);
+    const Pose L = framePose(m, d, m.leftSoleFrame()), R = framePose(m, d, m.rightSoleFrame());
+    const double ep = std::max((L.p - r.W_H_L_ref.p).norm(), (R.p - r.W_H_R_ref.p).norm());
+    const double eo = std::max(angleDeg(L.R, r.W_H_L_ref.R), angleDeg(R.R, r.W_H_R_ref.R));
+    const double ec = (comPosition(m, d) - r.W_p_com_ref).norm();
+    double lim = -1e9;
+    for (int i = 0; i < m.nJoints(); ++i)
+      lim = std::max({lim, s[i] - m.jointPositionMax()[i], m.jointPositionMin()[i] - s[i]});
+    EXPECT_LT(ep, 2e-3) << "t=" << t;  // see the lag bound below: 1 mm is not met with foot_kp = 30
+    EXPECT_LT(eo, 0.5) << "t=" << t;
+    EXPECT_LT(ec, 1e-3) << "t=" << t;
+    EXPECT_LE(lim, 0.0) << "t=" << t;
+    e.foot_pos = std::max(e.foot_pos, ep);
+    for (int f = 0; f < 2; ++f) {  // reference acceleration of the feet over the tick [m/s^2]
+      const Eigen::Vector3d v0 = (f ? in.W_v_R_ref : in.W_v_L_ref).head<3>(), v1 = (f ? r.W_v_R_ref : r.W_v_L_ref).head<3>();
+      a_max = std::max(a_max, (v1 - v0).norm() / p.dt);
+    }
+    e.foot_deg = std::max(e.foot_deg, eo);
+    e.com = std::max(e.com, ec);
+    e.limit_violation = std::max(e.limit_violation, lim);
+    ++e.ticks;
+  }
+  EXPECT_EQ(e.not_ok, 0);
+  // Independent account of the feet position error: eq. (14) in discrete time with the reference velocity held
+  // over a tick, e_{k+1} = (1 - K_p dt) e_k - a dt^2 / 2, lags a reference of acceleration a by a dt / (2 K_p)
+  // at steady state. The planned swings (x, y over 80 % of the swing by cubics) reach ~10 m/s^2, so the lag,
+  // not a tracking failure, sets the maximum (measured: 1.69 mm at K_p = 30, 0.93 mm at 60, 0.63 mm at 100).
+  const double lag = a_max * p.dt / (2.0 * p.foot_kp);
+  EXPECT_LT(e.foot_pos, 1.1 * lag + 1e-4);
+  EXPECT_GT(e.foot_pos, 0.5 * lag);
+  std::printf("[planned walk] feet reference acceleration max %.3g m/s^2: predicted lag a dt / (2 K_p) = %.3g mm\n",
+              a_max, lag * 1e3);
+  std::printf("[planned walk] %d ticks: max foot pos err %.3g mm, foot ori err %.3g deg, CoM err %.3g mm, "
+              "max joint limit excess %.3g rad (<= 0: inside), not ok %d\n",
+              e.ticks, e.foot_pos * 1e3, e.foot_deg, e.com * 1e3, e.limit_violation, e.not_ok);
 }
