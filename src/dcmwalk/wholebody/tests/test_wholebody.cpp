@@ -408,7 +408,8 @@ TEST(WholeBodyIk, PositionModeTracksAPlannedTenStepWalk) {
   EXPECT_GE(n_steps, 9);
   EXPECT_LE(n_steps, 13);
 
-  WholeBodyParams p;  // position mode, defaults
+  WholeBodyParams p;  // position mode, defaults but the position architectures' feet gain
+  p.foot_kp = 60.0;   // python/dcmwalk/data/architectures/*_position.yaml
   WholeBodyIk ik;
   ik.initialize(p, m);
   // Torso reference as in the walk runner: the torso frame's start orientation relative to the feet heading,
@@ -467,7 +468,7 @@ TEST(WholeBodyIk, PositionModeTracksAPlannedTenStepWalk) {
     double lim = -1e9;
     for (int i = 0; i < m.nJoints(); ++i)
       lim = std::max({lim, s[i] - m.jointPositionMax()[i], m.jointPositionMin()[i] - s[i]});
-    EXPECT_LT(ep, 2e-3) << "t=" << t;  // see the lag bound below: 1 mm is not met with foot_kp = 30
+    EXPECT_LT(ep, 1e-3) << "t=" << t;  // the lag a dt / (2 K_p) is 2.1 mm at foot_kp 30, 1.05 mm at 60
     EXPECT_LT(eo, 0.5) << "t=" << t;
     EXPECT_LT(ec, 1e-3) << "t=" << t;
     EXPECT_LE(lim, 0.0) << "t=" << t;
