@@ -296,6 +296,17 @@ TEST(ZmpCom, LawAndMinimumJerkGainBlend) {
   EXPECT_NEAR(z.output().k_zmp.x(), 0.5, 1e-12);
 }
 
+/// The tests' plant: a LIP integrated in closed form over h [s] with the ZMP r following the desired one through
+/// a first-order lag of time constant tau [s]: r' = (r_des - r) / tau, xi' = omega (xi - r), x' = -omega (x - xi)
+/// (the ZMP is held constant over the substep).
+static void lipSubstep(Vector2d& x, Vector2d& xi, Vector2d& zmp, const Vector2d& r_des, double om, double tau, double h) {
+  zmp += (1 - std::exp(-h / tau)) * (r_des - zmp);
+  const Vector2d xi0 = xi;
+  xi = zmp + std::exp(om * h) * (xi0 - zmp);
+  const Vector2d C = x - zmp - 0.5 * (xi0 - zmp);
+  x = zmp + 0.5 * (xi0 - zmp) * std::exp(om * h) + C * std::exp(-om * h);
+}
+
 // ------------------------------------------------------------------------------------- closed loop on a LIP
 namespace {
 
@@ -384,11 +395,7 @@ WalkResult walk(const std::string& type, double kick_y, double tau = 0.01) {
     // Plant.
     const double h = 0.001;
     for (int j = 0; j < 10; ++j) {
-      zmp += (1 - std::exp(-h / tau)) * (r_des - zmp);
-      const Vector2d xi0 = xi;
-      xi = zmp + std::exp(om * h) * (xi0 - zmp);
-      const Vector2d C = x - zmp - 0.5 * (xi0 - zmp);
-      x = zmp + 0.5 * (xi0 - zmp) * std::exp(om * h) + C * std::exp(-om * h);
+      lipSubstep(x, xi, zmp, r_des, om, tau, h);
       res.min_margin = std::min(res.min_margin, sp.margin(zmp));
     }
     Vector2d xr, xrd;
@@ -520,11 +527,7 @@ InfeasibleResult walkWithOffset(const std::string& type, double dy, double t0, d
     EXPECT_TRUE(zc.advance());
     const double h = 0.001;
     for (int j = 0; j < 10; ++j) {
-      zmp += (1 - std::exp(-h / tau)) * (r_des - zmp);
-      const Vector2d xi0 = xi;
-      xi = zmp + std::exp(om * h) * (xi0 - zmp);
-      const Vector2d C = x - zmp - 0.5 * (xi0 - zmp);
-      x = zmp + 0.5 * (xi0 - zmp) * std::exp(om * h) + C * std::exp(-om * h);
+      lipSubstep(x, xi, zmp, r_des, om, tau, h);
       res.realized_margin = std::min(res.realized_margin, sp.margin(zmp));
       if (type == "mpc") EXPECT_TRUE(P.contains(zmp, 1e-6)) << "t=" << t + (j + 1) * h << " zmp=" << zmp.transpose();
     }
