@@ -269,7 +269,9 @@ def build_parser():
     t.add_argument("--v-max", type=float, default=0.6, help="highest speed tried [m/s]")
     t.add_argument("--tol", type=float, default=0.02, help="bisection resolution [m/s]")
     t.add_argument("--jobs", type=int, default=2, help="parallel walks (default: 2, the cores of this machine)")
-    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--seed", type=int, default=0, help="first seed of the plant's random draws")
+    t.add_argument("--seeds", type=int, default=1,
+                   help="a speed counts as walked only if the walk succeeds for this many seeds (default 1)")
     t.add_argument("--arch", action="append", choices=[f"{a}+{b}" for a, b in ARCHS],
                    help="restrict to some architectures (repeatable)")
     _add_config_args(t)

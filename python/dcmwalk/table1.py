@@ -16,17 +16,16 @@ PAPER = {("mpc", "velocity"): 0.19, ("mpc", "position"): 0.20, ("instantaneous",
          ("instantaneous", "position"): 0.41}
 
 
-def _trial(arch, speed, args, out):
+def _trial_seed(arch, speed, args, out, seed):
     dcm, wb = arch
-    run = os.path.join(out, "trials", f"{dcm}-{wb}-{speed:.3f}")
+    run = os.path.join(out, "trials", f"{dcm}-{wb}-{speed:.3f}-s{seed}")
     cmd = [sys.executable, "-m", "dcmwalk.cli", "walk", "--quiet", "--no-figures", "--dcm-controller", dcm,
            "--wholebody", wb, "--speed", f"{speed:.4f}", "--distance", str(args.distance), "--realism", "nominal",
-           "--seed", str(args.seed), "--out", run]
+           "--seed", str(seed), "--out", run]
     for c in args.config:
         cmd += ["--config", c]
     for s in args.set:
         cmd += ["--set", s]
-    t0 = time.time()
     p = subprocess.run(cmd, capture_output=True, text=True)
     summary = {}
     path = os.path.join(run, "summary.json")
@@ -38,7 +37,19 @@ def _trial(arch, speed, args, out):
         summary["fall_reason"] = "refused: " + p.stderr.strip().splitlines()[-1] if p.stderr.strip() else "refused"
     ok = p.returncode == 0 and not summary.get("fell", True) and \
         summary.get("distance_m", 0.0) >= 0.95 * args.distance
-    return ok, summary, time.time() - t0
+    return ok, summary
+
+
+def _trial(arch, speed, args, out):
+    """A speed counts as walked when the walk succeeds for every seed of --seed .. --seed + --seeds - 1."""
+    t0 = time.time()
+    summary = {}
+    for seed in range(args.seed, args.seed + max(1, getattr(args, "seeds", 1))):
+        ok, summary = _trial_seed(arch, speed, args, out, seed)
+        if not ok:
+            summary = dict(summary, fall_reason=f"seed {seed}: {summary.get('fall_reason', 'failed')}")
+            return False, summary, time.time() - t0
+    return True, summary, time.time() - t0
 
 
 def _search(arch, args, out, log):
@@ -115,7 +126,7 @@ def run(args):
     lines = [
         f"# Table I: maximum straight walking speed ({args.distance:g} m, nominal realism)", "",
         f"Bisection over the commanded speed in [{args.v_min}, {args.v_max}] m/s, resolution {args.tol} m/s, "
-        f"config {', '.join(os.path.basename(c) for c in args.config)}, seed {args.seed}; "
+        f"config {', '.join(os.path.basename(c) for c in args.config)}, seeds {args.seed}..{args.seed + max(1, getattr(args, 'seeds', 1)) - 1} (all must walk); "
         f"tracking errors and cycle times at the highest speed walked. Paper: Romualdi et al., Humanoids 2018, "
         "Table I (real iCub).", "",
         "| DCM controller | whole-body | max speed [m/s] | paper [m/s] | DCM err RMS / max [cm] | CoM err RMS [cm] | "
