@@ -296,6 +296,20 @@ TEST(ZmpCom, LawAndMinimumJerkGainBlend) {
   EXPECT_NEAR(z.output().k_zmp.x(), 0.5, 1e-12);
 }
 
+/// One tick of the ZMP-CoM controller (eq. 11) on the LIP's measured CoM and ZMP, planned CoM references.
+static bool zmpComStep(ZmpCom& zc, const Vector2d& x, const planner::PlanSample& s, const Vector2d& r_des,
+                       const Vector2d& zmp, double dt) {
+  ZmpComIn zi;
+  zi.W_x = x;
+  zi.W_x_ref = s.W_p_com.head<2>();
+  zi.W_x_dot_ref = s.W_v_com.head<2>();
+  zi.W_r_ref = r_des;
+  zi.W_r = zmp;
+  zi.dt = dt;
+  zc.setInput(zi);
+  return zc.advance();
+}
+
 /// The tests' plant: a LIP integrated in closed form over h [s] with the ZMP r following the desired one through
 /// a first-order lag of time constant tau [s]: r' = (r_des - r) / tau, xi' = omega (xi - r), x' = -omega (x - xi)
 /// (the ZMP is held constant over the substep).
@@ -381,15 +395,7 @@ WalkResult walk(const std::string& type, double kick_y, double tau = 0.01) {
     EXPECT_TRUE(P.contains(r_des, 1e-9)) << type << " t=" << t;
     r_prev = r_des;
     // ZMP-CoM controller on the measured state.
-    ZmpComIn zi;
-    zi.W_x = x;
-    zi.W_x_ref = s.W_p_com.head<2>();
-    zi.W_x_dot_ref = s.W_v_com.head<2>();
-    zi.W_r_ref = r_des;
-    zi.W_r = zmp;
-    zi.dt = dt;
-    zc.setInput(zi);
-    EXPECT_TRUE(zc.advance());
+    EXPECT_TRUE(zmpComStep(zc, x, s, r_des, zmp, dt));
     const Vector2d x_dot = -om * (x - xi);
     sumv += (zc.output().W_x_dot_des - x_dot).squaredNorm();
     // Plant.
@@ -516,15 +522,7 @@ InfeasibleResult walkWithOffset(const std::string& type, double dy, double t0, d
       res.inst_run_violation = std::max(res.inst_run_violation, P.violation(r_des));
     }
     r_prev = r_des;
-    ZmpComIn zi;
-    zi.W_x = x;
-    zi.W_x_ref = s.W_p_com.head<2>();
-    zi.W_x_dot_ref = s.W_v_com.head<2>();
-    zi.W_r_ref = r_des;
-    zi.W_r = zmp;
-    zi.dt = dt;
-    zc.setInput(zi);
-    EXPECT_TRUE(zc.advance());
+    EXPECT_TRUE(zmpComStep(zc, x, s, r_des, zmp, dt));
     const double h = 0.001;
     for (int j = 0; j < 10; ++j) {
       lipSubstep(x, xi, zmp, r_des, om, tau, h);

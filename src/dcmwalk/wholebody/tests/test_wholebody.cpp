@@ -227,13 +227,19 @@ TEST(WholeBodyIk, JointPositionLimitsStopWithinOneTick) {
   EXPECT_NEAR(max_s, m.jointPositionMax()[elbow], 1e-4);
 }
 
+/// Params of a test variant: "proxqp", "qpoases", or "proxqp+k" (ProxQP with the angular momentum task on).
+WholeBodyParams paramsForVariant(const std::string& variant) {
+  WholeBodyParams p;
+  p.backend = variant == "proxqp+k" ? "proxqp" : variant;
+  if (variant == "proxqp+k") p.angular_momentum_weight = 10.0, p.angular_momentum_gain = 1.0;
+  return p;
+}
+
 TEST(WholeBodyIk, UnreachableFootReferenceRelaxesOrHoldsWithWarningAndNoNan) {
   const RobotModel& m = icub();
   const Standing st = walkref::standingAtHome(m);
   for (const std::string backend : {"proxqp", "qpoases", "proxqp+k"}) {
-    WholeBodyParams p;
-    p.backend = backend == "proxqp+k" ? "proxqp" : backend;
-    if (backend == "proxqp+k") p.angular_momentum_weight = 10.0, p.angular_momentum_gain = 1.0;  // task on
+    const WholeBodyParams p = paramsForVariant(backend);
     WholeBodyIk ik;
     ik.initialize(p, m);
     WholeBodyIn in = standingInput(st);
@@ -334,9 +340,7 @@ TEST(WholeBodyIk, ControlTickMakesNoHeapAllocationInOurCode) {
   const Standing st = walkref::standingAtHome(m);
   const WalkReference ref(st);
   for (const std::string backend : {"proxqp", "qpoases", "proxqp+k"}) {
-    WholeBodyParams p;
-    p.backend = backend == "proxqp+k" ? "proxqp" : backend;
-    if (backend == "proxqp+k") p.angular_momentum_weight = 10.0, p.angular_momentum_gain = 1.0;  // task on
+    const WholeBodyParams p = paramsForVariant(backend);
     WholeBodyIk ik;
     ik.initialize(p, m);
     WholeBodyIn in = standingInput(st);
