@@ -50,40 +50,6 @@ model::Pose poseOf(const planner::FootSample& f) {
   return P;
 }
 
-/// Convex hull (counter-clockwise) of up to 8 points, monotone chain; returns the vertex count.
-int convexHull(std::array<Eigen::Vector2d, 8>& pts, int n, std::array<Eigen::Vector2d, 8>& hull) {
-  std::sort(pts.begin(), pts.begin() + n, [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  std::array<Eigen::Vector2d, 16> h;
-  int k = 0;
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  for (int i = 0; i < n; ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (int i = n - 2, t = k + 1; i >= 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  const int m = std::max(0, k - 1);
-  for (int i = 0; i < m && i < 8; ++i) hull[i] = h[i];
-  return std::min(m, 8);
-}
-
-/// Signed distance of r to the boundary of the CCW polygon (> 0 inside).
-double margin(const std::array<Eigen::Vector2d, 8>& v, int n, const Eigen::Vector2d& r) {
-  if (n < 3) return -1.0;
-  double m = 1e9;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d a = v[i], b = v[(i + 1) % n], e = (b - a).normalized();
-    m = std::min(m, e.x() * (r - a).y() - e.y() * (r - a).x());
-  }
-  return m;
-}
-
 void footCorners(const model::RobotConfig& rc, const model::Pose& P, bool left, std::array<Eigen::Vector2d, 8>& pts,
                  int& n) {
   const double oy = left ? rc.foot_offset_y : -rc.foot_offset_y;
@@ -614,14 +580,13 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
       e_foot.push_back((es.W_H_L.p - ps.feet[0].W_p).norm());
       e_foot.push_back((es.W_H_R.p - ps.feet[1].W_p).norm());
       {  // measured ZMP inside the polygon of the feet in contact (true poses)
-        std::array<Eigen::Vector2d, 8> pts, hull;
+        std::array<Eigen::Vector2d, 8> pts;
         int np = 0;
         if (sr.left_contact) footCorners(c.robot_config, plant.leftSolePose(), true, pts, np);
         if (sr.right_contact) footCorners(c.robot_config, plant.rightSolePose(), false, pts, np);
         if (np > 0 && sr.zmp_valid) {
-          const int nh = convexHull(pts, np, hull);
           ++polygon_samples;
-          if (margin(hull, nh, sr.W_p_zmp.head<2>()) >= -1e-3) ++in_polygon;
+          if (planner::SupportPolygon::convexHull(pts, np).margin(sr.W_p_zmp.head<2>()) >= -1e-3) ++in_polygon;
         }
       }
 

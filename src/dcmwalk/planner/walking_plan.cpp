@@ -31,9 +31,9 @@ void rectangle(const Vec2& c, double yaw, double l, double w, std::array<Vec2, 4
 
 /// Convex hull (Andrew's monotone chain) of up to 8 points, counter-clockwise, collinear points dropped.
 void hull(std::array<Vec2, 8> pts, int n, SupportPolygon& poly) {
-  std::sort(pts.begin(), pts.begin() + n, [](const Vec2& a, const Vec2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
+  auto less = [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); };
+  for (int i = 1; i < n; ++i)  // insertion sort: n <= 8
+    for (int j = i; j > 0 && less(pts[j], pts[j - 1]); --j) std::swap(pts[j], pts[j - 1]);
   std::array<Vec2, 17> h;
   int k = 0;
   for (int i = 0; i < n; ++i) {
@@ -49,6 +49,13 @@ void hull(std::array<Vec2, 8> pts, int n, SupportPolygon& poly) {
 }
 
 }  // namespace
+
+SupportPolygon SupportPolygon::convexHull(const std::array<Eigen::Vector2d, kMax>& pts, int n) {
+  DCMWALK_CHECK(n >= 0 && n <= kMax, "SupportPolygon::convexHull: " << n << " points, at most " << kMax);
+  SupportPolygon poly;
+  hull(pts, std::clamp(n, 0, kMax), poly);
+  return poly;
+}
 
 void SupportPolygon::halfplanes(Eigen::Matrix<double, kMax, 2>& A, Eigen::Matrix<double, kMax, 1>& b) const {
   A.setZero();

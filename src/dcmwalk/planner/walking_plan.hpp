@@ -41,6 +41,8 @@ struct SupportPolygon {
   void halfplanes(Eigen::Matrix<double, kMax, 2>& A, Eigen::Matrix<double, kMax, 1>& b) const;
   /// Signed distance of r to the boundary, > 0 inside [m].
   double margin(const Eigen::Vector2d& r) const;
+  /// Convex hull of the first n (<= 8) points, counter-clockwise, collinear points dropped.
+  static SupportPolygon convexHull(const std::array<Eigen::Vector2d, kMax>& pts, int n);
 };
 
 struct FootSample {
