@@ -769,6 +769,10 @@ Eigen::VectorXd Plant::jointVelocities() const {
   return s;
 }
 Eigen::Vector3d Plant::comPosition() const { return Eigen::Vector3d(impl_->d->subtree_com); }
+Eigen::Vector3d Plant::comVelocity() const {
+  mj_subtreeVel(impl_->m, impl_->d);  // fills subtree_linvel from the current state (not done by mj_step)
+  return Eigen::Vector3d(impl_->d->subtree_linvel);
+}
 double Plant::totalMass() const { return impl_->m->body_subtreemass[0]; }
 Pose Plant::leftSolePose() const { return impl_->sitePose(impl_->site_l); }
 Pose Plant::rightSolePose() const { return impl_->sitePose(impl_->site_r); }

@@ -102,6 +102,7 @@ class Plant {
   Eigen::VectorXd jointPositions() const;      ///< true s (n x 1)
   Eigen::VectorXd jointVelocities() const;     ///< true s_dot (n x 1)
   Eigen::Vector3d comPosition() const;         ///< W_p_com from MuJoCo [m]
+  Eigen::Vector3d comVelocity() const;         ///< W_v_com from MuJoCo (mj_subtreeVel) [m/s]
   double totalMass() const;                    ///< [kg] (perturbed under nominal/harsh)
   Pose leftSolePose() const;                   ///< W_H_L
   Pose rightSolePose() const;                  ///< W_H_R
