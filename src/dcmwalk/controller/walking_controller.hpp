@@ -1,0 +1,166 @@
+// The walking controller as one component: everything right of the plant in the paper's Fig. 2.
+//
+// One tick (dt = params.dt, 100 Hz by default), in this order, inside advance():
+//   estimation   sensors (encoders, IMU, foot wrenches) -> base pose and twist, CoM, DCM, ZMP (leg odometry)
+//   coordinator  phase (standing | walking), plan time, plan sample and the MPC's previews
+//   layer 2      DCM controller: instantaneous (paper eq. 8) or MPC (eqs. 9-12) -> desired ZMP
+//                ZMP-CoM controller (eq. 13, walking / standing gains blended) -> desired CoM velocity
+//   layer 3      whole-body QP-IK (eqs. 14-19), position or velocity variant -> joint command
+// The controller knows nothing of the simulator: the same object runs under our MuJoCo plant, under a user's
+// own simulator loop (C++ or Python) or on a robot's control thread.
+//
+// Usage:
+//   WalkingController c;  c.initialize(params, model);      // validates (ConfigError), allocates everything
+//   [c.reset(W_H_left_sole);]                                  // optional: world pose of the left sole at start
+//   c.setCommand(WalkCommand::velocity(0.2, 0.0, 10.0));      // may come before the first tick, or any time
+//   every tick:  c.setInput(sensors, t);  c.advance();  send c.output().s_des / s_dot_des to the servos
+// The first setInput() starts the estimator (the left sole is the odometry anchor, at the pose given to reset(),
+// by default flat at the world origin) and plans the pending command from the estimated feet; setCommand()
+// plans (or merges by replanning) at the time of the last setInput(). Planning allocates; advance() never does.
+//
+// Frames: W is the estimator's world (z up, ground plane z = 0). Times: t [s] is the caller's clock; it must
+// increase by dt per tick (the integrators of layers 2 and 3 assume it).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "dcmwalk/estimation/state_estimator.hpp"
+#include "dcmwalk/planner/walking_plan.hpp"
+#include "dcmwalk/simplified/dcm_instantaneous.hpp"
+#include "dcmwalk/simplified/dcm_mpc.hpp"
+#include "dcmwalk/simplified/zmp_com.hpp"
+#include "dcmwalk/wholebody/qp_ik.hpp"
+
+namespace dcmwalk::controller {
+
+/// Everything the controller is configured with (the config sections of the same names).
+struct ControllerParams {
+  planner::PlannerParams planner;
+  simplified::DcmControllerParams dcm_controller;
+  simplified::ZmpComParams zmp_com;
+  wholebody::WholeBodyParams wholebody;
+  estimation::EstimatorParams estimation;
+  double dt = 0.01;               ///< control period [s]
+  bool feedforward_only = false;  ///< ablation: layer 2 bypassed, the IK tracks the planned CoM
+};
+
+/// Wall-clock time of each part of the last tick [us].
+struct TickTimes {
+  double estimation = 0, previews = 0, dcm = 0, zmp_com = 0, wholebody = 0, total = 0;
+};
+
+/// The output of one tick: the joint command, and the references and estimates it was computed from.
+struct ControllerOutput {
+  double t = 0.0;          ///< [s] time of the tick (the caller's clock)
+  double plan_time = 0.0;  ///< [s] time in the current plan (clamped to [0, duration])
+  bool walking = false;    ///< a plan is being executed (false: standing at rest)
+  bool position_mode = true;  ///< the whole-body variant: position (s_des tracked) or velocity (s_dot_des)
+  Eigen::VectorXd s_des;      ///< (n x 1) [rad] desired joint positions (velocity mode: the measured ones)
+  Eigen::VectorXd s_dot_des;  ///< (n x 1) [rad/s] desired joint velocities
+  planner::PlanSample ref;    ///< the plan at plan_time: DCM, ZMP, CoM, feet, support polygon, phase
+  Eigen::Vector2d W_zmp_des = Eigen::Vector2d::Zero();      ///< layer-2 desired ZMP [m]
+  Eigen::Vector2d W_com_des = Eigen::Vector2d::Zero();      ///< ZMP-CoM desired CoM (integrated) [m]
+  Eigen::Vector2d W_com_dot_des = Eigen::Vector2d::Zero();  ///< ZMP-CoM desired CoM velocity [m/s]
+  model::Pose W_H_B_des;                  ///< the IK's desired base pose
+  estimation::EstimatedState estimate;    ///< the estimator's output this tick
+  simplified::DcmStatus dcm_status = simplified::DcmStatus::ok;
+  wholebody::IkStatus ik_status = wholebody::IkStatus::not_initialized;
+  bool ik_warning = false;  ///< the IK relaxed its hard tasks or held its previous solution
+  TickTimes times;
+};
+
+class WalkingController {
+ public:
+  WalkingController();
+  ~WalkingController();
+  WalkingController(const WalkingController&) = delete;
+  WalkingController& operator=(const WalkingController&) = delete;
+
+  /// Validates the parameters against the robot (ConfigError naming the field) and allocates every block.
+  /// Keeps a reference to `model`, which must outlive the controller.
+  void initialize(const ControllerParams& params, const model::RobotModel& model);
+  /// Forgets the state; the next setInput() starts again with the left sole at W_H_left (put flat on the
+  /// ground: z = 0, yaw only). Pending and past commands are dropped.
+  void reset(const model::Pose& W_H_left = model::Pose::identity());
+
+  /// A new command: velocity (v, yaw rate, duration) or goal (x, y, yaw in W). Standing: plans from the feet;
+  /// walking: merges by replanning from the current plan state (planner::replan). Before the first tick the
+  /// command is kept and planned then. Throws PlanError / ConfigError naming the command field when the
+  /// planner cannot meet it (the current plan is kept).
+  void setCommand(const planner::WalkCommand& command);
+  /// A goal given in the frame of the current stance (middle of the feet, their mean heading): x forward,
+  /// y left [m], yaw [rad]; converted to W and passed to setCommand. Needs a first tick (else ConfigError).
+  void setGoalInStanceFrame(double x, double y, double yaw);
+  /// Stops walking as soon as the planner can: the feet come side by side (a zero-velocity replan).
+  void stop();
+
+  /// The readings of this tick at time t [s]. Checked: sizes (ConfigError), finite values (a tick whose
+  /// readings are not finite holds the previous command). The first call starts the estimator.
+  void setInput(const estimation::SensorInput& in, double t);
+  /// One tick. No heap allocation. Returns false when the tick could not run normally (input not finite,
+  /// no input yet); the output then holds the previous command.
+  bool advance();
+  const ControllerOutput& output() const { return out_; }
+
+  // Coordinator state.
+  bool started() const { return started_; }
+  bool walking() const { return out_.walking; }
+  /// [s] the caller's time at which the current plan ends (the robot is at rest after it); NaN before start.
+  double planEndTime() const;
+  /// Every footstep executed and planned so far, with lift-off and touchdown in the caller's time [s]
+  /// (a replan keeps the footsteps already landed and the swing in progress).
+  const std::vector<planner::Footstep>& footsteps() const { return footsteps_; }
+  /// Number of replans (commands merged while walking).
+  int replans() const { return replans_; }
+  const planner::WalkingPlan& plan() const { return plan_; }
+  const ControllerParams& params() const { return p_; }
+  const model::RobotModel& model() const { return *m_; }
+  double omega() const { return omega_; }
+
+ private:
+  void start();
+  void planCommand(const planner::WalkCommand& cmd);
+  void estimate();
+  void sampleReferences();
+  void runDcmController();
+  void runZmpCom();
+  void runWholeBody();
+
+  ControllerParams p_;
+  const model::RobotModel* m_ = nullptr;
+  std::unique_ptr<model::RobotData> md_;
+  double omega_ = 1.0;
+  bool use_mpc_ = true;
+  int torso_frame_ = 0;
+
+  estimation::StateEstimator est_;
+  simplified::DcmInstantaneous inst_;
+  simplified::DcmMpc mpc_;
+  simplified::ZmpCom zc_;
+  wholebody::WholeBodyIk ik_;
+  estimation::SensorInput in_;
+  simplified::DcmMpcIn mpc_in_;
+  simplified::DcmInstantaneousIn inst_in_;
+  simplified::ZmpComIn zc_in_;
+  wholebody::WholeBodyIn wb_in_;
+  planner::SupportPolygon sp_;
+
+  planner::WalkingPlan plan_;
+  std::vector<planner::Footstep> footsteps_;
+  std::vector<planner::WalkCommand> pending_;
+  model::Pose W_H_left0_ = model::Pose::identity();
+  double t_ = 0.0;           ///< time of the last setInput
+  double t_plan0_ = 0.0;     ///< caller's time of plan time 0
+  bool started_ = false;
+  bool first_tick_ = true;   ///< layer-2/3 states are initialized from the first estimate
+  bool input_ok_ = false;
+  bool have_input_ = false;
+  int replans_ = 0;
+  Eigen::Matrix3d F_R_T_ = Eigen::Matrix3d::Identity();  ///< torso orientation in the feet heading frame
+  Eigen::Vector2d zmp_des_prev_ = Eigen::Vector2d::Zero();
+  ControllerOutput out_;
+};
+
+}  // namespace dcmwalk::controller
