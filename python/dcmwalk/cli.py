@@ -135,6 +135,8 @@ def cmd_walk(args):
                 except Exception as e:  # a missing GL stack must not lose the run's report
                     print(f"dcmwalk: warning: no video ({e})", file=sys.stderr)
             report.write_report(out, figs, video)
+        if getattr(args, "rerun", False) and os.path.exists(os.path.join(out, "log.csv")):
+            _write_rerun(out)
     if not args.quiet:
         keys = ("fell", "fall_reason", "distance_m", "mean_speed_mps", "dcm_error_rms_m", "dcm_error_max_m",
                 "com_error_rms_m", "com_error_max_m", "zmp_error_rms_m", "foot_error_rms_m", "zmp_in_polygon_ratio")
@@ -252,6 +254,7 @@ def build_parser():
     w.add_argument("--out", default="runs/walk", metavar="DIR", help="run folder (default runs/walk)")
     w.add_argument("--video", action="store_true", help="also render video.mp4 (headless MuJoCo)")
     w.add_argument("--no-figures", action="store_true", help="skip figures and report (faster sweeps)")
+    w.add_argument("--rerun", action="store_true", help="also write a Rerun recording run.rrd (as `dcmwalk view`)")
     w.add_argument("--quiet", action="store_true", help="no progress, no summary printout")
     _add_config_args(w)
     w.set_defaults(func=cmd_walk)
@@ -268,7 +271,10 @@ def build_parser():
     t.add_argument("--v-min", type=float, default=0.1, help="lowest speed tried [m/s]")
     t.add_argument("--v-max", type=float, default=0.6, help="highest speed tried [m/s]")
     t.add_argument("--tol", type=float, default=0.02, help="bisection resolution [m/s]")
-    t.add_argument("--jobs", type=int, default=2, help="parallel walks (default: 2, the cores of this machine)")
+    t.add_argument("--jobs", type=int, default=None, help="same as --workers (kept for old scripts)")
+    t.add_argument("--workers", type=int, metavar="N",
+                   help="Dask LocalCluster worker processes (default: one per core); with --scheduler: wait for N")
+    t.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a LocalCluster here)")
     t.add_argument("--seed", type=int, default=0, help="first seed of the plant's random draws")
     t.add_argument("--seeds", type=int, default=1,
                    help="a speed counts as walked only if the walk succeeds for this many seeds (default 1)")
@@ -276,7 +282,90 @@ def build_parser():
                    help="restrict to some architectures (repeatable)")
     _add_config_args(t)
     t.set_defaults(func=cmd_benchmark)
+    _add_sweep(sub)
+    _add_view(sub)
+    _add_report(sub)
     return p
+
+
+# ------------------------------------------------------------------------ sweeps, viewer, side-by-side reports
+def cmd_sweep(args):
+    from . import sweep
+    try:
+        df = sweep.run(args.spec, args.out, scheduler=args.scheduler, workers=args.workers, quiet=args.quiet)
+    except sweep.SpecError as e:
+        print(f"dcmwalk: error: {e}", file=sys.stderr)
+        return 2
+    counts = df["status"].value_counts().to_dict()
+    print(f"{len(df)} walks: " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())) +
+          f"; wrote {args.out}/results.parquet, {args.out}/results.csv, {args.out}/sweep.md")
+    return 0 if set(counts) <= {"ok", "fallen"} else 1
+
+
+def _add_sweep(sub):
+    s = sub.add_parser("sweep", help="many walks from a sweep spec (grid and random values of config fields, seeds, "
+                                     "architectures, robots) as tasks on Dask distributed; one results table",
+                       description="Runs the walks of SPEC (see python/dcmwalk/sweep.py for its keys) as Dask tasks, "
+                                   "each in DIR/runs/<id>; a rerun skips the walks already finished. Writes "
+                                   "DIR/results.parquet, DIR/results.csv, DIR/figures/, DIR/sweep.md. Exit status 0 "
+                                   "if every walk ran (walked or fell), 1 if some failed or were refused, 2 bad spec.")
+    s.add_argument("spec", metavar="SPEC.yaml")
+    s.add_argument("--out", required=True, metavar="DIR", help="sweep folder")
+    s.add_argument("--scheduler", metavar="ADDRESS",
+                   help="a running Dask scheduler, e.g. tcp://10.0.0.5:8786 (default: a LocalCluster here)")
+    s.add_argument("--workers", type=int, metavar="N",
+                   help="LocalCluster: worker processes (default: one per core); with --scheduler: wait for N")
+    s.add_argument("--quiet", action="store_true", help="no progress line")
+    s.set_defaults(func=cmd_sweep)
+
+
+def _write_rerun(out):
+    from . import viewer
+    try:
+        path, n_states = viewer.write_recording(out)
+    except Exception as e:  # the run itself is on disk; a recording that cannot be written must not lose it
+        print(f"dcmwalk: warning: no Rerun recording ({type(e).__name__}: {e})", file=sys.stderr)
+        return None
+    if not n_states:
+        print(f"dcmwalk: warning: {out} has no model.mjb + qpos.csv: the recording has no robot meshes",
+              file=sys.stderr)
+    return path
+
+
+def cmd_view(args):
+    path = _write_rerun(args.run_dir)
+    if path is None:
+        return 1
+    print(f"wrote {path} (open it with `rerun {path}`)")
+    return 0
+
+
+def _add_view(sub):
+    v = sub.add_parser("view", help="write a Rerun recording of a run folder (RUN_DIR/run.rrd): robot meshes, "
+                                    "footsteps, support polygons, DCM/ZMP/CoM in 3D and as time series")
+    v.add_argument("run_dir", metavar="RUN_DIR")
+    v.set_defaults(func=cmd_view)
+
+
+def cmd_report(args):
+    from . import multireport
+    try:
+        path = multireport.write_report(args.run_dirs, args.out, args.label)
+    except multireport.ReportError as e:
+        print(f"dcmwalk: error: {e}", file=sys.stderr)
+        return 2
+    print(f"wrote {path}")
+    return 0
+
+
+def _add_report(sub):
+    r = sub.add_parser("report", help="several runs side by side in one report: DCM, ZMP and CoM tracking "
+                                      "overlaid, the summary metrics as one table")
+    r.add_argument("run_dirs", nargs="+", metavar="RUN_DIR")
+    r.add_argument("--out", default="runs/compare", metavar="DIR", help="report folder (default runs/compare)")
+    r.add_argument("--label", action="append", metavar="NAME",
+                   help="name of each run in the legends, in order (default: the folder names)")
+    r.set_defaults(func=cmd_report)
 
 
 def main(argv=None):

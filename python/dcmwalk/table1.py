@@ -1,14 +1,17 @@
 """`dcmwalk benchmark`: the paper's Table I, measured with our own tools.
 
 For each of the four architectures, a bisection over the commanded forward speed finds the highest speed at
-which the robot walks `distance` metres straight without falling under `nominal` realism. Each trial is one
-`dcmwalk walk` in a subprocess (the C++ core does the work); trials of different architectures run in parallel.
+which the robot walks `distance` metres straight without falling under `nominal` realism. A bisection is sequential,
+so the architectures search side by side (one client thread each) and each trial submits its seeds as parallel
+walks; every walk is a task on the same Dask engine as `dcmwalk sweep` (a LocalCluster here, or `--scheduler`), run
+by `sweep.run_walk` in its own folder trials/<architecture>-<speed>-s<seed>-<hash>, so a rerun with the same
+options reuses the trials already walked.
 """
 import concurrent.futures as cf
 import csv
+import hashlib
 import json
 import os
-import subprocess
 import sys
 import time
 
@@ -16,60 +19,70 @@ PAPER = {("mpc", "velocity"): 0.19, ("mpc", "position"): 0.20, ("instantaneous",
          ("instantaneous", "position"): 0.41}
 
 
-def _trial_seed(arch, speed, args, out, seed):
+def _trial_walk(arch, speed, args, out, seed):
+    """The run folder and overrides of one trial walk (those of `dcmwalk walk --dcm-controller D --wholebody W
+    --speed V --distance L --realism nominal --seed S --set ...`)."""
     dcm, wb = arch
-    run = os.path.join(out, "trials", f"{dcm}-{wb}-{speed:.3f}-s{seed}")
-    cmd = [sys.executable, "-m", "dcmwalk.cli", "walk", "--quiet", "--no-figures", "--dcm-controller", dcm,
-           "--wholebody", wb, "--speed", f"{speed:.4f}", "--distance", str(args.distance), "--realism", "nominal",
-           "--seed", str(seed), "--out", run]
-    for c in args.config:
-        cmd += ["--config", c]
-    for s in args.set:
-        cmd += ["--set", s]
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    summary = {}
-    path = os.path.join(run, "summary.json")
-    if os.path.exists(path):
-        with open(path) as f:
-            summary = json.load(f)
-    if p.returncode == 2:
-        summary.setdefault("fell", True)
-        summary["fall_reason"] = "refused: " + p.stderr.strip().splitlines()[-1] if p.stderr.strip() else "refused"
-    ok = p.returncode == 0 and not summary.get("fell", True) and \
-        summary.get("distance_m", 0.0) >= 0.95 * args.distance
-    return ok, summary
+    overrides = ["scenario.mode=velocity", f"scenario.speed={speed:.4f}", f"scenario.distance={args.distance}",
+                 f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "sim.profile=nominal",
+                 f"scenario.seed={seed}"] + list(args.set)
+    config = [os.path.abspath(c) for c in args.config]
+    h = hashlib.sha1(json.dumps([config, overrides]).encode()).hexdigest()[:8]
+    return os.path.abspath(os.path.join(out, "trials", f"{dcm}-{wb}-{speed:.3f}-s{seed}-{h}")), config, overrides
 
 
-def _trial(arch, speed, args, out):
-    """A speed counts as walked when the walk succeeds for every seed of --seed .. --seed + --seeds - 1."""
+def _trial(arch, speed, args, out, client):
+    """A speed counts as walked when the walk succeeds for every seed of --seed .. --seed + --seeds - 1; the seeds
+    run as parallel tasks, and the first one that fails cancels the others."""
+    from distributed import as_completed
+    from .sweep import run_walk
     t0 = time.time()
-    summary = {}
-    for seed in range(args.seed, args.seed + max(1, getattr(args, "seeds", 1))):
-        ok, summary = _trial_seed(arch, speed, args, out, seed)
+    seeds = range(args.seed, args.seed + max(1, getattr(args, "seeds", 1)))
+    futs = {}
+    for seed in seeds:
+        run_dir, config, overrides = _trial_walk(arch, speed, args, out, seed)
+        futs[client.submit(run_walk, run_dir, config, overrides, pure=False)] = seed
+    summaries = {}
+    for f in as_completed(list(futs)):
+        seed = futs[f]
+        try:
+            rec = f.result()
+        except Exception as e:  # the task failed (a worker died): the trial did not walk
+            rec = {"status": "crashed", "error": f"{type(e).__name__}: {e}", "summary": {}}
+        s = dict(rec.get("summary") or {})
+        if rec["status"] == "error":
+            s.setdefault("fell", True)
+            s["fall_reason"] = "refused: " + rec.get("error", "")
+        elif rec["status"] == "crashed":
+            s["fall_reason"] = "crashed: " + rec.get("error", "")
+        ok = rec["status"] == "ok" and not s.get("fell", True) and s.get("distance_m", 0.0) >= 0.95 * args.distance
         if not ok:
-            summary = dict(summary, fall_reason=f"seed {seed}: {summary.get('fall_reason', 'failed')}")
-            return False, summary, time.time() - t0
-    return True, summary, time.time() - t0
+            for g in futs:
+                g.cancel()
+            return False, dict(s, fall_reason=f"seed {seed}: {s.get('fall_reason') or rec['status']}"), \
+                time.time() - t0
+        summaries[seed] = s
+    return True, summaries[seeds[-1]], time.time() - t0  # the errors reported: those of the last seed
 
 
-def _search(arch, args, out, log):
+def _search(arch, args, out, log, client):
     lo, hi = None, None
     best = None
     v = args.v_min
     # First the lowest speed: if it fails, the architecture has no admissible speed in range.
-    ok, s, dt = _trial(arch, v, args, out)
+    ok, s, dt = _trial(arch, v, args, out, client)
     log(arch, v, ok, s, dt)
     if not ok:
         return None, s
     lo, best = v, s
-    ok, s, dt = _trial(arch, args.v_max, args, out)
+    ok, s, dt = _trial(arch, args.v_max, args, out, client)
     log(arch, args.v_max, ok, s, dt)
     if ok:
         return args.v_max, s
     hi = args.v_max
     while hi - lo > args.tol:
         v = 0.5 * (lo + hi)
-        ok, s, dt = _trial(arch, v, args, out)
+        ok, s, dt = _trial(arch, v, args, out, client)
         log(arch, v, ok, s, dt)
         if ok:
             lo, best = v, s
@@ -95,11 +108,20 @@ def run(args):
         print(f"[{time.time() - t0:6.0f} s] {arch[0]:>13s} + {arch[1]:<8s} v = {v:.3f} m/s: "
               f"{'walked' if ok else 'failed'}{why}  [{dt:.0f} s]", file=sys.stderr, flush=True)
 
+    from .sweep import connect, close
+    client, cluster = connect(getattr(args, "scheduler", None), getattr(args, "workers", None) or args.jobs)
+    n_workers = len(client.scheduler_info(n_workers=-1)["workers"])
+    print(f"[benchmark] {len(archs)} searches on Dask "
+          f"{'scheduler ' + args.scheduler if getattr(args, 'scheduler', None) else 'LocalCluster'} with "
+          f"{n_workers} workers", file=sys.stderr, flush=True)
     results = {}
-    with cf.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as ex:
-        futs = {ex.submit(_search, a, args, out, log): a for a in archs}
-        for f in cf.as_completed(futs):
-            results[futs[f]] = f.result()
+    try:
+        with cf.ThreadPoolExecutor(max_workers=len(archs)) as ex:  # client threads: they only wait on tasks
+            futs = {ex.submit(_search, a, args, out, log, client): a for a in archs}
+            for f in cf.as_completed(futs):
+                results[futs[f]] = f.result()
+    finally:
+        close(client, cluster)
 
     rows = []
     for a in archs:
@@ -138,7 +160,7 @@ def run(args):
             f"{100 * r['dcm_error_rms_m']:.2f} / {100 * r['dcm_error_max_m']:.2f} | {100 * r['com_error_rms_m']:.2f} | "
             f"{100 * r['zmp_error_rms_m']:.2f} | {100 * r['foot_error_rms_m']:.2f} | "
             f"{r['cycle_median_us']:.0f} / {r['cycle_p99_us']:.0f} |")
-    lines += ["", f"Total wall time: {time.time() - t0:.0f} s with {args.jobs} parallel walks."]
+    lines += ["", f"Total wall time: {time.time() - t0:.0f} s on {n_workers} Dask workers."]
     with open(os.path.join(out, "table1.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
