@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.hpp"
 #include "dcmwalk/wholebody/qp_ik.hpp"
 #include "dcmwalk/wholebody/tests/walk_reference.hpp"
 
@@ -57,11 +58,19 @@ Stats run(const model::RobotModel& m, const std::string& backend, int repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
-  const model::RobotModel m(model::RobotConfig::load("icub_v2_5"));
+  bench::Args args("dcmwalk-bench-ik",
+                   "Time of one whole-body QP-IK tick (model update, Jacobians, QP update and solve, integration) "
+                   "of the default robot following a 10-step walking reference in position mode, per QP backend "
+                   "(proxqp, qpoases); a markdown table and one JSON line on stdout.");
+  args.opt("repeats", "3", "times the reference walk is replayed per backend");
+  args.opt("robot", "icub_v2_5", "robot name (python/dcmwalk/data/robots/) or robot YAML path");
+  args.parse(argc, argv);
+  const int repeats = args.integer("repeats", 1);
+  const model::RobotModel m(model::RobotConfig::load(args.str("robot")));
   std::vector<std::string> backends = {"proxqp", "qpoases"};
   std::vector<Stats> res;
   for (const auto& b : backends) {
+    std::fprintf(stderr, "ik: %s, %d x the reference walk\n", b.c_str(), repeats);
     try {
       res.push_back(run(m, b, repeats));
     } catch (const std::exception& e) {
@@ -74,7 +83,7 @@ int main(int argc, char** argv) {
   for (size_t i = 0; i < backends.size(); ++i)
     std::printf("| %s | %d | %.1f | %.1f | %.1f | %d |\n", backends[i].c_str(), res[i].ticks, res[i].median_us,
                 res[i].p99_us, res[i].mean_iter, res[i].not_ok);
-  std::printf("{\"bench\": \"ik\", \"robot\": \"icub_v2_5\", \"n\": %d", m.nJoints());
+  std::printf("{\"bench\": \"ik\", \"robot\": \"%s\", \"n\": %d", args.str("robot").c_str(), m.nJoints());
   for (size_t i = 0; i < backends.size(); ++i)
     std::printf(", \"%s\": {\"median_us\": %.2f, \"p99_us\": %.2f, \"ticks\": %d, \"not_ok\": %d}", backends[i].c_str(),
                 res[i].median_us, res[i].p99_us, res[i].ticks, res[i].not_ok);

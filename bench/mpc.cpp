@@ -1,8 +1,8 @@
 // Benchmark of the DCM MPC (paper eqs. 8-10), N = 200, T = 0.01 s, over a 10 s walk from the planner
 // (1000 ticks, polygon switching between single and double support): median and 99th percentile solve
 // time per backend, measured in one run. Slow generic backends run on a consecutive window of ticks.
-// Usage: dcmwalk-bench-mpc [max_ticks_dense] [export_file] [backends]
-//   export_file: the instances, for the OSQP script ("" for none); backends: comma-separated subset of
+// Usage: dcmwalk-bench-mpc [--dense-ticks K] [--export FILE] [--backends LIST]   (--help for all options)
+//   --export: the instances, for the OSQP script; --backends: comma-separated subset of
 //   ours,proxqp_sparse,proxqp_dense,qpoases (default all; ours always runs first: it is the baseline).
 // Export format (text, whitespace separated): a header line "N T omega q_x q_y r_x r_y qN_x qN_y"; then one line
 // per tick: xi(2) r_prev(2) n, n x (a_x a_y b), (N+1) x xi_ref(2), r0_ours(2). r_prev is ours' r_0 of the
@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.hpp"
 #include "dcmwalk/planner/walking_plan.hpp"
 #include "dcmwalk/simplified/dcm_mpc.hpp"
 
@@ -21,9 +22,25 @@ using namespace dcmwalk;
 using namespace dcmwalk::simplified;
 
 int main(int argc, char** argv) {
-  const int dense_ticks = argc > 1 ? std::atoi(argv[1]) : 100;
-  const std::string export_file = argc > 2 ? argv[2] : "";
-  const std::string only = argc > 3 ? "," + std::string(argv[3]) + "," : "";
+  bench::Args args("dcmwalk-bench-mpc",
+                   "Solve time per tick of the DCM MPC (paper eqs. 8-10, N = 200, T = 10 ms) over 1000 ticks of a "
+                   "planned 10 s walk, per backend: ours and ProxQP sparse on all ticks, ProxQP dense and qpOASES "
+                   "(slow) on --dense-ticks consecutive ticks from tick 300. Markdown table and one JSON line on "
+                   "stdout, progress on stderr.");
+  args.opt("dense-ticks", "100", "ticks timed for the slow backends proxqp_dense and qpoases");
+  args.opt("export", "", "write the instances (text) to this file, for python -m dcmwalk.bench_osqp");
+  args.opt("backends", "ours,proxqp_sparse,proxqp_dense,qpoases",
+           "comma-separated backends to time (ours always runs: it is the baseline)");
+  args.parse(argc, argv);
+  const int dense_ticks = args.integer("dense-ticks", 1);
+  const std::string export_file = args.str("export");
+  const std::string only = "," + args.str("backends") + ",";
+  for (size_t a = 0, b; a < only.size(); a = b + 1) {
+    b = only.find(',', a);
+    const std::string name = only.substr(a, b - a);
+    if (!name.empty() && name != "ours" && name != "proxqp_sparse" && name != "proxqp_dense" && name != "qpoases")
+      args.fail("argument --backends: expected names among ours,proxqp_sparse,proxqp_dense,qpoases, got '" + name + "'");
+  }
   planner::FootPose l, r;
   l.W_p = {0, 0.08, 0};
   r.W_p = {0, -0.08, 0};
@@ -75,7 +92,9 @@ int main(int argc, char** argv) {
     Row row;
     row.name = be;
     Eigen::Vector2d r_prev = inst[k0].W_xi_ref.col(0);
+    const int every = std::max(1, (k1 - k0) / 10);
     for (int k = k0; k < k1; ++k) {
+      if ((k - k0) % every == 0) bench::progress(("mpc " + be).c_str(), k - k0, k1 - k0);
       DcmMpcIn& in = inst[k];
       in.W_r_prev = r_prev;
       m.setInput(in);
@@ -88,6 +107,7 @@ int main(int argc, char** argv) {
       r_prev = m.output().W_r_zmp;
       if (be == "ours") ours_r_prev[k] = in.W_r_prev, ours_r0[k] = r_prev;
     }
+    bench::progress(("mpc " + be).c_str(), k1 - k0, k1 - k0);
     std::sort(us.begin(), us.end());
     row.n = static_cast<int>(us.size());
     row.med = us[us.size() / 2];

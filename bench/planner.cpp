@@ -4,18 +4,24 @@
 #include <cstdio>
 #include <vector>
 
+#include "bench_args.hpp"
 #include "dcmwalk/planner/walking_plan.hpp"
 
 using namespace dcmwalk::planner;
 
-int main() {
+int main(int argc, char** argv) {
+  dcmwalk::bench::Args args("dcmwalk-bench-planner",
+                            "Time to plan a 20-step straight walk (0.15 m/s) and to sample 200 DCM/support previews "
+                            "(one MPC tick); median and p99, a markdown table and one JSON line on stdout.");
+  args.opt("reps", "200", "timed repetitions of each measurement");
+  args.parse(argc, argv);
   PlannerParams p;
   FootGeometry g;
   FootPose l, r;
   l.W_p << 0, 0.08, 0;
   r.W_p << 0, -0.08, 0;
   const WalkCommand c = WalkCommand::velocity(0.15, 0.0, 12.0);
-  const int reps = 200;
+  const int reps = args.integer("reps", 1);
   std::vector<double> ms;
   size_t nsteps = 0;
   for (int i = 0; i < reps + 5; ++i) {

@@ -4,18 +4,26 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "bench_args.hpp"
 #include "dcmwalk/sim/plant.hpp"
 
 int main(int argc, char** argv) {
   using namespace dcmwalk;
-  const double sim_time = argc > 1 ? std::atof(argv[1]) : 20.0;
-  const auto cfg = model::RobotConfig::load(argc > 2 ? argv[2] : "icub_v2_5");
+  bench::Args args("dcmwalk-bench-plant",
+                   "Real-time factor of the MuJoCo plant alone (1 kHz physics, 100 Hz control, sensors on, standing "
+                   "in the home posture), realism ideal and nominal; a markdown table and one JSON line on stdout.");
+  args.opt("sim-time", "20", "simulated time per realism profile [s]");
+  args.opt("robot", "icub_v2_5", "robot name (python/dcmwalk/data/robots/) or robot YAML path");
+  args.parse(argc, argv);
+  const double sim_time = args.number("sim-time", 0.01);
+  const auto cfg = model::RobotConfig::load(args.str("robot"));
   struct Case {
     const char* profile;
     double rtf = 0, us_per_physics_step = 0;
     bool fell = false;
   } cases[] = {{"ideal"}, {"nominal"}};
   for (auto& c : cases) {
+    std::fprintf(stderr, "plant: %s, %.1f s simulated\n", c.profile, sim_time);
     sim::SimParams sp;
     sp.profile = c.profile;
     sim::Plant plant(cfg, sp, 1);

@@ -205,7 +205,7 @@ def main(argv=()):
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "mpc_instances.txt")
         # This run only exports the instances and times ours again (no generic backend).
-        p = subprocess.run([exe, "1", path, "ours"], capture_output=True, text=True)
+        p = subprocess.run([exe, "--dense-ticks", "1", "--export", path, "--backends", "ours"], capture_output=True, text=True)
         if p.returncode != 0:
             print(f"osqp: exporting the instances failed:\n{p.stderr}", file=sys.stderr)
             return 1

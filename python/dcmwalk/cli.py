@@ -189,13 +189,19 @@ def bench_tick(args):
 
 def cmd_bench(args):
     if args.name == "tick":
+        if any(a in ("-h", "--help") for a in args.extra):
+            print("usage: dcmwalk bench tick\n\n" + bench_tick.__doc__.strip())
+            return 0
+        if args.extra:
+            print(f"dcmwalk bench tick: error: unrecognized arguments: {' '.join(args.extra)}", file=sys.stderr)
+            return 2
         return bench_tick(args)
     exe = _bin(args.name)
     if exe is None:
         print(f"dcmwalk: error: benchmark executable dcmwalk-bench-{args.name} is not installed", file=sys.stderr)
         return 2
     rc = subprocess.call([exe] + args.extra)
-    if rc == 0 and args.name == "mpc":
+    if rc == 0 and args.name == "mpc" and not any(a in ("-h", "--help") for a in args.extra):
         from . import bench_osqp  # OSQP exists only as a Python wheel: timed with its own solve-time counter
         bench_osqp.main()
     return rc

@@ -4,6 +4,12 @@ import json
 import subprocess
 import sys
 
+import pytest
+
+from dcmwalk.cli import BENCHES, _bin
+
+EXECUTABLES = ["planner", "mpc", "ik", "plant"]
+
 
 def test_bench_planner_runs_from_the_installed_package():
     p = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "bench", "planner"], capture_output=True, text=True,
@@ -19,3 +25,37 @@ def test_osqp_solves_the_exported_mpc_instances_to_ours_first_zmp():
     s = json.loads([x for x in p.stdout.splitlines() if x.startswith('{"bench": "mpc_osqp"')][-1])
     assert s["ticks"] == 1000 and s["failed"] == 0
     assert s["max_r0_diff_m"] is not None and s["max_r0_diff_m"] < 1e-5, s
+
+
+@pytest.mark.parametrize("name", EXECUTABLES)
+def test_every_bench_executable_answers_help_and_refuses_a_bad_argument(name):
+    exe = _bin(name)
+    assert exe is not None, f"dcmwalk-bench-{name} is not installed"
+    h = subprocess.run([exe, "--help"], capture_output=True, text=True, timeout=60)
+    assert h.returncode == 0 and h.stdout.startswith(f"usage: dcmwalk-bench-{name}"), h
+    assert "--help" in h.stdout and "default" in h.stdout
+    for bad in (["--no-such-option"], ["17"]):
+        b = subprocess.run([exe] + bad, capture_output=True, text=True, timeout=60)
+        assert b.returncode == 2, (bad, b)
+        assert "unrecognized argument" in b.stderr and bad[0] in b.stderr, b.stderr
+        assert b.stdout == ""
+
+
+def test_bench_option_values_are_checked_with_the_option_named():
+    b = subprocess.run([_bin("mpc"), "--dense-ticks", "zero"], capture_output=True, text=True, timeout=60)
+    assert b.returncode == 2 and "--dense-ticks" in b.stderr and "zero" in b.stderr, b.stderr
+    b = subprocess.run([_bin("mpc"), "--backends", "ours,gurobi"], capture_output=True, text=True, timeout=60)
+    assert b.returncode == 2 and "gurobi" in b.stderr, b.stderr
+    b = subprocess.run([_bin("mpc"), "--export"], capture_output=True, text=True, timeout=60)
+    assert b.returncode == 2 and "--export" in b.stderr, b.stderr
+
+
+@pytest.mark.parametrize("name", sorted(BENCHES))
+def test_dcmwalk_bench_passes_help_and_bad_arguments_through(name):
+    h = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "bench", name, "--help"], capture_output=True,
+                       text=True, timeout=60)
+    assert h.returncode == 0 and "usage" in h.stdout, h
+    assert "OSQP" not in h.stdout  # the OSQP column does not run after a help text
+    b = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "bench", name, "--bogus"], capture_output=True,
+                       text=True, timeout=60)
+    assert b.returncode == 2 and "--bogus" in b.stderr, b
