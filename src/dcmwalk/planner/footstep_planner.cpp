@@ -93,7 +93,10 @@ void checkCommand(const PlannerParams& p, const WalkCommand& c) {
     requireFiniteField(c.v, "v", "m/s");
     requireFiniteField(c.yaw_rate, "yaw_rate", "rad/s");
     requireFiniteField(c.duration, "duration", "s");
-    if (c.v < 0.0) throw PlanError(expectedGot("command.v", ">= 0 m/s (backward walking is not supported)", c.v));
+    if (c.v < -p.backward_speed_max)
+      throw PlanError(expectedGot("command.v", ">= -planner.backward_speed_max = " + str(-p.backward_speed_max) +
+                                                   " m/s (backward walking is limited to slow speeds; " +
+                                                   "planner.backward_speed_max = 0 refuses it)", c.v));
     if (c.v > p.maxSpeed())
       throw PlanError(expectedGot("command.v", "<= sqrt(step_length_max^2 - step_width_nominal^2) / step_duration_min = " +
                                                    str(p.maxSpeed()) + " m/s", c.v));
@@ -162,7 +165,7 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
   if (!std::isfinite(right.yaw)) throw ConfigError(expectedGot("right.yaw", "a finite value rad", right.yaw));
 
   const Eigen::Vector3d mid = 0.5 * (left.W_p + right.W_p);
-  const double th0 = std::atan2(std::sin(left.yaw) + std::sin(right.yaw), std::cos(left.yaw) + std::cos(right.yaw));
+  const double th0 = midYaw(left.yaw, right.yaw);  // unwrapped near the feet yaws (the path continues them)
   std::vector<UnicycleSample> U;
   integrateUnicycle(p, mid.x(), mid.y(), th0, c, U);
   const int last = static_cast<int>(U.size()) - 1;
@@ -204,10 +207,12 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
       const Eigen::Vector2d d = cand.W_p.head<2>() - st.W_p.head<2>();
       const double L = d.norm();
       const double lateral = side * (-ss * d.x() + cs * d.y());
+      const double forward = cs * d.x() + ss * d.y();  // < 0: a backward step
+      const double L_max = forward < 0.0 ? p.step_length_backward_max : p.step_length_max;
       const double dyaw = std::abs(wrapAngle(cand.yaw - st.yaw));
-      if (L > p.step_length_max + 1e-12 || lateral < p.step_width_min - 1e-12 || dyaw > yaw_max + 1e-12) continue;
+      if (L > L_max + 1e-12 || lateral < p.step_width_min - 1e-12 || dyaw > yaw_max + 1e-12) continue;
       const double et = (tick * dt - prev * dt - p.step_duration_nominal) / p.step_duration_nominal;
-      const double ep = (p.step_length_max - L) / p.step_length_max;
+      const double ep = (L_max - L) / L_max;
       const double J = p.cost_weight_time * et * et + p.cost_weight_position * ep * ep;
       if (J < best) {
         best = J;
@@ -218,7 +223,8 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
     if (best_tick < 0)
       throw PlanError("command: no admissible impact time for the " + std::string(footName(s)) + " footstep after t = " +
                       str(prev * dt) + " s of the unicycle path (it needs a step longer than planner.step_length_max, " +
-                      "narrower than planner.step_width_min or turning more than planner.step_yaw_max_deg within " +
+                      "or than planner.step_length_backward_max backward, narrower than planner.step_width_min or " +
+                      "turning more than planner.step_yaw_max_deg within " +
                       "[step_duration_min, step_duration_max]); lower command.v or command.yaw_rate");
     Footstep fs;
     fs.foot = s;

@@ -6,15 +6,20 @@
 //        p_D_dot = p_ref_dot + K (p_ref - p_D),   [v; w] = M(theta)^-1 p_D_dot,
 //        M(theta) = [cos -D sin; sin D cos]  (invertible for D > 0),
 //    integrated with a midpoint rule at unicycle_dt.
-//    Velocity mode: the reference unicycle moves with (v, yaw_rate) for `duration`.
+//    Velocity mode: the reference unicycle moves with (v, yaw_rate) for `duration`; v < 0 walks backward
+//    (|v| <= backward_speed_max).
 //    Goal mode: turn towards the goal, drive to it, turn to the goal yaw (nominal_speed, nominal_yaw_rate).
 // 2. Footsteps alternate left/right at +-step_width_nominal/2 laterally from the unicycle path. The impact time
 //    of each step is the decision variable: candidates t_imp in [t_prev + T_min, t_prev + T_max] on the
-//    unicycle_dt grid; a candidate is admissible if |p - p_stance| <= step_length_max, its lateral distance in
+//    unicycle_dt grid; a candidate is admissible if |p - p_stance| <= step_length_max (step_length_backward_max
+//    when it lands behind the stance foot: negative x in the stance sole frame), its lateral distance in
 //    the stance sole frame >= step_width_min (on the correct side) and |yaw - yaw_stance| <= step_yaw_max;
 //    the admissible candidate minimizing
 //        J = w_t ((T - T_nom) / T_nom)^2 + w_p ((L_max - L) / L_max)^2
-//    is chosen. After the unicycle stops, the feet are brought side by side at its final pose.
+//    is chosen (L_max the limit of that candidate). After the unicycle stops, the feet are brought side by side
+//    at its final pose.
+//    The unicycle heading theta is integrated, not wrapped: footstep yaws are continuous along the path (a walk
+//    that turns round goes past +-pi); yaw differences are wrapped.
 // Requests that cannot be met throw PlanError (or ConfigError for a NaN/inf) naming the command field.
 #pragma once
 

@@ -17,6 +17,11 @@ double PlannerParams::maxSpeed() const {
   return l2 > 0.0 ? std::sqrt(l2) / step_duration_min : 0.0;
 }
 
+double PlannerParams::maxBackwardStepSpeed() const {
+  const double l2 = step_length_backward_max * step_length_backward_max - step_width_nominal * step_width_nominal;
+  return l2 > 0.0 ? std::sqrt(l2) / step_duration_min : 0.0;
+}
+
 void PlannerParams::check() const {
   const std::string p = "planner.";
   if (step_duration_min > step_duration_max)
@@ -34,6 +39,13 @@ void PlannerParams::check() const {
                       "step_width_nominal (the step length is the distance between the feet, at least the " +
                       "width), got a step length " + num(step_length_max) + " below the width " +
                       num(step_width_nominal));
+  if (step_length_backward_max <= step_width_nominal)
+    throw ConfigError(p + "step_length_backward_max, " + p + "step_width_nominal: expected step_length_backward_max > " +
+                      "step_width_nominal (the step length is the distance between the feet), got " +
+                      num(step_length_backward_max) + " <= " + num(step_width_nominal));
+  if (backward_speed_max > maxBackwardStepSpeed())
+    throw ConfigError(p + "backward_speed_max: expected <= sqrt(step_length_backward_max^2 - step_width_nominal^2) / " +
+                      "step_duration_min = " + num(maxBackwardStepSpeed()) + " m/s, got " + num(backward_speed_max));
   if (unicycle_dt > 0.25 * step_duration_min)
     throw ConfigError(p + "unicycle_dt, " + p + "step_duration_min: expected unicycle_dt <= step_duration_min / 4, got " +
                       num(unicycle_dt) + " > " + num(0.25 * step_duration_min));

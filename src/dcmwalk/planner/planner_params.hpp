@@ -8,6 +8,10 @@
 // (1 - double_support_ratio) * T_k.
 // "Step length" is the distance between the two feet (swing foot at touchdown vs. stance foot), as in the
 // unicycle planner of Dafarra et al.: it is at least the feet width, hence step_length_max > step_width_nominal.
+// A step is "backward" when the swing foot lands behind the stance foot (negative x in the stance sole frame);
+// backward steps have their own, shorter, length limit and the backward unicycle speed its own bound.
+// Yaws [rad] are unwrapped: the planner's footstep yaws follow the unicycle heading continuously (they may leave
+// (-pi, pi]), and every yaw difference it checks or interpolates is wrapped to (-pi, pi].
 #pragma once
 
 #include <cmath>
@@ -30,6 +34,9 @@ struct PlannerParams {
   double nominal_yaw_rate = 0.3;        ///< [rad/s] yaw rate used in goal mode
   // Footstep constraints
   double step_length_max = 0.20;     ///< [m] max distance between the feet at touchdown
+  // Backward steps of a slow walk: 0.18 m between the feet = 8.2 cm behind the stance foot at the nominal width.
+  double step_length_backward_max = 0.18;  ///< [m] max distance between the feet after a backward step
+  double backward_speed_max = 0.10;        ///< [m/s] max backward speed |v| of the unicycle (v < 0)
   double step_width_min = 0.14;      ///< [m] min lateral distance of the feet (in the stance sole frame)
   double step_width_nominal = 0.16;  ///< [m] lateral distance of the feet from the unicycle path (+-w/2)
   double step_yaw_max_deg = 15.0;    ///< [deg] max yaw difference between the two feet
@@ -59,6 +66,10 @@ struct PlannerParams {
     v.num("nominal_speed", nominal_speed, "m/s", open(0.0, 2.0), "Forward speed of the unicycle in goal mode");
     v.num("nominal_yaw_rate", nominal_yaw_rate, "rad/s", open(0.0, 3.0), "Yaw rate of the unicycle in goal mode");
     v.num("step_length_max", step_length_max, "m", open(0.0, 1.0), "Max distance between the feet at touchdown");
+    v.num("step_length_backward_max", step_length_backward_max, "m", open(0.0, 1.0),
+          "Max distance between the feet at the touchdown of a backward step (swing foot behind the stance foot)");
+    v.num("backward_speed_max", backward_speed_max, "m/s", closed(0.0, 1.0),
+          "Max backward speed of the unicycle (velocity command v < 0); 0 refuses backward walking");
     v.num("step_width_min", step_width_min, "m", open(0.0, 1.0),
           "Min lateral distance of the swing foot in the stance sole frame");
     v.num("step_width_nominal", step_width_nominal, "m", open(0.0, 1.0),
@@ -88,6 +99,8 @@ struct PlannerParams {
   double stepYawMax() const { return step_yaw_max_deg * M_PI / 180.0; }
   /// Highest straight-walking speed the footstep limits allow: sqrt(L_max^2 - w^2) / T_min [m/s].
   double maxSpeed() const;
+  /// Same for backward steps: sqrt(L_back_max^2 - w^2) / T_min [m/s] (an upper bound for backward_speed_max).
+  double maxBackwardStepSpeed() const;
 };
 
 /// Foot rectangle in the sole frame (same convention as model::RobotConfig): length along x, width along y,
@@ -109,7 +122,13 @@ struct FootPose {
   double yaw = 0.0;
 };
 
-/// A walking request. Velocity mode: unicycle forward speed v >= 0 [m/s], yaw rate [rad/s] for `duration` [s].
+/// Yaw halfway between a and b along the shorter arc [rad]: a + wrap(b - a) / 2 (within pi/2 of a, continuous
+/// in a and b as long as they stay less than pi apart). The mean of two feet yaws; never (a + b) / 2, which is off
+/// by pi when a and b straddle +-pi.
+inline double midYaw(double a, double b) { return a + 0.5 * std::remainder(b - a, 2.0 * M_PI); }
+
+/// A walking request. Velocity mode: unicycle forward speed v [m/s] (v < 0 walks backward, |v| <=
+/// planner.backward_speed_max), yaw rate [rad/s] for `duration` [s].
 /// Goal mode: reach the pose (x, y, yaw) [m, m, rad] of the unicycle (middle of the feet) in W.
 struct WalkCommand {
   enum class Mode { Velocity, Goal } mode = Mode::Velocity;

@@ -29,6 +29,9 @@ void rectangle(const Vec2& c, double yaw, double l, double w, std::array<Vec2, 4
   for (int i = 0; i < 4; ++i) out[i] = c + Vec2(cy * loc[i][0] - sy * loc[i][1], sy * loc[i][0] + cy * loc[i][1]);
 }
 
+/// The angle equal to a modulo 2 pi that is nearest to `ref` [rad].
+inline double unwrapNear(double a, double ref) { return ref + wrapAngle(a - ref); }
+
 /// Convex hull (Andrew's monotone chain) of up to 8 points, counter-clockwise, collinear points dropped.
 void hull(std::array<Vec2, 8> pts, int n, SupportPolygon& poly) {
   auto less = [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); };
@@ -84,8 +87,14 @@ Eigen::Vector2d WalkingPlan::rectangleCentre(Foot f, const FootPose& pose) const
   return pose.W_p.head<2>() + Vec2(c * geom_.offset_x - s * oy, s * geom_.offset_x + c * oy);
 }
 
-WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, const PlanStart& start,
+WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, const PlanStart& start_in,
                                const WalkCommand& c) {
+  // Unwrapped yaws: the right foot within pi of the left one, a kept swing's target within pi of its lift-off
+  // yaw, so that every yaw of the plan is continuous and yaw differences are plain differences.
+  PlanStart start = start_in;
+  start.right.yaw = unwrapNear(start.right.yaw, start.left.yaw);
+  if (start.has_swing)
+    start.swing.pose.yaw = unwrapNear(start.swing.pose.yaw, start.swing.foot == Foot::Left ? start.left.yaw : start.right.yaw);
   validateParams(p, "planner");
   checkFootGeometry(g);
   checkCommand(p, c);
@@ -138,6 +147,7 @@ WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, co
                                : td_prev + r * T;
     const double td = lift + (1.0 - r) * T;
     Footstep step = fs[k];
+    step.pose.yaw = unwrapNear(step.pose.yaw, feet[static_cast<int>(step.foot)].yaw);
     step.t_liftoff = lift;
     step.t_touchdown = td;
     const int f = static_cast<int>(step.foot);
@@ -327,6 +337,7 @@ void WalkingPlan::evalFoot(int f, double t, FootSample& out) const {
       out.W_p.z() = z;
       out.W_v.z() = vz;
       out.W_R = rotZ(yaw);
+      out.yaw = yaw;
       out.W_omega = Eigen::Vector3d(0.0, 0.0, dyaw * hd);
       out.in_contact = false;
       return;
@@ -335,6 +346,7 @@ void WalkingPlan::evalFoot(int f, double t, FootSample& out) const {
   }
   out.W_p = pose->W_p;
   out.W_R = rotZ(pose->yaw);
+  out.yaw = pose->yaw;
   out.W_v.setZero();
   out.W_omega.setZero();
   out.in_contact = true;
@@ -353,6 +365,8 @@ void WalkingPlan::sample(double t, PlanSample& out) const {
   out.W_v_com << -omega_ * (com - out.W_xi), 0.0;
   evalFoot(0, t, out.feet[0]);
   evalFoot(1, t, out.feet[1]);
+  out.heading = midYaw(out.feet[0].yaw, out.feet[1].yaw);
+  out.heading_rate = 0.5 * (out.feet[0].W_omega.z() + out.feet[1].W_omega.z());
   out.support = s.support;
   out.phase = s.phase;
   out.step_index = s.step;
@@ -391,7 +405,7 @@ WalkingPlan replan(const WalkingPlan& cur, double t, const WalkCommand& c) {
   FootPose feet[2];
   for (int f = 0; f < 2; ++f) {
     feet[f].W_p = smp.feet[f].W_p;
-    feet[f].yaw = yawOf(smp.feet[f].W_R);
+    feet[f].yaw = smp.feet[f].yaw;  // unwrapped, continuous with the current plan
   }
   const int n = static_cast<int>(cur.steps_.size());
   if (seg.phase != Phase::DoubleSupport) {

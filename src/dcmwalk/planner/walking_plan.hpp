@@ -15,6 +15,8 @@
 // CoM: com_dot = -omega (com - xi) (first row of eq. 3), solved in closed form per phase (exponential
 // particular solution in single support, polynomial one in double support), constant height z0 above the
 // ground; W_v_com = -omega (com - xi).
+// Yaws: the plan unwraps the feet yaws (each foot's yaw is continuous in t and the two stay within pi of each
+// other, so footstep yaw differences are plain differences); heading = midYaw(yaw_left, yaw_right).
 // Feet: in contact a foot pose is exactly constant; in swing x, y, yaw follow cubics with zero end velocities
 // and z a C1 two-piece cubic spline with apex swing_height at swing_apex_ratio of the swing and a downward
 // landing_velocity at touchdown.
@@ -47,7 +49,8 @@ struct SupportPolygon {
 
 struct FootSample {
   Eigen::Vector3d W_p;      ///< sole origin [m]
-  Eigen::Matrix3d W_R;      ///< sole orientation
+  Eigen::Matrix3d W_R;      ///< sole orientation = rotZ(yaw)
+  double yaw = 0.0;         ///< sole yaw [rad], unwrapped: continuous in t over the whole plan
   Eigen::Vector3d W_v;      ///< linear velocity of the sole origin [m/s]
   Eigen::Vector3d W_omega;  ///< angular velocity [rad/s]
   bool in_contact = true;
@@ -61,6 +64,11 @@ struct PlanSample {
   Eigen::Vector3d W_p_com;   ///< CoM [m]
   Eigen::Vector3d W_v_com;   ///< CoM velocity [m/s]
   std::array<FootSample, 2> feet;  ///< [0] left, [1] right
+  /// Heading of the walk [rad]: midYaw of the two feet yaws, unwrapped (continuous in t, may leave (-pi, pi]).
+  /// The yaw reference of the torso / base; use it (or rotZ(heading)) instead of averaging yawOf() of the feet
+  /// rotations, which flips by pi when the feet straddle +-pi.
+  double heading = 0.0;
+  double heading_rate = 0.0;  ///< d heading / dt [rad/s]
   SupportPolygon support;
   Phase phase = Phase::DoubleSupport;
   int step_index = 0;  ///< footstep in swing (single support), or the next footstep to execute (double support)

@@ -21,16 +21,18 @@ WalkingPlan plan(const WalkCommand& c, const PlannerParams& p = PlannerParams())
   return planWalk(p, FootGeometry(), pose(0, 0.08), pose(0, -0.08), c);
 }
 
-void expectStepsWithinLimits(const WalkingPlan& w) {
+void expectStepsWithinLimits(const WalkingPlan& w, const FootPose& left = pose(0, 0.08),
+                             const FootPose& right = pose(0, -0.08)) {
   const PlannerParams& p = w.params();
-  FootPose feet[2] = {pose(0, 0.08), pose(0, -0.08)};
+  FootPose feet[2] = {left, right};
   double t_prev_td = -1.0;
   for (const Footstep& s : w.footsteps()) {
     const FootPose& st = feet[static_cast<int>(other(s.foot))];
     const Eigen::Vector2d d = s.pose.W_p.head<2>() - st.W_p.head<2>();
     const double side = s.foot == Foot::Left ? 1.0 : -1.0;
     const double lateral = side * (-std::sin(st.yaw) * d.x() + std::cos(st.yaw) * d.y());
-    EXPECT_LE(d.norm(), p.step_length_max + 1e-9);
+    const double forward = std::cos(st.yaw) * d.x() + std::sin(st.yaw) * d.y();
+    EXPECT_LE(d.norm(), (forward < 0.0 ? p.step_length_backward_max : p.step_length_max) + 1e-9);
     EXPECT_GE(lateral, p.step_width_min - 1e-9);
     EXPECT_LE(std::abs(wrapAngle(s.pose.yaw - st.yaw)), p.stepYawMax() + 1e-9);
     if (t_prev_td >= 0.0) {
@@ -316,5 +318,164 @@ TEST(Support, HalfplanesAgreeWithMarginAndPolygonIsCcwConvex) {
     w.sample(t, s);
     const bool inside = ((A * s.W_zmp - b).array() <= 1e-12).all();
     EXPECT_EQ(inside, poly.margin(s.W_zmp) >= -1e-12);
+  }
+}
+
+namespace {
+
+/// Samples the plan every 10 ms and checks that the feet yaws and the heading are continuous scalars that agree
+/// with the rotations: W_R = rotZ(yaw) for each foot, the heading bisects the two feet x axes (computed from the
+/// rotation matrices, independently of the scalar yaws), heading_rate matches a finite difference. Returns the
+/// largest |heading| seen [rad].
+double expectContinuousYaws(const WalkingPlan& w) {
+  PlanSample a, b;
+  w.sample(0.0, a);
+  double max_abs_heading = std::abs(a.heading);
+  const double dt = 0.01;
+  for (double t = dt; t <= w.duration(); t += dt) {
+    w.sample(t, b);
+    for (int f = 0; f < 2; ++f) {
+      // A swing turns at most 2 step_yaw_max in (1 - ds) T_min: far below 0.05 rad per 10 ms.
+      EXPECT_LT(std::abs(b.feet[f].yaw - a.feet[f].yaw), 0.05) << "foot " << f << " t " << t;
+      EXPECT_LT((rotZ(b.feet[f].yaw) - b.feet[f].W_R).norm(), 1e-12) << t;
+    }
+    EXPECT_LT(std::abs(b.heading - a.heading), 0.05) << t;
+    EXPECT_LT(std::abs(b.feet[0].yaw - b.feet[1].yaw), w.params().stepYawMax() + 1e-9) << t;
+    const Eigen::Matrix3d H_T = rotZ(b.heading).transpose();
+    EXPECT_NEAR(yawOf(H_T * b.feet[0].W_R), -yawOf(H_T * b.feet[1].W_R), 1e-9) << t;
+    EXPECT_LT(std::abs(yawOf(H_T * b.feet[0].W_R)), M_PI / 2) << t;
+    PlanSample m;
+    w.sample(t - 0.5 * dt, m);
+    if (t > 0.5 * dt && t < w.duration()) {
+      PlanSample p1, p0;
+      w.sample(t - 0.5 * dt + 1e-6, p1);
+      w.sample(t - 0.5 * dt - 1e-6, p0);
+      EXPECT_NEAR((p1.heading - p0.heading) / 2e-6, m.heading_rate, 1e-4) << t;
+    }
+    max_abs_heading = std::max(max_abs_heading, std::abs(b.heading));
+    a = b;
+  }
+  return max_abs_heading;
+}
+
+/// Footstep yaws: each differs from the stance foot's by at most step_yaw_max as a plain difference (the
+/// planner's yaws are unwrapped consistently), which equals the wrapped difference.
+void expectFootstepYawsUnwrapped(const WalkingPlan& w, const FootPose& left, const FootPose& right) {
+  FootPose feet[2] = {left, right};
+  feet[1].yaw = feet[0].yaw + wrapAngle(feet[1].yaw - feet[0].yaw);
+  for (const Footstep& s : w.footsteps()) {
+    const double stance = feet[static_cast<int>(other(s.foot))].yaw;
+    EXPECT_LE(std::abs(s.pose.yaw - stance), w.params().stepYawMax() + 1e-9);
+    EXPECT_NEAR(s.pose.yaw - stance, wrapAngle(s.pose.yaw - stance), 1e-12);
+    feet[static_cast<int>(s.foot)] = s.pose;
+  }
+}
+
+}  // namespace
+
+TEST(Yaw, CirclePastPiGivesContinuousFeetYawsAndHeading) {
+  // 0.1 m/s at 0.3 rad/s for 15 s: the heading goes from 0 to 4.5 rad, through pi at 10.5 s.
+  const WalkingPlan w = plan(WalkCommand::velocity(0.1, 0.3, 15.0));
+  expectStepsWithinLimits(w);
+  expectFootstepYawsUnwrapped(w, pose(0, 0.08), pose(0, -0.08));
+  EXPECT_GT(expectContinuousYaws(w), 4.4);
+  expectZmpInsideSupport(w);
+  PlanSample end;
+  w.sample(w.duration(), end);
+  EXPECT_NEAR(end.heading, 4.5, 1e-3);
+}
+
+TEST(Yaw, GoalBehindTurnsRoundAndBackWithContinuousYaws) {
+  // The case: turn round (to +-pi), walk 1 m, turn back to yaw 0.
+  const WalkingPlan w = plan(WalkCommand::goal(-1.0, 0.0, 0.0));
+  expectStepsWithinLimits(w);
+  expectFootstepYawsUnwrapped(w, pose(0, 0.08), pose(0, -0.08));
+  EXPECT_GT(expectContinuousYaws(w), M_PI - 1e-3);
+  const auto& st = w.footsteps();
+  EXPECT_NEAR(0.5 * (st.back().pose.W_p.x() + st[st.size() - 2].pose.W_p.x()), -1.0, 2e-3);
+  EXPECT_NEAR(wrapAngle(st.back().pose.yaw), 0.0, 1e-3);
+}
+
+TEST(Yaw, FeetStraddlingPiGiveHeadingNearPiNotZero) {
+  // Feet facing -x, given wrapped on either side of pi (as a replan or an estimator reports them): the heading
+  // is pi, the walk goes along -x, and (a + b) / 2 = 0 would have been wrong by pi.
+  const double a = M_PI - 0.05, b = -M_PI + 0.05;
+  const FootPose l = pose(0.0, -0.08, a), r = pose(0.0, 0.08, b);
+  const WalkingPlan w = planWalk(PlannerParams(), FootGeometry(), l, r, WalkCommand::velocity(0.15, 0.0, 3.0));
+  expectStepsWithinLimits(w, l, r);
+  expectFootstepYawsUnwrapped(w, l, r);
+  expectContinuousYaws(w);
+  PlanSample s;
+  w.sample(0.0, s);
+  EXPECT_NEAR(wrapAngle(s.heading - M_PI), 0.0, 1e-12);
+  EXPECT_NEAR(midYaw(a, b), M_PI, 1e-12);
+  EXPECT_NEAR(midYaw(b, a), -M_PI, 1e-12);
+  const auto& st = w.footsteps();
+  EXPECT_LT(st.back().pose.W_p.x(), -0.3);
+  expectZmpInsideSupport(w);
+}
+
+TEST(Replan, KeepsFeetYawsAndHeadingContinuousAcrossPi) {
+  const WalkingPlan w = plan(WalkCommand::velocity(0.1, 0.3, 15.0));
+  double t_pi = 0.0;  // the heading crosses pi
+  PlanSample s;
+  for (double t = 0.0; t <= w.duration(); t += 0.01) {
+    w.sample(t, s);
+    if (s.heading < M_PI) t_pi = t;
+  }
+  ASSERT_GT(t_pi, 10.0);
+  for (double t : {t_pi - 0.45, t_pi - 0.1, t_pi + 0.2, t_pi + 0.55}) {  // in swing and in double support
+    const WalkingPlan r = replan(w, t, WalkCommand::velocity(0.1, -0.2, 4.0));
+    PlanSample a, b;
+    w.sample(t, a);
+    r.sample(0.0, b);
+    for (int f = 0; f < 2; ++f) EXPECT_NEAR(a.feet[f].yaw, b.feet[f].yaw, 1e-12) << t;
+    EXPECT_NEAR(a.heading, b.heading, 1e-12) << t;
+    EXPECT_NEAR(a.heading, M_PI, 0.2) << t;
+    expectContinuousYaws(r);
+    expectZmpInsideSupport(r);
+  }
+}
+
+TEST(Footsteps, BackwardWalk05mStepsBehindWithinBackwardLimits) {
+  const PlannerParams p;
+  const WalkingPlan w = plan(WalkCommand::velocity(-0.1, 0.0, 5.0));
+  ASSERT_GT(w.footsteps().size(), 6u);
+  expectStepsWithinLimits(w);
+  // Every footstep but the last (feet side by side) lands behind the stance foot, at most
+  // step_length_backward_max from it.
+  FootPose feet[2] = {pose(0, 0.08), pose(0, -0.08)};
+  const auto& st = w.footsteps();
+  for (size_t k = 0; k + 1 < st.size(); ++k) {
+    const FootPose& s = feet[static_cast<int>(other(st[k].foot))];
+    const Eigen::Vector2d d = st[k].pose.W_p.head<2>() - s.W_p.head<2>();
+    EXPECT_LT(d.x(), 0.0) << k;
+    EXPECT_LE(d.norm(), p.step_length_backward_max + 1e-9) << k;
+    feet[static_cast<int>(st[k].foot)] = st[k].pose;
+  }
+  EXPECT_NEAR(0.5 * (st.back().pose.W_p.x() + st[st.size() - 2].pose.W_p.x()), -0.5, 2e-3);
+  EXPECT_NEAR(st.back().pose.yaw, 0.0, 1e-9);
+  expectZmpInsideSupport(w);
+  expectContinuousYaws(w);
+}
+
+TEST(BadInput, BackwardSpeedAboveItsLimitThrowsPlanErrorNamingBothFields) {
+  try {
+    plan(WalkCommand::velocity(-0.15, 0.0, 2.0));
+    FAIL();
+  } catch (const PlanError& e) {
+    EXPECT_NE(std::string(e.what()).find("command.v"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("planner.backward_speed_max"), std::string::npos) << e.what();
+  }
+  PlannerParams p;
+  p.backward_speed_max = 0.0;  // refuses backward walking
+  EXPECT_THROW(plan(WalkCommand::velocity(-0.01, 0.0, 2.0), p), PlanError);
+  EXPECT_NO_THROW(plan(WalkCommand::velocity(0.0, 0.2, 2.0), p));
+  p.backward_speed_max = 0.2;  // above sqrt(0.18^2 - 0.16^2) / 0.55 = 0.15 m/s
+  try {
+    validateParams(p, "planner");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("planner.backward_speed_max"), std::string::npos) << e.what();
   }
 }
