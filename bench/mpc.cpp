@@ -1,12 +1,16 @@
 // Benchmark of the DCM MPC (paper eqs. 8-10), N = 200, T = 0.01 s, over a 10 s walk from the planner
-// (1000 ticks, polygon switching between single and double support): median and 99th percentile solve
-// time per backend, measured in one run. Slow generic backends run on a consecutive window of ticks.
-// Usage: dcmwalk-bench-mpc [--dense-ticks K] [--export FILE] [--backends LIST]   (--help for all options)
-//   --export: the instances, for the OSQP script; --backends: comma-separated subset of
-//   ours,proxqp_sparse,proxqp_dense,qpoases (default all; ours always runs first: it is the baseline).
-// Export format (text, whitespace separated): a header line "N T omega q_x q_y r_x r_y qN_x qN_y"; then one line
-// per tick: xi(2) r_prev(2) n, n x (a_x a_y b), (N+1) x xi_ref(2), r0_ours(2). r_prev is ours' r_0 of the
-// previous tick (the sequence ours solved), r0_ours ours' solution of that instance.
+// (1000 ticks, polygon switching between single and double support; src/dcmwalk/simplified/tests/mpc_instances.hpp):
+// the measured DCM gets, on 20 of every 100 ticks, a push-like offset (--push metres) that makes the polygon
+// constraint active, so that the constrained path is timed too. Every backend solves the same instance sequence
+// (r_prev = ours' r_0 of the previous tick) and is timed per tick (setInput excluded, advance = update + solve);
+// ticks are split into unconstrained and constrained ones by ours' answer (status clamped: a constraint active
+// at the solution), and each backend's time is reported on both sets, with its largest difference of r_0 (and,
+// with the whole-horizon constraint, of the whole plan) from ours. Slow generic backends run on a consecutive
+// window of ticks (--dense-ticks from tick 300, which holds pushes).
+// --constrain-horizon 1: the polygon on every step of the horizon (per-step polygons of the plan), issue 13.
+// Export format (--export, text, whitespace separated; first-step mode only): a header line
+// "N T omega q_x q_y r_x r_y qN_x qN_y"; then one line per tick: xi(2) r_prev(2) n, n x (a_x a_y b),
+// (N+1) x xi_ref(2), r0_ours(2). r_prev is ours' r_0 of the previous tick, r0_ours ours' solution of it.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -15,22 +19,51 @@
 #include <vector>
 
 #include "bench_args.hpp"
-#include "dcmwalk/planner/walking_plan.hpp"
 #include "dcmwalk/simplified/dcm_mpc.hpp"
+#include "dcmwalk/simplified/tests/mpc_instances.hpp"
 
 using namespace dcmwalk;
 using namespace dcmwalk::simplified;
 
+namespace {
+struct Stat {
+  int n = 0;
+  double med = 0, p99 = 0;
+};
+Stat stat(std::vector<double> v) {
+  Stat s;
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.med = v[v.size() / 2];
+  s.p99 = v[std::min(v.size() - 1, static_cast<size_t>(0.99 * v.size()))];
+  return s;
+}
+struct Row {
+  std::string name;
+  int fallbacks = 0, active = 0;
+  Stat all, free, con;
+  double max_dr0 = 0, max_dplan = 0;
+};
+const char* kBackends[] = {"ours", "proxqp_sparse", "proxqp_dense", "qpoases"};
+}  // namespace
+
 int main(int argc, char** argv) {
   bench::Args args("dcmwalk-bench-mpc",
                    "Solve time per tick of the DCM MPC (paper eqs. 8-10, N = 200, T = 10 ms) over 1000 ticks of a "
-                   "planned 10 s walk, per backend: ours and ProxQP sparse on all ticks, ProxQP dense and qpOASES "
+                   "planned 10 s walk with push-like DCM offsets on 20 % of the ticks, per backend, on unconstrained "
+                   "and constrained ticks apart: ours and ProxQP sparse on all ticks, ProxQP dense and qpOASES "
                    "(slow) on --dense-ticks consecutive ticks from tick 300. Markdown table and one JSON line on "
                    "stdout, progress on stderr.");
   args.opt("dense-ticks", "100", "ticks timed for the slow backends proxqp_dense and qpoases");
   args.opt("export", "", "write the instances (text) to this file, for python -m dcmwalk.bench_osqp");
   args.opt("backends", "ours,proxqp_sparse,proxqp_dense,qpoases",
            "comma-separated backends to time (ours always runs: it is the baseline)");
+  args.opt("push", "0.05", "push-like DCM offset on 20 of every 100 ticks [m] (0: none, the unconstrained walk)");
+  args.opt("constrain-horizon", "0", "1: the polygon on every step of the horizon (dcm_controller.mpc.constrain_horizon)");
+  args.opt("ticks", "1000", "ticks of the walk (10 ms each)");
+  args.opt("eps", "1e-9", "tolerance of the generic backends (dcm_controller.mpc.eps, on the scaled problem; the "
+                          "controller's default 1e-9: with 1e-6 ProxQP sparse is 2.6 mm off ours)");
   args.parse(argc, argv);
   const int dense_ticks = args.integer("dense-ticks", 1);
   const std::string export_file = args.str("export");
@@ -38,57 +71,37 @@ int main(int argc, char** argv) {
   for (size_t a = 0, b; a < only.size(); a = b + 1) {
     b = only.find(',', a);
     const std::string name = only.substr(a, b - a);
-    if (!name.empty() && name != "ours" && name != "proxqp_sparse" && name != "proxqp_dense" && name != "qpoases")
+    if (!name.empty() && std::none_of(std::begin(kBackends), std::end(kBackends), [&](const char* k) { return name == k; }))
       args.fail("argument --backends: expected names among ours,proxqp_sparse,proxqp_dense,qpoases, got '" + name + "'");
   }
-  planner::FootPose l, r;
-  l.W_p = {0, 0.08, 0};
-  r.W_p = {0, -0.08, 0};
-  const auto plan = planner::planWalk(planner::PlannerParams(), planner::FootGeometry(), l, r,
-                                      planner::WalkCommand::velocity(0.2, 0.0, 9.0));
-  const double om = plan.omega();
+  const double eps = args.number("eps", 1e-15);
+  const int horizon_mode = args.integer("constrain-horizon", 0);
+  if (horizon_mode > 1) args.fail("argument --constrain-horizon: expected 0 or 1, got " + args.str("constrain-horizon"));
+  testing::MpcScenario sc;
+  sc.push_m = args.number("push", 0.0);
+  sc.ticks = args.integer("ticks", 10);
   DcmMpcParams base;
-  const int N = base.horizon, ticks = 1000;
-  // Instances: reference and polygon at t = k T; measured DCM = reference + a small deterministic offset.
-  std::vector<DcmMpcIn> inst;
-  {
-    DcmMpc tmp;
-    tmp.initialize(base);
-    for (int k = 0; k < ticks; ++k) {
-      DcmMpcIn in = tmp.makeInput();
-      const double t = k * base.T;
-      in.omega = om;
-      for (int j = 0; j <= N; ++j) {
-        Eigen::Vector2d x, xd;
-        plan.dcmAt(t + j * base.T, x, xd);
-        in.W_xi_ref.col(j) = x;
-      }
-      in.W_xi = in.W_xi_ref.col(0) + Eigen::Vector2d(0.004 * std::sin(3 * t), 0.006 * std::cos(2 * t));
-      planner::SupportPolygon sp;
-      plan.supportAt(t, sp);
-      sp.halfplanes(in.support[0].A, in.support[0].b);
-      in.support[0].n = sp.n;
-      inst.push_back(in);
-    }
-  }
-  struct Row {
-    std::string name;
-    int n = 0, fallbacks = 0, active = 0;
-    double med = 0, p99 = 0;
-  };
+  base.constrain_horizon = horizon_mode == 1;
+  const int N = base.horizon, ticks = sc.ticks;
+  std::fprintf(stderr, "mpc: building %d instances (N = %d%s)\n", ticks, N,
+               base.constrain_horizon ? ", polygon on every step" : "");
+  std::vector<DcmMpcIn> inst = testing::makeWalkInstances(base, sc);
+  const double om = inst[0].omega;
   std::vector<Row> rows;
-  const int w0 = 300;  // window start for the slow backends
-  std::vector<Eigen::Vector2d> ours_r_prev(ticks), ours_r0(ticks);  // for the export (not timed)
-  for (const std::string be : {"ours", "proxqp_sparse", "proxqp_dense", "qpoases"}) {
-    if (be != "ours" && !only.empty() && only.find("," + be + ",") == std::string::npos) continue;
+  const int w0 = std::min(300, ticks - 1);  // window start for the slow backends
+  std::vector<Eigen::Vector2d> ours_r_prev(ticks), ours_r0(ticks);
+  std::vector<Eigen::Matrix<double, 2, Eigen::Dynamic>> ours_plan(ticks);
+  std::vector<char> ours_active(ticks, 0);
+  for (const std::string be : kBackends) {
+    if (be != "ours" && only.find("," + be + ",") == std::string::npos) continue;
     DcmMpcParams p = base;
     p.backend = be;
-    p.eps = 1e-6;
+    p.eps = eps;
     DcmMpc m;
     m.initialize(p);
     const bool slow = be == "proxqp_dense" || be == "qpoases";
     const int k0 = slow ? w0 : 0, k1 = slow ? std::min(ticks, w0 + dense_ticks) : ticks;
-    std::vector<double> us;
+    std::vector<double> all, free, con;
     Row row;
     row.name = be;
     Eigen::Vector2d r_prev = inst[k0].W_xi_ref.col(0);
@@ -96,25 +109,30 @@ int main(int argc, char** argv) {
     for (int k = k0; k < k1; ++k) {
       if ((k - k0) % every == 0) bench::progress(("mpc " + be).c_str(), k - k0, k1 - k0);
       DcmMpcIn& in = inst[k];
-      in.W_r_prev = r_prev;
+      in.W_r_prev = be == "ours" ? r_prev : ours_r_prev[k];  // the same instance sequence for every backend
       m.setInput(in);
       const auto a = std::chrono::steady_clock::now();
       const DcmStatus st = m.advance();
       const auto b = std::chrono::steady_clock::now();
-      us.push_back(std::chrono::duration<double, std::micro>(b - a).count());
+      const double us = std::chrono::duration<double, std::micro>(b - a).count();
       row.fallbacks += st == DcmStatus::fallback;
       row.active += st == DcmStatus::clamped;
       r_prev = m.output().W_r_zmp;
-      if (be == "ours") ours_r_prev[k] = in.W_r_prev, ours_r0[k] = r_prev;
+      if (be == "ours") {
+        ours_r_prev[k] = in.W_r_prev, ours_r0[k] = r_prev, ours_active[k] = st == DcmStatus::clamped;
+        ours_plan[k] = m.output().W_r_plan;
+      } else {
+        row.max_dr0 = std::max(row.max_dr0, (r_prev - ours_r0[k]).cwiseAbs().maxCoeff());
+        row.max_dplan = std::max(row.max_dplan, (m.output().W_r_plan - ours_plan[k]).cwiseAbs().maxCoeff());
+      }
+      all.push_back(us);
+      (ours_active[k] ? con : free).push_back(us);
     }
     bench::progress(("mpc " + be).c_str(), k1 - k0, k1 - k0);
-    std::sort(us.begin(), us.end());
-    row.n = static_cast<int>(us.size());
-    row.med = us[us.size() / 2];
-    row.p99 = us[std::min(us.size() - 1, static_cast<size_t>(0.99 * us.size()))];
+    row.all = stat(all), row.free = stat(free), row.con = stat(con);
     rows.push_back(row);
   }
-  if (!export_file.empty()) {  // the first-step QP instances (ours' r_prev sequence), one per line
+  if (!export_file.empty() && !base.constrain_horizon) {  // the first-step QP instances (ours' r_prev sequence)
     std::ofstream f(export_file);
     f.precision(17);
     f << N << " " << base.T << " " << om << " " << base.q.transpose() << " " << base.r.transpose() << " "
@@ -127,14 +145,28 @@ int main(int argc, char** argv) {
       f << " " << ours_r0[k].transpose() << "\n";
     }
   }
-  std::printf("| backend | ticks | median [us] | p99 [us] | median / ours | constraint active | fallbacks |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  int pushed = 0, n_con = 0;
+  for (int k = 0; k < ticks; ++k) pushed += sc.pushed(k), n_con += ours_active[k];
+  std::printf("DCM MPC, N = %d, %s; %d ticks, %d with a push-like DCM offset of %.3f m; constraint active at ours' "
+              "solution on %d ticks (%.1f %%)\n\n",
+              N, base.constrain_horizon ? "polygon on every step" : "polygon on r_0", ticks, pushed, sc.push_m, n_con,
+              100.0 * n_con / ticks);
+  std::printf("| backend | ticks | median [us] | p99 [us] | median / ours | unconstrained ticks: n, median, p99 [us] | "
+              "constrained ticks: n, median, p99 [us] | active (own) | fallbacks | max abs r_0 - ours [m] | max abs "
+              "plan - ours [m] |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& r : rows)
-    std::printf("| %s | %d | %.1f | %.1f | %.1f | %d | %d |\n", r.name.c_str(), r.n, r.med, r.p99, r.med / rows[0].med,
-                r.active, r.fallbacks);
-  std::printf("{\"bench\": \"mpc\", \"N\": %d", N);
+    std::printf("| %s | %d | %.1f | %.1f | %.1f | %d, %.1f, %.1f | %d, %.1f, %.1f | %d | %d | %.1e | %.1e |\n",
+                r.name.c_str(), r.all.n, r.all.med, r.all.p99, r.all.med / rows[0].all.med, r.free.n, r.free.med,
+                r.free.p99, r.con.n, r.con.med, r.con.p99, r.active, r.fallbacks, r.max_dr0, r.max_dplan);
+  std::printf("{\"bench\": \"mpc\", \"N\": %d, \"constrain_horizon\": %s, \"push_m\": %g, \"ticks_constrained\": %d",
+              N, base.constrain_horizon ? "true" : "false", sc.push_m, n_con);
   for (const auto& r : rows)
-    std::printf(", \"%s\": {\"ticks\": %d, \"median_us\": %.2f, \"p99_us\": %.2f}", r.name.c_str(), r.n, r.med, r.p99);
+    std::printf(", \"%s\": {\"ticks\": %d, \"median_us\": %.2f, \"p99_us\": %.2f, \"unconstrained\": {\"ticks\": %d, "
+                "\"median_us\": %.2f, \"p99_us\": %.2f}, \"constrained\": {\"ticks\": %d, \"median_us\": %.2f, "
+                "\"p99_us\": %.2f}, \"fallbacks\": %d, \"max_r0_diff_m\": %.3e, \"max_plan_diff_m\": %.3e}",
+                r.name.c_str(), r.all.n, r.all.med, r.all.p99, r.free.n, r.free.med, r.free.p99, r.con.n, r.con.med,
+                r.con.p99, r.fallbacks, r.max_dr0, r.max_dplan);
   std::printf("}\n");
   return 0;
 }
