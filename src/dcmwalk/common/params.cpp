@@ -136,6 +136,126 @@ std::string ConfigTree::toYaml() const {
   return e.c_str();
 }
 
+namespace {
+/// Leaves (and, with `sections`, the keys of the sections too) with their 1-based lines.
+void collectLeaves(const YAML::Node& n, const std::string& prefix, std::vector<ConfigTree::Leaf>& out,
+                   bool sections = false) {
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = prefix.empty() ? it->first.as<std::string>() : prefix + "." + it->first.as<std::string>();
+    const YAML::Mark m = it->first.Mark();
+    const int line = m.is_null() ? 0 : m.line + 1;
+    if (it->second.IsMap()) {
+      if (sections) out.push_back({key, line});
+      collectLeaves(it->second, key, out, sections);
+    } else {
+      out.push_back({key, line});
+    }
+  }
+}
+
+std::string lastPart(const std::string& key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? key : key.substr(dot + 1);
+}
+std::string parentOf(const std::string& key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? "" : key.substr(0, dot);
+}
+}  // namespace
+
+std::vector<ConfigTree::Leaf> ConfigTree::leaves() const {
+  std::vector<Leaf> out;
+  if (impl->node.IsMap()) collectLeaves(impl->node, "", out);
+  return out;
+}
+
+void ConfigTree::checkKnownFields(const std::vector<std::string>& known, const std::string& origin) const {
+  auto isSection = [&](const std::string& k) {
+    for (const auto& f : known)
+      if (f.size() > k.size() && f.compare(0, k.size(), k) == 0 && f[k.size()] == '.') return true;
+    return false;
+  };
+  for (const auto& leaf : leaves()) {
+    // The longest prefix of the leaf's key that is a field or a section decides (a field may hold a map).
+    std::string k = leaf.key;
+    bool ok = false;
+    for (std::string pre = k; !pre.empty(); pre = parentOf(pre)) {
+      if (std::find(known.begin(), known.end(), pre) != known.end()) {
+        ok = true;
+        break;
+      }
+      if (isSection(pre)) {
+        if (pre == leaf.key) {  // an empty section ("walking:" with every field commented out)
+          ok = true;
+          break;
+        }
+        // pre is a section: its child on the path to the leaf is the unknown name.
+        k = leaf.key.substr(0, leaf.key.find('.', pre.size() + 1));
+        break;
+      }
+      k = pre;
+    }
+    if (ok) continue;
+    // Siblings of the unknown name (fields and sections of its parent), then the same name elsewhere.
+    const std::string parent = parentOf(k);
+    std::vector<std::string> siblings;
+    for (const auto& f : known) {
+      if (!parent.empty() && f.compare(0, parent.size() + 1, parent + ".") != 0) continue;
+      const std::string rest = parent.empty() ? f : f.substr(parent.size() + 1);
+      const std::string first = rest.substr(0, rest.find('.'));
+      if (std::find(siblings.begin(), siblings.end(), first) == siblings.end()) siblings.push_back(first);
+    }
+    std::string near = nearestName(lastPart(k), siblings);
+    if (!near.empty()) near = parent.empty() ? near : parent + "." + near;
+    if (near.empty()) {  // the same name in another section: the one sharing the longest prefix with k
+      size_t best = 0;
+      for (const auto& f : known) {
+        if (lastPart(f) != lastPart(k)) continue;
+        size_t common = 0;
+        while (common < f.size() && common < k.size() && f[common] == k[common]) ++common;
+        if (near.empty() || common > best) {
+          near = f;
+          best = common;
+        }
+      }
+    }
+    int line = leaf.line;
+    std::vector<Leaf> keys;
+    collectLeaves(impl->node, "", keys, true);
+    for (const auto& e : keys)
+      if (e.key == k) line = e.line;
+    const std::string where = origin + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": ";
+    throw ConfigError(where + k + ": unknown field" + (near.empty() ? "" : "; did you mean " + near + "?"));
+  }
+}
+
+std::string nearestName(const std::string& word, const std::vector<std::string>& candidates) {
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+      size_t diag = row[0];
+      row[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j) {
+        const size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    return row[b.size()];
+  };
+  std::string best;
+  size_t best_d = std::max<size_t>(2, word.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const size_t d = distance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
 // --------------------------------------------------------------------------------------------- ParamReader
 ParamReader::ParamReader(const ConfigTree& tree, std::string prefix) : tree_(tree), prefix_(std::move(prefix)) {}
 
@@ -242,6 +362,8 @@ void ParamReader::finish() const {
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string key = it->first.as<std::string>();
     if (std::find(seen_.begin(), seen_.end(), key) == seen_.end()) {
+      const std::string near = nearestName(key, seen_);
+      if (!near.empty()) throw ConfigError(full(key.c_str()) + ": unknown field; did you mean " + full(near.c_str()) + "?");
       std::string known;
       for (const auto& s : seen_) known += (known.empty() ? "" : ", ") + s;
       throw ConfigError(full(key.c_str()) + ": unknown field (known here: " + known + ")");
@@ -257,6 +379,21 @@ void ParamWriter::line(const std::string& body, const std::string& comment) {
 }
 
 namespace {
+std::string joinChoices(const std::vector<std::string>& choices) {
+  std::string all;
+  for (const auto& c : choices) all += (all.empty() ? "" : " | ") + c;
+  return all;
+}
+std::string listText(const std::vector<std::string>& x) {
+  std::string body = "[";
+  for (size_t i = 0; i < x.size(); ++i) body += (i ? ", " : "") + x[i];
+  return body + "]";
+}
+std::string listText(const std::vector<double>& x) {
+  std::string body = "[";
+  for (size_t i = 0; i < x.size(); ++i) body += (i ? ", " : "") + fmt(x[i]);
+  return body + "]";
+}
 std::string commentOf(const char* unit, const Bounds& b, const char* doc) {
   std::string c = doc;
   if (std::string(unit).size()) c += " [" + std::string(unit) + "]";
@@ -265,33 +402,62 @@ std::string commentOf(const char* unit, const Bounds& b, const char* doc) {
 }
 }  // namespace
 
+void ParamWriter::field(const char* name, const std::string& body, const std::string& comment) {
+  Note note;
+  if (annotate_) note = annotate_(prefix_.empty() ? name : prefix_ + "." + name);
+  std::string c = comment;
+  if (!note.text.empty()) c += (c.empty() ? "" : "; ") + note.text;
+  line((note.commented ? "# " : "") + body, c);
+}
+
 void ParamWriter::num(const char* name, double& x, const char* unit, Bounds b, const char* doc) {
-  line(std::string(name) + ": " + fmt(x), commentOf(unit, b, doc));
+  field(name, std::string(name) + ": " + fmt(x), commentOf(unit, b, doc));
 }
 void ParamWriter::num(const char* name, int& x, const char* unit, Bounds b, const char* doc) {
-  line(std::string(name) + ": " + std::to_string(x), commentOf(unit, b, doc));
+  field(name, std::string(name) + ": " + std::to_string(x), commentOf(unit, b, doc));
 }
 void ParamWriter::flag(const char* name, bool& x, const char* doc) {
-  line(std::string(name) + ": " + (x ? "true" : "false"), doc);
+  field(name, std::string(name) + ": " + (x ? "true" : "false"), doc);
 }
 void ParamWriter::text(const char* name, std::string& x, const char* doc) {
-  line(std::string(name) + ": \"" + x + "\"", doc);
+  field(name, std::string(name) + ": \"" + x + "\"", doc);
 }
 void ParamWriter::choice(const char* name, std::string& x, const std::vector<std::string>& choices,
                          const char* doc) {
-  std::string all;
-  for (const auto& c : choices) all += (all.empty() ? "" : " | ") + c;
-  line(std::string(name) + ": " + x, std::string(doc) + " (" + all + ")");
+  field(name, std::string(name) + ": " + x, std::string(doc) + " (" + joinChoices(choices) + ")");
 }
 void ParamWriter::list(const char* name, std::vector<std::string>& x, const char* doc) {
-  std::string body = std::string(name) + ": [";
-  for (size_t i = 0; i < x.size(); ++i) body += (i ? ", " : "") + x[i];
-  line(body + "]", doc);
+  field(name, std::string(name) + ": " + listText(x), doc);
 }
 void ParamWriter::nums(const char* name, std::vector<double>& x, const char* unit, Bounds b, const char* doc) {
-  std::string body = std::string(name) + ": [";
-  for (size_t i = 0; i < x.size(); ++i) body += (i ? ", " : "") + fmt(x[i]);
-  line(body + "]", commentOf(unit, b, doc));
+  field(name, std::string(name) + ": " + listText(x), commentOf(unit, b, doc));
+}
+
+// --------------------------------------------------------------------------------------------- FieldLister
+void FieldLister::add(const char* name, const char* unit, const std::string& range, const char* doc,
+                      const std::string& v) {
+  out_.push_back({full(name), unit, range, doc, v});
+}
+namespace {
+std::string rangeOf(const Bounds& b) { return std::isfinite(b.lo) || std::isfinite(b.hi) ? b.describe() : ""; }
+}  // namespace
+void FieldLister::num(const char* name, double& x, const char* unit, Bounds b, const char* doc) {
+  add(name, unit, rangeOf(b), doc, fmt(x));
+}
+void FieldLister::num(const char* name, int& x, const char* unit, Bounds b, const char* doc) {
+  add(name, unit, rangeOf(b), doc, std::to_string(x));
+}
+void FieldLister::flag(const char* name, bool& x, const char* doc) { add(name, "", "", doc, x ? "true" : "false"); }
+void FieldLister::text(const char* name, std::string& x, const char* doc) { add(name, "", "", doc, x); }
+void FieldLister::choice(const char* name, std::string& x, const std::vector<std::string>& choices,
+                         const char* doc) {
+  add(name, "", joinChoices(choices), doc, x);
+}
+void FieldLister::list(const char* name, std::vector<std::string>& x, const char* doc) {
+  add(name, "", "", doc, listText(x));
+}
+void FieldLister::nums(const char* name, std::vector<double>& x, const char* unit, Bounds b, const char* doc) {
+  add(name, unit, rangeOf(b), doc, listText(x));
 }
 
 }  // namespace dcmwalk

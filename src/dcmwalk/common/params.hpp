@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -56,6 +57,16 @@ class ConfigTree {
   bool has(const std::string& key) const;
   ConfigTree child(const std::string& key) const;  ///< empty map when absent
   std::string toYaml() const;
+  /// A value of the tree: its dotted key (a list is one value) and its 1-based line in the text it was read
+  /// from (0 when built by applyOverride or merge).
+  struct Leaf {
+    std::string key;
+    int line = 0;
+  };
+  std::vector<Leaf> leaves() const;
+  /// Throws ConfigError "<origin>:<line>: <key>: unknown field; did you mean <nearest>?" for the first key that
+  /// is neither one of `known` (dotted field keys, from listFields) nor a section holding some of them.
+  void checkKnownFields(const std::vector<std::string>& known, const std::string& origin) const;
   struct Impl;
   std::shared_ptr<Impl> impl;
 };
@@ -103,7 +114,15 @@ class ParamReader {
 /// Writes a Params struct as documented YAML.
 class ParamWriter {
  public:
-  explicit ParamWriter(int indent = 0) : indent_(indent) {}
+  /// Per field (dotted key): a note appended to its comment (such as where the value came from), and whether
+  /// the line is written commented out (a value that follows something else, such as the architecture).
+  struct Note {
+    std::string text;
+    bool commented = false;
+  };
+  using Annotate = std::function<Note(const std::string& key)>;
+  explicit ParamWriter(int indent = 0, Annotate annotate = {}, std::string prefix = "")
+      : indent_(indent), annotate_(std::move(annotate)), prefix_(std::move(prefix)) {}
   void num(const char* name, double& x, const char* unit, Bounds b, const char* doc);
   void num(const char* name, int& x, const char* unit, Bounds b, const char* doc);
   void flag(const char* name, bool& x, const char* doc);
@@ -119,7 +138,7 @@ class ParamWriter {
   template <class P>
   void section(const char* name, P& p) {
     line(std::string(name) + ":", "");
-    ParamWriter sub(indent_ + 2);
+    ParamWriter sub(indent_ + 2, annotate_, prefix_.empty() ? name : prefix_ + "." + name);
     p.visit(sub);
     out_ += sub.out_;
   }
@@ -127,9 +146,64 @@ class ParamWriter {
 
  private:
   void line(const std::string& body, const std::string& comment);
+  void field(const char* name, const std::string& body, const std::string& comment);
   int indent_;
+  Annotate annotate_;
+  std::string prefix_;
   std::string out_;
 };
+
+/// One field of a schema as its `visit` lists it: the source of the dump, of the unknown-field checks and of the
+/// command-line help texts.
+struct FieldInfo {
+  std::string key;    ///< dotted, e.g. "planner.step_length_max"
+  std::string unit;   ///< "" when none
+  std::string range;  ///< Bounds::describe(), the choices "a | b", or ""
+  std::string doc;
+  std::string value;  ///< the value as the dump writes it
+};
+
+/// Collects FieldInfo of every field (visitor with the interface of ParamReader/ParamWriter).
+class FieldLister {
+ public:
+  FieldLister(std::vector<FieldInfo>& out, std::string prefix) : out_(out), prefix_(std::move(prefix)) {}
+  void num(const char* name, double& x, const char* unit, Bounds b, const char* doc);
+  void num(const char* name, int& x, const char* unit, Bounds b, const char* doc);
+  void flag(const char* name, bool& x, const char* doc);
+  void text(const char* name, std::string& x, const char* doc);
+  void choice(const char* name, std::string& x, const std::vector<std::string>& choices, const char* doc);
+  void list(const char* name, std::vector<std::string>& x, const char* doc);
+  void nums(const char* name, std::vector<double>& x, const char* unit, Bounds b, const char* doc);
+  template <int N>
+  void vec(const char* name, Eigen::Matrix<double, N, 1>& x, const char* unit, Bounds b, const char* doc) {
+    std::vector<double> tmp(x.data(), x.data() + N);
+    nums(name, tmp, unit, b, doc);
+  }
+  template <class P>
+  void section(const char* name, P& p) {
+    FieldLister sub(out_, full(name));
+    p.visit(sub);
+  }
+
+ private:
+  std::string full(const char* name) const { return prefix_.empty() ? name : prefix_ + "." + name; }
+  void add(const char* name, const char* unit, const std::string& range, const char* doc, const std::string& v);
+  std::vector<FieldInfo>& out_;
+  std::string prefix_;
+};
+
+template <class P>
+std::vector<FieldInfo> listFields(const P& p) {
+  P copy = p;
+  std::vector<FieldInfo> out;
+  FieldLister l(out, "");
+  copy.visit(l);
+  return out;
+}
+
+/// The entry of `candidates` nearest to `word` by edit distance, or "" when none is plausibly meant
+/// (distance above a third of the word's length, at least 2).
+std::string nearestName(const std::string& word, const std::vector<std::string>& candidates);
 
 /// Reads `p` from `tree` (fields absent from the tree keep their defaults, which are validated too).
 template <class P>
@@ -148,9 +222,9 @@ void validateParams(const P& p, const std::string& prefix) {
 }
 
 template <class P>
-std::string dumpParams(const P& p) {
+std::string dumpParams(const P& p, ParamWriter::Annotate annotate = {}) {
   P copy = p;
-  ParamWriter w;
+  ParamWriter w(0, std::move(annotate));
   copy.visit(w);
   return w.str();
 }

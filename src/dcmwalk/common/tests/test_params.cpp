@@ -107,3 +107,62 @@ TEST(Params, ThreeLevelOverridesMergeIntoAFileTreeWithoutTouchingSiblings) {
   EXPECT_EQ(d.outer.count, 5);
   EXPECT_DOUBLE_EQ(d.other.gain, 6.0);
 }
+
+TEST(Params, UnknownFieldOfAFileNamesFileLineAndTheNearestField) {
+  const ConfigTree t = ConfigTree::fromString("outer:\n  length: 0.3\n  lenght: 0.4\n", "my.yaml");
+  const std::vector<std::string> known = {"top", "outer.length", "outer.count", "outer.mode", "outer.inner.gain",
+                                          "other.gain"};
+  std::string err;
+  try {
+    t.checkKnownFields(known, "my.yaml");
+  } catch (const ConfigError& e) {
+    err = e.what();
+  }
+  EXPECT_EQ(err, "my.yaml:3: outer.lenght: unknown field; did you mean outer.length?");
+  // A section misspelt, and a field put in the wrong section (same name elsewhere).
+  try {
+    ConfigTree::fromString("top: 1\nouter:\n  inner:\n    gain: 2\nothr:\n  gain: 3\n").checkKnownFields(known, "a");
+  } catch (const ConfigError& e) {
+    err = e.what();
+  }
+  EXPECT_EQ(err, "a:5: othr: unknown field; did you mean other?");
+  try {
+    ConfigTree::fromString("outer:\n  gain: 2\n").checkKnownFields(known, "b");
+  } catch (const ConfigError& e) {
+    err = e.what();
+  }
+  EXPECT_EQ(err, "b:2: outer.gain: unknown field; did you mean outer.inner.gain?");
+  // Known fields, a list value and an empty section pass.
+  EXPECT_NO_THROW(ConfigTree::fromString("top: [1, 2]\nouter:\n  inner:\n").checkKnownFields(known, "c"));
+}
+
+TEST(Params, UnknownFieldOfAnOverrideSuggestsTheNearestField) {
+  EXPECT_NE(errorOf("lenght: 1").find("sec.lenght: unknown field; did you mean sec.length?"), std::string::npos);
+}
+
+TEST(Params, FieldListerListsEveryFieldWithTheDumpsValue) {
+  Outer o;
+  const auto fields = listFields(o);
+  ASSERT_EQ(fields.size(), 4u);
+  EXPECT_EQ(fields[0].key, "length");
+  EXPECT_EQ(fields[0].value, "0.2");
+  EXPECT_EQ(fields[0].unit, "m");
+  EXPECT_EQ(fields[0].range, "> 0");
+  EXPECT_EQ(fields[2].range, "a | b");
+  EXPECT_EQ(fields[3].key, "inner.gain");
+  // The dump writes the same values.
+  EXPECT_NE(dumpParams(o).find("  gain: " + fields[3].value), std::string::npos);
+}
+
+TEST(Params, AnnotatedDumpCommentsOutTheFieldsItIsAskedTo) {
+  Outer o;
+  const std::string text = dumpParams(o, [](const std::string& key) {
+    return ParamWriter::Note{"from: here", key == "inner.gain"};
+  });
+  EXPECT_NE(text.find("length: 0.2  # A length [m] (> 0); from: here"), std::string::npos);
+  EXPECT_NE(text.find("  # gain: 2  # A gain [1/s] (> 0); from: here"), std::string::npos);
+  Outer back;
+  back.inner.gain = 9;  // the commented-out line leaves it alone
+  readParams(back, ConfigTree::fromString(text), "");
+  EXPECT_DOUBLE_EQ(back.inner.gain, 9.0);
+}
