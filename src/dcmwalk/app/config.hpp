@@ -21,7 +21,7 @@ namespace dcmwalk::app {
 /// What to do in a run (section "scenario").
 struct ScenarioParams {
   std::string mode = "velocity";  ///< velocity | goal
-  double speed = 0.2;             ///< forward speed command [m/s] (velocity mode)
+  double speed = 0.2;             ///< forward speed command [m/s] (velocity mode; < 0 backward)
   double yaw_rate_deg = 0.0;      ///< yaw rate command [deg/s] (velocity mode)
   double distance = 2.0;          ///< walk length [m]: duration = distance / speed (velocity mode, when > 0)
   double duration = 10.0;         ///< duration of the velocity command [s] when distance = 0
@@ -43,7 +43,8 @@ struct ScenarioParams {
   template <class V>
   void visit(V& v) {
     v.choice("mode", mode, {"velocity", "goal"}, "Walk by a velocity command or to a goal pose");
-    v.num("speed", speed, "m/s", ge(0.0), "Forward speed command (velocity mode)");
+    v.num("speed", speed, "m/s", closed(-1.0, 2.0),
+          "Forward speed command (velocity mode); < 0 walks backward, down to -planner.backward_speed_max");
     v.num("yaw_rate_deg", yaw_rate_deg, "deg/s", anyValue(), "Yaw rate command (velocity mode)");
     v.num("distance", distance, "m", ge(0.0), "Walk length; sets the command duration (0: use duration)");
     v.num("duration", duration, "s", gt(0.0), "Command duration when distance is 0");
@@ -60,7 +61,7 @@ struct ScenarioParams {
     v.text("push_body", push_body, "Link the push is applied to");
     v.num("change_time", change_time, "s", anyValue(),
           "Time after the walk starts at which a new velocity command is merged by replanning (< 0: none)");
-    v.num("change_speed", change_speed, "m/s", ge(0.0), "Forward speed of the new command");
+    v.num("change_speed", change_speed, "m/s", closed(-1.0, 2.0), "Forward speed of the new command (< 0: backward)");
     v.num("change_yaw_rate_deg", change_yaw_rate_deg, "deg/s", anyValue(), "Yaw rate of the new command");
     v.num("change_duration", change_duration, "s", gt(0.0), "Duration of the new command");
     v.flag("feedforward_only", feedforward_only,
