@@ -254,6 +254,15 @@ def finished_record(run_dir):
     return dict(st, summary=s, resumed=True)
 
 
+def _worker_address():
+    """The address of the Dask worker running the current task ('' outside a worker)."""
+    try:
+        from distributed import get_worker
+        return get_worker().address
+    except (ImportError, ValueError):
+        return ""
+
+
 def run_walk(run_dir, config, overrides, keep_states=False, figures=False, timeout_s=0.0):
     """One walk (a Dask task): `dcmwalk walk` in a child process; returns {status, rc, error, wall_s, summary}.
 
@@ -302,7 +311,8 @@ def run_walk(run_dir, config, overrides, keep_states=False, figures=False, timeo
                 os.remove(os.path.join(run_dir, name))
             except OSError:
                 pass
-    st = {"rc": rc, "status": status, "error": error, "wall_s": wall, "config": config, "overrides": overrides}
+    st = {"rc": rc, "status": status, "error": error, "wall_s": wall, "worker": _worker_address(),
+          "config": config, "overrides": overrides}
     with open(os.path.join(run_dir, "sweep_status.json"), "w") as f:
         json.dump(st, f, indent=1)
     return dict(st, summary=summary, resumed=False)
@@ -414,7 +424,7 @@ def flatten(d, prefix=""):
 
 def result_row(walk, rec):
     row = {"run_id": walk["id"], "status": rec["status"], "rc": rec["rc"], "error": rec.get("error", ""),
-           "wall_s": rec.get("wall_s", float("nan"))}
+           "wall_s": rec.get("wall_s", float("nan")), "worker": rec.get("worker", "")}
     row.update(walk["swept"])
     for k, v in flatten(rec.get("summary") or {}).items():
         row[k if k not in row else f"summary.{k}"] = v

@@ -122,16 +122,28 @@ def _log_robot(rec, rr, run_dir):
 
 
 def _log_footsteps_and_support(rec, rr, log, steps, geom):
-    t = log["t"]
     if steps is not None and len(steps.get("foot", [])):
         strips = [_closed3(_foot_outline(x, y, yaw, geom, f == "left"))
                   for f, x, y, yaw in zip(steps["foot"], steps["x"], steps["y"], steps["yaw"])]
         colors = [[44, 160, 44, 255] if f == "left" else [214, 39, 40, 255] for f in steps["foot"]]
         rec.log("world/footsteps", rr.LineStrips3D(strips, colors=colors, radii=0.002), static=True)
-    needed = ("contact_left", "contact_right", "lfoot_x_meas", "lfoot_y_meas", "rfoot_x_meas", "rfoot_y_meas")
+    for tk, hull in support_polygons(log, steps, geom):
+        rec.set_time("sim_time", duration=float(tk))
+        if hull is not None:
+            rec.log("world/support_polygon", rr.LineStrips3D([_closed3(hull, 0.002)], colors=[[120, 120, 120, 255]],
+                                                            radii=0.003))
+        else:
+            rec.log("world/support_polygon", rr.Clear(recursive=False))
+
+
+def support_polygons(log, steps, geom, every=4):
+    """[(t, hull (k x 2) or None in flight)] every `every` ticks: the convex hull of the outlines of the feet in
+    contact, at their measured positions with the yaw of each foot's last footstep touched down (0 before)."""
+    needed = ("t", "contact_left", "contact_right", "lfoot_x_meas", "lfoot_y_meas", "rfoot_x_meas", "rfoot_y_meas")
     if not all(k in log for k in needed):
-        return
-    # The yaw of each foot: that of its last footstep touched down (0 before the first one).
+        return []
+    t = log["t"]
+
     def yaw_of(foot):
         y = np.zeros(len(t))
         if steps is not None:
@@ -140,18 +152,15 @@ def _log_footsteps_and_support(rec, rr, log, steps, geom):
                     y[t >= td] = yaw
         return y
     yl, yr = yaw_of("left"), yaw_of("right")
-    for k in range(0, len(t), 4):  # 25 Hz, like the states
+    out = []
+    for k in range(0, len(t), every):
         pts = []
         if log["contact_left"][k] > 0.5:
             pts.append(_foot_outline(log["lfoot_x_meas"][k], log["lfoot_y_meas"][k], yl[k], geom, True))
         if log["contact_right"][k] > 0.5:
             pts.append(_foot_outline(log["rfoot_x_meas"][k], log["rfoot_y_meas"][k], yr[k], geom, False))
-        rec.set_time("sim_time", duration=float(t[k]))
-        if pts:
-            rec.log("world/support_polygon", rr.LineStrips3D([_closed3(convex_hull(np.vstack(pts)), 0.002)],
-                                                            colors=[[120, 120, 120, 255]], radii=0.003))
-        else:
-            rec.log("world/support_polygon", rr.Clear(recursive=False))
+        out.append((t[k], convex_hull(np.vstack(pts)) if pts else None))
+    return out
 
 
 def _log_signals(rec, rr, log):
