@@ -53,13 +53,29 @@ bool endsWith(const std::string& s, const std::string& suffix) {
                                                  [](char a, char b) { return std::tolower(a) == std::tolower(b); });
 }
 
+// The robot file's frames: fixed offsets from links of the description (before the reduction, which keeps them).
+void addConfigFrames(const RobotConfig& config, const std::string& file, pinocchio::Model& full) {
+  for (const auto& f : config.frames) {
+    const std::string field = "robot.frames." + f.name;
+    if (full.existFrame(f.name))
+      throw ConfigError(field + ": expected a new frame name, got one that " + file + " already has");
+    if (!full.existBodyName(f.parent))
+      throw ConfigError(field + ".parent: expected a link of " + file + ", got unknown link '" + f.parent + "'");
+    const auto parent_id = full.getBodyId(f.parent);
+    const auto& parent = full.frames[parent_id];
+    const pinocchio::SE3 offset(f.rotation(), f.xyz);
+    full.addFrame(pinocchio::Frame(f.name, parent.parentJoint, parent_id, parent.placement * offset,
+                                   pinocchio::OP_FRAME));
+  }
+}
+
 }  // namespace
 
 RobotModel::RobotModel(const RobotConfig& config) : impl_(std::make_unique<Impl>()) {
   config.check();
   Impl& I = *impl_;
   I.config = config;
-  I.file = RobotConfig::resolvePath(config.description);
+  I.file = config.descriptionPath();
   if (!std::filesystem::exists(I.file))
     throw ConfigError("robot.description: cannot load '" + I.file + "': no such file");
   pinocchio::Model full;
@@ -71,6 +87,7 @@ RobotModel::RobotModel(const RobotConfig& config) : impl_(std::make_unique<Impl>
   } catch (const std::exception& e) {
     throw ConfigError("robot.description: cannot load '" + I.file + "': " + e.what());
   }
+  addConfigFrames(config, I.file, full);
   // Controlled joints exist and have one degree of freedom.
   for (const auto& name : config.controlled_joints) {
     if (!full.existJointName(name))

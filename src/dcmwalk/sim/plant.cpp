@@ -7,10 +7,13 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <random>
+#include <regex>
 #include <set>
+#include <sstream>
 
 #include "dcmwalk/common/so3.hpp"
 
@@ -25,14 +28,19 @@ struct Realism {
   int delay_ticks = 0;
   double mass_pct = 0;
   double fric_lo = 1, fric_hi = 1;  // multipliers of floor_friction
+  // IMU orientation error W_R_imu = W_R_true exp(skew(b + w)): per-episode bias b ~ U[-bias, bias] per axis and
+  // white noise w ~ N(0, sigma^2) per axis and sample [rad] (of the order of a MEMS attitude filter's: nominal
+  // 0.1 deg bias, 0.06 deg noise; harsh 0.6 / 0.3 deg). Drawn from their own stream (seed-derived), so the other
+  // draws of an episode are those they were before the IMU had errors.
+  double imu_orient_bias = 0, imu_orient_sigma = 0;
 };
 
 Realism realismOf(const std::string& profile) {
   Realism r;
   if (profile == "nominal") {
-    r = {1e-4, 2e-4, 2e-3, 0.5, 0.02, 1.0, 0.05, 1e-3, 0.02, 1, 0.02, 0.8, 1.2};
+    r = {1e-4, 2e-4, 2e-3, 0.5, 0.02, 1.0, 0.05, 1e-3, 0.02, 1, 0.02, 0.8, 1.2, 2e-3, 1e-3};
   } else if (profile == "harsh") {
-    r = {5e-4, 2e-3, 1e-2, 2.0, 0.1, 5.0, 0.3, 5e-3, 0.1, 1, 0.05, 0.5, 0.8};
+    r = {5e-4, 2e-3, 1e-2, 2.0, 0.1, 5.0, 0.3, 5e-3, 0.1, 1, 0.05, 0.5, 0.8, 1e-2, 5e-3};
   }
   return r;
 }
@@ -62,6 +70,7 @@ struct Plant::Impl {
   Realism real;
   std::uint64_t seed = 0;
   std::mt19937_64 rng;
+  std::mt19937_64 rng_imu;  // IMU orientation errors (own stream)
   std::string desc_path;
 
   mjModel* m = nullptr;
@@ -97,6 +106,7 @@ struct Plant::Impl {
   // biases of this episode
   Eigen::VectorXd enc_bias;
   Vector6d ft_bias_l = Vector6d::Zero(), ft_bias_r = Vector6d::Zero();
+  Eigen::Vector3d imu_bias = Eigen::Vector3d::Zero();  // [rad] rotation vector, IMU frame
 
   // samples
   SensorReadings sens;
@@ -109,6 +119,8 @@ struct Plant::Impl {
 
   std::normal_distribution<double> normal{0.0, 1.0};
   double gauss(double sigma) { return sigma > 0 ? sigma * normal(rng) : 0.0; }
+  std::normal_distribution<double> normal_imu{0.0, 1.0};
+  double gaussImu(double sigma) { return sigma > 0 ? sigma * normal_imu(rng_imu) : 0.0; }
   double uniform(double lo, double hi) {
     if (hi <= lo) return lo;
     return std::uniform_real_distribution<double>(lo, hi)(rng);
@@ -119,7 +131,20 @@ struct Plant::Impl {
     if (m) mj_deleteModel(m);
   }
 
+  std::map<std::string, double> effort;  // effort limits of the description's controlled joints [N m]
+
   void build();
+  void prepareGeoms(mjSpec* s);
+  void prepareJoints(mjSpec* s);
+  void addConfigFrames(mjSpec* s);
+  mjsBody* addFrameSite(mjSpec* s, const std::string& frame, const char* field, const std::string& site_name);
+  void addFreeJoint(mjSpec* s);
+  void addFootBox(mjsBody* b, double sign, const char* name);
+  void addFloorAndImu(mjSpec* s);
+  void setOptions(mjSpec* s);
+  void indexJoints();
+  void indexFramesAndGeoms();
+  void setGains();
   void placeHome();
   void resetEpisode();
   void physicsStep();
@@ -138,61 +163,123 @@ struct Plant::Impl {
   }
 };
 
-void Plant::Impl::build() {
+// ---------------------------------------------------------------------------------------------------- model build
+// The description: a URDF is read as text, its mesh URIs resolved to absolute paths (package://, relative to the
+// URDF's folder) and checked to exist, and MuJoCo's URDF options set so that no link and no mass is lost:
+// fusestatic="false" (MuJoCo would merge the static root link into the world: Talos loses 13.5 kg that way),
+// strippath="false" (meshes live in nested folders with repeated file names), balanceinertia="true". Fixed links
+// are fused into their parents at compile time, after the free joint is added, which keeps every mass.
+std::string urdfForMujoco(const std::string& urdf_path, bool load_meshes) {
   namespace fs = std::filesystem;
-  desc_path = model::RobotConfig::resolvePath(cfg.description);
-  if (!fs::exists(desc_path))
+  std::ifstream in(urdf_path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string xml = ss.str();
+  const std::string base_dir = fs::path(urdf_path).parent_path().string();
+  // Mesh file names: <mesh filename="..."/>.
+  static const std::regex mesh_re("(<mesh\\s+[^>]*filename\\s*=\\s*\")([^\"]*)(\")");
+  std::string out;
+  auto it = std::sregex_iterator(xml.begin(), xml.end(), mesh_re);
+  size_t last = 0;
+  for (; it != std::sregex_iterator(); ++it) {
+    const auto& m = *it;
+    std::string file = m[2].str();
+    if (load_meshes) {
+      file = model::RobotConfig::resolvePath(file, "robot.description (mesh)", base_dir);
+      std::string ext = fs::path(file).extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+      if (!fs::exists(file))
+        throw ConfigError("robot.description: expected every mesh of " + urdf_path + " to exist, got '" +
+                          m[2].str() + "' -> '" + file + "' (no such file; sim.load_meshes=false runs without meshes)");
+      if (ext != ".stl" && ext != ".obj" && ext != ".msh")
+        throw ConfigError("robot.description: expected meshes MuJoCo reads (.stl, .obj, .msh), got '" + file +
+                          "' in " + urdf_path + " (convert it, or sim.load_meshes=false)");
+    }
+    out += xml.substr(last, m.position(0) - last) + m[1].str() + file + m[3].str();
+    last = m.position(0) + m.length(0);
+  }
+  out += xml.substr(last);
+  static const std::regex robot_re("<robot\\b[^>]*>");
+  std::smatch rm;
+  if (!std::regex_search(out, rm, robot_re))
+    throw ConfigError("robot.description: expected a URDF <robot> element in " + urdf_path + ", got none");
+  const std::string opts =
+      "<mujoco><compiler fusestatic=\"false\" strippath=\"false\" balanceinertia=\"true\" "
+      "discardvisual=\"false\"/></mujoco>";
+  out.insert(rm.position(0) + rm.length(0), opts);
+  return out;
+}
+
+namespace {
+bool isUrdf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  return ext == ".urdf";
+}
+}  // namespace
+
+mjSpec* parseDescription(const model::RobotConfig& cfg, const std::string& desc_path, bool load_meshes) {
+  if (!std::filesystem::exists(desc_path))
     throw ConfigError(expectedGot("robot.description", "an existing URDF or MJCF file", "'" + desc_path + "'"));
   char err[1024] = {0};
-  SpecGuard g;
-  g.s = mj_parseXML(desc_path.c_str(), nullptr, err, sizeof(err));
-  if (!g.s)
+  mjSpec* s = isUrdf(desc_path) ? mj_parseXMLString(urdfForMujoco(desc_path, load_meshes).c_str(), nullptr, err,
+                                                    sizeof(err))
+                                : mj_parseXML(desc_path.c_str(), nullptr, err, sizeof(err));
+  if (!s)
     throw ConfigError("robot.description: expected a URDF or MJCF file MuJoCo can load, got '" + desc_path +
                       "' (" + err + ")");
-  mjSpec* s = g.s;
+  (void)cfg;
+  return s;
+}
 
-  // Meshes: visual only; look them up by file name in mesh_dir; drop those that cannot be read.
-  const std::string mesh_dir = cfg.mesh_dir.empty() ? "" : model::RobotConfig::resolvePath(cfg.mesh_dir);
-  s->strippath = 0;
-  std::set<std::string> dropped;
-  std::vector<mjsElement*> dead_meshes;
-  for (mjsElement* e = mjs_firstElement(s, mjOBJ_MESH); e; e = mjs_nextElement(s, e)) {
-    mjsMesh* mesh = mjs_asMesh(e);
-    std::string file = mjs_getString(mesh->file);
-    const std::string base = fs::path(file.substr(file.find_last_of('/') + 1)).string();
-    std::string ext = fs::path(base).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-    const fs::path full = fs::path(mesh_dir) / base;
-    const bool ok = prm.load_meshes && !mesh_dir.empty() && (ext == ".stl" || ext == ".obj" || ext == ".msh") &&
-                    fs::exists(full);
-    if (ok) {
-      mjs_setString(mesh->file, full.string().c_str());
-    } else {
-      dropped.insert(mjs_getString(mjs_getName(e)));
-      dead_meshes.push_back(e);
-    }
+void writeDescriptionMjcf(const model::RobotConfig& robot, const std::string& path) {
+  // mj_loadXML of the description (a URDF as given to the plant: resolved mesh paths, no mass lost), then
+  // mj_saveLastXML: the MJCF MuJoCo itself writes.
+  const std::string desc = robot.descriptionPath();
+  if (!std::filesystem::exists(desc))
+    throw ConfigError(expectedGot("robot.description", "an existing URDF or MJCF file", "'" + desc + "'"));
+  std::string src = desc;
+  if (isUrdf(desc)) {
+    src = path + ".src.urdf";
+    std::ofstream(src) << urdfForMujoco(desc, true);
   }
-  std::vector<mjsElement*> dead_geoms;
+  char err[1024] = {0};
+  mjModel* m = mj_loadXML(src.c_str(), nullptr, err, sizeof(err));
+  if (src != desc) std::filesystem::remove(src);
+  if (!m) throw ConfigError("robot.description: MuJoCo cannot load '" + desc + "' (" + err + ")");
+  const int ok = mj_saveLastXML(path.c_str(), m, err, sizeof(err));
+  mj_deleteModel(m);
+  if (!ok) throw ConfigError("out: cannot write the MJCF '" + path + "' (" + err + ")");
+}
+
+void Plant::Impl::prepareGeoms(mjSpec* s) {
+  // Meshes are visual; the description's collision geoms (any type) only signal falls (contype 2, floor
+  // affinity); without meshes (sim.load_meshes=false) every mesh geom is removed.
+  std::vector<mjsElement*> dead;
   for (mjsElement* e = mjs_firstElement(s, mjOBJ_GEOM); e; e = mjs_nextElement(s, e)) {
     mjsGeom* geom = mjs_asGeom(e);
-    if (geom->type == mjGEOM_MESH && dropped.count(mjs_getString(geom->meshname))) {
-      dead_geoms.push_back(e);
+    if (geom->type == mjGEOM_MESH && !prm.load_meshes) {
+      dead.push_back(e);
       continue;
     }
-    // Visual only; mesh geoms of links may later signal falls (contype 2, floor affinity).
-    const bool fall_sensor = prm.fall_on_body_contact && geom->type == mjGEOM_MESH;
-    geom->contype = fall_sensor ? 2 : 0;
+    const bool collision = geom->contype != 0 || geom->conaffinity != 0;
+    geom->contype = prm.fall_on_body_contact && collision ? 2 : 0;
     geom->conaffinity = 0;
-    geom->group = 1;
+    geom->group = collision ? 0 : 1;
   }
-  for (auto* e : dead_geoms) mjs_delete(s, e);
-  for (auto* e : dead_meshes) mjs_delete(s, e);
+  for (auto* e : dead) mjs_delete(s, e);
+  if (!prm.load_meshes) {
+    std::vector<mjsElement*> meshes;
+    for (mjsElement* e = mjs_firstElement(s, mjOBJ_MESH); e; e = mjs_nextElement(s, e)) meshes.push_back(e);
+    for (auto* e : meshes) mjs_delete(s, e);
+  }
+}
 
-  // Joints: controlled ones get damping/armature, the others are removed (rigid at 0).
+void Plant::Impl::prepareJoints(mjSpec* s) {
+  // Controlled joints get damping/armature, the others are removed (rigid at 0).
   std::set<std::string> controlled(cfg.controlled_joints.begin(), cfg.controlled_joints.end());
   std::set<std::string> found;
   std::vector<mjsElement*> dead_joints;
-  std::map<std::string, double> effort;
   for (mjsElement* e = mjs_firstElement(s, mjOBJ_JOINT); e; e = mjs_nextElement(s, e)) {
     mjsJoint* j = mjs_asJoint(e);
     const std::string name = mjs_getString(mjs_getName(e));
@@ -215,80 +302,90 @@ void Plant::Impl::build() {
       throw ConfigError("robot.controlled_joints: expected joints of " + desc_path + ", got unknown joint '" +
                         name + "'");
   for (auto* e : dead_joints) mjs_delete(s, e);
+}
 
-  // Frames: links (bodies) of the description, or sites of an MJCF.
-  auto addFrameSite = [&](const std::string& frame, const char* field, const std::string& site_name) -> mjsBody* {
-    if (mjsBody* b = mjs_findBody(s, frame.c_str())) {
-      mjsSite* site = mjs_addSite(b, nullptr);
-      mjs_setName(site->element, site_name.c_str());
-      site->size[0] = 0.005;
-      site->group = 3;
-      return b;
-    }
-    if (mjsElement* e = mjs_findElement(s, mjOBJ_SITE, frame.c_str())) {
-      // An MJCF site: a static child body at the site's pose (fused back at compile time) carries our site
-      // and, for the soles, the foot box.
-      mjsSite* src = mjs_asSite(e);
-      mjsBody* b = mjs_addBody(mjs_getParent(e), nullptr);
-      mjs_setName(b->element, ("dcm_frame_" + frame).c_str());
-      for (int k = 0; k < 3; ++k) b->pos[k] = src->pos[k];
-      for (int k = 0; k < 4; ++k) b->quat[k] = src->quat[k];
-      b->alt = src->alt;
-      mjsSite* site = mjs_addSite(b, nullptr);
-      mjs_setName(site->element, site_name.c_str());
-      site->size[0] = 0.005;
-      site->group = 3;
-      return b;
-    }
-    throw ConfigError(std::string("robot.") + field + ": expected a frame of " + desc_path + ", got unknown frame '" +
-                      frame + "'");
-  };
+void Plant::Impl::addConfigFrames(mjSpec* s) {
+  // Frames of the robot file: sites at a fixed offset in their parent link.
+  for (const auto& f : cfg.frames) {
+    mjsBody* parent = mjs_findBody(s, f.parent.c_str());
+    if (!parent)
+      throw ConfigError("robot.frames." + f.name + ".parent: expected a link of " + desc_path +
+                        ", got unknown link '" + f.parent + "'");
+    if (mjs_findBody(s, f.name.c_str()) || mjs_findElement(s, mjOBJ_SITE, f.name.c_str()))
+      throw ConfigError("robot.frames." + f.name + ": expected a new frame name, got one that " + desc_path +
+                        " already has");
+    mjsSite* site = mjs_addSite(parent, nullptr);
+    mjs_setName(site->element, f.name.c_str());
+    const Eigen::Quaterniond q(f.rotation());
+    for (int k = 0; k < 3; ++k) site->pos[k] = f.xyz[k];
+    site->quat[0] = q.w(), site->quat[1] = q.x(), site->quat[2] = q.y(), site->quat[3] = q.z();
+    site->size[0] = 0.005;
+    site->group = 3;
+  }
+}
+
+mjsBody* Plant::Impl::addFrameSite(mjSpec* s, const std::string& frame, const char* field,
+                                   const std::string& site_name) {
+  // Frames: links (bodies) of the description, or sites (of an MJCF, or of the robot file's frames).
+  mjsBody* b = mjs_findBody(s, frame.c_str());
+  if (!b) {
+    mjsElement* e = mjs_findElement(s, mjOBJ_SITE, frame.c_str());
+    if (!e)
+      throw ConfigError(std::string("robot.") + field + ": expected a frame of " + desc_path +
+                        ", got unknown frame '" + frame + "'");
+    // A static child body at the site's pose (fused back at compile time) carries our site and, for the soles,
+    // the foot box.
+    mjsSite* src = mjs_asSite(e);
+    b = mjs_addBody(mjs_getParent(e), nullptr);
+    mjs_setName(b->element, ("dcm_frame_" + frame).c_str());
+    for (int k = 0; k < 3; ++k) b->pos[k] = src->pos[k];
+    for (int k = 0; k < 4; ++k) b->quat[k] = src->quat[k];
+    b->alt = src->alt;
+  }
+  mjsSite* site = mjs_addSite(b, nullptr);
+  mjs_setName(site->element, site_name.c_str());
+  site->size[0] = 0.005;
+  site->group = 3;
+  return b;
+}
+
+void Plant::Impl::addFreeJoint(mjSpec* s) {
   mjsBody* base = mjs_findBody(s, cfg.base_frame.c_str());
   if (!base)
     throw ConfigError("robot.base_frame: expected a link of " + desc_path + ", got unknown frame '" +
                       cfg.base_frame + "'");
-  mjsBody* lb = addFrameSite(cfg.left_sole_frame, "left_sole_frame", "dcm_l_sole");
-  mjsBody* rb = addFrameSite(cfg.right_sole_frame, "right_sole_frame", "dcm_r_sole");
-  addFrameSite(cfg.imu_frame, "imu_frame", "dcm_imu");
-  addFrameSite(cfg.torso_frame, "torso_frame", "dcm_torso");
-
-  // Free-floating base.
-  bool has_free = false;
   for (mjsElement* e = mjs_firstChild(base, mjOBJ_JOINT, 0); e; e = mjs_nextChild(base, e, 0))
-    if (mjs_asJoint(e)->type == mjJNT_FREE) has_free = true;
-  if (!has_free) {
-    mjsJoint* fj = mjs_addFreeJoint(base);
-    mjs_setName(fj->element, "dcm_floating_base");
-  }
+    if (mjs_asJoint(e)->type == mjJNT_FREE) return;  // the description's own floating joint
+  mjsJoint* fj = mjs_addFreeJoint(base);
+  mjs_setName(fj->element, "dcm_floating_base");
+}
 
-  // Foot collision boxes: bottom face on the sole plane.
+void Plant::Impl::addFootBox(mjsBody* b, double sign, const char* name) {
+  // Foot collision box: bottom face on the sole plane.
   const double h = prm.foot_box_height;
-  auto addBox = [&](mjsBody* b, double sign, const char* name) {
-    mjsGeom* box = mjs_addGeom(b, nullptr);
-    mjs_setName(box->element, name);
-    box->type = mjGEOM_BOX;
-    box->size[0] = 0.5 * cfg.foot_length;
-    box->size[1] = 0.5 * cfg.foot_width;
-    box->size[2] = 0.5 * h;
-    box->pos[0] = cfg.foot_offset_x;
-    box->pos[1] = sign * cfg.foot_offset_y;
-    box->pos[2] = 0.5 * h;
-    box->quat[0] = 1;
-    box->quat[1] = box->quat[2] = box->quat[3] = 0;
-    box->contype = 1;
-    box->conaffinity = 0;
-    box->condim = 3;
-    box->solref[0] = prm.contact_timeconst;  // contact stiffness: the sole's compliance
-    box->solref[1] = prm.contact_dampratio;
-    box->mass = 0;
-    box->density = 0;
-    box->group = 2;
-    box->rgba[0] = 0.2f, box->rgba[1] = 0.6f, box->rgba[2] = 0.9f, box->rgba[3] = 0.4f;
-  };
-  addBox(lb, +1.0, "dcm_l_foot_box");
-  addBox(rb, -1.0, "dcm_r_foot_box");
+  mjsGeom* box = mjs_addGeom(b, nullptr);
+  mjs_setName(box->element, name);
+  box->type = mjGEOM_BOX;
+  box->size[0] = 0.5 * cfg.foot_length;
+  box->size[1] = 0.5 * cfg.foot_width;
+  box->size[2] = 0.5 * h;
+  box->pos[0] = cfg.foot_offset_x;
+  box->pos[1] = sign * cfg.foot_offset_y;
+  box->pos[2] = 0.5 * h;
+  box->quat[0] = 1;
+  box->quat[1] = box->quat[2] = box->quat[3] = 0;
+  box->contype = 1;
+  box->conaffinity = 0;
+  box->condim = 3;
+  box->solref[0] = prm.contact_timeconst;  // contact stiffness: the sole's compliance
+  box->solref[1] = prm.contact_dampratio;
+  box->mass = 0;
+  box->density = 0;
+  box->group = 2;
+  box->rgba[0] = 0.2f, box->rgba[1] = 0.6f, box->rgba[2] = 0.9f, box->rgba[3] = 0.4f;
+}
 
-  // Floor.
+void Plant::Impl::addFloorAndImu(mjSpec* s) {
   mjsBody* world = mjs_findBody(s, "world");
   mjsGeom* floor = mjs_addGeom(world, nullptr);
   mjs_setName(floor->element, "dcm_floor");
@@ -299,8 +396,6 @@ void Plant::Impl::build() {
   floor->conaffinity = 3;
   floor->condim = 3;
   floor->friction[0] = prm.floor_friction;
-
-  // IMU sensors.
   mjsSensor* gyro = mjs_addSensor(s);
   gyro->type = mjSENS_GYRO;
   gyro->objtype = mjOBJ_SITE;
@@ -311,11 +406,14 @@ void Plant::Impl::build() {
   acc->objtype = mjOBJ_SITE;
   mjs_setString(acc->objname, "dcm_imu");
   mjs_setName(acc->element, "dcm_acc");
+}
 
-  // Compiler and options.
+void Plant::Impl::setOptions(mjSpec* s) {
   s->compiler.inertiafromgeom = mjINERTIAFROMGEOM_FALSE;
-  s->compiler.fusestatic = 1;
+  s->compiler.fusestatic = 1;  // after the free joint: fixed links merge into their parents with their masses
+  s->compiler.balanceinertia = 1;
   s->compiler.discardvisual = 0;
+  s->strippath = 0;
   s->option.timestep = prm.physics_dt;
   // Friction: elliptic cones with a high impedance ratio make MuJoCo's soft contacts stick instead of creeping
   // (with the defaults, a loaded foot creeps by millimetres per step, which a stiff position-controlled robot
@@ -323,14 +421,9 @@ void Plant::Impl::build() {
   s->option.cone = prm.contact_cone == "elliptic" ? mjCONE_ELLIPTIC : mjCONE_PYRAMIDAL;
   s->option.impratio = prm.contact_impratio;
   s->option.noslip_iterations = prm.noslip_iterations;
+}
 
-  m = mj_compile(s, nullptr);
-  if (!m)
-    throw ConfigError("robot.description: expected a model MuJoCo can compile, got '" + desc_path + "' (" +
-                      mjs_getError(s) + ")");
-  d = mj_makeData(m);
-
-  // Indices.
+void Plant::Impl::indexJoints() {
   n = static_cast<int>(cfg.controlled_joints.size());
   qadr.resize(n);
   dadr.resize(n);
@@ -355,6 +448,9 @@ void Plant::Impl::build() {
   DCMWALK_CHECK(m->jnt_type[fj] == mjJNT_FREE, "first joint of the base is not free");
   base_qadr = m->jnt_qposadr[fj];
   base_dadr = m->jnt_dofadr[fj];
+}
+
+void Plant::Impl::indexFramesAndGeoms() {
   site_l = mj_name2id(m, mjOBJ_SITE, "dcm_l_sole");
   site_r = mj_name2id(m, mjOBJ_SITE, "dcm_r_sole");
   site_imu = mj_name2id(m, mjOBJ_SITE, "dcm_imu");
@@ -378,8 +474,10 @@ void Plant::Impl::build() {
   }
   mass0.assign(m->body_mass, m->body_mass + m->nbody);
   inertia0.assign(m->body_inertia, m->body_inertia + 3 * m->nbody);
+}
 
-  // Gains: per-joint lists override the scalar defaults.
+void Plant::Impl::setGains() {
+  // Per-joint lists override the scalar defaults.
   auto gains = [&](const std::vector<double>& per_joint, double scalar) {
     Eigen::VectorXd k = Eigen::VectorXd::Constant(n, scalar);
     if (!per_joint.empty()) k = Eigen::Map<const Eigen::VectorXd>(per_joint.data(), n);
@@ -392,6 +490,33 @@ void Plant::Impl::build() {
   kvi = gains(cfg.velocity_ki, prm.velocity_ki);
   home.resize(n);
   for (int i = 0; i < n; ++i) home[i] = cfg.home_posture_deg[i] * M_PI / 180.0;
+}
+
+void Plant::Impl::build() {
+  desc_path = cfg.descriptionPath();
+  SpecGuard g;
+  g.s = parseDescription(cfg, desc_path, prm.load_meshes);
+  mjSpec* s = g.s;
+  prepareGeoms(s);
+  prepareJoints(s);
+  addConfigFrames(s);
+  addFreeJoint(s);
+  mjsBody* lb = addFrameSite(s, cfg.left_sole_frame, "left_sole_frame", "dcm_l_sole");
+  mjsBody* rb = addFrameSite(s, cfg.right_sole_frame, "right_sole_frame", "dcm_r_sole");
+  addFrameSite(s, cfg.imu_frame, "imu_frame", "dcm_imu");
+  addFrameSite(s, cfg.torso_frame, "torso_frame", "dcm_torso");
+  addFootBox(lb, +1.0, "dcm_l_foot_box");
+  addFootBox(rb, -1.0, "dcm_r_foot_box");
+  addFloorAndImu(s);
+  setOptions(s);
+  m = mj_compile(s, nullptr);
+  if (!m)
+    throw ConfigError("robot.description: expected a model MuJoCo can compile, got '" + desc_path + "' (" +
+                      mjs_getError(s) + ")");
+  d = mj_makeData(m);
+  indexJoints();
+  indexFramesAndGeoms();
+  setGains();
 }
 
 void Plant::Impl::placeHome() {
@@ -430,6 +555,12 @@ void Plant::Impl::placeHome() {
 void Plant::Impl::resetEpisode() {
   rng.seed(seed);
   normal.reset();
+  rng_imu.seed(seed ^ 0x494d552d6f726965ULL);
+  normal_imu.reset();
+  for (int k = 0; k < 3; ++k)
+    imu_bias[k] = real.imu_orient_bias > 0
+                      ? std::uniform_real_distribution<double>(-real.imu_orient_bias, real.imu_orient_bias)(rng_imu)
+                      : 0.0;
   mj_resetData(m, d);
   // Model perturbations (the controller keeps the nominal model).
   friction = prm.floor_friction * uniform(real.fric_lo, real.fric_hi);
@@ -581,7 +712,10 @@ void Plant::Impl::sampleState() {
     sens.s[i] = d->qpos[qadr[i]] + enc_bias[i] + gauss(real.enc_pos_sigma);
     sens.s_dot[i] = d->qvel[dadr[i]] + gauss(real.enc_vel_sigma);
   }
-  sens.W_R_imu = mat3(d->site_xmat + 9 * site_imu);
+  const Eigen::Vector3d imu_err(imu_bias.x() + gaussImu(real.imu_orient_sigma),
+                                imu_bias.y() + gaussImu(real.imu_orient_sigma),
+                                imu_bias.z() + gaussImu(real.imu_orient_sigma));
+  sens.W_R_imu = mat3(d->site_xmat + 9 * site_imu) * model::expSO3(imu_err);
   for (int k = 0; k < 3; ++k) {
     sens.imu_omega[k] = d->sensordata[gyro_adr + k] + gauss(real.gyro_sigma);
     sens.imu_acc[k] = acc_raw[k] + gauss(real.acc_sigma);

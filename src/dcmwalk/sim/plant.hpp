@@ -1,8 +1,11 @@
 // The simulated humanoid (MuJoCo), seen by the controller through sensors and joint commands.
 //
-// Model: built at run time from RobotConfig::description (URDF or MJCF): a free joint on the base link, the
-// controlled joints with the config's damping and armature, every other joint removed (rigid at 0), the
-// description's meshes as visual geoms only (looked up by file name in mesh_dir; missing ones are dropped),
+// Model: built at run time from RobotConfig::description (URDF or MJCF): a free joint on the base link (unless
+// the description has its own), the controlled joints with the config's damping and armature, every other joint
+// removed (rigid at 0), the robot file's frames as sites, the description's meshes (URIs resolved as in
+// RobotConfig::resolvePath, full paths kept; a missing or unreadable mesh is a ConfigError unless
+// sim.load_meshes=false) as visual geoms, its collision geoms only as fall sensors, fixed links fused into their
+// parents with their masses (MuJoCo's URDF options set so that nothing is merged into the world),
 // one collision box per foot (foot_length x foot_width x sim.foot_box_height, centred at
 // (foot_offset_x, +-foot_offset_y) in the sole frame, bottom face on the sole plane z = 0), a floor plane z = 0.
 // Sole, torso and IMU frames are kept as MuJoCo sites.
@@ -13,7 +16,8 @@
 // (RobotConfig::torque_limits, else the description's effort limits).
 //
 // Sensors (sampled at the end of each tick): encoders s, s_dot (n x 1) [rad, rad/s]; IMU at imu_frame
-// (W_R_imu, angular velocity and proper linear acceleration in the IMU frame); foot wrenches = the wrench the
+// (W_R_imu with the profile's bias and noise, angular velocity and proper linear acceleration in the IMU frame);
+// foot wrenches (RobotConfig::ft_sensors = "sole": an ideal F/T sensor at each sole frame) = the wrench the
 // ground exerts on each foot, about the sole origin, in the sole frame, ordered (force [N]; torque [N m]), from
 // MuJoCo's contact forces; the ZMP on the floor plane from the two wrenches (world); contact flags with
 // hysteresis on the measured normal force.
@@ -132,6 +136,13 @@ class Plant {
  private:
   std::unique_ptr<Impl> impl_;
 };
+
+/// The URDF text MuJoCo is given for a URDF description: mesh URIs resolved to absolute paths (ConfigError on a
+/// missing one when load_meshes), <mujoco><compiler fusestatic="false" strippath="false" balanceinertia="true"/>.
+std::string urdfForMujoco(const std::string& urdf_path, bool load_meshes);
+/// Writes the MJCF that MuJoCo makes of the robot's description alone (mj_saveLastXML after compiling it with
+/// the options above; no plant additions). Throws ConfigError on failure.
+void writeDescriptionMjcf(const model::RobotConfig& robot, const std::string& path);
 
 /// Result of a standing episode.
 struct StandResult {

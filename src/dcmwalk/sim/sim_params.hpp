@@ -10,9 +10,9 @@
 // (position_kp, position_ki, position_kd, velocity_kp, velocity_ki) are non-empty; those override them.
 // Realism profiles (every random draw from the plant's seed):
 //   ideal:   no noise, no bias, no delay, nominal masses, floor friction = floor_friction
-//   nominal: small encoder/F-T noise and bias, one-tick actuation delay, masses/inertias +-2 %,
+//   nominal: small encoder/F-T/IMU-orientation noise and bias, one-tick actuation delay, masses/inertias +-2 %,
 //            friction floor_friction * U[0.8, 1.2]
-//   harsh:   larger noise and bias, one-tick delay, masses/inertias +-5 %, friction floor_friction * U[0.5, 0.8]
+//   harsh:   larger noise and bias (also of the IMU orientation), one-tick delay, masses/inertias +-5 %, friction floor_friction * U[0.5, 0.8]
 #pragma once
 
 #include <Eigen/Core>

@@ -2,7 +2,6 @@
 # icub-models (CC BY-SA 4.0), installed into the environment's share/iCub; no copy is kept in this repository.
 name: iCubGazeboV2_5
 description: share://iCub/robots/iCubGazeboV2_5/model.urdf
-mesh_dir: share://iCub/meshes/simmechanics
 base_frame: root_link
 left_sole_frame: l_sole
 right_sole_frame: r_sole
@@ -17,6 +16,8 @@ foot_length: 0.16
 foot_width: 0.072
 foot_offset_x: 0.0265
 foot_offset_y: 0.0
+# The URDF's ankle F/T sensors are not modelled: the plant measures each foot's wrench at its sole frame.
+ft_sensors: sole
 controlled_joints: [torso_pitch, torso_roll, torso_yaw,
                     l_shoulder_pitch, l_shoulder_roll, l_shoulder_yaw, l_elbow,
                     r_shoulder_pitch, r_shoulder_roll, r_shoulder_yaw, r_elbow,
@@ -43,3 +44,19 @@ posture_weights: [10, 10, 10,
 joint_velocity_limit_deg: 290
 # Reflected rotor inertia of the geared joints [kg m^2]; needed for the stiff position servo (sim defaults).
 joint_armature: 0.05
+
+# Robot-specific config values (merged below the user's config; docs/adding-a-robot.md). Gait of the paper's
+# iCub experiments; CoM height = the home posture's (0.530 m, computed by `dcmwalk robot check icub_v2_5`).
+planner:
+  com_height: 0.53
+  step_length_max: 0.20
+  step_length_backward_max: 0.18
+  step_width_min: 0.14
+  step_width_nominal: 0.16
+  step_yaw_max_deg: 15.0
+  step_duration_min: 0.55
+  step_duration_max: 0.75
+  step_duration_nominal: 0.65
+  swing_height: 0.02
+scenario:
+  push_body: chest

@@ -8,10 +8,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <regex>
 #include <sstream>
 
 #include "dcmwalk/model/robot_model.hpp"
 #include "dcmwalk/sim/plant.hpp"
+#include "dcmwalk/sim/robot_check.hpp"
 
 using namespace dcmwalk;
 using namespace dcmwalk::sim;
@@ -280,7 +283,6 @@ TEST(Plant, BuildsFromAnMjcfDescriptionWithSoleSites) {
 </mujoco>)";
   model::RobotConfig c;
   c.description = file;
-  c.mesh_dir = "";
   c.base_frame = "pelvis";
   c.left_sole_frame = "l_foot_sole";
   c.right_sole_frame = "r_foot_sole";
@@ -377,11 +379,196 @@ TEST(Plant, BadInputGivesConfigErrorNamingTheCause) {
   }
 }
 
-TEST(Plant, MissingMeshesFallBackToNoVisualsInsteadOfFailing) {
+TEST(Plant, AMissingMeshIsAConfigErrorNamingItUnlessMeshesAreOff) {
+  // A copy of the iCub URDF with one mesh renamed: the plant refuses it (it used to drop the geom silently, which
+  // also removed that link's fall detection); with sim.load_meshes=false it builds without any mesh.
   auto cfg = icub();
-  cfg.mesh_dir = "/nonexistent/meshes";
-  Plant p(cfg, SimParams{}, 1);
+  std::string urdf = slurp(cfg.descriptionPath());
+  const std::string needle = "sim_sea_2-5_r_hip_1_prt-binary.stl";
+  ASSERT_NE(urdf.find(needle), std::string::npos);
+  urdf.replace(urdf.find(needle), needle.size(), "no_such_mesh.stl");
+  const std::string file = tmpDir("missing_mesh") + ".urdf";
+  std::ofstream(file) << urdf;
+  cfg.description = file;
+  const std::string e = configErrorOf([&] { Plant p(cfg, SimParams{}, 1); });
+  EXPECT_NE(e.find("robot.description"), std::string::npos) << e;
+  EXPECT_NE(e.find("no_such_mesh.stl"), std::string::npos) << e;
+  SimParams no_meshes;
+  no_meshes.load_meshes = false;
+  Plant p(cfg, no_meshes, 1);
   const JointCommand c = holdHome(p);
   for (int k = 0; k < 100; ++k) ASSERT_TRUE(p.step(c));
   EXPECT_EQ(p.modelInfo().n_meshes, 0);
+  std::filesystem::remove(file);
+}
+
+// ------------------------------------------------------------------------------------------- robots from files
+namespace {
+
+/// The text of a bundled robot file with `edit` applied (a line replaced or removed), written to a temp file.
+std::string editedRobotFile(const std::string& robot, const std::string& name,
+                            const std::function<std::string(std::string)>& edit) {
+  const auto cfg = model::RobotConfig::load(robot);
+  const std::string file = tmpDir(name) + ".yaml";
+  std::ofstream(file) << edit(slurp(cfg.file));
+  return file;
+}
+
+std::string replaceLine(std::string text, const std::string& starts_with, const std::string& by) {
+  const size_t a = text.find("\n" + starts_with);
+  EXPECT_NE(a, std::string::npos) << starts_with;
+  if (a == std::string::npos) return text;
+  const size_t b = text.find('\n', a + 1);
+  return text.replace(a + 1, b - a - 1, by);
+}
+
+}  // namespace
+
+TEST(Robots, EveryBundledRobotHasTheSameMassComAndSolesInModelAndPlant) {
+  const auto robots = model::RobotConfig::bundledRobots();
+  ASSERT_GE(robots.size(), 2u);
+  for (const auto& name : robots) {
+    const auto r = checkRobot(model::RobotConfig::load(name), SimParams{}, 0.0);
+    EXPECT_LT(r.mass_rel_diff, 1e-6) << name << ": " << r.mass_model_kg << " vs " << r.mass_plant_kg;
+    EXPECT_LT(r.com_diff_m, 1e-6) << name;
+    EXPECT_LT(r.sole_diff_m, 1e-6) << name;
+  }
+}
+
+TEST(Robots, TalosLoadsItsFullMassFromPackageUrisAndStandsFiveSeconds) {
+  const auto cfg = model::RobotConfig::load("talos");
+  EXPECT_NE(cfg.descriptionPath().find("example-robot-data/robots/talos_data"), std::string::npos);
+  const auto r = checkRobot(cfg, SimParams{}, 5.0);
+  EXPECT_NEAR(r.mass_model_kg, 90.272192, 1e-6);  // the URDF's sum of link masses
+  EXPECT_LT(r.mass_rel_diff, 1e-6);
+  EXPECT_FALSE(r.fell) << r.fall_reason;
+  EXPECT_NEAR(r.stand_s, 5.0, 1e-9);
+  EXPECT_LT(r.base_drift_m, 0.01);
+  EXPECT_LT(r.max_tilt_deg, 1.0);
+  EXPECT_NEAR(r.com_height_m, 0.877, 1e-3);  // the planner.com_height of its robot file
+  Plant p(cfg, SimParams{}, 0);
+  EXPECT_EQ(p.modelInfo().nv, 6 + 22);
+  EXPECT_GT(p.modelInfo().n_meshes, 50);  // every mesh found under the nested folders (no silent drop)
+}
+
+TEST(Robots, TalosFromTheMjcfMuJoCoWritesLoadsWithTheSameMassComAndStands) {
+  const auto urdf_cfg = model::RobotConfig::load("talos");
+  const std::string xml = tmpDir("talos_mjcf") + ".xml";
+  writeDescriptionMjcf(urdf_cfg, xml);
+  const std::string file = editedRobotFile("talos", "talos_mjcf", [&](std::string t) {
+    return replaceLine(t, "description:", "description: " + xml);
+  });
+  const auto mjcf_cfg = model::RobotConfig::load(file);
+  EXPECT_EQ(mjcf_cfg.descriptionPath(), xml);
+  const auto a = checkRobot(urdf_cfg, SimParams{}, 0.0);
+  const auto b = checkRobot(mjcf_cfg, SimParams{}, 5.0);
+  EXPECT_NEAR(b.mass_model_kg, a.mass_model_kg, 1e-6 * a.mass_model_kg);  // Pinocchio's MJCF parser
+  EXPECT_NEAR(b.mass_plant_kg, a.mass_plant_kg, 1e-6 * a.mass_plant_kg);  // the plant
+  EXPECT_LT(b.com_diff_m, 1e-6);
+  EXPECT_NEAR(b.com_height_m, a.com_height_m, 1e-6);
+  EXPECT_FALSE(b.fell) << b.fall_reason;
+  EXPECT_LT(b.base_drift_m, 0.01);
+  std::filesystem::remove(xml);
+  std::filesystem::remove(file);
+}
+
+TEST(Robots, AFieldTheRobotFileLacksIsAnErrorNamingIt) {
+  for (const std::string& field : {"foot_width:", "left_sole_frame:", "  com_height:", "  push_body:"}) {
+    const std::string file = editedRobotFile("talos", "lacks", [&](std::string t) { return replaceLine(t, field, ""); });
+    const std::string e = configErrorOf([&] { model::RobotConfig::load(file); });
+    const std::string name = field.substr(field.find_first_not_of(' '), field.find(':') - field.find_first_not_of(' '));
+    EXPECT_NE(e.find(name), std::string::npos) << e;
+    EXPECT_NE(e.find("missing in " + file), std::string::npos) << e;
+    std::filesystem::remove(file);
+  }
+}
+
+TEST(Robots, PackageUrisResolveInTheCmeelShareAndAnUnknownPackageIsAnError) {
+  const std::string two = model::RobotConfig::resolvePath("package://example-robot-data/robots/talos_data");
+  const std::string three = model::RobotConfig::resolvePath("package:///example-robot-data/robots/talos_data");
+  EXPECT_EQ(two, three);
+  EXPECT_TRUE(std::filesystem::is_directory(two)) << two;
+  EXPECT_NE(two.find("cmeel.prefix/share"), std::string::npos) << two;
+  const std::string e =
+      configErrorOf([] { model::RobotConfig::resolvePath("package://no-such-package/x.urdf", "robot.description"); });
+  EXPECT_NE(e.find("robot.description"), std::string::npos) << e;
+  EXPECT_NE(e.find("no-such-package"), std::string::npos) << e;
+}
+
+TEST(Robots, AFrameDefinedAsParentLinkPlusOffsetEqualsTheDescriptionsOwnFrame) {
+  // Talos's left sole is a URDF link 0.107 m below leg_left_6_link (fixed joint leg_left_sole_fix_joint, no
+  // rotation). Defined again in the robot file as parent + offset, and used as the sole, it must coincide with the
+  // description's frame in both the model layer and the plant.
+  auto base = model::RobotConfig::load("talos");
+  const std::string urdf = slurp(base.descriptionPath());
+  const size_t j = urdf.find("<joint name=\"leg_left_sole_fix_joint\"");
+  ASSERT_NE(j, std::string::npos);
+  std::smatch m;
+  const std::string block = urdf.substr(j, urdf.find("</joint>", j) - j);
+  ASSERT_TRUE(std::regex_search(block, m, std::regex("xyz=\"([^\"]*)\"")));
+  std::istringstream xs(m[1].str());
+  model::FrameDef f;
+  f.name = "my_left_sole";
+  f.parent = "leg_left_6_link";
+  xs >> f.xyz.x() >> f.xyz.y() >> f.xyz.z();
+  auto cfg = base;
+  cfg.frames = {f};
+  cfg.left_sole_frame = f.name;
+  const model::RobotModel mb(base), mc(cfg);
+  model::RobotData db(mb), dc(mc);
+  const Plant pb(base, SimParams{}, 0), pc(cfg, SimParams{}, 0);
+  model::update(mb, db, pb.basePose(), pb.homePosture());
+  model::update(mc, dc, pb.basePose(), pb.homePosture());
+  const auto a = model::framePose(mb, db, mb.leftSoleFrame()), b = model::framePose(mc, dc, mc.leftSoleFrame());
+  EXPECT_LT((a.p - b.p).norm(), 1e-12);
+  EXPECT_LT((a.R - b.R).norm(), 1e-12);
+  EXPECT_LT((pb.leftSolePose().p - pc.leftSolePose().p).norm(), 1e-9);
+  EXPECT_LT((pb.leftSolePose().R - pc.leftSolePose().R).norm(), 1e-9);
+  EXPECT_LT((pc.leftSolePose().p - b.p).norm(), 1e-9);
+  auto bad = cfg;
+  bad.frames[0].parent = "no_such_link";
+  const std::string e = configErrorOf([&] { model::RobotModel x(bad); });
+  EXPECT_NE(e.find("robot.frames.my_left_sole.parent"), std::string::npos) << e;
+  const std::string e2 = configErrorOf([&] { Plant x(bad, SimParams{}); });
+  EXPECT_NE(e2.find("robot.frames.my_left_sole.parent"), std::string::npos) << e2;
+}
+
+TEST(Plant, ImuOrientationCarriesTheProfilesBiasAndNoise) {
+  // ideal: the IMU reads the true orientation of its frame. nominal: an error of the profile's size (bias 0.11 deg
+  // and noise 0.06 deg per axis), not zero, drawn by seed, with a per-episode bias: the mean error over a second
+  // differs between seeds and the sample-to-sample spread is the noise.
+  auto angleErr = [](const Plant& p) {
+    const Eigen::Matrix3d E = p.framePose(icub().imu_frame).R.transpose() * p.sensors().W_R_imu;
+    const Eigen::AngleAxisd aa(E);
+    return Eigen::Vector3d(aa.angle() * aa.axis());
+  };
+  {
+    Plant p(icub(), SimParams{}, 3);
+    const JointCommand c = holdHome(p);
+    for (int k = 0; k < 10; ++k) {
+      ASSERT_TRUE(p.step(c));
+      EXPECT_LT(angleErr(p).norm(), 1e-12);
+    }
+  }
+  std::vector<Eigen::Vector3d> means;
+  for (int seed : {1, 2}) {
+    SimParams sp;
+    sp.profile = "nominal";
+    Plant p(icub(), sp, seed);
+    const JointCommand c = holdHome(p);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sq = Eigen::Vector3d::Zero();
+    const int n = 100;
+    for (int k = 0; k < n; ++k) {
+      ASSERT_TRUE(p.step(c));
+      const Eigen::Vector3d e = angleErr(p);
+      sum += e;
+      sq += e.cwiseProduct(e);
+    }
+    const Eigen::Vector3d mean = sum / n;
+    const Eigen::Vector3d sd = (sq / n - mean.cwiseProduct(mean)).cwiseSqrt();
+    EXPECT_LT(mean.cwiseAbs().maxCoeff(), 2e-3 + 5e-4);  // |bias| <= 2e-3 rad, plus the noise of the mean
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(sd[k], 1e-3, 3e-4) << k;  // noise sigma 1e-3 rad
+    means.push_back(mean);
+  }
+  EXPECT_GT((means[0] - means[1]).norm(), 5e-4);  // the bias is drawn per episode
 }

@@ -1,0 +1,62 @@
+# PAL Talos (talos_reduced). Description and STL meshes come from the PyPI package example-robot-data (BSD-2),
+# installed under site-packages/cmeel.prefix/share/example-robot-data; no copy is kept in this repository.
+# Measured with `dcmwalk robot check talos`: 90.272 kg in both Pinocchio and MuJoCo (URDF: 90.27 kg).
+name: talos_reduced
+description: package://example-robot-data/robots/talos_data/robots/talos_reduced.urdf
+base_frame: base_link
+# Soles: the description's left_sole_link / right_sole_link, 0.107 m below leg_*_6_link, z up, x forward.
+left_sole_frame: left_sole_link
+right_sole_frame: right_sole_link
+# As for iCub, the orientation task regulates the pelvis.
+torso_frame: base_link
+imu_frame: imu_link
+# Foot rectangle: the footprint of the ankle collision mesh (leg_*_6_collision.STL, measured in the ankle link
+# frame): x in [-0.116, 0.105] m, y in +-0.067 m, bottom 0.1074 m below the ankle link, i.e. on the sole plane
+# (0.4 mm below it). 0.22 x 0.13 m, centred 5.5 mm behind the sole frame.
+foot_length: 0.22
+foot_width: 0.13
+foot_offset_x: -0.0055
+foot_offset_y: 0.0
+# The URDF has force/torque sensors at the wrists only: the plant measures each foot's wrench at its sole frame.
+ft_sensors: sole
+# Legs, torso and the four proximal arm joints; wrists, grippers and head are held rigid at 0.
+controlled_joints: [torso_1_joint, torso_2_joint,
+                    arm_left_1_joint, arm_left_2_joint, arm_left_3_joint, arm_left_4_joint,
+                    arm_right_1_joint, arm_right_2_joint, arm_right_3_joint, arm_right_4_joint,
+                    leg_left_1_joint, leg_left_2_joint, leg_left_3_joint, leg_left_4_joint, leg_left_5_joint,
+                    leg_left_6_joint,
+                    leg_right_1_joint, leg_right_2_joint, leg_right_3_joint, leg_right_4_joint, leg_right_5_joint,
+                    leg_right_6_joint]
+# Home posture: the `half_sitting` state of talos_data/srdf/talos.srdf (radians there, degrees here): knees bent
+# 49.24 deg, soles level and 0.170 m apart, CoM 0.877 m above the soles and 5.7 mm ahead of the sole frames
+# (11 mm ahead of the foot rectangles' centre), computed by `dcmwalk robot check talos`.
+home_posture_deg: [0, 0.38738,
+                   14.80923, 9.91481, -0.01146, -30.10127,
+                   -14.80923, -9.91481, 0.01146, -30.10127,
+                   0, 0, -23.56886, 49.23971, -25.67086, -0.09786,
+                   0, 0, -23.56886, 49.23971, -25.67086, -0.09786]
+posture_weights: [10, 10,
+                  5, 5, 5, 5,
+                  5, 5, 5, 5,
+                  1, 1, 1, 1, 1, 1,
+                  1, 1, 1, 1, 1, 1]
+# IK joint speed limit: 220 deg/s, the URDF's lowest leg limit (hip yaw, 3.87 rad/s).
+joint_velocity_limit_deg: 220
+joint_armature: 0.05
+
+planner:
+  # The home posture's CoM height above the soles.
+  com_height: 0.877
+  # Talos's natural feet spacing in half-sitting is 0.170 m; feet 0.13 m wide.
+  step_width_nominal: 0.17
+  step_width_min: 0.15
+  step_length_max: 0.30
+  step_length_backward_max: 0.22
+  step_yaw_max_deg: 15.0
+  # LIP time constant sqrt(0.877 / 9.81) = 0.30 s (iCub 0.23 s): slower steps than iCub's.
+  step_duration_min: 0.70
+  step_duration_max: 1.00
+  step_duration_nominal: 0.80
+  swing_height: 0.03
+scenario:
+  push_body: torso_2_link
