@@ -105,7 +105,8 @@ dcmwalk_layer(planner DEPS dcmwalk_model)
 dcmwalk_layer(simplified DEPS dcmwalk_planner dcmwalk_qp)
 dcmwalk_layer(wholebody DEPS dcmwalk_simplified dcmwalk_qp)
 dcmwalk_layer(estimation DEPS dcmwalk_wholebody)
-dcmwalk_layer(sim DEPS dcmwalk_estimation mujoco::mujoco)
+dcmwalk_layer(controller DEPS dcmwalk_estimation)
+dcmwalk_layer(sim DEPS dcmwalk_controller mujoco::mujoco)
 dcmwalk_layer(app DEPS dcmwalk_sim)
 
 # Benchmarks: bench/*.cpp, one executable each, built as dcmwalk-bench-<name>.

@@ -28,6 +28,7 @@ struct WalkResult {
   bool fell = false;
   bool interrupted = false;
   std::string fall_reason;
+  std::string failure;       ///< why the run failed without a fall (a replan the planner refused), "" if it did not
   std::string summary_json;  ///< the text of summary.json
 };
 

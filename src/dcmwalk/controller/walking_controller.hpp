@@ -35,6 +35,11 @@
 
 namespace dcmwalk::controller {
 
+/// The planner's foot rectangle from the robot config.
+planner::FootGeometry footGeometryOf(const model::RobotConfig& robot);
+/// A sole pose put flat on the ground (z = 0, yaw only), as the planner takes it.
+planner::FootPose flatFootPose(const model::Pose& W_H_sole);
+
 /// Everything the controller is configured with (the config sections of the same names).
 struct ControllerParams {
   planner::PlannerParams planner;
@@ -81,8 +86,9 @@ class WalkingController {
   /// Validates the parameters against the robot (ConfigError naming the field) and allocates every block.
   /// Keeps a reference to `model`, which must outlive the controller.
   void initialize(const ControllerParams& params, const model::RobotModel& model);
-  /// Forgets the state; the next setInput() starts again with the left sole at W_H_left (put flat on the
-  /// ground: z = 0, yaw only). Pending and past commands are dropped.
+  /// Forgets the state; the next setInput() starts again with the left sole at the position of W_H_left, put on
+  /// the ground (z = 0). Its heading comes from the IMU (the estimator's base orientation is the IMU's world
+  /// orientation), so W is the IMU's world moved to that position. Pending and past commands are dropped.
   void reset(const model::Pose& W_H_left = model::Pose::identity());
 
   /// A new command: velocity (v, yaw rate, duration) or goal (x, y, yaw in W). Standing: plans from the feet;
@@ -154,6 +160,7 @@ class WalkingController {
   double t_ = 0.0;           ///< time of the last setInput
   double t_plan0_ = 0.0;     ///< caller's time of plan time 0
   bool started_ = false;
+  bool resting_ = true;      ///< at rest, no command executed yet (the plan is a placeholder at the stance)
   bool first_tick_ = true;   ///< layer-2/3 states are initialized from the first estimate
   bool input_ok_ = false;
   bool have_input_ = false;

@@ -1,0 +1,220 @@
+// WalkingController on a kinematic robot: the measured joints are the commanded ones (a perfect position servo),
+// the IMU reads the IK's desired base orientation, and each foot in contact carries its share of the weight at
+// the sole origin. Enough to run every block of the tick through standing, walking, replanning and stopping.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "dcmwalk/common/so3.hpp"
+#include "dcmwalk/controller/walking_controller.hpp"
+#include "dcmwalk/model/robot_config.hpp"
+
+// Heap allocation counter for this test binary (counts only while g_count_allocs is set).
+static std::atomic<bool> g_count_allocs{false};
+static std::atomic<long> g_allocs{0};
+void* operator new(std::size_t n) {
+  if (g_count_allocs.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace dcmwalk;
+using namespace dcmwalk::controller;
+
+namespace {
+
+const model::RobotModel& icub() {
+  static model::RobotModel m(model::RobotConfig::load("icub_v2_5"));
+  return m;
+}
+
+ControllerParams paramsFor(const std::string& dcm, const std::string& wb) {
+  ControllerParams p;
+  p.dcm_controller.type = dcm;
+  p.wholebody.mode = wb;
+  return p;
+}
+
+/// A perfect robot: joints at the command, base where the IK wants it, weight on the feet in contact.
+struct KinematicRobot {
+  estimation::SensorInput in;
+  /// In the home posture, the IMU turned so that the soles face `heading` [rad].
+  explicit KinematicRobot(const model::RobotModel& m, double heading = 0.0) {
+    in.s = m.homePosture();
+    in.s_dot = Eigen::VectorXd::Zero(m.nJoints());
+    model::RobotData d(m);
+    model::update(m, d, model::Pose::identity(), in.s);
+    const double yaw0 = yawOf(model::framePose(m, d, m.leftSoleFrame()).R);
+    in.W_R_imu = rotZ(heading - yaw0) * model::framePose(m, d, m.frameIndex(m.config().imu_frame)).R;
+  }
+  void follow(const ControllerOutput& o, double weight) {
+    in.s = o.s_des;
+    if (!o.position_mode) in.s += 0.01 * o.s_dot_des;
+    in.s_dot = o.s_dot_des;
+    if (o.ik_status != wholebody::IkStatus::not_initialized) in.W_R_imu = o.W_H_B_des.R;
+    const bool l = o.ref.feet[0].in_contact, r = o.ref.feet[1].in_contact;
+    const double share = (l && r) ? 0.5 : 1.0;
+    in.L_wrench.setZero();
+    in.R_wrench.setZero();
+    if (l) in.L_wrench[2] = share * weight;
+    if (r) in.R_wrench[2] = share * weight;
+  }
+};
+
+/// Runs `ticks` ticks from time t; returns the number of heap allocations inside advance().
+long run(WalkingController& c, KinematicRobot& robot, double& t, int ticks) {
+  const double weight = icub().totalMass() * 9.81;
+  long allocs = 0;
+  for (int k = 0; k < ticks; ++k, t += c.params().dt) {
+    c.setInput(robot.in, t);
+    g_allocs = 0;
+    g_count_allocs = true;
+    const bool ok = c.advance();
+    g_count_allocs = false;
+    allocs += g_allocs;
+    EXPECT_TRUE(ok) << "tick at t = " << t;
+    robot.follow(c.output(), weight);
+  }
+  return allocs;
+}
+
+}  // namespace
+
+TEST(WalkingController, AdvanceNeverAllocatesInAnyArchitecture) {
+  for (const char* dcm : {"mpc", "instantaneous"})
+    for (const char* wb : {"position", "velocity"}) {
+      WalkingController c;
+      c.initialize(paramsFor(dcm, wb), icub());
+      KinematicRobot robot(icub());
+      double t = 0.0;
+      long allocs = run(c, robot, t, 50);  // standing
+      c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 2.0));
+      allocs += run(c, robot, t, 150);  // starting and walking
+      EXPECT_TRUE(c.walking()) << dcm << "+" << wb;
+      c.setCommand(planner::WalkCommand::velocity(0.1, 0.1, 1.0));  // a replan while walking
+      allocs += run(c, robot, t, 150);
+      EXPECT_EQ(allocs, 0) << dcm << "+" << wb;
+      EXPECT_EQ(c.replans(), 1);
+    }
+}
+
+TEST(WalkingController, ACommandGivenBeforeTheFirstTickStartsTheWalkAtThatTick) {
+  WalkingController c;
+  c.initialize(paramsFor("mpc", "position"), icub());
+  c.setCommand(planner::WalkCommand::velocity(0.1, 0.0, 2.0));
+  EXPECT_FALSE(c.started());
+  KinematicRobot robot(icub());
+  double t = 3.0;
+  run(c, robot, t, 1);
+  EXPECT_TRUE(c.started());
+  EXPECT_TRUE(c.walking());
+  EXPECT_DOUBLE_EQ(c.output().plan_time, 0.0);
+  ASSERT_FALSE(c.footsteps().empty());
+  EXPECT_GT(c.footsteps().front().t_liftoff, 3.0);  // footsteps are in the caller's time
+  EXPECT_NEAR(c.planEndTime(), 3.0 + c.plan().duration(), 1e-12);
+}
+
+TEST(WalkingController, StandsAtRestUntilCommandedAndTheFeetStartWhereTheLeftSoleWasAnchored) {
+  WalkingController c;
+  c.initialize(paramsFor("instantaneous", "position"), icub());
+  model::Pose L = model::Pose::identity();
+  L.p = Eigen::Vector3d(1.0, -2.0, 0.3);  // z is put on the ground
+  L.R = rotZ(0.7);
+  c.reset(L);
+  KinematicRobot robot(icub(), 0.7);
+  double t = 0.0;
+  run(c, robot, t, 100);
+  EXPECT_FALSE(c.walking());
+  const auto& o = c.output();
+  EXPECT_NEAR((o.estimate.W_H_L.p - Eigen::Vector3d(1.0, -2.0, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(yawOf(o.estimate.W_H_L.R), 0.7, 1e-9);
+  // At rest the references are the stance's: the DCM and the CoM over the middle of the foot rectangles.
+  EXPECT_NEAR((o.ref.W_xi - o.ref.W_p_com.head<2>()).norm(), 0.0, 1e-9);
+  EXPECT_LT((o.estimate.W_p_com.head<2>() - o.ref.W_p_com.head<2>()).norm(), 0.01);
+}
+
+TEST(WalkingController, ReadingsThatAreNotFiniteHoldThePreviousCommand) {
+  WalkingController c;
+  c.initialize(paramsFor("mpc", "velocity"), icub());
+  KinematicRobot robot(icub());
+  double t = 0.0;
+  run(c, robot, t, 20);
+  const Eigen::VectorXd before = c.output().s_dot_des;
+  estimation::SensorInput bad = robot.in;
+  bad.s[3] = NAN;
+  c.setInput(bad, t);
+  EXPECT_FALSE(c.advance());
+  EXPECT_EQ(c.output().s_dot_des, before);
+  bad = robot.in;
+  bad.R_wrench[2] = INFINITY;
+  c.setInput(bad, t);
+  EXPECT_FALSE(c.advance());
+  c.setInput(robot.in, t);  // good readings again: the tick runs
+  EXPECT_TRUE(c.advance());
+  EXPECT_TRUE(c.output().s_dot_des.allFinite());
+}
+
+TEST(WalkingController, ReadingsOfTheWrongSizeAreAConfigErrorNamingTheField) {
+  WalkingController c;
+  c.initialize(paramsFor("mpc", "position"), icub());
+  estimation::SensorInput in;
+  in.s = Eigen::VectorXd::Zero(3);
+  in.s_dot = Eigen::VectorXd::Zero(3);
+  try {
+    c.setInput(in, 0.0);
+    FAIL() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("sensors.s"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WalkingController, StopEndsTheWalkEarlierThanThePlanAndKeepsTheLandedSteps) {
+  WalkingController c;
+  c.initialize(paramsFor("mpc", "position"), icub());
+  KinematicRobot robot(icub());
+  double t = 0.0;
+  run(c, robot, t, 10);
+  c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 10.0));
+  const double end_planned = c.planEndTime();
+  run(c, robot, t, 250);
+  const double t_stop = t;
+  size_t landed = 0;
+  for (const auto& f : c.footsteps()) landed += f.t_touchdown <= t_stop;
+  c.stop();
+  EXPECT_LT(c.planEndTime(), end_planned - 3.0);
+  size_t kept = 0;
+  for (const auto& f : c.footsteps()) kept += f.t_touchdown <= t_stop;
+  EXPECT_EQ(kept, landed);
+  run(c, robot, t, static_cast<int>((c.planEndTime() - t) / 0.01) + 5);
+  EXPECT_FALSE(c.walking());
+  // At rest after the stop: the feet side by side (the same heading, a step width apart).
+  const auto& o = c.output();
+  EXPECT_NEAR((o.ref.feet[0].W_p - o.ref.feet[1].W_p).norm(), c.params().planner.step_width_nominal, 0.02);
+}
+
+TEST(WalkingController, AGoalInTheStanceFrameIsTurnedIntoTheWorldByTheFeetHeading) {
+  WalkingController c;
+  c.initialize(paramsFor("mpc", "position"), icub());
+  model::Pose L = model::Pose::identity();
+  L.R = rotZ(M_PI / 2);  // facing +y
+  c.reset(L);
+  KinematicRobot robot(icub(), M_PI / 2);
+  double t = 0.0;
+  run(c, robot, t, 5);
+  const planner::PlanSample& ps0 = c.output().ref;
+  const Eigen::Vector3d mid0 = 0.5 * (ps0.feet[0].W_p + ps0.feet[1].W_p);
+  c.setGoalInStanceFrame(0.5, 0.0, 0.0);  // half a metre forward = +y in W
+  planner::PlanSample end;
+  c.plan().sample(c.plan().duration(), end);
+  const Eigen::Vector3d mid1 = 0.5 * (end.feet[0].W_p + end.feet[1].W_p);
+  EXPECT_NEAR(mid1.x() - mid0.x(), 0.0, 0.02);
+  EXPECT_NEAR(mid1.y() - mid0.y(), 0.5, 0.02);
+}

@@ -1,0 +1,353 @@
+#include "dcmwalk/controller/walking_controller.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "dcmwalk/common/error.hpp"
+#include "dcmwalk/common/so3.hpp"
+
+namespace dcmwalk::controller {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double us(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
+
+model::Pose flatPose(const model::Pose& P) {
+  model::Pose F;
+  F.p = P.p;
+  F.p.z() = 0.0;
+  F.R = rotZ(yawOf(P.R));
+  return F;
+}
+
+model::Pose poseOf(const planner::FootSample& f) {
+  model::Pose P;
+  P.p = f.W_p;
+  P.R = f.W_R;
+  return P;
+}
+
+simplified::HalfPlanes halfplanes(const planner::SupportPolygon& p) {
+  return simplified::HalfPlanes::fromVertices(p.W_v.data(), p.n, "support polygon");
+}
+
+/// Heading of the feet: the circular mean of the two sole yaws (a plain average of wrapped angles is wrong by pi
+/// when they lie on both sides of +-pi).
+double meanYaw(const Eigen::Matrix3d& W_R_L, const Eigen::Matrix3d& W_R_R) {
+  const double a = yawOf(W_R_L), b = yawOf(W_R_R);
+  return std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b));
+}
+
+bool allFinite(const estimation::SensorInput& in) {
+  return in.s.allFinite() && in.s_dot.allFinite() && in.W_R_imu.allFinite() && in.imu_omega.allFinite() &&
+         in.L_wrench.allFinite() && in.R_wrench.allFinite();
+}
+
+}  // namespace
+
+planner::FootGeometry footGeometryOf(const model::RobotConfig& r) {
+  planner::FootGeometry g;
+  g.length = r.foot_length;
+  g.width = r.foot_width;
+  g.offset_x = r.foot_offset_x;
+  g.offset_y = r.foot_offset_y;
+  return g;
+}
+
+planner::FootPose flatFootPose(const model::Pose& P) {
+  planner::FootPose f;
+  f.W_p = P.p;
+  f.W_p.z() = 0.0;
+  f.yaw = yawOf(P.R);
+  return f;
+}
+
+WalkingController::WalkingController() = default;
+WalkingController::~WalkingController() = default;
+
+void WalkingController::initialize(const ControllerParams& params, const model::RobotModel& model) {
+  if (!(params.dt > 0) || !std::isfinite(params.dt))
+    throw ConfigError(expectedGot("sim.control_dt", "a control period > 0 s", params.dt));
+  validateParams(params.planner, "planner");
+  p_ = params;
+  m_ = &model;
+  md_ = std::make_unique<model::RobotData>(model);
+  omega_ = p_.planner.omega();
+  const int n = model.nJoints();
+  est_.initialize(p_.estimation, model, omega_, p_.dt);
+  use_mpc_ = p_.dcm_controller.type == "mpc";
+  inst_.initialize(p_.dcm_controller.instantaneous, omega_);
+  if (use_mpc_) {
+    mpc_.initialize(p_.dcm_controller.mpc);
+    mpc_in_ = mpc_.makeInput();
+    mpc_in_.omega = omega_;
+  }
+  zc_.initialize(p_.zmp_com, omega_);
+  p_.wholebody.dt = p_.dt;
+  ik_.initialize(p_.wholebody, model);
+  torso_frame_ = p_.wholebody.torso_frame.empty()
+                     ? model.torsoFrame()
+                     : model.frameIndex(p_.wholebody.torso_frame, "wholebody.torso_frame");
+  in_.s = Eigen::VectorXd::Zero(n);
+  in_.s_dot = Eigen::VectorXd::Zero(n);
+  inst_in_.dt = p_.dt;
+  zc_in_.dt = p_.dt;
+  out_ = ControllerOutput();
+  out_.position_mode = p_.wholebody.mode == "position";
+  out_.s_des = model.homePosture();
+  out_.s_dot_des = Eigen::VectorXd::Zero(n);
+  out_.estimate.nu = Eigen::VectorXd::Zero(6 + n);
+  out_.estimate.s = Eigen::VectorXd::Zero(n);
+  out_.estimate.s_dot = Eigen::VectorXd::Zero(n);
+  footsteps_.reserve(256);
+  reset();
+}
+
+void WalkingController::reset(const model::Pose& W_H_left) {
+  W_H_left0_ = flatPose(W_H_left);
+  started_ = false;
+  first_tick_ = true;
+  have_input_ = false;
+  input_ok_ = false;
+  replans_ = 0;
+  pending_.clear();
+  footsteps_.clear();
+  out_.walking = false;
+  ik_.reset();
+  inst_.reset();
+  if (use_mpc_) mpc_.reset();
+}
+
+double WalkingController::planEndTime() const { return started_ ? t_plan0_ + plan_.duration() : NAN; }
+
+void WalkingController::setInput(const estimation::SensorInput& in, double t) {
+  if (!m_) throw ConfigError("controller: initialize() before setInput()");
+  const int n = m_->nJoints();
+  if (in.s.size() != n || in.s_dot.size() != n)
+    throw ConfigError(expectedGot("sensors.s, sensors.s_dot", "size " + std::to_string(n) + " (the controlled joints)",
+                                  std::to_string(in.s.size()) + ", " + std::to_string(in.s_dot.size())));
+  input_ok_ = allFinite(in) && std::isfinite(t);
+  if (!input_ok_) return;  // the previous readings and command are kept
+  in_.s = in.s;
+  in_.s_dot = in.s_dot;
+  in_.W_R_imu = in.W_R_imu;
+  in_.imu_omega = in.imu_omega;
+  in_.L_wrench = in.L_wrench;
+  in_.R_wrench = in.R_wrench;
+  t_ = t;
+  have_input_ = true;
+  if (!started_) start();
+}
+
+void WalkingController::start() {
+  // The left sole anchors the odometry at its given pose; one estimate gives the right sole by kinematics.
+  est_.reset(estimation::Anchor::left, W_H_left0_);
+  est_.setInput(in_);
+  est_.advance();
+  const auto& es = est_.output();
+  const planner::FootPose fl = flatFootPose(es.W_H_L), fr = flatFootPose(es.W_H_R);
+  // At rest until a command arrives: a plan to where the robot stands (no footsteps), sampled at its start.
+  const Eigen::Vector3d mid = 0.5 * (fl.W_p + fr.W_p);
+  const double heading = meanYaw(es.W_H_L.R, es.W_H_R.R);
+  plan_ = planner::planWalk(p_.planner, footGeometryOf(m_->config()), fl, fr,
+                            planner::WalkCommand::goal(mid.x(), mid.y(), heading));
+  t_plan0_ = t_;
+  resting_ = true;
+  started_ = true;
+  for (const auto& c : pending_) planCommand(c);
+  pending_.clear();
+}
+
+void WalkingController::setCommand(const planner::WalkCommand& command) {
+  planner::checkCommand(p_.planner, command);
+  if (!started_) {
+    pending_.push_back(command);
+    return;
+  }
+  planCommand(command);
+}
+
+void WalkingController::planCommand(const planner::WalkCommand& cmd) {
+  const double tp = std::clamp(t_ - t_plan0_, 0.0, plan_.duration());
+  planner::WalkingPlan next;
+  if (resting_) {  // from rest: a fresh plan from the feet where they stand
+    planner::PlanSample ps;
+    plan_.sample(tp, ps);
+    planner::FootPose fl, fr;
+    fl.W_p = ps.feet[0].W_p;
+    fl.yaw = yawOf(ps.feet[0].W_R);
+    fr.W_p = ps.feet[1].W_p;
+    fr.yaw = yawOf(ps.feet[1].W_R);
+    next = planner::planWalk(p_.planner, footGeometryOf(m_->config()), fl, fr, cmd);
+  } else {
+    next = planner::replan(plan_, tp, cmd);
+    ++replans_;
+  }
+  // Footsteps: those landed (and a swing in progress, which the new plan keeps first) stay in the history.
+  while (!footsteps_.empty() && footsteps_.back().t_touchdown > t_) footsteps_.pop_back();
+  for (planner::Footstep f : next.footsteps()) {
+    f.t_liftoff += t_;
+    f.t_touchdown += t_;
+    if (f.t_touchdown > t_) footsteps_.push_back(f);
+  }
+  plan_ = std::move(next);
+  t_plan0_ = t_;
+  resting_ = false;
+}
+
+void WalkingController::setGoalInStanceFrame(double x, double y, double yaw) {
+  if (!started_) throw ConfigError("controller: a goal in the stance frame needs a first tick (setInput)");
+  planner::PlanSample ps;
+  plan_.sample(std::clamp(t_ - t_plan0_, 0.0, plan_.duration()), ps);
+  const double h = meanYaw(ps.feet[0].W_R, ps.feet[1].W_R);
+  const Eigen::Vector3d mid = 0.5 * (ps.feet[0].W_p + ps.feet[1].W_p);
+  const Eigen::Vector3d g = rotZ(h) * Eigen::Vector3d(x, y, 0.0);
+  setCommand(planner::WalkCommand::goal(mid.x() + g.x(), mid.y() + g.y(), wrapAngle(yaw + h)));
+}
+
+void WalkingController::stop() {
+  if (!started_) {
+    pending_.clear();
+    return;
+  }
+  if (resting_ || t_ - t_plan0_ >= plan_.duration()) return;  // already at rest
+  setCommand(planner::WalkCommand::velocity(0.0, 0.0, 0.0));
+}
+
+// ------------------------------------------------------------------------------------------------ the tick
+bool WalkingController::advance() {
+  if (!have_input_ || !input_ok_) return false;
+  const auto t0 = Clock::now();
+  estimate();
+  const auto t1 = Clock::now();
+  sampleReferences();
+  const auto t2 = Clock::now();
+  runDcmController();
+  const auto t3 = Clock::now();
+  runZmpCom();
+  const auto t4 = Clock::now();
+  runWholeBody();
+  const auto t5 = Clock::now();
+  first_tick_ = false;
+  out_.times = {us(t0, t1), us(t1, t2), us(t2, t3), us(t3, t4), us(t4, t5), us(t0, t5)};
+  return true;
+}
+
+void WalkingController::estimate() {
+  // The new stance foot becomes the odometry anchor at its planned footstep pose, not at its odometry
+  // estimate. Measured (10 m, 0.2 m/s): with the odometry anchor both feet drift ~1 mm inward per step in the
+  // estimate (and in truth: left sole y 0.080 -> 0.059 m after 25 steps) while the position-mode IK keeps
+  // them on the plan in its own integrated world; layers 2-3 then disagree by the accumulated drift and the
+  // robot falls sideways after 20-30 steps. Anchoring on the plan keeps the estimate, the DCM/ZMP references
+  // and the IK in one frame (the jump at each switch is one step's landing error, mm).
+  // estimation.anchor = odometry restores the odometry anchor (diagnostics).
+  out_.t = t_;
+  out_.plan_time = std::clamp(t_ - t_plan0_, 0.0, plan_.duration());
+  plan_.sample(out_.plan_time, out_.ref);
+  const auto& ps = out_.ref;
+  const bool planned = p_.estimation.anchor != "odometry";
+  if (ps.phase == planner::Phase::LeftStance) {
+    if (planned) est_.setAnchor(estimation::Anchor::left, poseOf(ps.feet[0]));
+    else est_.setAnchor(estimation::Anchor::left);
+  } else if (ps.phase == planner::Phase::RightStance) {
+    if (planned) est_.setAnchor(estimation::Anchor::right, poseOf(ps.feet[1]));
+    else est_.setAnchor(estimation::Anchor::right);
+  }
+  est_.setInput(in_);
+  est_.advance();
+  out_.estimate = est_.output();
+}
+
+void WalkingController::sampleReferences() {
+  out_.walking = !resting_ && t_ - t_plan0_ < plan_.duration();
+  if (!use_mpc_) return;
+  const double tp = out_.plan_time, T = p_.dcm_controller.mpc.T;
+  const int N = p_.dcm_controller.mpc.horizon;
+  Eigen::Vector2d xi, xid;
+  for (int i = 0; i <= N; ++i) {
+    plan_.dcmAt(tp + i * T, xi, xid);
+    mpc_in_.W_xi_ref.col(i) = xi;
+  }
+  if (p_.dcm_controller.mpc.constrain_horizon) {
+    for (int i = 0; i < N; ++i) {
+      plan_.supportAt(tp + i * T, sp_);
+      mpc_in_.support[i] = halfplanes(sp_);
+    }
+  } else {
+    mpc_in_.support[0] = halfplanes(out_.ref.support);
+  }
+}
+
+void WalkingController::runDcmController() {
+  const auto& es = out_.estimate;
+  const auto& ps = out_.ref;
+  if (first_tick_) zmp_des_prev_ = es.zmp_valid ? es.W_zmp : ps.W_zmp;
+  if (use_mpc_) {
+    mpc_in_.W_xi = es.W_xi;
+    mpc_in_.W_r_prev = zmp_des_prev_;
+    mpc_.setInput(mpc_in_);
+    out_.dcm_status = mpc_.advance();
+    out_.W_zmp_des = mpc_.output().W_r_zmp;
+  } else {
+    inst_in_.W_xi = es.W_xi;
+    inst_in_.W_xi_ref = ps.W_xi;
+    inst_in_.W_xi_ref_dot = ps.W_xi_dot;
+    inst_in_.support = halfplanes(ps.support);
+    inst_.setInput(inst_in_);
+    out_.dcm_status = inst_.advance();
+    out_.W_zmp_des = inst_.output().W_r_zmp;
+  }
+  zmp_des_prev_ = out_.W_zmp_des;
+}
+
+void WalkingController::runZmpCom() {
+  const auto& es = out_.estimate;
+  const auto& ps = out_.ref;
+  if (first_tick_) zc_.reset(es.W_p_com.head<2>(), false);
+  zc_in_.W_x = es.W_p_com.head<2>();
+  zc_in_.W_x_ref = ps.W_p_com.head<2>();
+  zc_in_.W_x_dot_ref = ps.W_v_com.head<2>();
+  zc_in_.W_r_ref = out_.W_zmp_des;
+  zc_in_.W_r = es.zmp_valid ? es.W_zmp : out_.W_zmp_des;
+  zc_in_.walking = out_.walking;
+  zc_.setInput(zc_in_);
+  zc_.advance();
+  out_.W_com_des = zc_.output().W_x_des;
+  out_.W_com_dot_des = zc_.output().W_x_dot_des;
+}
+
+void WalkingController::runWholeBody() {
+  const auto& es = out_.estimate;
+  const auto& ps = out_.ref;
+  wb_in_.W_H_B = es.W_H_B;
+  wb_in_.W_v_B = es.nu.head<6>();
+  wb_in_.s = es.s;
+  wb_in_.s_dot = es.s_dot;
+  wb_in_.W_H_L_ref = poseOf(ps.feet[0]);
+  wb_in_.W_H_R_ref = poseOf(ps.feet[1]);
+  wb_in_.W_v_L_ref << ps.feet[0].W_v, ps.feet[0].W_omega;
+  wb_in_.W_v_R_ref << ps.feet[1].W_v, ps.feet[1].W_omega;
+  if (p_.feedforward_only) {
+    wb_in_.W_p_com_ref = ps.W_p_com;
+    wb_in_.W_v_com_ref = ps.W_v_com;
+  } else {
+    wb_in_.W_p_com_ref << out_.W_com_des, ps.W_p_com.z();
+    wb_in_.W_v_com_ref << out_.W_com_dot_des, ps.W_v_com.z();
+  }
+  if (first_tick_) {  // the torso keeps its initial orientation relative to the feet heading
+    model::update(*m_, *md_, es.W_H_B, es.s);
+    F_R_T_ = rotZ(-meanYaw(es.W_H_L.R, es.W_H_R.R)) * model::framePose(*m_, *md_, torso_frame_).R;
+  }
+  wb_in_.W_R_T_ref = rotZ(meanYaw(ps.feet[0].W_R, ps.feet[1].W_R)) * F_R_T_;
+  ik_.setInput(wb_in_);
+  out_.ik_status = ik_.advance();
+  const auto& io = ik_.output();
+  out_.ik_warning = io.warning;
+  out_.W_H_B_des = io.W_H_B_des;
+  out_.s_des = out_.position_mode ? io.s_des : es.s;
+  out_.s_dot_des = io.s_dot_cmd;
+}
+
+}  // namespace dcmwalk::controller
