@@ -30,6 +30,7 @@ struct ScenarioParams {
   double stand_after = 1.5;       ///< standing after the plan ends [s]
   int seed = 0;                   ///< seed of every random draw of the plant
   bool log_joints = true;         ///< log desired and measured joint positions
+  bool save_replay = false;       ///< write model.mjb and qpos.csv (for a video or a viewer replay)
   double push_time = -1.0;        ///< time of a push [s] (< 0: none)
   Eigen::Vector3d push_force{0.0, 40.0, 0.0};  ///< push force, world frame [N]
   double push_duration = 0.2;     ///< [s]
@@ -55,6 +56,8 @@ struct ScenarioParams {
     v.num("stand_after", stand_after, "s", ge(0.0), "Standing time after the plan ends");
     v.num("seed", seed, "-", ge(0), "Seed of every random draw of the plant");
     v.flag("log_joints", log_joints, "Log desired and measured joint positions");
+    v.flag("save_replay", save_replay,
+           "Write model.mjb and qpos.csv into the run folder (for a video or a viewer replay; about 50 MB)");
     v.num("push_time", push_time, "s", anyValue(), "Time of a push (< 0: no push)");
     v.vec("push_force", push_force, "N", anyValue(), "Push force in the world frame");
     v.num("push_duration", push_duration, "s", ge(0.0), "Push duration");
