@@ -14,6 +14,15 @@ endif()
 option(DCMWALK_BUILD_TESTS "Build the C++ unit tests" ON)
 option(DCMWALK_BUILD_BENCH "Build the benchmarks" ON)
 option(DCMWALK_BUILD_PYTHON "Build the Python extension module" OFF)
+# The C++ development files (headers, static layer libraries, CMake package dcmwalk::dcmwalk). With the option OFF
+# (the default of the Python build) they are still installable as the component "dev"
+# (cmake --install BUILD --component dev --prefix P) but stay out of a plain install, i.e. out of the wheel.
+if(DCMWALK_BUILD_PYTHON)
+  option(DCMWALK_INSTALL_DEV "Install headers, libraries and the CMake package by default" OFF)
+else()
+  option(DCMWALK_INSTALL_DEV "Install headers, libraries and the CMake package by default" ON)
+endif()
+include(GNUInstallDirs)
 
 # Dependencies come from the project's virtual environment (cmeel wheels) and Debian.
 # scripts/setup passes DCMWALK_VENV; cmeel.prefix holds Pinocchio, ProxQP, qpOASES and Eigen.
@@ -81,7 +90,10 @@ function(dcmwalk_layer name)
     add_library(dcmwalk_${name} INTERFACE)
     set(scope INTERFACE)
   endif()
-  target_include_directories(dcmwalk_${name} ${scope} "${CMAKE_CURRENT_SOURCE_DIR}/src")
+  target_include_directories(dcmwalk_${name} ${scope} "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>"
+    "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+  set_target_properties(dcmwalk_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY DCMWALK_LAYERS dcmwalk_${name})
   target_link_libraries(dcmwalk_${name} ${scope} ${L_DEPS})
   target_compile_definitions(dcmwalk_${name} ${scope} DCMWALK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     DCMWALK_SHARE_DIR="${DCMWALK_VENV}/share")
@@ -99,7 +111,12 @@ if(DCMWALK_BUILD_TESTS)
 endif()
 
 dcmwalk_layer(common DEPS Eigen3::Eigen yaml-cpp)
-dcmwalk_layer(qp DEPS dcmwalk_common proxsuite::proxsuite $<$<BOOL:${DCMWALK_HAVE_QPOASES}>:dcmwalk_qpoases>)
+# qpOASES: the build links dcmwalk_qpoases; an installed package re-creates it as dcmwalk::qpoases (its paths lie in
+# the virtual environment, which CMake does not export from inside the source tree).
+if(DCMWALK_HAVE_QPOASES)
+  set(DCMWALK_QPOASES_DEP "$<BUILD_INTERFACE:dcmwalk_qpoases>" "$<INSTALL_INTERFACE:dcmwalk::qpoases>")
+endif()
+dcmwalk_layer(qp DEPS dcmwalk_common proxsuite::proxsuite ${DCMWALK_QPOASES_DEP})
 dcmwalk_layer(model DEPS dcmwalk_common pinocchio::pinocchio)
 dcmwalk_layer(planner DEPS dcmwalk_model)
 dcmwalk_layer(simplified DEPS dcmwalk_planner dcmwalk_qp)
@@ -130,8 +147,43 @@ if(DCMWALK_BUILD_PYTHON)
   execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir OUTPUT_STRIP_TRAILING_WHITESPACE
     OUTPUT_VARIABLE nanobind_ROOT)
   find_package(nanobind CONFIG REQUIRED)
-  nanobind_add_module(_core NB_STATIC python/bindings.cpp)
+  nanobind_add_module(_core NB_STATIC python/bindings.cpp python/component_bindings.cpp)
   target_link_libraries(_core PRIVATE dcmwalk_app)
   set_target_properties(_core PROPERTIES INSTALL_RPATH "${CMAKE_INSTALL_RPATH}")
   install(TARGETS _core LIBRARY DESTINATION dcmwalk)
 endif()
+
+# C++ development install: headers, the static layer libraries and the CMake package (find_package(dcmwalk),
+# target dcmwalk::dcmwalk linking every layer; cmake/dcmwalkConfig.cmake.in finds the same dependencies as above).
+add_library(dcmwalk INTERFACE)
+get_property(DCMWALK_LAYER_TARGETS GLOBAL PROPERTY DCMWALK_LAYERS)
+target_link_libraries(dcmwalk INTERFACE ${DCMWALK_LAYER_TARGETS})
+set(DCMWALK_DEV_EXPORT_TARGETS dcmwalk ${DCMWALK_LAYER_TARGETS})
+if(DCMWALK_INSTALL_DEV)
+  set(DCMWALK_DEV_INSTALL COMPONENT dev)
+else()
+  set(DCMWALK_DEV_INSTALL COMPONENT dev EXCLUDE_FROM_ALL)
+endif()
+set(DCMWALK_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/dcmwalk")
+set(DCMWALK_DATA_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/dcmwalk/data")
+install(TARGETS ${DCMWALK_DEV_EXPORT_TARGETS} EXPORT dcmwalkTargets ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  ${DCMWALK_DEV_INSTALL})
+install(DIRECTORY src/dcmwalk DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}" ${DCMWALK_DEV_INSTALL}
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "tests" EXCLUDE)
+# Robot configs and architecture/planner presets; the installed package's dcmwalk_DATA_DIR points here (the
+# libraries themselves look in DCMWALK_DATA_DIR from the environment, else in this source tree).
+install(DIRECTORY python/dcmwalk/data/ DESTINATION "${DCMWALK_DATA_INSTALL_DIR}" ${DCMWALK_DEV_INSTALL})
+install(EXPORT dcmwalkTargets NAMESPACE dcmwalk:: DESTINATION "${DCMWALK_CMAKE_INSTALL_DIR}"
+  ${DCMWALK_DEV_INSTALL})
+include(CMakePackageConfigHelpers)
+if(DCMWALK_HAVE_QPOASES)
+  set(DCMWALK_HAVE_QPOASES_BOOL TRUE)
+else()
+  set(DCMWALK_HAVE_QPOASES_BOOL FALSE)
+endif()
+configure_package_config_file(cmake/dcmwalkConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/dcmwalkConfig.cmake"
+  INSTALL_DESTINATION "${DCMWALK_CMAKE_INSTALL_DIR}" PATH_VARS DCMWALK_DATA_INSTALL_DIR CMAKE_INSTALL_INCLUDEDIR)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/dcmwalkConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/dcmwalkConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/dcmwalkConfigVersion.cmake"
+  DESTINATION "${DCMWALK_CMAKE_INSTALL_DIR}" ${DCMWALK_DEV_INSTALL})

@@ -11,6 +11,8 @@
 namespace nb = nanobind;
 using namespace dcmwalk;
 
+void bindComponents(nb::module_& m);  // WalkingController and Plant (component_bindings.cpp)
+
 namespace {
 /// Wraps a Python progress callable; returns false (stop) once Ctrl-C is pending, leaving the error set.
 app::Progress progressOf(nb::object cb, bool& interrupted) {
@@ -29,6 +31,7 @@ NB_MODULE(_core, m) {
   m.doc() = "dcmwalk C++ core";
   nb::exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
   nb::exception<PlanError>(m, "PlanError", PyExc_ValueError);
+  bindComponents(m);
   m.def("version", [] { return std::string("0.1.0"); });
   m.def("default_config_yaml", &app::defaultConfigYaml,
         "The full default config as documented YAML (every field: value, unit, range, description).");

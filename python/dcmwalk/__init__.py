@@ -11,3 +11,6 @@ from . import _core  # noqa: E402
 __version__ = _core.version()
 ConfigError = _core.ConfigError
 PlanError = _core.PlanError
+# The controller as a component, ticked from any loop, and our MuJoCo plant (see python/component_bindings.cpp).
+WalkingController = _core.WalkingController
+Plant = _core.Plant
