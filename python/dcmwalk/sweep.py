@@ -324,9 +324,19 @@ def connect(scheduler=None, workers=None):
     LocalCluster of `workers` single-threaded worker processes (default: one per core) on 127.0.0.1."""
     from distributed import Client, LocalCluster
     if scheduler:
-        client = Client(scheduler, timeout="30s")
+        try:
+            client = Client(scheduler, timeout="30s")
+        except (OSError, TimeoutError, ValueError) as e:
+            raise SpecError(f"--scheduler: expected the address of a running Dask scheduler, got {scheduler} "
+                            f"({type(e).__name__}: {e})") from None
         if workers:
-            client.wait_for_workers(workers, timeout=120)
+            try:
+                client.wait_for_workers(workers, timeout=120)
+            except TimeoutError:
+                n = len(client.scheduler_info(n_workers=-1)["workers"])
+                client.close()
+                raise SpecError(f"--workers: expected {workers} workers on {scheduler} within 120 s, got {n}") \
+                    from None
         return client, None
     n = workers or os.cpu_count() or 1
     cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
@@ -350,6 +360,7 @@ class Progress:
         self.tty = self.stream.isatty()
         self.t0 = time.time()
         self.last = 0.0
+        self.printed = None
 
     def add(self, rec):
         if rec["status"] == "fallen":
@@ -380,9 +391,10 @@ class Progress:
             if final or now - self.last > 0.2:
                 print("\r" + self.line() + " " * 4, end="\n" if final else "", file=self.stream, flush=True)
                 self.last = now
-        elif final or now - self.last > 5.0 or self.done == self.total:
+        elif (final and self.printed != (self.done, self.failed, self.fallen)) or now - self.last > 5.0 or \
+                (self.done == self.total and not final):
             print(self.line(), file=self.stream, flush=True)
-            self.last = now
+            self.last, self.printed = now, (self.done, self.failed, self.fallen)
 
 
 def run_records(client, tasks, progress=None):
@@ -447,7 +459,7 @@ def write_table(rows, out):
 
 def figures(df, spec, out):
     """Each metric against each swept field, one series per architecture (mean over the other fields, every
-    walk as a dot); fields with one value only are left out. Returns the figure paths."""
+    walk as a dot, a cross if it fell); fields with one value only are left out. Returns the figure paths."""
     import numpy as np
     import matplotlib
     matplotlib.use("Agg")
@@ -473,7 +485,10 @@ def figures(df, spec, out):
                 if g.empty:
                     continue
                 x = g[f].astype(float) if numeric else g[f].astype(str).map(cats.index)
-                pts = ax.plot(x, g[m].astype(float), "o", ms=3, alpha=0.6)
+                fell = g["fell"].astype(bool).to_numpy() if "fell" in g.columns else np.zeros(len(g), bool)
+                pts = ax.plot(x[~fell], g[m].astype(float)[~fell], "o", ms=3, alpha=0.6)
+                if fell.any():  # fallen walks: crosses in the series' colour
+                    ax.plot(x[fell], g[m].astype(float)[fell], "x", ms=5, color=pts[0].get_color())
                 mean = g.assign(_x=x).groupby("_x")[m].mean()
                 ax.plot(mean.index, mean.values, "-", color=pts[0].get_color(), lw=1.2, label=name)
             ax.set_ylabel(m, fontsize=8)

@@ -26,7 +26,7 @@ def _trial_walk(arch, speed, args, out, seed):
     overrides = ["scenario.mode=velocity", f"scenario.speed={speed:.4f}", f"scenario.distance={args.distance}",
                  f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "sim.profile=nominal",
                  f"scenario.seed={seed}"] + list(args.set)
-    config = [os.path.abspath(c) for c in args.config]
+    config = [os.path.abspath(c) if os.path.exists(c) else c for c in args.config]  # or preset names
     h = hashlib.sha1(json.dumps([config, overrides]).encode()).hexdigest()[:8]
     return os.path.abspath(os.path.join(out, "trials", f"{dcm}-{wb}-{speed:.3f}-s{seed}-{h}")), config, overrides
 
@@ -108,8 +108,12 @@ def run(args):
         print(f"[{time.time() - t0:6.0f} s] {arch[0]:>13s} + {arch[1]:<8s} v = {v:.3f} m/s: "
               f"{'walked' if ok else 'failed'}{why}  [{dt:.0f} s]", file=sys.stderr, flush=True)
 
-    from .sweep import connect, close
-    client, cluster = connect(getattr(args, "scheduler", None), getattr(args, "workers", None) or args.jobs)
+    from .sweep import SpecError, connect, close
+    try:
+        client, cluster = connect(getattr(args, "scheduler", None), getattr(args, "workers", None) or args.jobs)
+    except SpecError as e:
+        print(f"dcmwalk: error: {e}", file=sys.stderr)
+        return 2
     n_workers = len(client.scheduler_info(n_workers=-1)["workers"])
     print(f"[benchmark] {len(archs)} searches on Dask "
           f"{'scheduler ' + args.scheduler if getattr(args, 'scheduler', None) else 'LocalCluster'} with "
