@@ -119,7 +119,11 @@ void integrateUnicycle(const PlannerParams& p, double x0, double y0, double th0,
   double T = 0.0;
   for (const auto& g : segs) T += g.T;
   if (T > 3600.0) throw PlanError(expectedGot("command", "a walk shorter than 3600 s", str(T) + " s"));
-  const double dt = p.unicycle_dt, D = p.unicycle_ref_distance, K = p.unicycle_gain;
+  // Reversing, the point D ahead would be an unstable lead (heading error growing as exp(|v| t / D)): place it
+  // D behind instead, which leads the motion (error decaying as exp(-|v| t / D)).
+  const bool reversing = c.mode == WalkCommand::Mode::Velocity && c.v < 0.0;
+  const double dt = p.unicycle_dt, D = reversing ? -p.unicycle_ref_distance : p.unicycle_ref_distance;
+  const double K = p.unicycle_gain;
   const int n = static_cast<int>(std::ceil(T / dt - 1e-9));
   out.clear();
   out.reserve(n + 1);

@@ -4,10 +4,11 @@
 //    by a "person-following" controller: the point p_D = (x, y) + D (cos theta, sin theta) placed D ahead tracks
 //    a reference point p_ref(t) (the same point of a reference unicycle driven by the command):
 //        p_D_dot = p_ref_dot + K (p_ref - p_D),   [v; w] = M(theta)^-1 p_D_dot,
-//        M(theta) = [cos -D sin; sin D cos]  (invertible for D > 0),
+//        M(theta) = [cos -D sin; sin D cos]  (invertible for D != 0),
 //    integrated with a midpoint rule at unicycle_dt.
 //    Velocity mode: the reference unicycle moves with (v, yaw_rate) for `duration`; v < 0 walks backward
-//    (|v| <= backward_speed_max).
+//    (|v| <= backward_speed_max), with the point placed D behind (D -> -D): ahead it would be an unstable lead
+//    when reversing (heading error ~ exp(|v| t / D)), behind the heading error decays as exp(-|v| t / D).
 //    Goal mode: turn towards the goal, drive to it, turn to the goal yaw (nominal_speed, nominal_yaw_rate).
 // 2. Footsteps alternate left/right at +-step_width_nominal/2 laterally from the unicycle path. The impact time
 //    of each step is the decision variable: candidates t_imp in [t_prev + T_min, t_prev + T_max] on the

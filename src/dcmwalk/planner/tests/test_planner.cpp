@@ -479,3 +479,19 @@ TEST(BadInput, BackwardSpeedAboveItsLimitThrowsPlanErrorNamingBothFields) {
     EXPECT_NE(std::string(e.what()).find("planner.backward_speed_max"), std::string::npos) << e.what();
   }
 }
+
+TEST(Footsteps, BackwardWalk4mKeepsItsHeading) {
+  // The reference point D ahead of the unicycle is an unstable lead when reversing (heading error growing as
+  // exp(|v| t / D)); the planner places it behind for v < 0 (40 s at -0.1 m/s: 40 e-foldings with it ahead).
+  // The feet start at yaw 0.3 (a heading that is not a multiple of pi/2, so that rounding perturbs it: with the
+  // point ahead the heading error was 1e-13 rad after 5 s, 4e-7 after 20 s, e-folding each second).
+  const double th = 0.3, c = std::cos(th), s = std::sin(th);
+  const FootPose l = pose(-0.08 * s, 0.08 * c, th), r = pose(0.08 * s, -0.08 * c, th);
+  const WalkingPlan w = planWalk(PlannerParams(), FootGeometry(), l, r, WalkCommand::velocity(-0.1, 0.0, 40.0));
+  expectStepsWithinLimits(w, l, r);
+  for (const Footstep& f : w.footsteps()) EXPECT_NEAR(f.pose.yaw, th, 1e-9);
+  const auto& st = w.footsteps();
+  const Eigen::Vector2d mid = 0.5 * (st.back().pose.W_p + st[st.size() - 2].pose.W_p).head<2>();
+  EXPECT_NEAR(mid.x(), -4.0 * c, 2e-3);
+  EXPECT_NEAR(mid.y(), -4.0 * s, 2e-3);
+}
