@@ -1,4 +1,4 @@
-// Benchmark of the DCM MPC (paper eqs. 8-10), N = 200, T = 0.01 s, over a 10 s walk from the planner
+// Benchmark of the DCM MPC (paper eqs. 9-12), N = 200, T = 0.01 s, over a 10 s walk from the planner
 // (1000 ticks, polygon switching between single and double support; src/dcmwalk/simplified/tests/mpc_instances.hpp):
 // the measured DCM gets, on 20 of every 100 ticks, a push-like offset (--push metres) that makes the polygon
 // constraint active, so that the constrained path is timed too. Every backend solves the same instance sequence
@@ -50,7 +50,7 @@ const char* kBackends[] = {"ours", "proxqp_sparse", "proxqp_dense", "qpoases"};
 
 int main(int argc, char** argv) {
   bench::Args args("dcmwalk-bench-mpc",
-                   "Solve time per tick of the DCM MPC (paper eqs. 8-10, N = 200, T = 10 ms) over 1000 ticks of a "
+                   "Solve time per tick of the DCM MPC (paper eqs. 9-12, N = 200, T = 10 ms) over 1000 ticks of a "
                    "planned 10 s walk with push-like DCM offsets on 20 % of the ticks, per backend, on unconstrained "
                    "and constrained ticks apart: ours and ProxQP sparse on all ticks, ProxQP dense and qpOASES "
                    "(slow) on --dense-ticks consecutive ticks from tick 300. Markdown table and one JSON line on "

@@ -1,4 +1,4 @@
-"""OSQP column of `dcmwalk bench mpc`: the DCM MPC QP (paper eqs. 8-10) solved with the `osqp` wheel.
+"""OSQP column of `dcmwalk bench mpc`: the DCM MPC QP (paper eqs. 9-12) solved with the `osqp` wheel.
 
 OSQP exists here only as a Python package, so it is timed with its own counter (`info.solve_time`, the time
 of `osqp_solve` inside the C library, no Python overhead), not with Python wall time.

@@ -27,7 +27,7 @@ struct EstimatorParams {
   /// estimate, the references and the position-mode IK stay in one frame; measured: with "odometry" the estimated
   /// soles drift ~1 mm/step from the plan) or "odometry" (its current estimate, projected on the ground).
   std::string anchor = "planned";
-  /// First-order low-pass on the measured ZMP [Hz], 0 = off. Measured: the ZMP-CoM loop (eq. 11) closes through
+  /// First-order low-pass on the measured ZMP [Hz], 0 = off. Measured: the ZMP-CoM loop (eq. 13) closes through
   /// the robot's CoM acceleration within one 10 ms tick (stiff servos), so its per-tick gain is about
   /// K_zmp / (omega^2 dt) = 2.7 for K_zmp = 0.5: unfiltered, the standing robot's CoP oscillates with a 4.5 cm
   /// standard deviation at the tick rate (1 mm with K_zmp <= 0.15, which is too weak for walking). A 10 Hz

@@ -59,7 +59,7 @@ struct SimParams {
   /// per tick, each change excites a transient of the servos and the contacts that is sampled at the same
   /// phase every tick, so the last-step ZMP is biased: open loop, initial double support, the planned ZMP
   /// goes to -0.01 m, the tick average follows it (-0.008..-0.011) but the last sample reads +0.02..+0.05 m
-  /// (run /tmp/a4, t 1.1-1.3 s). The ZMP-CoM controller feeds this ZMP back (eq. 11).
+  /// (run /tmp/a4, t 1.1-1.3 s). The ZMP-CoM controller feeds this ZMP back (eq. 13).
   bool ft_tick_average = true;
   /// Position servo reference ramped linearly over the tick from the previous s_des to the new one (the
   /// reference interpolation of the joint boards) instead of a step every control tick.

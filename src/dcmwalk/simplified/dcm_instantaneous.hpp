@@ -1,6 +1,6 @@
 // Instantaneous DCM controller, paper eq. (7):
 //   r_zmp = xi_ref - xi_ref_dot / omega + K_p (xi - xi_ref) + K_i * integral (xi - xi_ref) dt,
-// K_p > 1, K_i >= 0 (diagonal, per axis). Closed loop (eq. 7b): the DCM error and its integral -> 0.
+// K_p > 1, K_i >= 0 (diagonal, per axis). Closed loop (eq. 8): the DCM error and its integral -> 0.
 // Anti-windup: the integral is clamped to +-integral_limit, and it is not integrated further on an axis
 // while the output is saturated by the polygon clamp in the direction that would grow it.
 // Inputs (world W, ground plane, SI): DCM xi (2) [m], reference xi_ref (2) [m], xi_ref_dot (2) [m/s],

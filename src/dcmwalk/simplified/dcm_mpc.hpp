@@ -1,11 +1,12 @@
-// DCM model predictive controller, paper eqs. (8)-(10).
+// DCM model predictive controller, paper eqs. (9)-(12).
 //
-// Prediction model (eq. 8, exact for a piecewise-constant ZMP): xi_{k+1} = F xi_k + G r_k,
+// Prediction model (eq. 9, exact for a piecewise-constant ZMP): xi_{k+1} = F xi_k + G r_k,
 //   F = e^{omega T}, G = 1 - e^{omega T} (per axis).
-// Cost (eq. 9): sum_{j=0}^{N-1} (xi_j - xi_ref_j)' Q (.) + (r_j - r_{j-1})' R (.)  +  (xi_N - xi_ref_N)' Q_N (.)
+// Cost (eq. 11): sum_{j=0}^{N-1} (xi_j - xi_ref_j)' Q (.) + (r_j - r_{j-1})' R (.)  +  (xi_N - xi_ref_N)' Q_N (.)
 //   with Q, R, Q_N diagonal (x, y), xi_0 = measured DCM, r_{-1} = previous desired ZMP.
 // Constraints (eq. 10): A_k r_k <= b_k on the first step (default, the paper's choice) or on every step
 //   (constrain_horizon, per-step polygons given by the caller; generic QP backends only).
+// Problem (eq. 12): minimize the cost subject to the model, the constraints, xi_0 and r_{-1}.
 // Output: r_0 (the desired ZMP now), the planned ZMPs r_0..r_{N-1} and DCMs xi_0..xi_N.
 //
 // Backends:

@@ -23,7 +23,7 @@ struct DcmInstantaneousParams {
   }
 };
 
-/// DCM MPC, eqs. (8)-(10). Q, R, Q_N are diagonal (x, y): the axes then decouple except through the polygon.
+/// DCM MPC, eqs. (9)-(12). Q, R, Q_N are diagonal (x, y): the axes then decouple except through the polygon.
 struct DcmMpcParams {
   double T = 0.01;                    ///< sampling time of the prediction model [s]
   int horizon = 200;                  ///< N, number of steps of the preview window
@@ -36,11 +36,11 @@ struct DcmMpcParams {
   int max_iter = 1000;                ///< iterations of the generic QP backends / of ours along the horizon
   template <class V>
   void visit(V& v) {
-    v.num("T", T, "s", gt(0.0), "Sampling time of the discretized DCM dynamics, eq. (8)");
-    v.num("horizon", horizon, "steps", closed(1, 5000), "Preview window N, eq. (9)");
-    v.vec("q", q, "1/m^2", gt(0.0), "DCM tracking weight Q (diagonal), eq. (9a)");
-    v.vec("r", r, "1/m^2", gt(0.0), "ZMP increment weight R (diagonal), eq. (9b)");
-    v.vec("q_final", q_final, "1/m^2", gt(0.0), "Terminal DCM weight Q_N (diagonal), eq. (9c)");
+    v.num("T", T, "s", gt(0.0), "Sampling time of the discretized DCM dynamics, eq. (9)");
+    v.num("horizon", horizon, "steps", closed(1, 5000), "Preview window N, eq. (11)");
+    v.vec("q", q, "1/m^2", gt(0.0), "DCM tracking weight Q (diagonal), eq. (11a)");
+    v.vec("r", r, "1/m^2", gt(0.0), "ZMP increment weight R (diagonal), eq. (11b)");
+    v.vec("q_final", q_final, "1/m^2", gt(0.0), "Terminal DCM weight Q_N (diagonal), eq. (11c)");
     v.choice("backend", backend, {"ours", "proxqp_dense", "proxqp_sparse", "qpoases"},
              "QP solver: our structured Riccati solver or a generic QP on the full problem");
     v.flag("constrain_horizon", constrain_horizon,
@@ -56,7 +56,7 @@ struct DcmControllerParams {
   DcmMpcParams mpc;
   template <class V>
   void visit(V& v) {
-    v.choice("type", type, {"mpc", "instantaneous"}, "DCM controller: predictive (eqs. 8-10) or instantaneous (eq. 7)");
+    v.choice("type", type, {"mpc", "instantaneous"}, "DCM controller: predictive (eqs. 9-12) or instantaneous (eq. 7)");
     v.section("instantaneous", instantaneous);
     v.section("mpc", mpc);
   }

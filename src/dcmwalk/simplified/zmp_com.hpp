@@ -1,4 +1,4 @@
-// ZMP-CoM controller, paper eq. (11):
+// ZMP-CoM controller, paper eq. (13):
 //   com_dot* = x_dot_ref - K_zmp (r_ref - r) + K_com (x_ref - x),   0 < K_zmp < omega,  K_com > omega
 // (diagonal gains, per axis). Two gain sets, walking and standing; on a switch the gains blend from the
 // old set to the new one with a minimum-jerk profile s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 over
@@ -19,8 +19,8 @@ struct ZmpComGains {
   Eigen::Vector2d k_com{4.0, 4.0};  ///< K_com, > omega [1/s]
   template <class V>
   void visit(V& v) {
-    v.vec("k_zmp", k_zmp, "1/s", gt(0.0), "ZMP gain K_zmp (x, y), eq. (11); must be below omega");
-    v.vec("k_com", k_com, "1/s", gt(0.0), "CoM gain K_com (x, y), eq. (11); must exceed omega");
+    v.vec("k_zmp", k_zmp, "1/s", gt(0.0), "ZMP gain K_zmp (x, y), eq. (13); must be below omega");
+    v.vec("k_com", k_com, "1/s", gt(0.0), "CoM gain K_com (x, y), eq. (13); must exceed omega");
   }
 };
 

@@ -1,14 +1,14 @@
-// Whole-body QP control layer (paper Sec. III-C, eqs. 12-16): a velocity-level inverse kinematics.
+// Whole-body QP control layer (paper Sec. III-C, eqs. 14-19): a velocity-level inverse kinematics.
 //
 // Decision variable nu = (W_pdot_B, W_omega_B, s_dot) (6+n x 1), world-aligned (see model/robot_model.hpp).
-//   minimize   1/2 (v*_T - J_T nu)^T W_T (v*_T - J_T nu) + 1/2 (s_dot - s_dot*)^T Lambda (s_dot - s_dot*)   (12)
-//   subject to J_LF nu = v*_LF,  J_RF nu = v*_RF,  J_C nu = v*_C                                           (14)
-//              max(-s_dot_max, (s_min - s)/dt) <= s_dot <= min(s_dot_max, (s_max - s)/dt)                 (15)
-// with (J_T the angular rows of the torso frame Jacobian)
-//   v*_T  = -K_T sk(W_R_T W_R_T*^T)^vee                                                                   (12)
-//   s_dot* = -K_s (s - s_d)                                                                               (13)
+//   minimize   1/2 (v*_T - J_T nu)^T W_T (v*_T - J_T nu) + 1/2 (s_dot - s_dot*)^T Lambda (s_dot - s_dot*)   (14)
+//   subject to J_LF nu = v*_LF,  J_RF nu = v*_RF,  J_C nu = v*_C                                           (16)
+//              max(-s_dot_max, (s_min - s)/dt) <= s_dot <= min(s_dot_max, (s_max - s)/dt)                 (18)
+// (the problem as a whole is eq. 19) with (J_T the angular rows of the torso frame Jacobian)
+//   v*_T  = -K_T sk(W_R_T W_R_T*^T)^vee                                                                   (14)
+//   s_dot* = -K_s (s - s_d)                                                                               (15)
 //   v*_#F = [W_pdot*_#F - K_p e_p - K_i int e_p;  W_omega*_#F - K_o sk(W_R_#F W_R*_#F^T)^vee],
-//           e_p = W_p_#F - W_p*_#F                                                                        (14)
+//           e_p = W_p_#F - W_p*_#F                                                                        (17)
 //   v*_C  = W_xdot*_com - K_C (W_x_com - W_x*_com) - K_Ci int (W_x_com - W_x*_com)
 // The joint position limits enter as velocity bounds that stop a joint at its limit within one tick.
 //

@@ -4,7 +4,7 @@
 # Mechanism (measured, mpc+position, 20 N forward push for 0.2 s at 5 s): the push drives the measured ZMP to the
 # stance toe, the foot pivots (2.4 deg), and its re-flattening swings the DCM error from +3.2 to -5.3 cm while the
 # desired ZMP is already on the heel side: a rocking mode at the step frequency that grows into a fall. A larger
-# K_zmp lets the CoM give way to the push (eq. 11); the heavier ZMP filter keeps the per-tick ZMP-CoM loop stable
+# K_zmp lets the CoM give way to the push (eq. 13); the heavier ZMP filter keeps the per-tick ZMP-CoM loop stable
 # at that gain; a smaller R lets the MPC move the ZMP faster.
 # Measured (2 m walks at 0.2 m/s, nominal, seed 0, pushes of 0.2 s at 5 s; fall time or ok):
 #   mpc+position: +x 20/30/40 N 6.79/6.57/6.26 s -> ok/ok/ok; +y 20/30 N 7.10/7.06 s -> ok/ok; -y 20 N 6.50 s -> ok

@@ -296,7 +296,7 @@ TEST(ZmpCom, LawAndMinimumJerkGainBlend) {
   EXPECT_NEAR(z.output().k_zmp.x(), 0.5, 1e-12);
 }
 
-/// One tick of the ZMP-CoM controller (eq. 11) on the LIP's measured CoM and ZMP, planned CoM references.
+/// One tick of the ZMP-CoM controller (eq. 13) on the LIP's measured CoM and ZMP, planned CoM references.
 static bool zmpComStep(ZmpCom& zc, const Vector2d& x, const planner::PlanSample& s, const Vector2d& r_des,
                        const Vector2d& zmp, double dt) {
   ZmpComIn zi;

@@ -487,7 +487,7 @@ TEST(WholeBodyIk, PositionModeTracksAPlannedTenStepWalk) {
     ++e.ticks;
   }
   EXPECT_EQ(e.not_ok, 0);
-  // Independent account of the feet position error: eq. (14) in discrete time with the reference velocity held
+  // Independent account of the feet position error: eq. (17) in discrete time with the reference velocity held
   // over a tick, e_{k+1} = (1 - K_p dt) e_k - a dt^2 / 2, lags a reference of acceleration a by a dt / (2 K_p)
   // at steady state. The planned swings (x, y over 80 % of the swing by cubics) reach ~10 m/s^2, so the lag,
   // not a tracking failure, sets the maximum (measured: 1.69 mm at K_p = 30, 0.93 mm at 60, 0.63 mm at 100).
