@@ -7,6 +7,8 @@
 
 #include "dcmwalk/app/config.hpp"
 #include "dcmwalk/app/walk_runner.hpp"
+#include "dcmwalk/sim/plant.hpp"
+#include "dcmwalk/sim/robot_check.hpp"
 
 namespace nb = nanobind;
 using namespace dcmwalk;
@@ -68,4 +70,21 @@ NB_MODULE(_core, m) {
       },
       nb::arg("files"), nb::arg("overrides"), nb::arg("out_dir"), nb::arg("progress") = nb::none(),
       "One closed-loop walk; writes log.csv, summary.json, footsteps.csv, config.yaml; returns the summary.");
+  // Robot files (python/dcmwalk/robots.py: `dcmwalk robot check`, `dcmwalk robots`, `dcmwalk robot mjcf`).
+  m.def(
+      "robot_check_json",
+      [](const std::vector<std::string>& files, const std::vector<std::string>& overrides, double stand_s,
+         const std::vector<std::string>&) {
+        const app::Config c = app::loadConfig(files, overrides);
+        return sim::checkRobot(c.robot_config, c.sim, stand_s, static_cast<std::uint64_t>(c.scenario.seed)).json;
+      },
+      nb::arg("files"), nb::arg("overrides"), nb::arg("stand_s"), nb::arg("defaults") = std::vector<std::string>{},
+      "Loads the config's robot in Pinocchio and MuJoCo, compares mass/CoM/soles, stands it; returns JSON.");
+  m.def("bundled_robots", &model::RobotConfig::bundledRobots, "Names of the bundled robot files.");
+  m.def(
+      "write_description_mjcf",
+      [](const std::string& robot, const std::string& path) {
+        sim::writeDescriptionMjcf(model::RobotConfig::load(robot), path);
+      },
+      nb::arg("robot"), nb::arg("path"), "Writes the MJCF MuJoCo makes of the robot's description (mj_saveLastXML).");
 }

@@ -11,7 +11,7 @@ import subprocess
 import sys
 import time
 
-from . import _core, __version__
+from . import _core, __version__, robots
 
 ARCHS = [("mpc", "velocity"), ("mpc", "position"), ("instantaneous", "velocity"), ("instantaneous", "position")]
 
@@ -22,10 +22,11 @@ def _add_config_args(p):
                         "`dcmwalk config --dump` prints every field with its unit, range and default.")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override one field, e.g. --set planner.step_length_max=0.3 (repeatable)")
+    robots.add_robot_arg(p)
 
 
 def _overrides(args, extra=()):
-    return list(extra) + list(args.set)
+    return robots.robot_override(getattr(args, "robot", None)) + list(extra) + list(args.set)
 
 
 def _out_dir(path):
@@ -288,6 +289,7 @@ def build_parser():
                    help="restrict to some architectures (repeatable)")
     _add_config_args(t)
     t.set_defaults(func=cmd_benchmark)
+    robots.add_parsers(sub, _add_config_args)
     _add_sweep(sub)
     _add_view(sub)
     _add_report(sub)

@@ -19,8 +19,14 @@ Config loadConfig(const std::vector<std::string>& files, const std::vector<std::
   Config probe;
   readParams(probe, user, "");
   ConfigTree tree;
+  // The robot file's config sections (its CoM height, gait limits, push body, ...) go below the presets, its
+  // per-architecture sections above the architecture's preset (RobotConfig::load checks the required ones).
+  const model::RobotConfig robot = model::RobotConfig::load(probe.robot);
+  tree.merge(ConfigTree::fromString(robot.config_yaml, robot.file));
   const std::string preset = architecturePresetPath(probe.dcm_controller.type, probe.wholebody.mode);
   if (std::filesystem::exists(preset)) tree.merge(ConfigTree::fromFile(preset));
+  tree.merge(ConfigTree::fromString(robot.architectures_yaml, robot.file)
+                 .child(probe.dcm_controller.type + "_" + probe.wholebody.mode));
   tree.merge(user);
   Config c;
   readParams(c, tree, "");
