@@ -8,6 +8,25 @@ namespace dcmwalk::estimation {
 
 using model::Pose;
 
+bool zmpFromWrenches(const Pose& W_H_L, const model::Vector6d& L_wrench, const Pose& W_H_R,
+                     const model::Vector6d& R_wrench, double min_foot_force, double min_total_force,
+                     Eigen::Vector2d& W_zmp) {
+  Eigen::Vector3d f = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
+  auto add = [&](const Pose& P, const model::Vector6d& w) {
+    const Eigen::Vector3d fw = P.R * w.head<3>();
+    if (!(fw.z() >= min_foot_force)) return;
+    f += fw;
+    tau += P.R * w.tail<3>() + P.p.cross(fw);
+  };
+  add(W_H_L, L_wrench);
+  add(W_H_R, R_wrench);
+  if (!(f.z() > min_total_force)) return false;
+  const Eigen::Vector2d z(-tau.y() / f.z(), tau.x() / f.z());
+  if (!z.allFinite()) return false;
+  W_zmp = z;
+  return true;
+}
+
 void StateEstimator::initialize(const EstimatorParams& p, const model::RobotModel& m, double omega, double dt) {
   validateParams(p, "estimation");
   if (!(omega > 0)) throw ConfigError(expectedGot("estimation.omega", "> 0 1/s", omega));
@@ -95,19 +114,11 @@ void StateEstimator::advance() {
   out_.W_H_L = model::framePose(m, d, m.leftSoleFrame());
   out_.W_H_R = model::framePose(m, d, m.rightSoleFrame());
 
-  // 4) ZMP from the foot wrenches: total moment about the world origin, ZMP where its horizontal part vanishes.
-  Eigen::Vector3d f = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
-  auto add = [&](const Pose& P, const model::Vector6d& w) {
-    const Eigen::Vector3d fw = P.R * w.head<3>();
-    if (fw.z() < p_.min_normal_force) return;
-    f += fw;
-    tau += P.R * w.tail<3>() + P.p.cross(fw);
-  };
-  add(out_.W_H_L, in.L_wrench);
-  add(out_.W_H_R, in.R_wrench);
-  out_.zmp_valid = f.z() > p_.min_normal_force;
+  // 4) ZMP from the foot wrenches.
+  Eigen::Vector2d z;
+  out_.zmp_valid = zmpFromWrenches(out_.W_H_L, in.L_wrench, out_.W_H_R, in.R_wrench, p_.min_normal_force,
+                                   p_.min_normal_force, z);
   if (out_.zmp_valid) {
-    const Eigen::Vector2d z(-tau.y() / f.z(), tau.x() / f.z());
     if (p_.zmp_cutoff_hz > 0) {
       const double a = 1.0 - std::exp(-2.0 * M_PI * p_.zmp_cutoff_hz * dt_);
       if (!zmp_filt_init_) zmp_filt_ = z;

@@ -56,6 +56,16 @@ struct SensorInput {
   model::Vector6d R_wrench = model::Vector6d::Zero();       ///< (f, tau) on the right sole, sole coordinates
 };
 
+/// The ZMP on the ground plane z = 0 of W from the two foot wrenches (force; torque about the sole origin, in sole
+/// coordinates) at the sole poses W_H_L, W_H_R: the point where the horizontal part of the total moment of the
+/// contact wrenches vanishes, r = (-tau_y / f_z, tau_x / f_z) with the moments taken about the world origin. A
+/// foot whose normal force (world z) is below min_foot_force [N] is left out; returns false (zmp untouched) when
+/// the total normal force is at most min_total_force [N] or the result is not finite. The one implementation,
+/// used by the estimator and by the plant's measured-ZMP reading.
+bool zmpFromWrenches(const model::Pose& W_H_L, const model::Vector6d& L_wrench, const model::Pose& W_H_R,
+                     const model::Vector6d& R_wrench, double min_foot_force, double min_total_force,
+                     Eigen::Vector2d& W_zmp);
+
 enum class Anchor { left, right };
 
 struct EstimatedState {

@@ -2,6 +2,8 @@
 // MuJoCo headers.
 #include "dcmwalk/sim/plant.hpp"
 
+#include "dcmwalk/estimation/state_estimator.hpp"
+
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
@@ -734,28 +736,11 @@ void Plant::Impl::sampleState() {
   };
   sens.left_contact = hyst(sens.left_contact, sens.L_f_left[2]);
   sens.right_contact = hyst(sens.right_contact, sens.R_f_right[2]);
-  // ZMP on the floor plane z = 0 from the measured wrenches, transported to the world origin.
-  Eigen::Vector3d f = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
-  auto add = [&](int site, const Vector6d& w) {
-    const Pose P = sitePose(site);
-    const Eigen::Vector3d fw = P.R * w.head<3>();
-    f += fw;
-    tau += P.R * w.tail<3>() + P.p.cross(fw);
-  };
-  const bool use_l = sens.L_f_left[2] > 0.0, use_r = sens.R_f_right[2] > 0.0;
-  if (use_l) add(site_l, sens.L_f_left);
-  if (use_r) add(site_r, sens.R_f_right);
-  if (f.z() > std::max(1.0, prm.contact_off_force)) {
-    const Eigen::Vector3d z(-tau.y() / f.z(), tau.x() / f.z(), 0.0);
-    if (z.allFinite()) {
-      sens.W_p_zmp = z;
-      sens.zmp_valid = true;
-    } else {
-      sens.zmp_valid = false;
-    }
-  } else {
-    sens.zmp_valid = false;
-  }
+  // ZMP on the floor plane z = 0 from the measured wrenches (the estimator's function).
+  Eigen::Vector2d z;
+  sens.zmp_valid = estimation::zmpFromWrenches(sitePose(site_l), sens.L_f_left, sitePose(site_r), sens.R_f_right, 0.0,
+                                               std::max(1.0, prm.contact_off_force), z);
+  if (sens.zmp_valid) sens.W_p_zmp = Eigen::Vector3d(z.x(), z.y(), 0.0);
   checkFall();
 }
 

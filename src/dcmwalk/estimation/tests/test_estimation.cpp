@@ -89,3 +89,29 @@ TEST(EstimatorParams, NegativeMinimumForceIsRejectedNamingTheField) {
     EXPECT_NE(std::string(e.what()).find("estimation.min_normal_force"), std::string::npos);
   }
 }
+
+// Two vertical point forces on the feet, applied at known points of the soles: the ZMP of their wrenches (torques
+// about the sole origins, sole coordinates) is the force-weighted mean of the application points.
+TEST(ZmpFromWrenches, IsTheForceWeightedMeanOfTheContactPointsOfVerticalForces) {
+  using dcmwalk::model::Pose;
+  using dcmwalk::model::Vector6d;
+  Pose L = Pose::identity(), R = Pose::identity();
+  L.p = Eigen::Vector3d(0.1, 0.08, 0.0);
+  L.R = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  R.p = Eigen::Vector3d(-0.05, -0.09, 0.0);
+  const Eigen::Vector3d pl(0.03, -0.01, 0.0), pr(-0.02, 0.015, 0.0);  // application points, sole coordinates
+  const double fl = 120.0, fr = 200.0;
+  auto wrench = [](const Eigen::Vector3d& p, double fz) {
+    Vector6d w;
+    w << 0, 0, fz, p.cross(Eigen::Vector3d(0, 0, fz));
+    return w;
+  };
+  Eigen::Vector2d z;
+  ASSERT_TRUE(dcmwalk::estimation::zmpFromWrenches(L, wrench(pl, fl), R, wrench(pr, fr), 5.0, 5.0, z));
+  const Eigen::Vector3d expect = (fl * (L.p + L.R * pl) + fr * (R.p + R.R * pr)) / (fl + fr);
+  EXPECT_NEAR((z - expect.head<2>()).norm(), 0.0, 1e-12);
+  // A foot below the threshold is left out; no force at all gives no ZMP.
+  ASSERT_TRUE(dcmwalk::estimation::zmpFromWrenches(L, wrench(pl, 3.0), R, wrench(pr, fr), 5.0, 5.0, z));
+  EXPECT_NEAR((z - (R.p + R.R * pr).head<2>()).norm(), 0.0, 1e-12);
+  EXPECT_FALSE(dcmwalk::estimation::zmpFromWrenches(L, Vector6d::Zero(), R, Vector6d::Zero(), 5.0, 5.0, z));
+}
