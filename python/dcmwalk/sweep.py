@@ -17,7 +17,8 @@ A sweep spec (YAML) names what every walk shares and what varies:
         dcm_controller.mpc.zmp_weight: [0.1, 10.0]           # [low, high]
         wholebody.foot_kp: {low: 30, high: 90, log: false, integer: true}
     metrics: [dcm_error_max_m, com_error_max_m]              # y axes of the summary figures
-    keep_states: false      # keep model.mjb + qpos.csv of each walk (needed by `dcmwalk view`; ~50 MB each)
+    keep_states: false      # write and keep model.mjb + qpos.csv of each walk (scenario.save_replay; for
+                            # `dcmwalk view` with the robot's meshes; ~50 MB each)
     figures: false          # draw each walk's own figures and report.md
     timeout_s: 0            # per-walk wall-time limit (0: none)
 
@@ -177,6 +178,8 @@ def expand(spec):
     fixed = [f"{k}={_value_text(v)}" for k, v in spec["set"].items()]
     if spec.get("realism"):
         fixed.append(f"sim.profile={spec['realism']}")
+    if spec["keep_states"]:
+        fixed.append("scenario.save_replay=true")  # model.mjb + qpos.csv, for `dcmwalk view` and videos
     for k, v in spec["scenario"].items():
         fixed.append(f"{k if k.startswith('scenario.') else 'scenario.' + k}={_value_text(v)}")
     if any(k in spec["scenario"] for k in ("speed", "distance", "duration", "yaw_rate_deg")) and \
