@@ -320,7 +320,7 @@ def _add_sweep(sub):
     s.add_argument("spec", metavar="SPEC.yaml")
     s.add_argument("--out", required=True, metavar="DIR", help="sweep folder")
     s.add_argument("--scheduler", metavar="ADDRESS",
-                   help="a running Dask scheduler, e.g. tcp://10.0.0.5:8786 (default: a LocalCluster here)")
+                   help="a running Dask scheduler, e.g. tcp://HEAD:8786 (default: a LocalCluster here)")
     s.add_argument("--workers", type=int, metavar="N",
                    help="LocalCluster: worker processes (default: one per core); with --scheduler: wait for N")
     s.add_argument("--quiet", action="store_true", help="no progress line")
