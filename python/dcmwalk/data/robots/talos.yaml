@@ -60,3 +60,10 @@ planner:
   swing_height: 0.03
 scenario:
   push_body: torso_2_link
+sim:
+  # Velocity servo, 3-4x iCub's (100, 5000) for a robot 2.7x heavier. Measured, mpc + velocity, 0.2 m/s, nominal,
+  # seed 0, 10 m: (100, 5000) fell at 0.7 m, (200, 20000) at 3.6 m, (300, 20000) at 6.0 m; (400, 30000) walked
+  # 10 m (DCM error max 3.95 cm, CoM 1.19 cm, estimator frame), (300, 40000) too (3.82 / 1.20 cm), (600, 40000)
+  # walked with more drift (ground-truth drift 18.7 cm against 7.8 cm).
+  velocity_kp: 400
+  velocity_ki: 30000
