@@ -23,7 +23,9 @@ def _trial_walk(arch, speed, args, out, seed):
     """The run folder and overrides of one trial walk (those of `dcmwalk walk --dcm-controller D --wholebody W
     --speed V --distance L --realism nominal --seed S --set ...`)."""
     dcm, wb = arch
-    overrides = ["scenario.mode=velocity", f"scenario.speed={speed:.4f}", f"scenario.distance={args.distance}",
+    from .robots import robot_override
+    overrides = robot_override(getattr(args, "robot", None)) + [
+                 "scenario.mode=velocity", f"scenario.speed={speed:.4f}", f"scenario.distance={args.distance}",
                  f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "sim.profile=nominal",
                  f"scenario.seed={seed}"] + list(args.set)
     config = [os.path.abspath(c) if os.path.exists(c) else c for c in args.config]  # or preset names
