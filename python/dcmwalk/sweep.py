@@ -94,6 +94,17 @@ def _random_field(name, r):
     return lo, hi, log, integer
 
 
+def _config_path(c, base):
+    """A config file of the spec as an absolute path: relative to the spec's folder, or a preset's name."""
+    path = c if os.path.isabs(c) else os.path.join(base, c)
+    if os.path.exists(path):
+        return path
+    preset = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "presets", f"{c}.yaml")
+    if os.sep not in c and os.path.exists(preset):
+        return preset
+    raise SpecError(f"config: expected an existing config file or a preset name, got {c}")
+
+
 def load_spec(path):
     """Reads and checks a sweep spec; config paths become absolute (relative to the spec's folder)."""
     import yaml
@@ -110,11 +121,7 @@ def load_spec(path):
     if unknown:
         raise SpecError(f"{path}: unknown keys {sorted(unknown)}; expected some of {sorted(SPEC_KEYS)}")
     base = os.path.dirname(os.path.abspath(path))
-    spec["config"] = [c if os.path.isabs(c) else os.path.join(base, c) for c in _as_list(spec.get("config", []), "config")] \
-        if spec.get("config") else []
-    for c in spec["config"]:
-        if not os.path.exists(c):
-            raise SpecError(f"config: expected an existing config file, got {c}")
+    spec["config"] = [_config_path(c, base) for c in _as_list(spec["config"], "config")] if spec.get("config") else []
     for key in ("set", "scenario", "grid"):
         if not isinstance(spec.get(key, {}) or {}, dict):
             raise SpecError(f"{key}: expected a mapping field: value, got {spec[key]!r}")

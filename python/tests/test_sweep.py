@@ -75,6 +75,10 @@ def test_a_bad_spec_is_refused_with_the_key_and_what_was_expected(tmp_path):
     spec.write_text(SHORT + "random: {samples: 2, fields: {wholebody.com_kp: [50, 10]}}\n")
     p = _sweep(spec, tmp_path / "out")
     assert p.returncode == 2 and "random.fields.wholebody.com_kp: expected finite low <= high" in p.stderr
+    spec.write_text(SHORT + "config: [no_such_preset]\n")
+    p = _sweep(spec, tmp_path / "out")
+    assert p.returncode == 2 and "config: expected an existing config file or a preset name, got no_such_preset" \
+        in p.stderr
 
 
 def test_random_samples_are_reproducible_from_their_seed_and_stay_in_range():
