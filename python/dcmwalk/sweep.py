@@ -259,7 +259,8 @@ def finished_record(run_dir):
         with open(os.path.join(run_dir, "sweep_status.json")) as f:
             st = json.load(f)
     except (OSError, ValueError):
-        st = {"rc": 1 if s.get("fell") else 0, "status": "fallen" if s.get("fell") else "ok", "error": "",
+        status = "fallen" if s.get("fell") else "failed" if s.get("failed") else "ok"
+        st = {"rc": 0 if status == "ok" else 1, "status": status, "error": s.get("failure", "") or "",
               "wall_s": float("nan")}
     return dict(st, summary=s, resumed=True)
 
@@ -276,7 +277,8 @@ def _worker_address():
 def run_walk(run_dir, config, overrides, keep_states=False, figures=False, timeout_s=0.0):
     """One walk (a Dask task): `dcmwalk walk` in a child process; returns {status, rc, error, wall_s, summary}.
 
-    status: ok (walked to the end), fallen, failed (exit 1 without a fall: a solver failed for good), error (exit 2:
+    status: ok (walked to the end), fallen, failed (exit 1 without a fall: the run failed, e.g. a solver for good or
+    a replan refused mid-walk; `error` holds summary.json's `failure`), error (exit 2:
     the config or the command was refused; `error` holds the message), crashed (killed by a signal, timed out or
     any other exit status)."""
     done = finished_record(run_dir)
@@ -312,7 +314,9 @@ def run_walk(run_dir, config, overrides, keep_states=False, figures=False, timeo
     else:
         status = "crashed"
     lines = [ln for ln in err.splitlines() if ln.strip()]
-    error = "" if status in ("ok", "fallen") else (lines[-1] if lines else f"exit status {rc}")
+    error = "" if status in ("ok", "fallen") else \
+        (summary.get("failure") if status == "failed" and summary.get("failure") else
+         lines[-1] if lines else f"exit status {rc}")
     if error.startswith("dcmwalk: error: "):
         error = error[len("dcmwalk: error: "):]
     if not keep_states:
