@@ -92,6 +92,225 @@ class RiccatiBackend final : public DcmMpc::Backend {
 };
 
 // ------------------------------------------------------------------------------------------------------
+// Ours with the polygon on every step (constrain_horizon): a primal active-set method on the stage structure.
+// The stage is 2-D: state z_k = (xi_k, r_{k-1}) (4), input u_k = r_k (2), z_{k+1} = (a xi_k + g u_k, u_k); the
+// polygon rows A_k u_k <= b_k couple x and y. For a working set W_k (0, 1 or 2 rows of stage k held as
+// equalities) the equality-constrained QP is solved exactly by a Riccati recursion in 2x2 blocks, with the
+// input restricted to the affine set of W_k: u_k = e_k + (range of M_k), M_k = E (E' H_uu E)^-1 E' (E a basis of
+// the null space of the active rows), so that u_k = e_k - M_k (H_uz z_k + h_u + H_uu e_k). Iteration (Nocedal
+// & Wright, Numerical Optimization, Sec. 16.5): from a feasible u, step towards the EQP solution; a blocking
+// row is added to W; at the EQP solution the multipliers (from an adjoint pass of the gradient) decide: all
+// >= 0 is optimal, else the most negative row is dropped. The feasible start is the previous solution shifted
+// by one step with its working set (projected into the new polygons where they moved), or the polygon centres
+// on a cold start. Only stages <= the changed one need a new backward pass (the recursion runs from N down).
+// Cost: O(N) per iteration, workspace allocated at construction.
+class HorizonActiveSetBackend final : public DcmMpc::Backend {
+  using M2 = Eigen::Matrix2d;
+  using V2 = Eigen::Vector2d;
+  struct Ws {
+    int m = 0;
+    int j[2] = {-1, -1};
+    bool has(int r) const { return (m > 0 && j[0] == r) || (m > 1 && j[1] == r); }
+  };
+
+ public:
+  explicit HorizonActiveSetBackend(const DcmMpcParams& p) : p_(p) {
+    const int N = p.horizon;
+    Pxx_.resize(N + 1), Pxr_.resize(N + 1), Prr_.resize(N + 1), px_.resize(N + 1), pr_.resize(N + 1);
+    Kx_.resize(N), Kr_.resize(N), kf_.resize(N), u_.resize(N), ue_.resize(N), xi_.resize(N + 1);
+    ws_.resize(N), prev_u_.resize(N), prev_ws_.resize(N);
+    Q_ = p.q.asDiagonal(), R_ = p.r.asDiagonal(), QN_ = p.q_final.asDiagonal();
+    lambda_tol_ = 1e-9 * std::max({p.q.maxCoeff(), p.r.maxCoeff(), p.q_final.maxCoeff()});
+  }
+  void reset() override { have_prev_ = false; }
+
+  bool solve(const DcmMpcIn& in, DcmMpcOut& out, bool& active) override {
+    const int N = p_.horizon;
+    a_ = std::exp(in.omega * p_.T), g_ = 1.0 - a_;
+    if (!start(in)) return false;
+    Pxx_[N] = QN_, Pxr_[N].setZero(), Prr_[N].setZero();
+    px_[N] = -QN_ * in.W_xi_ref.col(N), pr_[N].setZero();
+    int from = N - 1, it = 0;
+    bool optimal = false;
+    for (; it < p_.max_iter && !optimal; ++it) {
+      backward(in, from);
+      forward(in);
+      // Step u -> ue: the first row outside W that blocks it.
+      double alpha = 1.0;
+      int kb = -1, jb = -1;
+      for (int k = 0; k < N; ++k) {
+        const V2 d = ue_[k] - u_[k];
+        if (d.cwiseAbs().maxCoeff() < 1e-15) continue;
+        const HalfPlanes& P = poly(in, k);
+        for (int j = 0; j < P.n; ++j) {
+          if (ws_[k].has(j)) continue;
+          const double ad = P.A.row(j).dot(d);
+          if (ad <= 1e-14) continue;
+          const double t = std::max(0.0, (P.b[j] - P.A.row(j).dot(u_[k])) / ad);
+          if (t < alpha) alpha = t, kb = k, jb = j;
+        }
+      }
+      if (kb >= 0) {
+        for (int k = 0; k < N; ++k) u_[k] += alpha * (ue_[k] - u_[k]);
+        Ws& w = ws_[kb];
+        if (w.m >= 2) return false;  // cannot happen: a vertex stage does not move
+        w.j[w.m++] = jb;
+        from = kb;
+        continue;
+      }
+      for (int k = 0; k < N; ++k) u_[k] = ue_[k];
+      // Multipliers of the working rows: g_k + A_W' lambda = 0, g_k the gradient of the cost in u_k.
+      V2 mx = QN_ * (xi_[N] - in.W_xi_ref.col(N)), mr = V2::Zero();
+      double worst = -lambda_tol_;
+      int kw = -1, sw = -1;
+      for (int k = N - 1; k >= 0; --k) {
+        const V2 rp = k > 0 ? u_[k - 1] : in.W_r_prev;
+        const V2 du = R_ * (u_[k] - rp);
+        const V2 gk = du + g_ * mx + mr;
+        const Ws& w = ws_[k];
+        if (w.m == 1) {
+          const V2 n = poly(in, k).A.row(w.j[0]).transpose();
+          const double l = -n.dot(gk) / n.squaredNorm();
+          if (l < worst) worst = l, kw = k, sw = 0;
+        } else if (w.m == 2) {
+          const HalfPlanes& P = poly(in, k);
+          M2 C;
+          C.row(0) = P.A.row(w.j[0]), C.row(1) = P.A.row(w.j[1]);
+          const V2 l = -C.transpose().inverse() * gk;
+          for (int s = 0; s < 2; ++s)
+            if (l[s] < worst) worst = l[s], kw = k, sw = s;
+        }
+        mx = Q_ * (xi_[k] - in.W_xi_ref.col(k)) + a_ * mx;
+        mr = -du;
+      }
+      if (kw < 0) {
+        optimal = true;
+        break;
+      }
+      Ws& w = ws_[kw];
+      if (sw == 0) w.j[0] = w.j[1];
+      w.j[--w.m] = -1;
+      from = kw;
+    }
+    if (!optimal) return false;
+    active = false;
+    for (int k = 0; k < N; ++k) {
+      out.W_r_plan.col(k) = u_[k];
+      active = active || ws_[k].m > 0;
+    }
+    for (int k = 0; k <= N; ++k) out.W_xi_plan.col(k) = xi_[k];
+    out.iterations = it + 1;
+    prev_u_ = u_, prev_ws_ = ws_;  // same sizes: no allocation
+    have_prev_ = true;
+    return out.W_r_plan.allFinite() && out.W_xi_plan.allFinite();
+  }
+
+ private:
+  static const HalfPlanes& poly(const DcmMpcIn& in, int k) { return in.support[static_cast<size_t>(k)]; }
+
+  /// A feasible start and its working set (rows active there, independent, at most 2 per stage): the previous
+  /// solution shifted by one step, or on a cold start the unconstrained solution; projected into the polygons.
+  bool start(const DcmMpcIn& in) {
+    const int N = p_.horizon;
+    if (!have_prev_) {
+      for (auto& w : ws_) w = Ws{};
+      Pxx_[N] = QN_, Pxr_[N].setZero(), Prr_[N].setZero();
+      px_[N] = -QN_ * in.W_xi_ref.col(N), pr_[N].setZero();
+      backward(in, N - 1);
+      forward(in);
+    }
+    for (int k = 0; k < N; ++k) {
+      const HalfPlanes& P = poly(in, k);
+      if (P.n <= 0) return false;
+      const int s = std::min(k + 1, N - 1);
+      V2 u = have_prev_ ? prev_u_[s] : ue_[k];
+      Ws w = have_prev_ ? prev_ws_[s] : Ws{};
+      if (P.violation(u) > 1e-12) {
+        if (!minimizeOverPolygon(V2::Ones(), V2(u), P, u)) return false;
+        w = Ws{};
+        for (int j = 0; j < P.n && w.m < 2; ++j)
+          if (std::abs(P.A.row(j).dot(u) - P.b[j]) <= 1e-10) add(P, w, j);
+      } else {  // keep the rows of the shifted working set that are still active and independent
+        Ws kept;
+        for (int i = 0; i < w.m; ++i)
+          if (w.j[i] < P.n && std::abs(P.A.row(w.j[i]).dot(u) - P.b[w.j[i]]) <= 1e-10) add(P, kept, w.j[i]);
+        w = kept;
+      }
+      u_[k] = u;
+      ws_[k] = w;
+    }
+    return true;
+  }
+  static void add(const HalfPlanes& P, Ws& w, int j) {
+    if (w.m == 1) {
+      const double det = P.A(w.j[0], 0) * P.A(j, 1) - P.A(w.j[0], 1) * P.A(j, 0);
+      if (std::abs(det) < 1e-9) return;
+    }
+    if (w.m < 2) w.j[w.m++] = j;
+  }
+
+  /// Riccati recursion of the EQP of the working set, stages from..0 (stages > from are unchanged).
+  void backward(const DcmMpcIn& in, int from) {
+    const double a = a_, g = g_;
+    for (int k = from; k >= 0; --k) {
+      const M2& Pxx = Pxx_[k + 1];
+      const M2& Pxr = Pxr_[k + 1];
+      const M2& Prr = Prr_[k + 1];
+      const M2 Ruu = R_ + (g * g) * Pxx + g * (Pxr + Pxr.transpose()) + Prr;  // H_uu = R + B' P B
+      const V2 ru = g * px_[k + 1] + pr_[k + 1];                               // h_u = B' p
+      const M2 Y = a * (g * Pxx + Pxr.transpose());                            // H_uz on xi (on r_prev: -R)
+      M2 M;
+      V2 e;
+      const Ws& w = ws_[k];
+      const HalfPlanes& P = poly(in, k);
+      if (w.m == 0) {
+        M = Ruu.inverse();
+        e.setZero();
+      } else if (w.m == 1) {
+        const V2 n = P.A.row(w.j[0]).transpose();
+        e = n * (P.b[w.j[0]] / n.squaredNorm());
+        const V2 t(-n.y(), n.x());
+        M = t * t.transpose() / t.dot(Ruu * t);
+      } else {
+        M2 C;
+        C.row(0) = P.A.row(w.j[0]), C.row(1) = P.A.row(w.j[1]);
+        e = C.inverse() * V2(P.b[w.j[0]], P.b[w.j[1]]);
+        M.setZero();
+      }
+      const V2 kf = e - M * (ru + Ruu * e);
+      const M2 MY = M * Y;
+      Kx_[k] = -MY;
+      Kr_[k] = M * R_;
+      kf_[k] = kf;
+      Pxx_[k] = Q_ + (a * a) * Pxx - Y.transpose() * MY;
+      Pxr_[k] = Y.transpose() * Kr_[k];
+      Prr_[k] = R_ - R_ * Kr_[k];
+      px_[k] = -Q_ * in.W_xi_ref.col(k) + a * px_[k + 1] + Y.transpose() * kf;
+      pr_[k] = -R_ * kf;
+    }
+  }
+  void forward(const DcmMpcIn& in) {
+    V2 xi = in.W_xi, rp = in.W_r_prev;
+    xi_[0] = xi;
+    for (int k = 0; k < p_.horizon; ++k) {
+      const V2 u = Kx_[k] * xi + Kr_[k] * rp + kf_[k];
+      ue_[k] = u;
+      xi = a_ * xi + g_ * u;
+      rp = u;
+      xi_[k + 1] = xi;
+    }
+  }
+
+  DcmMpcParams p_;
+  M2 Q_, R_, QN_;
+  double a_ = 1, g_ = 0, lambda_tol_ = 0;
+  std::vector<M2> Pxx_, Pxr_, Prr_, Kx_, Kr_;
+  std::vector<V2> px_, pr_, kf_, u_, ue_, xi_, prev_u_;
+  std::vector<Ws> ws_, prev_ws_;
+  bool have_prev_ = false;
+};
+
+// ------------------------------------------------------------------------------------------------------
 // The full QP in w = (xi_0..xi_N, r_0..r_{N-1}); shared assembly for the generic backends.
 struct FullQp {
   int N = 0, n = 0, n_eq = 0, n_in = 0, n_con_steps = 0;
@@ -291,11 +510,9 @@ DcmMpc& DcmMpc::operator=(DcmMpc&&) noexcept = default;
 
 void DcmMpc::initialize(const DcmMpcParams& p) {
   validateParams(p, "dcm_controller.mpc");
-  if (p.constrain_horizon && p.backend == "ours")
-    throw ConfigError(expectedGot("dcm_controller.mpc.backend",
-                                  "proxqp_dense, proxqp_sparse or qpoases with constrain_horizon", p.backend));
   p_ = p;
-  if (p.backend == "ours") backend_ = std::make_unique<RiccatiBackend>(p);
+  if (p.backend == "ours" && p.constrain_horizon) backend_ = std::make_unique<HorizonActiveSetBackend>(p);
+  else if (p.backend == "ours") backend_ = std::make_unique<RiccatiBackend>(p);
   else if (p.backend == "proxqp_sparse") backend_ = std::make_unique<SparseProxBackend>(p);
   else backend_ = std::make_unique<DenseQpBackend>(p, p.backend);
   in_ = makeInput();

@@ -5,7 +5,7 @@
 // Cost (eq. 11): sum_{j=0}^{N-1} (xi_j - xi_ref_j)' Q (.) + (r_j - r_{j-1})' R (.)  +  (xi_N - xi_ref_N)' Q_N (.)
 //   with Q, R, Q_N diagonal (x, y), xi_0 = measured DCM, r_{-1} = previous desired ZMP.
 // Constraints (eq. 10): A_k r_k <= b_k on the first step (default, the paper's choice) or on every step
-//   (constrain_horizon, per-step polygons given by the caller; generic QP backends only).
+//   (constrain_horizon, per-step polygons given by the caller).
 // Problem (eq. 12): minimize the cost subject to the model, the constraints, xi_0 and r_{-1}.
 // Output: r_0 (the desired ZMP now), the planned ZMPs r_0..r_{N-1} and DCMs xi_0..xi_N.
 //
@@ -14,6 +14,11 @@
 //    weights); the polygon constraint on r_0 is handled exactly: given the quadratic value function of
 //    the rest of the horizon, the optimal r_0 solves a 2-D QP with diagonal Hessian over the polygon,
 //    solved by active-set enumeration (minimizeOverPolygon). O(N), no factorization of a large matrix.
+//    With constrain_horizon: a primal active-set method on the 2-D stage structure (state (xi_k, r_{k-1}) in 2-D,
+//    input r_k in 2-D; the polygons couple x and y), each working set's equality-constrained QP solved exactly
+//    by a Riccati recursion in 2x2 blocks, warm-started from the previous plan shifted by one step; O(N) per
+//    active-set change (see dcm_mpc.cpp). Agrees with ProxQP to 1.4e-9 m on recorded walk ticks with active
+//    constraints (test DcmMpcHorizon.OursAgreesWithProxqpOnRecordedWalkTicksIncludingActiveConstraints).
 //  - "proxqp_dense", "proxqp_sparse", "qpoases": the full QP in w = (xi_0..xi_N, r_0..r_{N-1}) (4N + 2
 //    variables, 2N + 2 equalities), cost scaled by 1 / max weight, warm-started from the previous tick.
 // A failed solve (or a NaN) gives status fallback: the previous plan shifted by one step, clamped into the
@@ -45,7 +50,7 @@ struct DcmMpcOut {
   Eigen::Matrix<double, 2, Eigen::Dynamic> W_r_plan;  ///< (2 x N) planned ZMPs [m]
   Eigen::Matrix<double, 2, Eigen::Dynamic> W_xi_plan; ///< (2 x N+1) predicted DCMs [m]
   DcmStatus status = DcmStatus::ok;  ///< ok, clamped (constraint active), fallback, failed
-  int iterations = 0;                ///< of the QP backend (0 for ours unconstrained, 1 clamped)
+  int iterations = 0;  ///< of the QP backend (ours first-step: 0 unconstrained, 1 clamped; horizon: active-set iterations)
 };
 
 class DcmMpc {

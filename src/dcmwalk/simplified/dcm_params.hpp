@@ -42,7 +42,8 @@ struct DcmMpcParams {
     v.vec("r", r, "1/m^2", gt(0.0), "ZMP increment weight R (diagonal), eq. (11b)");
     v.vec("q_final", q_final, "1/m^2", gt(0.0), "Terminal DCM weight Q_N (diagonal), eq. (11c)");
     v.choice("backend", backend, {"ours", "proxqp_dense", "proxqp_sparse", "qpoases"},
-             "QP solver: our structured Riccati solver or a generic QP on the full problem");
+             "QP solver: our structured Riccati solver (with constrain_horizon: its active-set variant) or a generic "
+             "QP on the full problem");
     v.flag("constrain_horizon", constrain_horizon,
            "Constrain the ZMP on every step of the horizon (per-step polygons) instead of the first only");
     v.num("eps", eps, "-", open(0.0, 1.0), "Tolerance of the generic QP backends");

@@ -177,7 +177,7 @@ TEST(DcmMpc, AllBackendsAgreeWithProxqpOnRandomInstances) {
 TEST(DcmMpc, ConstrainedHorizonKeepsEveryPlannedZmpInItsPolygon) {
   const int N = 30;
   std::mt19937 rng(5);
-  for (const char* be : {"proxqp_dense", "proxqp_sparse", "qpoases"}) {
+  for (const char* be : {"ours", "proxqp_dense", "proxqp_sparse", "qpoases"}) {
     DcmMpcParams p = mpcParams(be, N);
     p.constrain_horizon = true;
     DcmMpc m;
@@ -239,6 +239,25 @@ TEST(DcmControllers, AdvanceDoesNotAllocate) {
   g_count = false;
   EXPECT_EQ(g_allocs.load(), 0);
   EXPECT_EQ(m.output().status, DcmStatus::clamped);
+  // Ours with the polygon on every step (active-set Riccati solver), constraints active on many steps.
+  DcmMpcParams hp = mpcParams("ours", 200);
+  hp.constrain_horizon = true;
+  DcmMpc h;
+  h.initialize(hp);
+  DcmMpcIn hi = h.makeInput();
+  hi.omega = 4.3;
+  for (auto& s : hi.support) s = HalfPlanes::box({-0.05, -0.03}, {0.05, 0.03});
+  for (int k = 0; k <= 200; ++k) hi.W_xi_ref.col(k) = Vector2d(0.001 * k, 0.04);
+  g_allocs = 0;
+  g_count = true;
+  for (int k = 0; k < 5; ++k) {
+    hi.W_xi.x() = 0.01 * k;
+    h.setInput(hi);
+    h.advance();
+  }
+  g_count = false;
+  EXPECT_EQ(g_allocs.load(), 0);
+  EXPECT_EQ(h.output().status, DcmStatus::clamped);
 }
 
 TEST(DcmInstantaneous, ClampedOutputStaysInPolygonAndIntegralDoesNotWindUp) {
