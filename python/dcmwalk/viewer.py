@@ -182,6 +182,15 @@ def _log_signals(rec, rr, log):
             rec.send_columns(path, indexes=times, columns=rr.Points3D.columns(positions=xyz))
 
 
+def _blueprint():
+    """The viewer's layout when the file is opened: the 3-D scene beside the DCM, ZMP and CoM time series."""
+    import rerun.blueprint as rrb
+    return rrb.Blueprint(rrb.Horizontal(
+        rrb.Spatial3DView(origin="world", name="walk"),
+        rrb.Vertical(*[rrb.TimeSeriesView(origin=f"plots/{sig}", name=f"{label} [m]") for sig, label in SIGNALS]),
+        column_shares=[3, 2]))
+
+
 def write_recording(run_dir, path=None):
     """Writes the Rerun recording of a run folder; returns its path."""
     import rerun as rr
@@ -200,7 +209,7 @@ def write_recording(run_dir, path=None):
     except (OSError, ValueError):
         pass
     rec = rr.RecordingStream("dcmwalk", recording_id=os.path.abspath(run_dir))
-    rec.save(path)
+    rec.save(path, default_blueprint=_blueprint())
     rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
     n_states = _log_robot(rec, rr, run_dir)
     _log_footsteps_and_support(rec, rr, log, steps, geom)

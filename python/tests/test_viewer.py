@@ -20,7 +20,9 @@ def test_walk_rerun_records_robot_meshes_footsteps_support_polygons_and_signals(
     _walk(out, "--rerun")
     rrd = out / "run.rrd"
     assert rrd.exists() and rrd.stat().st_size > 100_000
-    store = rr.chunk.RrdReader(str(rrd)).stream().collect()
+    reader = rr.chunk.RrdReader(str(rrd))
+    assert len(reader.recordings()) == 1 and len(reader.blueprints()) == 1  # the layout the viewer opens with
+    store = reader.stream().collect()
     paths = set(store.schema().entity_paths())
     for sig in ("dcm", "zmp", "com"):
         for kind in ("desired", "measured"):
