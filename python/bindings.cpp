@@ -38,37 +38,43 @@ NB_MODULE(_core, m) {
   m.def("default_config_yaml", &app::defaultConfigYaml,
         "The full default config as documented YAML (every field: value, unit, range, description).");
   m.def("resolve_config", &app::resolveConfigYaml, nb::arg("files"), nb::arg("overrides"),
-        "Reads and validates config files and KEY=VALUE overrides; returns the resolved config as YAML. "
-        "Raises ConfigError naming the field on bad input.");
+        nb::arg("defaults") = std::vector<std::string>{},
+        "Reads and validates config files and KEY=VALUE overrides (above the architecture preset) and command "
+        "defaults (below it); returns the config in force as YAML, each field marked with where its value comes "
+        "from. Raises ConfigError naming the field on bad input.");
+  m.def("config_fields_json", &app::configFieldsJson,
+        "Every config field with its key, unit, range, description and built-in default, as JSON.");
   m.def(
       "plan_json",
-      [](const std::vector<std::string>& files, const std::vector<std::string>& overrides, const std::string& out) {
-        return app::runPlan(app::loadConfig(files, overrides), out);
-      },
-      nb::arg("files"), nb::arg("overrides"), nb::arg("out_dir"),
+      [](const std::vector<std::string>& files, const std::vector<std::string>& overrides, const std::string& out,
+         const std::vector<std::string>& defaults) { return app::runPlan(app::loadConfig(files, overrides, defaults), out); },
+      nb::arg("files"), nb::arg("overrides"), nb::arg("out_dir"), nb::arg("defaults") = std::vector<std::string>{},
       "Plans the scenario's walk; writes footsteps.csv and trajectory.csv; returns JSON info.");
   m.def(
       "stand_json",
       [](const std::vector<std::string>& files, const std::vector<std::string>& overrides, double duration,
-         const std::string& servo, const std::string& out, nb::object cb) {
+         const std::string& servo, const std::string& out, nb::object cb, const std::vector<std::string>& defaults) {
         bool interrupted = false;
-        std::string s = app::runStand(app::loadConfig(files, overrides), duration, servo, out,
+        std::string s = app::runStand(app::loadConfig(files, overrides, defaults), duration, servo, out,
                                       progressOf(cb, interrupted));
         if (interrupted) throw nb::python_error();
         return s;
       },
       nb::arg("files"), nb::arg("overrides"), nb::arg("duration"), nb::arg("servo"), nb::arg("out_dir"),
-      nb::arg("progress") = nb::none(), "Stands the simulated robot; writes log.csv and summary.json.");
+      nb::arg("progress") = nb::none(), nb::arg("defaults") = std::vector<std::string>{},
+      "Stands the simulated robot; writes log.csv and summary.json.");
   m.def(
       "walk_json",
       [](const std::vector<std::string>& files, const std::vector<std::string>& overrides, const std::string& out,
-         nb::object cb) {
+         nb::object cb, const std::vector<std::string>& defaults) {
         bool interrupted = false;
-        app::WalkResult r = app::runWalk(app::loadConfig(files, overrides), out, progressOf(cb, interrupted));
+        app::WalkResult r =
+            app::runWalk(app::loadConfig(files, overrides, defaults), out, progressOf(cb, interrupted));
         if (interrupted) throw nb::python_error();  // KeyboardInterrupt; log and summary are on disk
         return r.summary_json;
       },
       nb::arg("files"), nb::arg("overrides"), nb::arg("out_dir"), nb::arg("progress") = nb::none(),
+      nb::arg("defaults") = std::vector<std::string>{},
       "One closed-loop walk; writes log.csv, summary.json, footsteps.csv, config.yaml; returns the summary.");
   // Robot files (python/dcmwalk/robots.py: `dcmwalk robot check`, `dcmwalk robots`, `dcmwalk robot mjcf`).
   m.def(

@@ -98,18 +98,20 @@ def figure_joints(log, out):
         ax.set_title(n, fontsize=8)
         ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=7)
+    for ax in axes[-1, :]:
+        ax.set_xlabel("time [s]")
     fig.suptitle("Joint tracking [deg]")
     return _save(fig, os.path.join(out, "joints.png"), dpi=100)
 
 
-def _footprint(ax, x, y, yaw, geom, color):
+def _footprint(ax, x, y, yaw, geom, color, label=None):
     L, W, ox, oy = geom
     c, s = np.cos(yaw), np.sin(yaw)
     corners = np.array([[ox + L / 2, oy + W / 2], [ox - L / 2, oy + W / 2], [ox - L / 2, oy - W / 2],
                         [ox + L / 2, oy - W / 2], [ox + L / 2, oy + W / 2]])
     R = np.array([[c, -s], [s, c]])
     p = corners @ R.T + np.array([x, y])
-    ax.plot(p[:, 0], p[:, 1], color=color, lw=1)
+    ax.plot(p[:, 0], p[:, 1], color=color, lw=1, label=label)
 
 
 def _save(fig, path, dpi=110):
@@ -121,9 +123,32 @@ def _save(fig, path, dpi=110):
 
 def _draw_steps(ax, steps, geom):
     """Footprints (green: left, red: right) from a footsteps.csv table."""
+    labelled = set()
     for f, x, y, yaw in zip(steps["foot"], steps["x"], steps["y"], steps["yaw"]):
         oy = geom[3] if f == "left" else -geom[3]
-        _footprint(ax, x, y, yaw, (geom[0], geom[1], geom[2], oy), "tab:green" if f == "left" else "tab:red")
+        label = None if f in labelled else f"{f} foot"
+        labelled.add(f)
+        _footprint(ax, x, y, yaw, (geom[0], geom[1], geom[2], oy), "tab:green" if f == "left" else "tab:red", label)
+
+
+def _goal(out):
+    """(x, y, yaw [rad]) of the run's goal from its config.yaml in goal mode, else None."""
+    path = os.path.join(out, "config.yaml")
+    if not os.path.exists(path):
+        return None
+    import yaml
+    with open(path) as f:
+        sc = (yaml.safe_load(f) or {}).get("scenario", {})
+    if sc.get("mode") != "goal":
+        return None
+    return float(sc.get("goal_x", 0.0)), float(sc.get("goal_y", 0.0)), np.radians(float(sc.get("goal_yaw_deg", 0.0)))
+
+
+def _draw_goal(ax, goal):
+    x, y, yaw = goal
+    ax.plot([x], [y], marker="*", ms=14, color="tab:purple", ls="none", label="goal")
+    ax.annotate("", xy=(x + 0.15 * np.cos(yaw), y + 0.15 * np.sin(yaw)), xytext=(x, y),
+                arrowprops=dict(arrowstyle="->", color="tab:purple"))
 
 
 def _ground_axes(ax, title):
@@ -135,11 +160,13 @@ def _ground_axes(ax, title):
     ax.set_title(title)
 
 
-def figure_topview(out, log, steps=None, geom=(0.16, 0.072, 0.0265, 0.0)):
-    """topview.png of a walk: footprints, desired and measured DCM and CoM, the true base path."""
-    fig, ax = plt.subplots(figsize=(9, 5))
+def topview_axes(ax, log, steps=None, geom=(0.16, 0.072, 0.0265, 0.0), goal=None):
+    """The top view of a walk on `ax`: footprints (green left, red right, in the legend), the goal pose (goal
+    mode), desired and measured DCM and CoM, the true base path."""
     if steps is not None and "x" in steps:
         _draw_steps(ax, steps, geom)
+    if goal is not None:
+        _draw_goal(ax, goal)
     for base, color, lab in (("dcm", "tab:blue", "DCM"), ("com", "k", "CoM")):
         if _has(log, f"{base}_x_des", f"{base}_y_des"):
             ax.plot(log[f"{base}_x_des"], log[f"{base}_y_des"], color=color, lw=1, ls="--", label=f"{lab} desired")
@@ -148,7 +175,14 @@ def figure_topview(out, log, steps=None, geom=(0.16, 0.072, 0.0265, 0.0)):
                     alpha=0.7)
     if _has(log, "base_x_true", "base_y_true"):
         ax.plot(log["base_x_true"], log["base_y_true"], color="tab:orange", lw=1, label="base path")
-    _ground_axes(ax, "Top view: footsteps, DCM and CoM")
+    _ground_axes(ax, "Top view: footsteps (green: left, red: right), DCM and CoM" +
+                 (", goal" if goal is not None else ""))
+
+
+def figure_topview(out, log, steps=None, geom=(0.16, 0.072, 0.0265, 0.0)):
+    """topview.png of a walk (topview_axes), with the goal read from the run's config.yaml."""
+    fig, ax = plt.subplots(figsize=(9, 5))
+    topview_axes(ax, log, steps, geom, _goal(out))
     return _save(fig, os.path.join(out, "topview.png"))
 
 

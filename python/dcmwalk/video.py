@@ -20,7 +20,21 @@ def _grid(scene, cx, cy, half=3.0, step=0.5):
             scene.ngeom += 1
 
 
-def render_video(run_dir, fps=25, width=640, height=480, path=None):
+def _progress_line(k, n, t_sim, start):
+    """[video] progress on stderr: rewritten in place on a terminal, else the first and the last line."""
+    import sys
+    import time
+    tty = sys.stderr.isatty()
+    if not (tty or k in (0, n)):
+        return
+    msg = f"[video] frame {k}/{n} ({t_sim:.1f} s simulated, {time.time() - start:.0f} s)"
+    if tty:
+        print("\r" + msg + " " * 8, end="\n" if k == n else "", file=sys.stderr, flush=True)
+    else:
+        print(msg, file=sys.stderr, flush=True)
+
+
+def render_video(run_dir, fps=25, width=640, height=480, path=None, progress=False):
     model_path = os.path.join(run_dir, "model.mjb")
     qpos_path = os.path.join(run_dir, "qpos.csv")
     if not (os.path.exists(model_path) and os.path.exists(qpos_path)):
@@ -52,8 +66,14 @@ def render_video(run_dir, fps=25, width=640, height=480, path=None):
     path = path or os.path.join(run_dir, "video.mp4")
     writer = imageio.get_writer(path, fps=fps, codec="libx264", quality=7, macro_block_size=8)
     try:
+        import time
         j = 0
-        for tf in frames_t:
+        start = time.time()
+        last = 0.0
+        for k, tf in enumerate(frames_t):
+            if progress and (k == 0 or time.time() - last > 0.5):
+                last = time.time()
+                _progress_line(k, len(frames_t), tf, start)
             while j + 1 < len(t) and t[j + 1] <= tf:
                 j += 1
             data.qpos[:] = qpos[j, 1:1 + model.nq]
@@ -62,6 +82,8 @@ def render_video(run_dir, fps=25, width=640, height=480, path=None):
             renderer.update_scene(data, camera=cam)
             _grid(renderer.scene, data.qpos[0], data.qpos[1])
             writer.append_data(renderer.render())
+        if progress:
+            _progress_line(len(frames_t), len(frames_t), frames_t[-1] if len(frames_t) else 0.0, start)
     finally:
         writer.close()
         renderer.close()

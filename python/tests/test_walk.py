@@ -25,16 +25,22 @@ def test_a_fall_ends_the_run_with_status_1_and_keeps_log_figures_and_summary(tmp
 
 
 def test_ctrl_c_keeps_the_log_and_summary_and_exits_130(tmp_path):
+    # Deterministic: the signal is sent once the walk reports progress (its first progress line, printed when the
+    # closed loop runs), on a walk of 30 m at 0.1 m/s (300 s simulated, far more than the wall time it takes the
+    # loop to notice the signal at its next tick), so the walk cannot finish first.
     out = tmp_path / "int"
-    proc = subprocess.Popen(DCMWALK + ["walk", "--speed", "0.1", "--distance", "3", "--out", str(out),
+    proc = subprocess.Popen(DCMWALK + ["walk", "--speed", "0.1", "--distance", "30", "--out", str(out),
                                        "--no-figures"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    deadline = time.time() + 120
-    while time.time() < deadline and not (out / "log.csv").exists():
-        time.sleep(0.1)
-    time.sleep(1.0)
+    seen = []
+    for line in proc.stderr:  # blocks until the run prints; EOF if it exits first
+        seen.append(line)
+        if line.startswith("[walk]"):
+            break
+    assert seen and seen[-1].startswith("[walk]"), "".join(seen)
+    time.sleep(0.5)  # some ticks into the loop (300 s simulated take far longer than that)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err
+    assert proc.returncode == 130, "".join(seen) + err
     s = json.load(open(out / "summary.json"))
     assert s["interrupted"] is True
     with open(out / "log.csv") as f:

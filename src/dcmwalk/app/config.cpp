@@ -1,35 +1,188 @@
 #include "dcmwalk/app/config.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "dcmwalk/app/walk_runner.hpp"
+#include "dcmwalk/simplified/dcm_instantaneous.hpp"
+#include "dcmwalk/simplified/dcm_mpc.hpp"
 
 namespace dcmwalk::app {
 
-std::string architecturePresetPath(const std::string& dcm_controller, const std::string& wholebody) {
+namespace fs = std::filesystem;
+
+std::string dataDir() {
   const char* env = std::getenv("DCMWALK_DATA_DIR");
-  const std::string data = (env && *env) ? env : std::string(DCMWALK_SOURCE_DIR) + "/python/dcmwalk/data";
-  return data + "/architectures/" + dcm_controller + "_" + wholebody + ".yaml";
+  return (env && *env) ? env : std::string(DCMWALK_SOURCE_DIR) + "/python/dcmwalk/data";
 }
 
-Config loadConfig(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
-  ConfigTree user;
-  for (const auto& f : files) user.merge(ConfigTree::fromFile(f));
-  for (const auto& o : overrides) user.applyOverride(o);
-  // The user's choice of architecture selects its gain preset, which goes below the user's own values.
-  Config probe;
-  readParams(probe, user, "");
+std::string architecturePresetPath(const std::string& dcm_controller, const std::string& wholebody) {
+  return dataDir() + "/architectures/" + dcm_controller + "_" + wholebody + ".yaml";
+}
+
+namespace {
+
+/// Sorted file stems of <data>/<folder>/*.yaml.
+std::vector<std::string> yamlNames(const std::string& folder) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dataDir() + "/" + folder, ec))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+std::vector<std::string> fieldKeys() {
+  std::vector<std::string> keys;
+  for (const auto& f : listFields(Config{})) keys.push_back(f.key);
+  return keys;
+}
+
+struct Layer {
+  std::string origin;  ///< "command default", "architecture preset NAME", a file path, "command line"
   ConfigTree tree;
+  bool from_file = false;  ///< origin is a path: leaves carry their line
+};
+
+/// The layers of a config, lowest first (see loadConfig), each checked for unknown fields on its own.
+std::vector<Layer> layersOf(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+                            const std::vector<std::string>& defaults) {
+  const std::vector<std::string> known = fieldKeys();
+  Layer cmd_defaults{"command default", ConfigTree{}};
+  for (const auto& d : defaults) cmd_defaults.tree.applyOverride(d);
+  cmd_defaults.tree.checkKnownFields(known, "command default", false);
+  std::vector<Layer> user;
+  for (const auto& f : files) {
+    const std::string path = configFilePath(f);
+    Layer l{path, ConfigTree::fromFile(path), true};
+    l.tree.checkKnownFields(known, path);
+    user.push_back(l);
+  }
+  Layer cmd{"command line", ConfigTree{}};
+  for (const auto& o : overrides) {
+    ConfigTree one;
+    one.applyOverride(o);
+    one.checkKnownFields(known, "--set " + o, false);
+    cmd.tree.merge(one);
+  }
+  user.push_back(cmd);
+  // The architecture the user chose (files, command line) selects its gain preset, which goes below them.
+  ConfigTree probe_tree;
+  probe_tree.merge(cmd_defaults.tree);
+  for (const auto& l : user) probe_tree.merge(l.tree);
+  Config probe;
+  readParams(probe, probe_tree, "");
+  std::vector<Layer> layers{cmd_defaults};
   // The robot file's config sections (its CoM height, gait limits, push body, ...) go below the presets, its
   // per-architecture sections above the architecture's preset (RobotConfig::load checks the required ones).
   const model::RobotConfig robot = model::RobotConfig::load(probe.robot);
-  tree.merge(ConfigTree::fromString(robot.config_yaml, robot.file));
+  const std::string arch = probe.dcm_controller.type + "_" + probe.wholebody.mode;
+  Layer robot_layer{"robot file " + robot.file, ConfigTree::fromString(robot.config_yaml, robot.file)};
+  robot_layer.tree.checkKnownFields(known, robot.file);
+  layers.push_back(robot_layer);
   const std::string preset = architecturePresetPath(probe.dcm_controller.type, probe.wholebody.mode);
-  if (std::filesystem::exists(preset)) tree.merge(ConfigTree::fromFile(preset));
-  tree.merge(ConfigTree::fromString(robot.architectures_yaml, robot.file)
-                 .child(probe.dcm_controller.type + "_" + probe.wholebody.mode));
-  tree.merge(user);
+  if (fs::exists(preset)) {
+    Layer p{"architecture preset " + probe.dcm_controller.type + "_" + probe.wholebody.mode, ConfigTree::fromFile(preset)};
+    p.tree.checkKnownFields(known, preset);
+    layers.push_back(p);
+  }
+  Layer robot_arch{"robot file " + robot.file + " (architectures." + arch + ")",
+                   ConfigTree::fromString(robot.architectures_yaml, robot.file).child(arch)};
+  robot_arch.tree.checkKnownFields(known, robot.file + " (architectures." + arch + ")");
+  layers.push_back(robot_arch);
+  layers.insert(layers.end(), user.begin(), user.end());
+  return layers;
+}
+
+Config readLayers(const std::vector<Layer>& layers) {
+  ConfigTree tree;
+  for (const auto& l : layers) tree.merge(l.tree);
   Config c;
   readParams(c, tree, "");
+  return c;
+}
+
+/// scenario.<prefix>speed and scenario.<prefix>yaw_rate_deg against the gait limits, in the fields' own units.
+void checkCommandLimits(const Config& c, double speed, double yaw_rate_deg, const std::string& field_prefix) {
+  const auto& p = c.planner;
+  if (speed > p.maxSpeed()) {
+    // Name the presets whose gait limits admit this speed (merged over the config in force).
+    std::string admit;
+    for (const auto& name : yamlNames("presets")) {
+      try {
+        ConfigTree t = ConfigTree::fromString(dumpParams(c));
+        t.merge(ConfigTree::fromFile(dataDir() + "/presets/" + name + ".yaml"));
+        Config trial;
+        readParams(trial, t, "");
+        if (trial.planner.maxSpeed() >= speed) {
+          std::ostringstream os;
+          os << "--preset " << name << " (up to " << trial.planner.maxSpeed() << " m/s)";
+          admit += (admit.empty() ? "" : ", ") + os.str();
+        }
+      } catch (const std::exception&) {
+        // a preset that does not combine with this config admits nothing
+      }
+    }
+    std::ostringstream what;
+    what << "<= " << p.maxSpeed()
+         << " m/s, the limit of the gait (sqrt(planner.step_length_max^2 - planner.step_width_nominal^2) / "
+            "planner.step_duration_min)";
+    if (!admit.empty()) what << "; a preset admits it: " << admit;
+    throw PlanError(expectedGot(field_prefix + "speed (--speed)", what.str(), speed));
+  }
+  const double wmax_deg = p.stepYawMax() / p.step_duration_min * 180.0 / M_PI;
+  if (std::abs(yaw_rate_deg) > wmax_deg) {
+    std::ostringstream what;
+    what << "|yaw rate| <= planner.step_yaw_max_deg / planner.step_duration_min = " << wmax_deg << " deg/s";
+    throw PlanError(expectedGot(field_prefix + "yaw_rate_deg (--yaw-rate)", what.str(), yaw_rate_deg));
+  }
+}
+
+}  // namespace
+
+std::string configFilePath(const std::string& name_or_path) {
+  if (fs::exists(name_or_path)) return name_or_path;
+  const std::string stem = fs::path(name_or_path).extension() == ".yaml" ? fs::path(name_or_path).stem().string()
+                                                                          : name_or_path;
+  if (name_or_path.find('/') == std::string::npos) {
+    const std::string preset = dataDir() + "/presets/" + stem + ".yaml";
+    if (fs::exists(preset)) return preset;
+  }
+  throw ConfigError(expectedGot("--config", "an existing file or a preset name (" + joined(yamlNames("presets")) +
+                                               "; `dcmwalk config --list-presets`)",
+                                "'" + name_or_path + "' (cannot open the config file)"));
+}
+
+void checkConfig(const Config& c) {
+  const auto& s = c.scenario;
+  if (s.mode == "velocity") checkCommandLimits(c, s.speed, s.yaw_rate_deg, "scenario.");
+  if (s.change_time >= 0) checkCommandLimits(c, s.change_speed, s.change_yaw_rate_deg, "scenario.change_");
+  scenarioCommand(c);  // the walk's own checks of the command (finite values, durations)
+  const double omega = c.planner.omega();
+  simplified::ZmpCom zc;
+  zc.initialize(c.zmp_com, omega);
+  simplified::DcmInstantaneous inst;
+  inst.initialize(c.dcm_controller.instantaneous, omega);
+  if (c.dcm_controller.type == "mpc") {
+    simplified::DcmMpc mpc;
+    mpc.initialize(c.dcm_controller.mpc);
+  }
+}
+
+Config loadConfig(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+                  const std::vector<std::string>& defaults) {
+  Config c = readLayers(layersOf(files, overrides, defaults));
+  checkConfig(c);
   c.robot_config = model::RobotConfig::load(c.robot);
   return c;
 }
@@ -43,8 +196,59 @@ std::string dumpConfig(const Config& c) {
 
 std::string defaultConfigYaml() { return dumpConfig(Config{}); }
 
-std::string resolveConfigYaml(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
-  return dumpConfig(loadConfig(files, overrides));
+std::string resolveConfigYaml(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+                              const std::vector<std::string>& defaults) {
+  const std::vector<Layer> layers = layersOf(files, overrides, defaults);
+  Config c = readLayers(layers);
+  checkConfig(c);
+  c.robot_config = model::RobotConfig::load(c.robot);
+  // Where each value comes from: the last layer that sets it.
+  std::map<std::string, std::pair<std::string, bool>> origin;  // key -> (origin text, set by a file or the user)
+  for (const auto& l : layers)
+    for (const auto& leaf : l.tree.leaves())
+      if (!leaf.empty)
+        origin[leaf.key] = {l.from_file && leaf.line > 0 ? l.origin + ":" + std::to_string(leaf.line) : l.origin,
+                          l.from_file || l.origin == "command line"};
+  // Fields some architecture preset sets, and which presets.
+  std::map<std::string, std::string> preset_owned;
+  for (const auto& name : yamlNames("architectures"))
+    for (const auto& leaf : ConfigTree::fromFile(dataDir() + "/architectures/" + name + ".yaml").leaves())
+      preset_owned[leaf.key] += (preset_owned[leaf.key].empty() ? "" : ", ") + name;
+  auto annotate = [&](const std::string& key) {
+    ParamWriter::Note n;
+    const auto o = origin.find(key);
+    const bool by_user = o != origin.end() && o->second.second;
+    n.text = "from: " + (o == origin.end() ? std::string("default") : o->second.first);
+    const auto p = preset_owned.find(key);
+    if (p != preset_owned.end() && !by_user) {
+      n.commented = true;
+      n.text += "; follows the architecture (set by the presets " + p->second + ")";
+    }
+    return n;
+  };
+  return "# dcmwalk configuration in force. Units in brackets, admissible ranges in parentheses, then where the\n"
+         "# value comes from: default < command default < architecture preset (data/architectures/<type>_<mode>.yaml)\n"
+         "# < config files < command line. Fields an architecture preset sets are commented out unless a file or the\n"
+         "# command line sets them: read back with --config, this file keeps each architecture's preset in force.\n" +
+         dumpParams(c, annotate);
+}
+
+std::string configFieldsJson() {
+  auto esc = [](const std::string& s) {
+    std::string o;
+    for (char ch : s) {
+      if (ch == '"' || ch == '\\') o += '\\';
+      o += ch;
+    }
+    return o;
+  };
+  std::string js = "[";
+  for (const auto& f : listFields(Config{})) {
+    js += (js.size() > 1 ? ", " : "") + std::string("{\"key\": \"") + esc(f.key) + "\", \"unit\": \"" + esc(f.unit) +
+          "\", \"range\": \"" + esc(f.range) + "\", \"doc\": \"" + esc(f.doc) + "\", \"default\": \"" +
+          esc(f.value) + "\"}";
+  }
+  return js + "]";
 }
 
 }  // namespace dcmwalk::app

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dcmwalk/app/faults.hpp"
 #include "dcmwalk/common/params.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
 #include "dcmwalk/model/robot_config.hpp"
@@ -40,6 +41,7 @@ struct ScenarioParams {
   double change_yaw_rate_deg = 0.0;  ///< yaw rate of the new command [deg/s]
   double change_duration = 5.0;   ///< duration of the new command [s]
   bool feedforward_only = false;  ///< ablation: layer 2 bypassed, the IK tracks the planned CoM (no DCM feedback)
+  FaultParams faults;             ///< injected faults (section scenario.faults, see faults.hpp)
 
   template <class V>
   void visit(V& v) {
@@ -69,6 +71,7 @@ struct ScenarioParams {
     v.num("change_duration", change_duration, "s", gt(0.0), "Duration of the new command");
     v.flag("feedforward_only", feedforward_only,
            "Ablation: bypass layer 2 (the IK tracks the planned CoM, no DCM/ZMP feedback)");
+    v.section("faults", faults);
   }
 };
 
@@ -97,14 +100,44 @@ struct Config {
   }
 };
 
+/// The data folder: $DCMWALK_DATA_DIR (set by the Python package), else python/dcmwalk/data of the source tree.
+std::string dataDir();
+
 /// Path of the gain preset of an architecture: <data>/architectures/<dcm_controller>_<wholebody>.yaml.
 std::string architecturePresetPath(const std::string& dcm_controller, const std::string& wholebody);
 
-/// Reads files in order (later ones override), then KEY=VALUE overrides; puts the chosen architecture's gain
-/// preset (if any) below them; validates; loads the robot config.
-Config loadConfig(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
+/// A config file argument: an existing path, or the name of a preset under <data>/presets (with or without
+/// .yaml, e.g. fast_gait). Throws ConfigError naming the presets when it is neither.
+std::string configFilePath(const std::string& name_or_path);
+
+/// Where each layer of a config comes from, lowest first:
+///   default (the Params structs) < command default (`defaults`, the command line's own defaults such as
+///   sim.profile=nominal) < architecture preset < config files (in order) < command line (`overrides`: --set and
+///   the options that stand for fields).
+/// Reads and validates (unknown fields name the file and line and the nearest valid field; every range and the
+/// cross-field checks of checkConfig), loads the robot config.
+Config loadConfig(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+                  const std::vector<std::string>& defaults = {});
+
+/// Cross-field conditions a run needs beyond the per-section checks, so that `dcmwalk config` refuses what
+/// `dcmwalk walk` would: the scenario's command within the planner's limits (in the units of the field the user
+/// set, naming a preset that admits a speed the gait limits refuse), the ZMP-CoM gains against omega
+/// (zmp_com.*.k_zmp < omega < zmp_com.*.k_com), the DCM controllers' own parameter checks. Throws
+/// ConfigError/PlanError.
+void checkConfig(const Config& c);
+
+/// The resolved config as documented YAML, each field with where its value came from ("from: default",
+/// "architecture preset mpc_position", "FILE:LINE", "command line", "command default"). Fields that an
+/// architecture preset sets are written commented out unless a file or the command line sets them: they follow
+/// the architecture chosen when the file is read back, so the output read back with --config behaves the same
+/// for every architecture (it never shadows a preset).
+std::string resolveConfigYaml(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+                              const std::vector<std::string>& defaults = {});
+/// The built-in defaults (the Params structs alone, no preset), documented.
 std::string defaultConfigYaml();
-std::string resolveConfigYaml(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
 std::string dumpConfig(const Config& c);
+/// Every field as JSON [{"key", "unit", "range", "doc", "default"}], defaults of the Params structs (the source
+/// of the command-line help texts).
+std::string configFieldsJson();
 
 }  // namespace dcmwalk::app

@@ -27,6 +27,7 @@ void mergeInto(YAML::Node dst, const YAML::Node& src) {
   for (auto it = src.begin(); it != src.end(); ++it) {
     const std::string key = it->first.as<std::string>();
     const YAML::Node sub = it->second;
+    if (sub.IsNull() && dst[key] && dst[key].IsMap()) continue;  // an empty section ("walking:") sets nothing
     if (sub.IsMap() && dst[key] && dst[key].IsMap()) {
       mergeInto(dst[key], sub);
     } else {
@@ -148,7 +149,7 @@ void collectLeaves(const YAML::Node& n, const std::string& prefix, std::vector<C
       if (sections) out.push_back({key, line});
       collectLeaves(it->second, key, out, sections);
     } else {
-      out.push_back({key, line});
+      out.push_back({key, line, it->second.IsNull()});
     }
   }
 }
@@ -169,7 +170,8 @@ std::vector<ConfigTree::Leaf> ConfigTree::leaves() const {
   return out;
 }
 
-void ConfigTree::checkKnownFields(const std::vector<std::string>& known, const std::string& origin) const {
+void ConfigTree::checkKnownFields(const std::vector<std::string>& known, const std::string& origin,
+                                  bool with_lines) const {
   auto isSection = [&](const std::string& k) {
     for (const auto& f : known)
       if (f.size() > k.size() && f.compare(0, k.size(), k) == 0 && f[k.size()] == '.') return true;
@@ -224,7 +226,7 @@ void ConfigTree::checkKnownFields(const std::vector<std::string>& known, const s
     collectLeaves(impl->node, "", keys, true);
     for (const auto& e : keys)
       if (e.key == k) line = e.line;
-    const std::string where = origin + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": ";
+    const std::string where = origin + (with_lines && line > 0 ? ":" + std::to_string(line) : std::string()) + ": ";
     throw ConfigError(where + k + ": unknown field" + (near.empty() ? "" : "; did you mean " + near + "?"));
   }
 }

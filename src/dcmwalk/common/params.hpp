@@ -62,11 +62,14 @@ class ConfigTree {
   struct Leaf {
     std::string key;
     int line = 0;
+    bool empty = false;  ///< no value ("key:"): an empty section sets nothing
   };
   std::vector<Leaf> leaves() const;
   /// Throws ConfigError "<origin>:<line>: <key>: unknown field; did you mean <nearest>?" for the first key that
   /// is neither one of `known` (dotted field keys, from listFields) nor a section holding some of them.
-  void checkKnownFields(const std::vector<std::string>& known, const std::string& origin) const;
+  /// `with_lines`: the tree was read from a text (a file), so its keys have lines worth naming.
+  void checkKnownFields(const std::vector<std::string>& known, const std::string& origin,
+                        bool with_lines = true) const;
   struct Impl;
   std::shared_ptr<Impl> impl;
 };

@@ -229,7 +229,8 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
                       str(prev * dt) + " s of the unicycle path (it needs a step longer than planner.step_length_max, " +
                       "or than planner.step_length_backward_max backward, narrower than planner.step_width_min or " +
                       "turning more than planner.step_yaw_max_deg within " +
-                      "[step_duration_min, step_duration_max]); lower command.v or command.yaw_rate");
+                      "[step_duration_min, step_duration_max]); lower the speed (--speed, scenario.speed) or the yaw rate " +
+                      "(--yaw-rate, scenario.yaw_rate_deg)");
     Footstep fs;
     fs.foot = s;
     fs.pose = best_pose;

@@ -88,7 +88,8 @@ StandResult runStandingEpisode(const model::RobotConfig& robot, const SimParams&
   r.real_time_factor = wall > 0 ? r.duration_s / wall : 0.0;
   std::ofstream js(fs::path(out_dir) / "summary.json");
   js << "{\"fell\": " << (r.fell ? "true" : "false") << ", \"fall_reason\": \"" << jsonEscape(r.fall_reason)
-     << "\", \"fall_time\": " << r.fall_time << ", \"duration_s\": " << r.duration_s
+     << "\", \"fall_time_s\": " << (r.fell ? std::to_string(r.fall_time) : std::string("null"))
+     << ", \"duration_s\": " << r.duration_s
      << ", \"real_time_factor\": " << r.real_time_factor << "}\n";
   return r;
 }

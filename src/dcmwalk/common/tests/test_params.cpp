@@ -166,3 +166,14 @@ TEST(Params, AnnotatedDumpCommentsOutTheFieldsItIsAskedTo) {
   readParams(back, ConfigTree::fromString(text), "");
   EXPECT_DOUBLE_EQ(back.inner.gain, 9.0);
 }
+
+TEST(Params, AnEmptySectionMergedOnTopSetsNothing) {
+  // A dump whose fields of a section are all commented out leaves "inner:" empty: it must not erase the
+  // values a lower layer (an architecture preset) put there.
+  ConfigTree base = ConfigTree::fromString("inner: {gain: 4}");
+  base.merge(ConfigTree::fromString("length: 0.3\ninner:\n"));
+  Outer o;
+  readParams(o, base, "");
+  EXPECT_DOUBLE_EQ(o.inner.gain, 4.0);
+  EXPECT_DOUBLE_EQ(o.length, 0.3);
+}
