@@ -349,7 +349,7 @@ void bindComponents(nb::module_& m) {
       .def_prop_ro("dt", [](const PyWalkingController& c) { return c.config().sim.control_dt; },
                    "Control period [s] (sim.control_dt).")
       .def_prop_ro("home_posture", [](const PyWalkingController& c) { return vec(c.model().homePosture()); },
-                   "Home joint positions (n,) [rad].")
+                   nb::rv_policy::move, "Home joint positions (n,) [rad].")
       .def_prop_ro("walking", [](PyWalkingController& c) { return c.ctrl().walking(); })
       .def_prop_ro("started", [](PyWalkingController& c) { return c.ctrl().started(); })
       .def_prop_ro("position_mode", [](PyWalkingController& c) { return c.ctrl().output().position_mode; },
@@ -376,7 +376,7 @@ void bindComponents(nb::module_& m) {
       .def_prop_ro("fall_reason", [](PyPlant& p) { return p.plant().fallReason(); })
       .def_prop_ro("fall_time", [](PyPlant& p) { return p.plant().fallTime(); })
       .def_prop_ro("joint_names", [](PyPlant& p) { return p.plant().jointNames(); })
-      .def_prop_ro("home_posture", [](PyPlant& p) { return vec(p.plant().homePosture()); })
+      .def_prop_ro("home_posture", [](PyPlant& p) { return vec(p.plant().homePosture()); }, nb::rv_policy::move)
       .def("base_position", [](PyPlant& p) { return vec(p.plant().basePose().p); }, "Ground truth W_p_B [m].")
       .def("base_pose", [](PyPlant& p) { return homogeneous(p.plant().basePose()); }, "Ground truth W_H_B (4x4).")
       .def("com_position", [](PyPlant& p) { return vec(p.plant().comPosition()); }, "Ground truth CoM [m].")
