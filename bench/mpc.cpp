@@ -8,9 +8,10 @@
 // with the whole-horizon constraint, of the whole plan) from ours. Slow generic backends run on a consecutive
 // window of ticks (--dense-ticks from tick 300, which holds pushes).
 // --constrain-horizon 1: the polygon on every step of the horizon (per-step polygons of the plan), issue 13.
-// Export format (--export, text, whitespace separated; first-step mode only): a header line
-// "N T omega q_x q_y r_x r_y qN_x qN_y"; then one line per tick: xi(2) r_prev(2) n, n x (a_x a_y b),
-// (N+1) x xi_ref(2), r0_ours(2). r_prev is ours' r_0 of the previous tick, r0_ours ours' solution of it.
+// Export format (--export, text, whitespace separated): a header line "N T omega q_x q_y r_x r_y qN_x qN_y S"
+// (S = 1 constrained step, or N with --constrain-horizon 1); then one line per tick: xi(2) r_prev(2), S x (n,
+// n x (a_x a_y b)), (N+1) x xi_ref(2), ours' r_0 (2) or, with S = N, ours' whole plan r_0..r_{N-1} (2N), then
+// ours' active flag (0/1) and the push flag (0/1). r_prev is ours' r_0 of the previous tick.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -132,17 +133,23 @@ int main(int argc, char** argv) {
     row.all = stat(all), row.free = stat(free), row.con = stat(con);
     rows.push_back(row);
   }
-  if (!export_file.empty() && !base.constrain_horizon) {  // the first-step QP instances (ours' r_prev sequence)
+  if (!export_file.empty()) {  // the QP instances (ours' r_prev sequence), one per line
     std::ofstream f(export_file);
     f.precision(17);
+    const int S = base.constrain_horizon ? N : 1;
     f << N << " " << base.T << " " << om << " " << base.q.transpose() << " " << base.r.transpose() << " "
-      << base.q_final.transpose() << "\n";
+      << base.q_final.transpose() << " " << S << "\n";
     for (int k = 0; k < ticks; ++k) {
       const DcmMpcIn& in = inst[k];
-      f << in.W_xi.transpose() << " " << ours_r_prev[k].transpose() << " " << in.support[0].n;
-      for (int i = 0; i < in.support[0].n; ++i) f << " " << in.support[0].A.row(i) << " " << in.support[0].b[i];
+      f << in.W_xi.transpose() << " " << ours_r_prev[k].transpose();
+      for (int s = 0; s < S; ++s) {
+        const HalfPlanes& P = in.support[s];
+        f << " " << P.n;
+        for (int i = 0; i < P.n; ++i) f << " " << P.A.row(i) << " " << P.b[i];
+      }
       for (int j = 0; j <= N; ++j) f << " " << in.W_xi_ref.col(j).transpose();
-      f << " " << ours_r0[k].transpose() << "\n";
+      for (int j = 0; j < (base.constrain_horizon ? N : 1); ++j) f << " " << ours_plan[k].col(j).transpose();
+      f << " " << int(ours_active[k]) << " " << int(sc.pushed(k)) << "\n";
     }
   }
   int pushed = 0, n_con = 0;

@@ -160,7 +160,9 @@ def _bin(name):
 
 BENCHES = {"planner": "time to plan a 20-step walk", "mpc": "DCM MPC solve time per backend (N = 200)",
            "ik": "whole-body IK tick per backend", "plant": "real-time factor of the MuJoCo plant alone",
-           "tick": "full controller tick per architecture"}
+           "tick": "full controller tick per architecture",
+           "export": "write the DCM MPC QPs of the bench walk as .npz files for qpsolvers (--out DIR)",
+           "qp": "generic QP solvers on the files of `bench export` (DIR), each on its best formulation"}
 
 
 def bench_tick(args):
@@ -189,6 +191,9 @@ def bench_tick(args):
 
 
 def cmd_bench(args):
+    if args.name in ("export", "qp"):
+        from . import bench_qp
+        return bench_qp.main(["export" if args.name == "export" else "compare"] + args.extra)
     if args.name == "tick":
         if any(a in ("-h", "--help") for a in args.extra):
             print("usage: dcmwalk bench tick\n\n" + bench_tick.__doc__.strip())

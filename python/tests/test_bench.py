@@ -59,3 +59,32 @@ def test_dcmwalk_bench_passes_help_and_bad_arguments_through(name):
     b = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "bench", name, "--bogus"], capture_output=True,
                        text=True, timeout=60)
     assert b.returncode == 2 and "--bogus" in b.stderr, b
+
+
+def test_exported_mpc_qps_load_in_qpsolvers_and_solve_to_ours_plan(tmp_path):
+    """`dcmwalk bench export` writes files that qpsolvers.Problem.load reads; an independent solver (ProxQP through
+    qpsolvers) on either formulation gives ours' plan, on ticks with and without active polygon rows."""
+    np = pytest.importorskip("numpy")
+    qpsolvers = pytest.importorskip("qpsolvers")
+    p = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "bench", "export", "--out", str(tmp_path), "--ticks",
+                        "64", "--every", "4"], capture_output=True, text=True, timeout=900)
+    assert p.returncode == 0, p.stderr
+    s = json.loads([x for x in p.stdout.splitlines() if x.startswith('{"bench": "export"')][-1])
+    assert s["first_step"]["files"] == 32 and s["horizon"]["files"] == 32
+    checked = {0: 0, 1: 0}
+    for mode in ("first_step", "horizon"):
+        ours = np.load(tmp_path / mode / "ours.npz")
+        N = int(ours["N"])
+        for i, k in enumerate(ours["ticks"]):
+            if k not in (0, 20, 52, 56, 60) and not (mode == "horizon" and k in (12, 48)):
+                continue
+            for form in ("sparse", "condensed"):
+                pr = qpsolvers.Problem.load(str(tmp_path / mode / f"tick_{int(k):04d}.{form}.npz"))
+                sol = qpsolvers.solve_problem(pr, solver="proxqp", eps_abs=1e-10, eps_rel=0)
+                assert sol.found, (mode, k, form)
+                r = (sol.x[2 * (N + 1):] if form == "sparse" else sol.x).reshape(N, 2)
+                m = ours["r_plan"][i]
+                rows = 1 if mode == "first_step" else N
+                assert np.abs(r[:rows] - m[:rows]).max() < 1e-6, (mode, k, form)
+            checked[int(ours["active"][i])] += 1
+    assert checked[0] >= 2 and checked[1] >= 2, checked
