@@ -16,6 +16,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "dcmwalk/common/so3.hpp"
 
@@ -53,6 +56,19 @@ bool endsWith(const std::string& s, const std::string& suffix) {
                                                  [](char a, char b) { return std::tolower(a) == std::tolower(b); });
 }
 
+// A description that carries its own floating base: a URDF whose root link is "world" (joined to the robot's root
+// by a floating joint), or an MJCF with a free joint. Pinocchio then builds without an added root joint.
+bool hasOwnFloatingBase(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string xml = ss.str();
+  if (xml.find("<robot") != std::string::npos)
+    return std::regex_search(xml, std::regex("<joint\\s+[^>]*type\\s*=\\s*\"floating\"")) &&
+           std::regex_search(xml, std::regex("<link\\s+name\\s*=\\s*\"world\""));
+  return std::regex_search(xml, std::regex("<freejoint\\b|<joint\\s+[^>]*type\\s*=\\s*\"free\""));
+}
+
 // The robot file's frames: fixed offsets from links of the description (before the reduction, which keeps them).
 void addConfigFrames(const RobotConfig& config, const std::string& file, pinocchio::Model& full) {
   for (const auto& f : config.frames) {
@@ -80,10 +96,18 @@ RobotModel::RobotModel(const RobotConfig& config) : impl_(std::make_unique<Impl>
     throw ConfigError("robot.description: cannot load '" + I.file + "': no such file");
   pinocchio::Model full;
   try {
-    if (endsWith(I.file, ".xml") || endsWith(I.file, ".mjcf"))
-      pinocchio::mjcf::buildModel(I.file, pinocchio::JointModelFreeFlyer(), full);
-    else
-      pinocchio::urdf::buildModel(I.file, pinocchio::JointModelFreeFlyer(), full);
+    const bool own_floating = hasOwnFloatingBase(I.file);
+    if (endsWith(I.file, ".xml") || endsWith(I.file, ".mjcf")) {
+      if (own_floating) pinocchio::mjcf::buildModel(I.file, full);
+      else pinocchio::mjcf::buildModel(I.file, pinocchio::JointModelFreeFlyer(), full);
+    } else {
+      if (own_floating) pinocchio::urdf::buildModel(I.file, full);
+      else pinocchio::urdf::buildModel(I.file, pinocchio::JointModelFreeFlyer(), full);
+    }
+    if (own_floating && (full.njoints < 2 || full.joints[1].nq() != 7))
+      throw ConfigError("robot.description: expected the floating joint of " + I.file +
+                        " (a 'world' link or a free joint) to be its first joint, got " +
+                        (full.njoints < 2 ? std::string("no joint") : "'" + full.names[1] + "'"));
   } catch (const std::exception& e) {
     throw ConfigError("robot.description: cannot load '" + I.file + "': " + e.what());
   }

@@ -572,3 +572,89 @@ TEST(Plant, ImuOrientationCarriesTheProfilesBiasAndNoise) {
   }
   EXPECT_GT((means[0] - means[1]).norm(), 5e-4);  // the bias is drawn per episode
 }
+
+TEST(Plant, SaveModelWritesTheModelAndThrowsWithThePathWhenItCannot) {
+  Plant p(icub(), SimParams{}, 0);
+  const std::string dir = tmpDir("save");
+  p.saveModel(dir + "/model.mjb");
+  EXPECT_GT(std::filesystem::file_size(dir + "/model.mjb"), 100000u);
+  std::filesystem::create_directories(dir + "/taken.mjb");  // a folder where the file should go
+  for (const std::string bad : {dir + "/taken.mjb", dir + "/no/such/folder/model.mjb"}) {
+    try {
+      p.saveModel(bad);
+      ADD_FAILURE() << "no error for " << bad;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Plant, StandingEpisodeStopsWhenItsProgressCallbackSaysSoAndSaysItWasInterrupted) {
+  const std::string dir = tmpDir("stop");
+  int calls = 0;
+  const StandResult r = runStandingEpisode(icub(), SimParams{}, 0, 5.0, dir, {}, JointCommand::Mode::Position,
+                                           [&](double t, double total) {
+                                             EXPECT_EQ(total, 5.0);
+                                             ++calls;
+                                             return t < 0.5;
+                                           });
+  EXPECT_TRUE(r.interrupted);
+  // Asked after ticks 1, 11, ..., 51 (t = 0.01, 0.11, ..., 0.51 s): the sixth call stops it.
+  EXPECT_NEAR(r.duration_s, 0.51, 1e-9);
+  EXPECT_EQ(calls, 6);
+  const std::string log = slurp(dir + "/log.csv");
+  const auto rows = std::count(log.begin(), log.end(), '\n');
+  EXPECT_EQ(rows, 1 + 1 + std::lround(r.duration_s / SimParams{}.control_dt));  // header, start, every tick
+  EXPECT_NE(slurp(dir + "/summary.json").find("\"interrupted\": true"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Robots, ADescriptionWithItsOwnWorldLinkAndFloatingJointGivesTheSameRobot) {
+  // A small biped URDF, once as usual (root link = pelvis) and once with a `world` link joined to the pelvis by a
+  // floating joint: both load in the model layer and the plant with the same mass, CoM and sole poses.
+  auto urdf = [](bool world) {
+    std::string leg;
+    for (const char* side : {"l", "r"}) {
+      const std::string y = side[0] == 'l' ? "0.1" : "-0.1";
+      leg += std::string("<link name='") + side + "_leg'><inertial><origin xyz='0 0 -0.25'/><mass value='2'/>"
+             "<inertia ixx='0.05' iyy='0.05' izz='0.01' ixy='0' ixz='0' iyz='0'/></inertial></link>"
+             "<joint name='" + side + "_hip' type='revolute'><parent link='pelvis'/><child link='" + side +
+             "_leg'/><origin xyz='0 " + y + " 0'/><axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='100' "
+             "velocity='5'/></joint><link name='" + side + "_sole'/><joint name='" + side +
+             "_sole_fix' type='fixed'><parent link='" + side + "_leg'/><child link='" + side +
+             "_sole'/><origin xyz='0 0 -0.5'/></joint>";
+    }
+    return std::string("<robot name='biped'>") +
+           (world ? "<link name='world'/><joint name='floating' type='floating'><parent link='world'/>"
+                    "<child link='pelvis'/></joint>"
+                  : "") +
+           "<link name='pelvis'><inertial><mass value='10'/><inertia ixx='0.1' iyy='0.1' izz='0.1' ixy='0' "
+           "ixz='0' iyz='0'/></inertial></link>" + leg + "</robot>";
+  };
+  std::vector<RobotCheckResult> r;
+  for (bool world : {false, true}) {
+    const std::string file = tmpDir(world ? "biped_world" : "biped") + ".urdf";
+    std::ofstream(file) << urdf(world);
+    model::RobotConfig c;
+    c.description = file;
+    c.base_frame = "pelvis";
+    c.left_sole_frame = "l_sole";
+    c.right_sole_frame = "r_sole";
+    c.torso_frame = c.imu_frame = "pelvis";
+    c.foot_length = 0.2;
+    c.foot_width = 0.1;
+    c.controlled_joints = {"l_hip", "r_hip"};
+    c.home_posture_deg = {0, 0};
+    r.push_back(checkRobot(c, SimParams{}, 0.5));
+    std::filesystem::remove(file);
+  }
+  for (const auto& x : r) {
+    EXPECT_NEAR(x.mass_model_kg, 14.0, 1e-9);
+    EXPECT_NEAR(x.mass_plant_kg, 14.0, 1e-9);
+    EXPECT_LT(x.com_diff_m, 1e-9);
+    EXPECT_LT(x.sole_diff_m, 1e-9);
+    EXPECT_FALSE(x.fell) << x.fall_reason;
+  }
+  EXPECT_NEAR(r[0].com_height_m, r[1].com_height_m, 1e-9);
+}
