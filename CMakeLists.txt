@@ -96,7 +96,7 @@ function(dcmwalk_layer name)
   set_property(GLOBAL APPEND PROPERTY DCMWALK_LAYERS dcmwalk_${name})
   target_link_libraries(dcmwalk_${name} ${scope} ${L_DEPS})
   target_compile_definitions(dcmwalk_${name} ${scope} DCMWALK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    DCMWALK_SHARE_DIR="${DCMWALK_VENV}/share")
+    DCMWALK_SHARE_DIR="${DCMWALK_VENV}/share" DCMWALK_VERSION="${PROJECT_VERSION}")
   file(GLOB tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/dcmwalk/${name}/tests/*.cpp")
   if(DCMWALK_BUILD_TESTS AND tests)
     add_executable(test_${name} ${tests})

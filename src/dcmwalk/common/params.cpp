@@ -80,10 +80,30 @@ ConfigTree ConfigTree::fromFile(const std::string& path) {
   return fromString(ss.str(), path);
 }
 
+namespace {
+/// Every map key of a parsed config is a scalar (a field name), nesting at most 64 levels deep; else ConfigError
+/// naming the origin and the line (found by the fuzz test: a list as a key escaped as a yaml-cpp conversion error).
+void checkKeys(const YAML::Node& n, const std::string& origin, int depth = 0) {
+  const std::string where = origin + ":" + std::to_string(n.Mark().line + 1);
+  if (depth > 64) throw ConfigError(where + ": expected at most 64 levels of nesting");
+  if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      if (!it->first.IsScalar())
+        throw ConfigError(origin + ":" + std::to_string(it->first.Mark().line + 1) + ": expected a field name, got " +
+                          (it->first.IsSequence() ? "a list" : it->first.IsMap() ? "a map" : "nothing") + " as a key");
+      checkKeys(it->second, origin, depth + 1);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& e : n) checkKeys(e, origin, depth + 1);
+  }
+}
+}  // namespace
+
 ConfigTree ConfigTree::fromString(const std::string& text, const std::string& origin) {
   ConfigTree t;
   try {
     YAML::Node n = YAML::Load(text);
+    checkKeys(n, origin);
     if (n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
     if (!n.IsMap()) throw ConfigError(origin + ": expected a YAML map at the top level");
     t.impl->node = n;
@@ -101,10 +121,15 @@ void ConfigTree::applyOverride(const std::string& assignment) {
   const std::string value = assignment.substr(eq + 1);
   YAML::Node v;
   try {
-    v = YAML::Load(value);
+    // Parsed as the one element of a flow list: a lone document would let trailing text pass ("'1e3'x" read as
+    // 1e3, found by the fuzz test); in a list it is a syntax error, as in a file.
+    const YAML::Node list = YAML::Load("[" + value + "\n]");
+    if (list.size() > 1) throw ConfigError(expectedGot(key, "one value (a list in brackets: [a, b])", "'" + value + "'"));
+    if (list.size() == 1) v = list[0];
   } catch (const YAML::Exception& e) {
     throw ConfigError(key + ": cannot parse value '" + value + "': " + e.what());
   }
+  checkKeys(v, "--set " + key);
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);

@@ -205,6 +205,12 @@ std::vector<std::string> RobotConfig::bundledRobots() {
   return out;
 }
 
+namespace {
+/// The robot config of a parsed robot file (file: for messages). Throws ConfigError, or YAML::Exception on a
+/// conversion the checks miss.
+RobotConfig robotFromYaml(const YAML::Node& root, const std::string& file);
+}  // namespace
+
 RobotConfig RobotConfig::load(const std::string& name_or_path) {
   std::string file = name_or_path;
   const bool is_name = name_or_path.find('/') == std::string::npos &&
@@ -218,12 +224,24 @@ RobotConfig RobotConfig::load(const std::string& name_or_path) {
     }
   }
   if (!fs::exists(file)) throw ConfigError("robot: expected a robot file or a bundled robot name, got '" + file + "'");
+  // A folder or a device: reading it throws std::ios_base::failure (found by the fuzz test: --robot DIR).
+  if (!fs::is_regular_file(file))
+    throw ConfigError("robot: expected a robot file or a bundled robot name, got '" + file + "' (not a file)");
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);
   } catch (const YAML::Exception& e) {
     throw ConfigError("robot: " + file + ": invalid YAML: " + e.what());
   }
+  try {
+    return robotFromYaml(root, file);
+  } catch (const YAML::Exception& e) {  // a conversion the checks above let through (e.g. a list as a key)
+    throw ConfigError("robot: " + file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+namespace {
+RobotConfig robotFromYaml(const YAML::Node& root, const std::string& file) {
   if (!root.IsMap()) throw ConfigError("robot: " + file + ": expected a YAML map at the top level");
   // Split: robot fields, config sections, per-architecture sections, frames.
   YAML::Node robot(YAML::NodeType::Map), config(YAML::NodeType::Map), archs;
@@ -235,9 +253,9 @@ RobotConfig RobotConfig::load(const std::string& name_or_path) {
     else if (key == "frames") frames = it->second;
     else robot[key] = it->second;
   }
-  for (const auto& f : requiredFields())
+  for (const auto& f : RobotConfig::requiredFields())
     if (!robot[f]) throw ConfigError("robot." + f + ": required in a robot file, missing in " + file);
-  for (const auto& f : requiredConfigFields()) {
+  for (const auto& f : RobotConfig::requiredConfigFields()) {
     const std::string sec = f.substr(0, f.find('.')), key = f.substr(f.find('.') + 1);
     if (!config[sec] || !config[sec].IsMap() || !config[sec][key])
       throw ConfigError(f + ": required in a robot file (a robot-specific value), missing in " + file);
@@ -252,5 +270,6 @@ RobotConfig RobotConfig::load(const std::string& name_or_path) {
   c.file = fs::absolute(file).lexically_normal().string();
   return c;
 }
+}  // namespace
 
 }  // namespace dcmwalk::model

@@ -929,7 +929,16 @@ Eigen::VectorXd Plant::qpos() const {
   return Eigen::Map<const Eigen::VectorXd>(impl_->d->qpos, impl_->m->nq);
 }
 int Plant::nq() const { return impl_->m->nq; }
-void Plant::saveModel(const std::string& path) const { mj_saveModel(impl_->m, path.c_str(), nullptr, 0); }
+void Plant::saveModel(const std::string& path) const {
+  // Into a buffer first: mj_saveModel to a file name only warns when the file cannot be written.
+  const auto n = static_cast<std::size_t>(mj_sizeModel(impl_->m));
+  std::vector<char> buf(n);
+  mj_saveModel(impl_->m, nullptr, buf.data(), static_cast<mjtSize>(n));
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(buf.data(), static_cast<std::streamsize>(n));
+  f.close();
+  if (!f) throw std::runtime_error("saveModel: cannot write " + path);
+}
 Plant::ModelInfo Plant::modelInfo() const {
   const mjModel* m = impl_->m;
   return {static_cast<int>(m->nmesh), static_cast<int>(m->nbody), static_cast<int>(m->ngeom), static_cast<int>(m->nv)};

@@ -28,6 +28,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -151,16 +152,20 @@ struct StandResult {
   double fall_time = 0.0;         ///< [s] (0 when not fallen)
   double duration_s = 0.0;        ///< simulated time reached [s]
   double real_time_factor = 0.0;  ///< simulated time / wall time of the loop
+  bool interrupted = false;       ///< stopped by the progress callback (Ctrl-C, SIGTERM)
 };
 
 /// Stands the robot in its home posture (position servo: s_des = home, s_dot_des = 0; velocity servo: s_dot_des =
 /// 10 (home - s)) for duration_s, with the
 /// given pushes, writing out_dir/log.csv as it goes (time, base pose, measured joint positions, F/T readings,
 /// measured ZMP; flushed at the end and on a fall) and out_dir/summary.json (fell, fall_reason, duration_s,
-/// real_time_factor). Creates out_dir. Throws ConfigError on bad input.
+/// real_time_factor, interrupted). Creates out_dir. Throws ConfigError on bad input.
+/// progress(t, duration_s) is called every 10 control ticks; when it returns false the episode stops there (log
+/// flushed, summary written with interrupted: true), as a walk does on Ctrl-C.
 StandResult runStandingEpisode(const model::RobotConfig& robot, const SimParams& params, std::uint64_t seed,
                                double duration_s, const std::string& out_dir,
                                const std::vector<Push>& pushes = {},
-                               JointCommand::Mode servo = JointCommand::Mode::Position);
+                               JointCommand::Mode servo = JointCommand::Mode::Position,
+                               const std::function<bool(double, double)>& progress = {});
 
 }  // namespace dcmwalk::sim

@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
+#include "dcmwalk/common/files.hpp"
 #include "dcmwalk/sim/plant.hpp"
 
 namespace dcmwalk::sim {
@@ -22,7 +24,7 @@ std::string jsonEscape(const std::string& s) {
 
 StandResult runStandingEpisode(const model::RobotConfig& robot, const SimParams& params, std::uint64_t seed,
                                double duration_s, const std::string& out_dir, const std::vector<Push>& pushes,
-                               JointCommand::Mode servo) {
+                               JointCommand::Mode servo, const std::function<bool(double, double)>& progress) {
   if (!(duration_s > 0.0) || !std::isfinite(duration_s))
     throw ConfigError(expectedGot("duration_s", "> 0 s", duration_s));
   namespace fs = std::filesystem;
@@ -68,12 +70,17 @@ StandResult runStandingEpisode(const model::RobotConfig& robot, const SimParams&
   const long ticks = std::lround(duration_s / params.control_dt);
   writeRow();
   const auto t0 = std::chrono::steady_clock::now();
+  bool interrupted = false;
   for (long k = 0; k < ticks; ++k) {
     if (servo == JointCommand::Mode::Velocity) cmd.s_dot_des = k_hold * (plant.homePosture() - plant.sensors().s);
     const bool alive = plant.step(cmd);
     writeRow();
     if (!alive) {
       log.flush();
+      break;
+    }
+    if (progress && k % 10 == 0 && !progress(plant.time(), duration_s)) {
+      interrupted = true;
       break;
     }
   }
@@ -86,11 +93,14 @@ StandResult runStandingEpisode(const model::RobotConfig& robot, const SimParams&
   r.fall_time = r.fell ? plant.fallTime() : 0.0;
   r.duration_s = plant.time();
   r.real_time_factor = wall > 0 ? r.duration_s / wall : 0.0;
-  std::ofstream js(fs::path(out_dir) / "summary.json");
+  r.interrupted = interrupted;
+  std::ostringstream js;
   js << "{\"fell\": " << (r.fell ? "true" : "false") << ", \"fall_reason\": \"" << jsonEscape(r.fall_reason)
      << "\", \"fall_time_s\": " << (r.fell ? std::to_string(r.fall_time) : std::string("null"))
      << ", \"duration_s\": " << r.duration_s
+     << ", \"interrupted\": " << (r.interrupted ? "true" : "false")
      << ", \"real_time_factor\": " << r.real_time_factor << "}\n";
+  writeFileAtomic((fs::path(out_dir) / "summary.json").string(), js.str());
   return r;
 }
 
