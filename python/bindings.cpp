@@ -7,8 +7,11 @@
 
 #include "dcmwalk/app/config.hpp"
 #include "dcmwalk/app/walk_runner.hpp"
+#include "dcmwalk/common/files.hpp"
 #include "dcmwalk/sim/plant.hpp"
 #include "dcmwalk/sim/robot_check.hpp"
+
+#include <yaml-cpp/yaml.h>
 
 namespace nb = nanobind;
 using namespace dcmwalk;
@@ -27,14 +30,44 @@ app::Progress progressOf(nb::object cb, bool& interrupted) {
     return true;
   };
 }
+/// Every C++ exception the core can throw, as a Python exception the CLI maps to an exit status (cli.main):
+///   ConfigError, PlanError, a YAML parse error (as ConfigError)     -> _core.ConfigError / PlanError (ValueError): 2
+///   std::logic_error (DCMWALK_CHECK, an invariant that failed)      -> _core.InternalError (RuntimeError): 1
+///   any other std::exception (std::runtime_error, e.g. CsvLog::open) -> _core.RunError (RuntimeError): 1
+/// nanobind tries the translators registered last first, so the general ones are registered first.
+void registerExceptions(nb::module_& m) {
+  nb::exception<std::exception>(m, "RunError", PyExc_RuntimeError);
+  nb::exception<std::logic_error>(m, "InternalError", PyExc_RuntimeError);
+  nb::exception<ConfigError> config_error(m, "ConfigError", PyExc_ValueError);  // the module keeps the type
+  nb::register_exception_translator(
+      [](const std::exception_ptr& p, void* config_error_type) {
+        try {
+          std::rethrow_exception(p);
+        } catch (const YAML::Exception& e) {
+          PyErr_SetString(static_cast<PyObject*>(config_error_type), (std::string("invalid YAML: ") + e.what()).c_str());
+        }
+      },
+      config_error.ptr());
+  nb::exception<PlanError>(m, "PlanError", PyExc_ValueError);
+  // Hidden test hook (python/tests/test_errors.py, env DCMWALK_TEST_RAISE in cli.main): throws one of each kind.
+  m.def("_raise_for_test", [](const std::string& kind) {
+    if (kind == "config") throw ConfigError("scenario.speed: expected a test, got a test");
+    if (kind == "plan") throw PlanError("scenario.goal_x: expected a test, got a test");
+    if (kind == "yaml") throw YAML::ParserException(YAML::Mark::null_mark(), "a test parse error");
+    if (kind == "check") DCMWALK_CHECK(kind.empty(), "a test invariant");
+    if (kind == "runtime") throw std::runtime_error("cannot write /test/path");
+    if (kind == "bad_alloc") throw std::bad_alloc();
+    if (kind == "other") throw 42;  // not a std::exception
+    throw ConfigError(expectedGot("DCMWALK_TEST_RAISE", "config|plan|yaml|check|runtime|bad_alloc|other", kind));
+  });
+}
 }  // namespace
 
 NB_MODULE(_core, m) {
   m.doc() = "dcmwalk C++ core";
-  nb::exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
-  nb::exception<PlanError>(m, "PlanError", PyExc_ValueError);
+  registerExceptions(m);
   bindComponents(m);
-  m.def("version", [] { return std::string("0.1.0"); });
+  m.def("version", [] { return std::string(dcmwalk::version()); });
   m.def("default_config_yaml", &app::defaultConfigYaml,
         "The full default config as documented YAML (every field: value, unit, range, description).");
   m.def("resolve_config", &app::resolveConfigYaml, nb::arg("files"), nb::arg("overrides"),

@@ -151,6 +151,8 @@ void checkCommandLimits(const Config& c, double speed, double yaw_rate_deg, cons
 }  // namespace
 
 std::string configFilePath(const std::string& name_or_path) {
+  if (fs::is_directory(name_or_path))  // it would read as an empty config (found by the fuzz test)
+    throw ConfigError(expectedGot("--config", "a config file or a preset name", "'" + name_or_path + "' (a folder)"));
   if (fs::exists(name_or_path)) return name_or_path;
   const std::string stem = fs::path(name_or_path).extension() == ".yaml" ? fs::path(name_or_path).stem().string()
                                                                           : name_or_path;

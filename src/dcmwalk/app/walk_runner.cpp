@@ -140,9 +140,9 @@ std::string runStand(const Config& c, double duration_s, const std::string& serv
   if (servo != "position" && servo != "velocity")
     throw ConfigError(expectedGot("--servo", "position or velocity", servo));
   ensureDir(out_dir);
-  (void)progress;
   sim::runStandingEpisode(c.robot_config, c.sim, static_cast<std::uint64_t>(c.scenario.seed), duration_s, out_dir,
-                          {}, servo == "position" ? sim::JointCommand::Mode::Position : sim::JointCommand::Mode::Velocity);
+                          {}, servo == "position" ? sim::JointCommand::Mode::Position : sim::JointCommand::Mode::Velocity,
+                          progress);
   std::ifstream f(out_dir + "/summary.json");
   std::stringstream ss;
   ss << f.rdbuf();
