@@ -7,6 +7,7 @@
 #include <fstream>
 #include <memory>
 
+#include "dcmwalk/app/faults.hpp"
 #include "dcmwalk/app/run_log.hpp"
 #include "dcmwalk/app/walk_log.hpp"
 #include "dcmwalk/app/walk_metrics.hpp"
@@ -78,9 +79,9 @@ planner::WalkCommand scenarioCommand(const Config& c) {
   if (s.mode == "goal") {
     cmd = planner::WalkCommand::goal(s.goal_x, s.goal_y, s.goal_yaw_deg * M_PI / 180.0);
   } else {
-    if (!(s.speed > 0) && s.distance > 0)
-      throw PlanError(expectedGot("scenario.speed", "> 0 m/s for a walk of scenario.distance > 0", s.speed));
-    const double duration = s.distance > 0 ? s.distance / s.speed : s.duration;
+    if (s.speed == 0.0 && s.distance > 0)
+      throw PlanError(expectedGot("scenario.speed", "a non-zero speed for a walk of scenario.distance > 0", s.speed));
+    const double duration = s.distance > 0 ? s.distance / std::abs(s.speed) : s.duration;
     cmd = planner::WalkCommand::velocity(s.speed, s.yaw_rate_deg * M_PI / 180.0, duration);
   }
   checkScenarioCommand(c.planner, cmd, "scenario.");
@@ -303,7 +304,8 @@ struct Walk {
   }
 };
 
-std::string summaryJson(const Walk& w, const WalkMetrics& metrics, double t, double wall_s, const WalkResult& r) {
+std::string summaryJson(const Walk& w, const WalkMetrics& metrics, const FaultInjector& faults, double t,
+                        double wall_s, const WalkResult& r) {
   const auto& c = w.c;
   const auto& plant = *w.plant;
   const auto& steps = w.ctrl.footsteps();
@@ -331,6 +333,11 @@ std::string summaryJson(const Walk& w, const WalkMetrics& metrics, double t, dou
       .num("distance_m", (base1 - w.base0).head<2>().norm())
       .num("mean_speed_mps", t_walk > 0 ? (base1 - w.base0).head<2>().norm() / t_walk : 0.0);
   metrics.write(j, w.ctrl.output(), plant);
+  const auto& fault = w.ctrl.output().fault;
+  j.flag("safe_hold", fault.active)
+      .str("safe_hold_signal", fault.active ? std::string(fault.block) + ": " + fault.signal : "")
+      .num("safe_hold_time_s", fault.active ? fault.t : NAN);
+  if (faults.any()) j.obj("faults", faults.json(plant.fell()));
   j.num("real_time_factor", wall_s > 0 ? t / wall_s : 0.0)
       .nums("foot_geometry", {c.robot_config.foot_length, c.robot_config.foot_width, c.robot_config.foot_offset_x,
                               c.robot_config.foot_offset_y});
@@ -350,6 +357,7 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
   WalkLog log(out_dir, w.model.jointNames(), c.scenario.log_joints);
   ReplayLog replay(*w.plant, out_dir, c.scenario.save_replay);
   WalkMetrics metrics(c.robot_config, w.ctrl.omega(), w.tickBound());
+  FaultInjector faults(c.scenario.faults, w.model.jointNames(), c.sim.control_dt);
   if (w.command.mode == planner::WalkCommand::Mode::Goal)
     metrics.setGoal(w.command.goal_x, w.command.goal_y, w.command.goal_yaw);
   WalkResult r;
@@ -365,7 +373,7 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
     r.fell = w.plant->fell();
     if (r.fell) r.fall_reason = w.plant->fallReason();
     else if (r.fall_reason.empty() && r.interrupted) r.fall_reason = "interrupted";
-    r.summary_json = summaryJson(w, metrics, t, wall, r);
+    r.summary_json = summaryJson(w, metrics, faults, t, wall, r);
     std::ofstream f(out_dir + "/summary.json");
     f << r.summary_json << "\n";
   };
@@ -374,15 +382,17 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
       t = k * dt;
       const sim::SensorReadings& sr = w.plant->sensors();
       readSensors(sr, w.sensors);
-      w.ctrl.setInput(w.sensors, t);
-      if (!w.coordinate(t, commanded, changed, r.failure)) break;
-      w.ctrl.advance();
+      if (faults.beforeTick(t, w.sensors, w.ctrl)) {
+        w.ctrl.setInput(w.sensors, t);
+        if (!w.coordinate(t, commanded, changed, r.failure)) break;
+        faults.afterTick(w.ctrl.output(), w.ctrl.advance());
+        w.joints.s_des = w.ctrl.output().s_des;
+        w.joints.s_dot_des = w.ctrl.output().s_dot_des;
+      }  // else a late tick: the plant keeps the previous command
       const auto& o = w.ctrl.output();
       metrics.add(o, *w.plant, sr, w.ctrl.footsteps());
       log.record(o, *w.plant, sr);
       replay.record(k, t, *w.plant);
-      w.joints.s_des = o.s_des;
-      w.joints.s_dot_des = o.s_dot_des;
       if (!w.plant->step(w.joints)) break;
       if (progress && k % 10 == 0 && !progress(t, w.t_end)) {
         r.interrupted = true;

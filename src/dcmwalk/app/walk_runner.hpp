@@ -1,13 +1,11 @@
 // The closed loop of the paper's architecture (Fig. 2) around the simulated robot, and the commands built on it.
 //
-// One controller tick (control_dt, 100 Hz by default), in this order:
-//   sensors (encoders, IMU, foot F/T)  -> estimation (base by leg odometry + IMU, CoM, DCM, ZMP)
-//   coordinator: phase (standing, walking, standing again), plan time, plan sample
-//   layer 2: DCM controller (instantaneous eq. 7 | MPC eqs. 8-10) -> desired ZMP
-//            ZMP-CoM controller (eq. 11, walking/standing gains blended) -> CoM velocity command
-//   layer 3: whole-body QP-IK (eqs. 12-16), position or velocity variant -> joint command
-//   plant step (the command is held over the tick).
-// Everything is logged row by row (log.csv), flushed on a fall, on an interrupt and at the end.
+// runWalk is the loop   plant -> sensors -> controller -> command -> plant   around controller::WalkingController
+// (estimation, coordinator, layer 2: instantaneous eq. 7 | MPC eqs. 9-12 and ZMP-CoM eq. 13, layer 3: QP-IK
+// eqs. 14-19; see walking_controller.hpp), with the scenario's commands given when their time comes, the injected
+// faults (faults.hpp), a per-tick log (walk_log.hpp: log.csv, timing.csv) and the metrics (walk_metrics.hpp:
+// summary.json). The command is held over the tick by the plant. Logs are flushed on a fall, on an interrupt and
+// at the end.
 #pragma once
 
 #include <functional>

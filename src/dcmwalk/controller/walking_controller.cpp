@@ -98,6 +98,7 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   out_.position_mode = p_.wholebody.mode == "position";
   out_.s_des = model.homePosture();
   out_.s_dot_des = Eigen::VectorXd::Zero(n);
+  s_safe_ = model.homePosture();
   out_.estimate.nu = Eigen::VectorXd::Zero(6 + n);
   out_.estimate.s = Eigen::VectorXd::Zero(n);
   out_.estimate.s_dot = Eigen::VectorXd::Zero(n);
@@ -115,6 +116,8 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   pending_.clear();
   footsteps_.clear();
   out_.walking = false;
+  out_.fault = ControllerFault();
+  if (m_) s_safe_ = m_->homePosture();
   ik_.reset();
   inst_.reset();
   if (use_mpc_) mpc_.reset();
@@ -130,6 +133,7 @@ void WalkingController::setInput(const estimation::SensorInput& in, double t) {
                                   std::to_string(in.s.size()) + ", " + std::to_string(in.s_dot.size())));
   input_ok_ = allFinite(in) && std::isfinite(t);
   if (!input_ok_) return;  // the previous readings and command are kept
+  if (!started_) s_safe_ = in.s;  // until the first command, the safe posture is where the robot stands
   in_.s = in.s;
   in_.s_dot = in.s_dot;
   in_.W_R_imu = in.W_R_imu;
@@ -219,20 +223,55 @@ void WalkingController::stop() {
 // ------------------------------------------------------------------------------------------------ the tick
 bool WalkingController::advance() {
   if (!have_input_ || !input_ok_) return false;
+  if (out_.fault.active) {
+    holdSafePosture();
+    return false;
+  }
+  const auto& es = out_.estimate;
+  const auto& ps = out_.ref;
   const auto t0 = Clock::now();
   estimate();
+  if (!guard(es.W_xi.allFinite() && es.W_p_com.allFinite() && es.nu.allFinite() && es.W_H_B.p.allFinite() &&
+                 es.W_H_B.R.allFinite() && es.W_zmp.allFinite(),
+             "estimation", "estimate (W_xi, W_p_com, nu, W_H_B, W_zmp)"))
+    return false;
   const auto t1 = Clock::now();
   sampleReferences();
+  if (!guard(ps.W_xi.allFinite() && ps.W_p_com.allFinite() && ps.W_v_com.allFinite() &&
+                 (!use_mpc_ || mpc_in_.W_xi_ref.allFinite()),
+             "references", "plan sample (W_xi, W_p_com, W_v_com, MPC previews)"))
+    return false;
   const auto t2 = Clock::now();
   runDcmController();
+  if (!guard(out_.W_zmp_des.allFinite(), "dcm_controller", "W_zmp_des")) return false;
   const auto t3 = Clock::now();
   runZmpCom();
+  if (!guard(out_.W_com_des.allFinite() && out_.W_com_dot_des.allFinite(), "zmp_com", "W_com_des, W_com_dot_des"))
+    return false;
   const auto t4 = Clock::now();
   runWholeBody();
+  if (!guard(out_.s_des.allFinite() && out_.s_dot_des.allFinite(), "wholebody", "s_des, s_dot_des")) return false;
   const auto t5 = Clock::now();
   first_tick_ = false;
+  s_safe_ = out_.s_des;
   out_.times = {us(t0, t1), us(t1, t2), us(t2, t3), us(t3, t4), us(t4, t5), us(t0, t5)};
   return true;
+}
+
+bool WalkingController::guard(bool finite, const char* block, const char* signal) {
+  if (finite) return true;
+  out_.fault.active = true;
+  out_.fault.block = block;
+  out_.fault.signal = signal;
+  out_.fault.t = t_;
+  holdSafePosture();
+  return false;
+}
+
+void WalkingController::holdSafePosture() {
+  out_.s_dot_des.setZero();
+  if (out_.position_mode) out_.s_des = s_safe_;
+  else out_.s_des = in_.s;  // velocity servo: zero velocities; s_des is only reported
 }
 
 void WalkingController::estimate() {
@@ -340,7 +379,7 @@ void WalkingController::runWholeBody() {
     model::update(*m_, *md_, es.W_H_B, es.s);
     F_R_T_ = rotZ(-meanYaw(es.W_H_L.R, es.W_H_R.R)) * model::framePose(*m_, *md_, torso_frame_).R;
   }
-  wb_in_.W_R_T_ref = rotZ(meanYaw(ps.feet[0].W_R, ps.feet[1].W_R)) * F_R_T_;
+  wb_in_.W_R_T_ref = rotZ(ps.heading) * F_R_T_;  // the plan's continuous heading (no average of wrapped yaws)
   ik_.setInput(wb_in_);
   out_.ik_status = ik_.advance();
   const auto& io = ik_.output();

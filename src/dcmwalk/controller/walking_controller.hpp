@@ -3,7 +3,7 @@
 // One tick (dt = params.dt, 100 Hz by default), in this order, inside advance():
 //   estimation   sensors (encoders, IMU, foot wrenches) -> base pose and twist, CoM, DCM, ZMP (leg odometry)
 //   coordinator  phase (standing | walking), plan time, plan sample and the MPC's previews
-//   layer 2      DCM controller: instantaneous (paper eq. 8) or MPC (eqs. 9-12) -> desired ZMP
+//   layer 2      DCM controller: instantaneous (paper eq. 7) or MPC (eqs. 9-12) -> desired ZMP
 //                ZMP-CoM controller (eq. 13, walking / standing gains blended) -> desired CoM velocity
 //   layer 3      whole-body QP-IK (eqs. 14-19), position or velocity variant -> joint command
 // The controller knows nothing of the simulator: the same object runs under our MuJoCo plant, under a user's
@@ -56,6 +56,16 @@ struct TickTimes {
   double estimation = 0, previews = 0, dcm = 0, zmp_com = 0, wholebody = 0, total = 0;
 };
 
+/// A non-finite signal caught at a block boundary: the controller then holds a safe posture (position variant:
+/// the last finite joint positions, zero velocities; velocity variant: zero joint velocities), servos on, until
+/// reset(). `block` and `signal` are static strings naming where and what.
+struct ControllerFault {
+  bool active = false;
+  const char* block = "";   ///< estimation | references | dcm_controller | zmp_com | wholebody
+  const char* signal = "";  ///< e.g. "W_xi" (the estimated DCM), "s_des"
+  double t = NAN;           ///< [s] the tick at which it was caught (the caller's clock)
+};
+
 /// The output of one tick: the joint command, and the references and estimates it was computed from.
 struct ControllerOutput {
   double t = 0.0;          ///< [s] time of the tick (the caller's clock)
@@ -73,6 +83,7 @@ struct ControllerOutput {
   simplified::DcmStatus dcm_status = simplified::DcmStatus::ok;
   wholebody::IkStatus ik_status = wholebody::IkStatus::not_initialized;
   bool ik_warning = false;  ///< the IK relaxed its hard tasks or held its previous solution
+  ControllerFault fault;    ///< latched: the first non-finite signal and the safe hold it started
   TickTimes times;
 };
 
@@ -106,8 +117,12 @@ class WalkingController {
   /// readings are not finite holds the previous command). The first call starts the estimator.
   void setInput(const estimation::SensorInput& in, double t);
   /// One tick. No heap allocation. Returns false when the tick could not run normally (input not finite,
-  /// no input yet); the output then holds the previous command.
+  /// no input yet: the output then holds the previous command; or a fault is latched: the safe hold).
+  /// Every block's output is checked for non-finite values before the next block takes it (output().fault).
   bool advance();
+  /// Fault injection for tests and scenarios: the whole-body QP fails on the next `ticks` ticks (its own
+  /// fallbacks then run: relaxed hard tasks, then the previous solution held).
+  void injectIkFailures(int ticks) { ik_.injectSolverFailures(ticks); }
   const ControllerOutput& output() const { return out_; }
 
   // Coordinator state.
@@ -133,6 +148,8 @@ class WalkingController {
   void runDcmController();
   void runZmpCom();
   void runWholeBody();
+  bool guard(bool finite, const char* block, const char* signal);
+  void holdSafePosture();
 
   ControllerParams p_;
   const model::RobotModel* m_ = nullptr;
@@ -167,6 +184,7 @@ class WalkingController {
   int replans_ = 0;
   Eigen::Matrix3d F_R_T_ = Eigen::Matrix3d::Identity();  ///< torso orientation in the feet heading frame
   Eigen::Vector2d zmp_des_prev_ = Eigen::Vector2d::Zero();
+  Eigen::VectorXd s_safe_;   ///< (n) last finite joint position command [rad]
   ControllerOutput out_;
 };
 

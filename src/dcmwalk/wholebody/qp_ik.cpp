@@ -77,6 +77,7 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
   lo_.setZero(n_);
   hi_.setZero(n_);
   prev_sdot_.setZero(n_);
+  prev_nu_.setZero(nv_);
   J_L_.setZero(6, nv_);
   J_R_.setZero(6, nv_);
   J_T_.setZero(6, nv_);
@@ -207,12 +208,20 @@ void WholeBodyIk::prepare() {
   p.u = hi_;
 }
 
+namespace {
+constexpr double kHeldDecay = 0.9;  // speed factor per held tick of the previous solution (position mode)
+}  // namespace
+
 void WholeBodyIk::solveAndPost() {
   out_.hard_relaxed = false;
   out_.held = false;
   bool have = false;
   const Eigen::VectorXd* sol = nullptr;
-  if (input_ok_) {
+  const bool injected = inject_failures_ > 0;
+  if (injected) --inject_failures_;
+  if (input_ok_ && injected) {
+    out_.qp_status = qp::QpStatus::failed;  // an injected failure of both solves
+  } else if (input_ok_) {
     out_.qp_status = qp_->solve();
     out_.qp_iterations = qp_->iterations();
     if (out_.qp_status == qp::QpStatus::solved && qp_->solution().allFinite()) {
@@ -252,8 +261,13 @@ void WholeBodyIk::solveAndPost() {
       out_.nu.head<6>().setZero();
       out_.nu.tail(n_) = out_.s_dot_cmd;
     } else {
-      out_.s_dot_cmd.setZero();
-      out_.nu.setZero();
+      // Position mode: the previous solution (base and joints) continued at 0.9 of its speed per held tick, so
+      // that a short solver outage neither freezes the legs mid-step (the plan moves on) nor drifts for long.
+      // Measured (mpc+position, 2 m at 0.2 m/s, nominal, QP failing for 5 ticks from 4 s): holding s_des
+      // (s_dot_cmd = 0) fell at 5.6 s; see the fault table in the README.
+      out_.nu = kHeldDecay * prev_nu_;
+      out_.nu.tail(n_) = out_.nu.tail(n_).cwiseMax(lo_).cwiseMin(hi_);
+      out_.s_dot_cmd = out_.nu.tail(n_);
     }
   }
   if (!out_.s_dot_cmd.allFinite()) {  // belt and braces: never a NaN to the joints
@@ -262,6 +276,7 @@ void WholeBodyIk::solveAndPost() {
     out_.held = true;
   }
   prev_sdot_ = out_.s_dot_cmd;
+  prev_nu_ = out_.nu;
   if (params_.angular_momentum_weight > 0.0) {
     out_.W_k_com.noalias() = A_G_.bottomRows<3>() * out_.nu;
     int_k_ += out_.W_k_com * params_.dt;

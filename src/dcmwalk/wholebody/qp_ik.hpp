@@ -21,8 +21,9 @@
 //
 // Fallbacks (never a NaN to the joints): if the QP fails, the hard tasks are relaxed into soft ones of weight
 // `relaxed_task_weight` (status relaxed, warning set); if that fails too (or the input holds NaNs) the previous
-// solution is held (status held, warning set): position mode keeps s_des and outputs s_dot_cmd = 0, velocity
-// mode repeats the previous s_dot_cmd clipped to this tick's bounds.
+// solution is held (status held, warning set): position mode continues the previous solution nu (base and
+// joints) at 0.9 of its speed per held tick, velocity mode repeats the previous s_dot_cmd clipped to this
+// tick's bounds.
 //
 // Modes (paper Sec. III-C-1), one switch:
 //   velocity: the QP is evaluated at the measured state; output joint velocities s_dot_cmd (s_des = s + s_dot dt).
@@ -147,6 +148,9 @@ class WholeBodyIk {
   const WholeBodyOut& output() const { return out_; }
   /// Position mode: the next advance() restarts the integrated state from the measured one.
   void reset();
+  /// Fault injection: the QP solves of the next `ticks` advance() calls are reported failed (status failed), so
+  /// that the fallbacks run as on a real failure (relaxed hard tasks, then the previous solution held).
+  void injectSolverFailures(int ticks) { inject_failures_ = ticks; }
   /// The first part of advance(): model update at the evaluation state, tasks, QP filled in place.
   void prepare();
   const WholeBodyParams& params() const { return params_; }
@@ -165,10 +169,11 @@ class WholeBodyIk {
   bool velocity_mode_ = false;
   bool have_state_ = false;
   bool input_ok_ = false;
+  int inject_failures_ = 0;
   int n_ = 0, nv_ = 0;
   int torso_frame_ = -1;
   model::Pose W_H_B_eval_;
-  Eigen::VectorXd s_eval_, s_d_, lambda_, lo_, hi_, prev_sdot_;
+  Eigen::VectorXd s_eval_, s_d_, lambda_, lo_, hi_, prev_sdot_, prev_nu_;
   Eigen::MatrixXd J_L_, J_R_, J_T_, J_C_, A_;
   Eigen::VectorXd b_;
   Eigen::Vector3d v_T_;

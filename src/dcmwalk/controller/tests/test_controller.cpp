@@ -218,3 +218,55 @@ TEST(WalkingController, AGoalInTheStanceFrameIsTurnedIntoTheWorldByTheFeetHeadin
   EXPECT_NEAR(mid1.x() - mid0.x(), 0.0, 0.02);
   EXPECT_NEAR(mid1.y() - mid0.y(), 0.5, 0.02);
 }
+
+TEST(WalkingController, AnEstimateThatIsNotFiniteLatchesASafeHoldNamingTheBlockAndTheTime) {
+  for (const char* wb : {"position", "velocity"}) {
+    WalkingController c;
+    c.initialize(paramsFor("mpc", wb), icub());
+    KinematicRobot robot(icub());
+    double t = 0.0;
+    run(c, robot, t, 20);
+    const Eigen::VectorXd s_last = c.output().s_des;
+    estimation::SensorInput bad = robot.in;
+    bad.W_R_imu.setConstant(1.7e308);  // finite readings whose base velocity estimate overflows
+    bad.imu_omega.setConstant(1.0);
+    c.setInput(bad, t);
+    EXPECT_FALSE(c.advance());
+    const auto& o = c.output();
+    ASSERT_TRUE(o.fault.active) << wb;
+    EXPECT_STREQ(o.fault.block, "estimation");
+    EXPECT_DOUBLE_EQ(o.fault.t, t);
+    EXPECT_TRUE(o.s_dot_des.isZero());
+    if (std::string(wb) == "position") EXPECT_EQ(o.s_des, s_last);
+    c.setInput(robot.in, t + 0.01);  // latched: good readings do not resume the walk
+    EXPECT_FALSE(c.advance());
+    EXPECT_TRUE(c.output().s_dot_des.isZero());
+    c.reset();  // until reset()
+    c.setInput(robot.in, t + 0.02);
+    EXPECT_TRUE(c.advance());
+    EXPECT_FALSE(c.output().fault.active);
+  }
+}
+
+TEST(WalkingController, AnInjectedQpFailureIsCaughtByTheIkFallbacksWithoutAFault) {
+  WalkingController c;
+  c.initialize(paramsFor("mpc", "position"), icub());
+  KinematicRobot robot(icub());
+  double t = 0.0;
+  run(c, robot, t, 10);
+  c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 2.0));
+  run(c, robot, t, 100);
+  c.injectIkFailures(5);
+  Eigen::VectorXd prev = c.output().s_dot_des;
+  for (int k = 0; k < 5; ++k) {
+    run(c, robot, t, 1);
+    EXPECT_TRUE(c.output().ik_warning);
+    EXPECT_EQ(c.output().ik_status, wholebody::IkStatus::held);
+    // Position variant: the previous solution continued at 0.9 of its speed per held tick.
+    EXPECT_NEAR((c.output().s_dot_des - 0.9 * prev).norm(), 0.0, 1e-9 * (1.0 + prev.norm()));
+    prev = c.output().s_dot_des;
+  }
+  run(c, robot, t, 1);
+  EXPECT_FALSE(c.output().ik_warning);
+  EXPECT_FALSE(c.output().fault.active);
+}

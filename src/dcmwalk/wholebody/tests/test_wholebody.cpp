@@ -419,7 +419,7 @@ TEST(WholeBodyIk, PositionModeTracksAPlannedTenStepWalk) {
   // Torso reference as in the walk runner: the torso frame's start orientation relative to the feet heading,
   // turned with the planned feet heading.
   const int torso = p.torso_frame.empty() ? m.torsoFrame() : m.frameIndex(p.torso_frame);
-  const Eigen::Matrix3d F_R_T = rotZ(-0.5 * (yawOf(L0.R) + yawOf(R0.R))) * framePose(m, d, torso).R;
+  const Eigen::Matrix3d F_R_T = rotZ(-std::atan2(std::sin(yawOf(L0.R)) + std::sin(yawOf(R0.R)), std::cos(yawOf(L0.R)) + std::cos(yawOf(R0.R)))) * framePose(m, d, torso).R;
   auto poseOf = [](const planner::FootSample& f) {
     Pose P;
     P.p = f.W_p;
@@ -435,7 +435,7 @@ TEST(WholeBodyIk, PositionModeTracksAPlannedTenStepWalk) {
     in.W_v_R_ref << ps.feet[1].W_v, ps.feet[1].W_omega;
     in.W_p_com_ref = ps.W_p_com;
     in.W_v_com_ref = ps.W_v_com;
-    in.W_R_T_ref = rotZ(0.5 * (yawOf(ps.feet[0].W_R) + yawOf(ps.feet[1].W_R))) * F_R_T;
+    in.W_R_T_ref = rotZ(ps.heading) * F_R_T;
   };
   {
     WholeBodyIn r;
