@@ -11,6 +11,7 @@
 #include "dcmwalk/app/run_log.hpp"
 #include "dcmwalk/app/walk_log.hpp"
 #include "dcmwalk/app/walk_metrics.hpp"
+#include "dcmwalk/common/files.hpp"
 #include "dcmwalk/common/so3.hpp"
 #include "dcmwalk/controller/walking_controller.hpp"
 #include "dcmwalk/model/robot_model.hpp"
@@ -248,6 +249,7 @@ struct Walk {
   double t_walk0 = 0.0;  ///< when the walk command is given [s]
   double t_end = 0.0;    ///< when the run ends (the plan's end + stand_after) [s]
   Eigen::Vector3d base0 = Eigen::Vector3d::Zero();  ///< true base position at the start [m]
+  std::string config_sha256;  ///< of config.yaml as written (the resolved config's identity)
   estimation::SensorInput sensors;
   sim::JointCommand joints;
 
@@ -325,6 +327,8 @@ std::string summaryJson(const Walk& w, const WalkMetrics& metrics, const FaultIn
       .str("robot", c.robot_config.name)
       .str("realism", c.sim.profile)
       .num("seed", c.scenario.seed)
+      .str("version", version())
+      .str("config_sha256", w.config_sha256)
       .str("command", c.scenario.mode)
       .num("commanded_speed_mps", c.scenario.mode == "velocity" ? c.scenario.speed : NAN)
       .num("n_steps", static_cast<double>(steps.size()))
@@ -349,10 +353,9 @@ std::string summaryJson(const Walk& w, const WalkMetrics& metrics, const FaultIn
 WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& progress) {
   Walk w(c, out_dir);  // validates everything before the loop; throws ConfigError / PlanError
   ensureDir(out_dir);
-  {
-    std::ofstream f(out_dir + "/config.yaml");
-    f << dumpConfig(c);
-  }
+  const std::string config_yaml = dumpConfig(c);
+  writeFileAtomic(out_dir + "/config.yaml", config_yaml);
+  w.config_sha256 = sha256Hex(config_yaml);
   writeWalkFootsteps({}, 0.0, out_dir + "/footsteps.csv");
   WalkLog log(out_dir, w.model.jointNames(), c.scenario.log_joints);
   ReplayLog replay(*w.plant, out_dir, c.scenario.save_replay);
@@ -374,8 +377,7 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
     if (r.fell) r.fall_reason = w.plant->fallReason();
     else if (r.fall_reason.empty() && r.interrupted) r.fall_reason = "interrupted";
     r.summary_json = summaryJson(w, metrics, faults, t, wall, r);
-    std::ofstream f(out_dir + "/summary.json");
-    f << r.summary_json << "\n";
+    writeFileAtomic(out_dir + "/summary.json", r.summary_json + "\n");
   };
   try {
     for (int k = 0; k * dt < w.t_end - 1e-9; ++k) {  // plant -> sensors -> controller -> command -> plant
