@@ -74,12 +74,15 @@ def _walk(tmp_path, name, *args):
 
 
 def test_talos_walks_six_steps_at_0_2_mps_under_nominal_within_the_papers_bounds(tmp_path):
-    # Estimator-frame errors (the controller's own); the bounds of the paper (Sec. IV-A): DCM 5 cm, CoM 2 cm.
+    # The bounds of the paper (Sec. IV-A): DCM 5 cm, CoM 2 cm, in the estimator's frame (the controller's own).
     rc, s = _walk(tmp_path, "six", "--dcm-controller", "mpc", "--wholebody", "position", "--speed", "0.2",
                   "--distance", "1.0", "--realism", "nominal", "--seed", "0")
     assert rc == 0 and s["fell"] is False, s.get("fall_reason")
     assert s["n_steps"] >= 6, s["n_steps"]
     assert s["dcm_error_max_m"] < 0.05 and s["com_error_max_m"] < 0.02, s
+    # And in ground truth (measured, seed 0: true DCM 2.1 cm, true CoM 1.1 cm, feet land within 1.2 cm).
+    assert s["dcm_error_true_max_m"] < 0.05 and s["com_error_true_max_m"] < 0.02, s
+    assert s["foot_placement_error_true_max_m"] < 0.02, s
     assert s["distance_m"] > 0.9
 
 
