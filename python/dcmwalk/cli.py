@@ -9,17 +9,57 @@ import os
 import shutil
 import subprocess
 import sys
+import threading
 import time
 
 from . import _core, __version__, robots
 
 ARCHS = [("mpc", "velocity"), ("mpc", "position"), ("instantaneous", "velocity"), ("instantaneous", "position")]
 
+# The command line's own defaults, below the architecture presets, config files and --set (`dcmwalk config` marks
+# them "command default"): runs are `nominal` unless asked otherwise, as in the demo, the README and Table I.
+COMMAND_DEFAULTS = {"sim.profile": "nominal"}
+
+
+def _command_defaults():
+    return [f"{k}={v}" for k, v in COMMAND_DEFAULTS.items()]
+
+
+_FIELDS = None
+
+
+def config_fields():
+    """Every config field (key -> unit, range, doc, default) from the C++ schema that validates and dumps them."""
+    global _FIELDS
+    if _FIELDS is None:
+        _FIELDS = {f["key"]: f for f in json.loads(_core.config_fields_json())}
+        for k, v in COMMAND_DEFAULTS.items():
+            _FIELDS[k] = dict(_FIELDS[k], default=v)
+    return _FIELDS
+
+
+def field_default(key):
+    return config_fields()[key]["default"]
+
+
+def field_help(key, text=None):
+    """Help of an option that stands for a config field: its description, unit and default, from the schema."""
+    f = config_fields()[key]
+    unit = f" [{f['unit']}]" if f["unit"] and f["unit"] != "-" else ""
+    return f"{text or f['doc']}{unit} (default {f['default']}; config field {key})"
+
+
+def field_choices(key):
+    return [c.strip() for c in config_fields()[key]["range"].split("|")]
+
 
 def _add_config_args(p):
     p.add_argument("--config", action="append", default=[], metavar="FILE",
-                   help="YAML config file (repeatable; later files override earlier ones). "
-                        "`dcmwalk config --dump` prints every field with its unit, range and default.")
+                   help="YAML config file, or the name of a preset (`dcmwalk config --list-presets`); repeatable, "
+                        "later files override earlier ones. `dcmwalk config` prints every field in force with its "
+                        "unit, range and origin.")
+    p.add_argument("--preset", action="append", dest="config", metavar="NAME",
+                   help="a preset by name, e.g. --preset fast_gait (the same as --config NAME, in the same order)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override one field, e.g. --set planner.step_length_max=0.3 (repeatable)")
     robots.add_robot_arg(p)
@@ -30,14 +70,29 @@ def _overrides(args, extra=()):
 
 
 def _out_dir(path):
-    os.makedirs(path, exist_ok=True)
+    """The output folder, created; an empty or unusable path is bad input naming --out (found by the fuzz test)."""
+    if not path:
+        raise UsageError("--out: expected a folder, got ''")
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as e:
+        raise UsageError(f"--out: expected a folder that can be created, got '{path}' ({e.strerror})") from None
     return path
 
 
+def _wrote(out, since):
+    """The files of `out` written since `since` (wall time), for the "wrote ..." line."""
+    names = sorted(n for n in os.listdir(out)
+                   if os.path.isfile(os.path.join(out, n)) and os.path.getmtime(os.path.join(out, n)) >= since - 1)
+    return f"wrote {out}/: " + ", ".join(names)
+
+
 def _progress(prefix):
-    """A progress callback for long C++ runs: one line, rewritten in place on a terminal."""
+    """A progress callback for long C++ runs: one line, rewritten in place on a terminal; when not on a terminal
+    (a log, a pipe), the first and the last line only."""
     tty = sys.stderr.isatty()
     last = [0.0]
+    started = [False]
 
     def cb(t, total, text=""):
         now = time.time()
@@ -47,28 +102,60 @@ def _progress(prefix):
         msg = f"{prefix} {t:6.1f}/{total:.1f} s simulated {text}"
         if tty:
             print("\r" + msg + " " * 8, end="" if t < total else "\n", file=sys.stderr, flush=True)
-        elif t >= total:
+        elif t >= total or not started[0]:
             print(msg, file=sys.stderr, flush=True)
+        started[0] = True
     return cb
 
 
+class UsageError(Exception):
+    """Options that contradict each other (exit status 2)."""
+
+
 # ------------------------------------------------------------------------------------------------ commands
+def _list_presets():
+    folder = os.path.join(os.environ["DCMWALK_DATA_DIR"], "presets")
+    rows = []
+    for name in sorted(os.listdir(folder)):
+        if name.endswith(".yaml"):
+            with open(os.path.join(folder, name)) as f:
+                first = next((ln for ln in f if ln.startswith("#")), "# ")
+            rows.append((name[:-5], first.lstrip("# ").strip().rstrip(":")))
+    return rows
+
+
 def cmd_config(args):
-    if args.dump:
-        print(_core.default_config_yaml(), end="")
-    else:
-        print(_core.resolve_config(args.config, args.set), end="")
+    if args.list_presets:
+        for name, purpose in _list_presets():
+            print(f"{name:20s} {purpose}")
+        print("use one with --preset NAME (or --config NAME) on any command")
+        return 0
+    o = []
+    if args.dcm_controller:
+        o.append(f"dcm_controller.type={args.dcm_controller}")
+    if args.wholebody:
+        o.append(f"wholebody.mode={args.wholebody}")
+    if args.realism:
+        o.append(f"sim.profile={args.realism}")
+    print(_core.resolve_config(args.config, _overrides(args, o), _command_defaults()), end="")
     return 0
 
 
 def _command_overrides(args):
     """Scenario fields from the command-line flags shared by plan and walk."""
+    distance = getattr(args, "distance", None)
+    velocity = [n for n, v in (("--speed", args.speed), ("--yaw-rate", args.yaw_rate), ("--duration", args.duration),
+                               ("--distance", distance)) if v is not None]
+    if args.goal is not None and velocity:
+        raise UsageError(f"--goal walks to a pose (at the planner's nominal speed); {', '.join(velocity)} "
+                         "command a velocity walk: give one or the other")
+    if args.duration is not None and distance is not None:
+        raise UsageError("--distance sets the duration (distance / speed): give --distance or --duration, not both")
     o = []
     if args.goal is not None:
         x, y, yaw = args.goal
         o += ["scenario.mode=goal", f"scenario.goal_x={x}", f"scenario.goal_y={y}", f"scenario.goal_yaw_deg={yaw}"]
-    elif args.speed is not None or args.yaw_rate is not None or args.duration is not None or \
-            getattr(args, "distance", None) is not None:
+    elif velocity:
         o.append("scenario.mode=velocity")
     if args.speed is not None:
         o.append(f"scenario.speed={args.speed}")
@@ -76,28 +163,31 @@ def _command_overrides(args):
         o.append(f"scenario.yaw_rate_deg={args.yaw_rate}")
     if args.duration is not None:
         o.append(f"scenario.duration={args.duration}")
-        if getattr(args, "distance", None) is None:
-            o.append("scenario.distance=0")  # the duration sets the walk, not the default distance
-    if getattr(args, "distance", None) is not None:
-        o.append(f"scenario.distance={args.distance}")
+        o.append("scenario.distance=0")  # the duration sets the walk, not the default distance
+    if distance is not None:
+        o.append(f"scenario.distance={distance}")
     return o
 
 
 def cmd_plan(args):
     from . import report
     out = _out_dir(args.out)
-    info = json.loads(_core.plan_json(args.config, _overrides(args, _command_overrides(args)), out))
-    fig = report.plan_figure(out, tuple(info["foot_geometry"]))
+    t0 = time.time()
+    info = json.loads(_core.plan_json(args.config, _overrides(args, _command_overrides(args)), out,
+                                      _command_defaults()))
+    report.plan_figure(out, tuple(info["foot_geometry"]))
     print(f"planned {info['n_steps']} steps over {info['duration_s']:.2f} s "
-          f"(planning took {info['plan_time_us']:.0f} us); wrote {out}/footsteps.csv, {out}/trajectory.csv, {fig}")
+          f"(planning took {info['plan_time_us']:.0f} us); {_wrote(out, t0)}")
     return 0
 
 
 def cmd_sim(args):
     out = _out_dir(args.out)
-    extra = [f"sim.profile={args.realism}", f"scenario.seed={args.seed}"]
+    extra = [f"scenario.seed={args.seed}"] if args.seed is not None else []
+    if args.realism:
+        extra.append(f"sim.profile={args.realism}")
     summary = json.loads(_core.stand_json(args.config, _overrides(args, extra), args.stand, args.servo, out,
-                                          _progress("[sim]")))
+                                          _progress("[sim]"), _command_defaults()))
     print(json.dumps(summary, indent=2))
     return 1 if summary.get("fell") else 0
 
@@ -112,43 +202,68 @@ def _walk_overrides(args):
         o.append(f"sim.profile={args.realism}")
     if args.seed is not None:
         o.append(f"scenario.seed={args.seed}")
+    if args.video or getattr(args, "rerun", False):
+        o.append("scenario.save_replay=true")  # model.mjb and qpos.csv, for the video or the Rerun recording
     return _overrides(args, o)
+
+
+def _file_stamp(path):
+    """(inode, mtime_ns, size) of a file, None if absent: tells whether a run wrote it anew."""
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_ino, st.st_mtime_ns, st.st_size)
 
 
 def cmd_walk(args):
     from . import report
     out = _out_dir(args.out)
+    t0 = time.time()
+    overrides = _walk_overrides(args)
+    before = _file_stamp(os.path.join(out, "summary.json"))  # a reused folder: the previous run's summary
     try:
-        summary = json.loads(_core.walk_json(args.config, _walk_overrides(args), out,
-                                             None if args.quiet else _progress("[walk]")))
+        summary = json.loads(_core.walk_json(args.config, overrides, out,
+                                             None if args.quiet else _progress("[walk]"), _command_defaults()))
     finally:
-        # Figures and the report are drawn from whatever the C++ side logged, also after a fall or Ctrl-C.
-        if not args.no_figures and os.path.exists(os.path.join(out, "log.csv")) and \
-                os.path.exists(os.path.join(out, "summary.json")):
-            geom = tuple(json.load(open(os.path.join(out, "summary.json"))).get("foot_geometry",
-                                                                                 (0.16, 0.072, 0.0265, 0.0)))
-            figs = report.walk_figures(out, geom)
+        # Figures, video and report are drawn from whatever the C++ side logged, also after a fall or Ctrl-C, but
+        # only from this run's files: a config refused before the run leaves the previous run's files untouched.
+        if os.path.exists(os.path.join(out, "log.csv")) and \
+                _file_stamp(os.path.join(out, "summary.json")) not in (None, before):
+            figs = []
+            if not args.no_figures:
+                geom = tuple(json.load(open(os.path.join(out, "summary.json"))).get(
+                    "foot_geometry", (0.16, 0.072, 0.0265, 0.0)))
+                figs = report.walk_figures(out, geom)
             video = None
             if args.video:
                 from . import video as vid
                 try:
-                    video = vid.render_video(out)
+                    video = vid.render_video(out, progress=not args.quiet)
                 except Exception as e:  # a missing GL stack must not lose the run's report
                     print(f"dcmwalk: warning: no video ({e})", file=sys.stderr)
-            report.write_report(out, figs, video)
-        if getattr(args, "rerun", False) and os.path.exists(os.path.join(out, "log.csv")):
-            _write_rerun(out)
+            if not args.no_figures:
+                report.write_report(out, figs, video)
+            if getattr(args, "rerun", False):
+                _write_rerun(out)
     if not args.quiet:
-        keys = ("fell", "fall_reason", "distance_m", "mean_speed_mps", "dcm_error_rms_m", "dcm_error_max_m",
-                "com_error_rms_m", "com_error_max_m", "zmp_error_rms_m", "foot_error_rms_m", "zmp_in_polygon_ratio")
+        if summary.get("fell"):
+            print(f"[walk] fell at {summary.get('fall_time_s', 0):.2f} s: {summary.get('fall_reason')}", file=sys.stderr)
+        if summary.get("failed"):
+            print(f"[walk] run failed: {summary.get('failure')}", file=sys.stderr)
+        keys = ("fell", "fall_reason", "distance_m", "mean_speed_mps",
+                "dcm_error_rms_m", "dcm_error_max_m", "com_error_rms_m", "com_error_max_m",  # estimator frame
+                "dcm_error_true_max_m", "com_error_true_max_m", "foot_placement_error_true_max_m",  # ground truth
+                "drift_true_m", "goal_position_error_true_m", "zmp_error_rms_m", "foot_error_rms_m",
+                "zmp_in_polygon_ratio")
         for k in keys:
             if k in summary:
-                print(f"  {k:22s} {summary[k]}")
+                print(f"  {k:32s} {summary[k]}")
         ct = summary.get("cycle_time_us", {}).get("total", {})
         if ct:
-            print(f"  {'cycle_time_us':22s} median {ct['median']:.1f}  p99 {ct['p99']:.1f}")
-        print(f"wrote {out}/log.csv, {out}/summary.json, {out}/report.md")
-    return 1 if summary.get("fell") else 0
+            print(f"  {'cycle_time_us':32s} median {ct['median']:.1f}  p99 {ct['p99']:.1f}")
+        print(_wrote(out, t0))
+    return 1 if summary.get("fell") or summary.get("failed") else 0
 
 
 def _bin(name):
@@ -209,7 +324,7 @@ def cmd_bench(args):
     rc = subprocess.call([exe] + args.extra)
     if rc == 0 and args.name == "mpc" and not any(a in ("-h", "--help") for a in args.extra):
         from . import bench_osqp  # OSQP exists only as a Python wheel: timed with its own solve-time counter
-        bench_osqp.main()
+        rc = bench_osqp.main()  # its own status: 1 when the export run or an OSQP solve failed
     return rc
 
 
@@ -227,44 +342,68 @@ def build_parser():
     p.add_argument("--version", action="version", version=f"dcmwalk {__version__}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    c = sub.add_parser("config", help="print the default or the resolved configuration")
-    c.add_argument("--dump", action="store_true", help="print the full default config with units and ranges")
+    def add_arch_args(q):
+        q.add_argument("--dcm-controller", choices=field_choices("dcm_controller.type"),
+                       help=field_help("dcm_controller.type", "Layer 2 DCM controller"))
+        q.add_argument("--wholebody", choices=field_choices("wholebody.mode"),
+                       help=field_help("wholebody.mode", "Layer 3 whole-body QP variant"))
+
+    def add_realism_args(q):
+        q.add_argument("--realism", choices=field_choices("sim.profile"), help=field_help("sim.profile"))
+        q.add_argument("--seed", type=int, help=field_help("scenario.seed"))
+
+    c = sub.add_parser("config", help="print the config in force, each field with unit, range and origin",
+                       description="Prints the config in force for the chosen architecture, files and --set: "
+                                   "every field with its unit, range, description and where its value comes from "
+                                   "(default, command default, architecture preset, FILE:LINE, command line). "
+                                   "Runs the same checks as walk. The output reads back with --config and keeps "
+                                   "the architecture presets in force (the fields they set are commented out).")
+    c.add_argument("--dump", action="store_true",
+                   help="the same output (kept for scripts): every field, documented, reading back as a config")
+    c.add_argument("--list-presets", action="store_true", help="list the presets (--preset NAME) with their purpose")
+    add_arch_args(c)
+    c.add_argument("--realism", choices=field_choices("sim.profile"), help=field_help("sim.profile"))
     _add_config_args(c)
     c.set_defaults(func=cmd_config)
 
     def add_command_args(q):
         q.add_argument("--goal", nargs=3, type=float, metavar=("X", "Y", "YAW_DEG"),
-                       help="walk to this pose [m, m, deg] in the frame of the start pose")
-        q.add_argument("--speed", type=float, metavar="V", help="forward speed command [m/s]")
-        q.add_argument("--yaw-rate", type=float, metavar="W", help="yaw rate command [deg/s]")
-        q.add_argument("--duration", type=float, metavar="T", help="duration of the velocity command [s]")
+                       help="walk to this pose [m, m, deg] in the frame of the start pose, at the planner's "
+                            f"nominal speed (default {field_default('scenario.goal_x')} "
+                            f"{field_default('scenario.goal_y')} {field_default('scenario.goal_yaw_deg')} "
+                            "in goal mode); not with --speed, --yaw-rate, --duration, --distance")
+        q.add_argument("--speed", type=float, metavar="V", help=field_help("scenario.speed"))
+        q.add_argument("--yaw-rate", type=float, metavar="W", help=field_help("scenario.yaw_rate_deg"))
+        q.add_argument("--duration", type=float, metavar="T",
+                       help=field_help("scenario.duration", "Duration of the velocity command, instead of "
+                                                            "--distance"))
 
     pl = sub.add_parser("plan", help="plan footsteps, feet and DCM trajectories; write CSVs and plan.png")
     add_command_args(pl)
+    pl.add_argument("--distance", type=float, metavar="D",
+                    help=field_help("scenario.distance", "Walk length at --speed (sets the duration)"))
     pl.add_argument("--out", required=True, metavar="DIR", help="output folder")
     _add_config_args(pl)
     pl.set_defaults(func=cmd_plan)
 
     s = sub.add_parser("sim", help="run the simulated robot alone (standing in its home posture)")
-    s.add_argument("--stand", type=float, default=10.0, metavar="SECONDS", help="how long to stand [s]")
-    s.add_argument("--servo", choices=["position", "velocity"], default="position", help="low-level servo mode")
-    s.add_argument("--realism", choices=["ideal", "nominal", "harsh"], default="nominal")
-    s.add_argument("--seed", type=int, default=0)
-    s.add_argument("--out", required=True, metavar="DIR")
+    s.add_argument("--stand", type=float, default=10.0, metavar="SECONDS", help="how long to stand [s] (default 10)")
+    s.add_argument("--servo", choices=["position", "velocity"], default="position",
+                   help="low-level servo mode (default position)")
+    add_realism_args(s)
+    s.add_argument("--out", required=True, metavar="DIR", help="output folder")
     _add_config_args(s)
     s.set_defaults(func=cmd_sim)
 
     w = sub.add_parser("walk", help="one closed-loop walk; writes log.csv, summary.json, figures, report.md")
-    w.add_argument("--dcm-controller", choices=["mpc", "instantaneous"],
-                   help="layer 2 DCM controller (default from config: instantaneous)")
-    w.add_argument("--wholebody", choices=["position", "velocity"],
-                   help="layer 3 variant (default from config: position)")
+    add_arch_args(w)
     add_command_args(w)
-    w.add_argument("--distance", type=float, metavar="D", help="straight walk of this length [m] at --speed")
-    w.add_argument("--realism", choices=["ideal", "nominal", "harsh"])
-    w.add_argument("--seed", type=int)
+    w.add_argument("--distance", type=float, metavar="D",
+                   help=field_help("scenario.distance", "Walk length at --speed (sets the duration)"))
+    add_realism_args(w)
     w.add_argument("--out", default="runs/walk", metavar="DIR", help="run folder (default runs/walk)")
-    w.add_argument("--video", action="store_true", help="also render video.mp4 (headless MuJoCo)")
+    w.add_argument("--video", action="store_true", help="also render video.mp4 (headless MuJoCo; also with "
+                                                        "--no-figures)")
     w.add_argument("--no-figures", action="store_true", help="skip figures and report (faster sweeps)")
     w.add_argument("--rerun", action="store_true", help="also write a Rerun recording run.rrd (as `dcmwalk view`)")
     w.add_argument("--quiet", action="store_true", help="no progress, no summary printout")
@@ -277,8 +416,10 @@ def build_parser():
     b.set_defaults(func=cmd_bench)
 
     t = sub.add_parser("benchmark", help="reproduce the paper's Table I: maximum straight walking speed per "
-                                         "architecture (bisection over speed, 10 m walks, nominal realism)")
-    t.add_argument("--out", default="runs/table1", metavar="DIR")
+                                         "architecture (bisection over speed, 10 m walks, nominal realism)",
+                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    t.add_argument("--out", default="runs/table1", metavar="DIR",
+                   help="output folder (table1.csv, table1.md, one run folder per trial walk)")
     t.add_argument("--distance", type=float, default=10.0, help="walk length of each trial [m]")
     t.add_argument("--v-min", type=float, default=0.1, help="lowest speed tried [m/s]")
     t.add_argument("--v-max", type=float, default=0.6, help="highest speed tried [m/s]")
@@ -289,9 +430,9 @@ def build_parser():
     t.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a LocalCluster here)")
     t.add_argument("--seed", type=int, default=0, help="first seed of the plant's random draws")
     t.add_argument("--seeds", type=int, default=1,
-                   help="a speed counts as walked only if the walk succeeds for this many seeds (default 1)")
+                   help="a speed counts as walked only if the walk succeeds for this many seeds")
     t.add_argument("--arch", action="append", choices=[f"{a}+{b}" for a, b in ARCHS],
-                   help="restrict to some architectures (repeatable)")
+                   help="restrict to some architectures (repeatable; default: all four)")
     _add_config_args(t)
     t.set_defaults(func=cmd_benchmark)
     robots.add_parsers(sub, _add_config_args)
@@ -381,16 +522,39 @@ def _add_report(sub):
     r.set_defaults(func=cmd_report)
 
 
+def _sigterm_as_interrupt(signum, frame):
+    """SIGTERM takes the same path as Ctrl-C: the C++ loop sees it at its next signal check, stops, flushes the
+    log and writes summary.json with interrupted: true."""
+    raise KeyboardInterrupt("SIGTERM")
+
+
 def main(argv=None):
+    """Exit status: 0 success, 1 the robot fell or the run failed (an internal error, a file that cannot be
+    written, any other exception), 2 bad input, 130 interrupted (Ctrl-C or SIGTERM). Never a traceback, unless
+    DCMWALK_TRACEBACK=1."""
+    import signal
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _sigterm_as_interrupt)
     args = build_parser().parse_args(argv)
     try:
+        if os.environ.get("DCMWALK_TEST_RAISE"):  # hidden test hook (python/tests/test_errors.py)
+            _core._raise_for_test(os.environ["DCMWALK_TEST_RAISE"])
         return args.func(args)
-    except (_core.ConfigError, _core.PlanError) as e:
+    except (_core.ConfigError, _core.PlanError, UsageError) as e:
         print(f"dcmwalk: error: {e}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("\ndcmwalk: interrupted (the log written so far is kept)", file=sys.stderr)
+    except KeyboardInterrupt as e:
+        what = "SIGTERM" if str(e) == "SIGTERM" else "Ctrl-C"
+        print(f"\ndcmwalk: interrupted ({what}; the log written so far is kept)", file=sys.stderr)
         return 130
+    except Exception as e:
+        if os.environ.get("DCMWALK_TRACEBACK") == "1":
+            raise
+        if isinstance(e, _core.InternalError):
+            print(f"dcmwalk: internal error (a bug, please report it): {e}", file=sys.stderr)
+        else:
+            print(f"dcmwalk: error: the run failed: {type(e).__name__}: {e}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -211,11 +211,35 @@ std::string resolveConfigYaml(const std::vector<std::string>& files, const std::
       if (!leaf.empty)
         origin[leaf.key] = {l.from_file && leaf.line > 0 ? l.origin + ":" + std::to_string(leaf.line) : l.origin,
                           l.from_file || l.origin == "command line"};
-  // Fields some architecture preset sets, and which presets.
+  // Fields that follow the architecture (some architecture preset, or the robot file's architecture sections, sets
+  // them) or the robot (its file's config sections set them), and what sets them.
   std::map<std::string, std::string> preset_owned;
   for (const auto& name : yamlNames("architectures"))
     for (const auto& leaf : ConfigTree::fromFile(dataDir() + "/architectures/" + name + ".yaml").leaves())
       preset_owned[leaf.key] += (preset_owned[leaf.key].empty() ? "" : ", ") + name;
+  // Robot files: the bundled ones and the one in force (a dump made for one robot must not impose its values on
+  // another): their config sections, and their per-architecture ones ("architectures.<arch>.<section>.<field>").
+  std::vector<std::string> robot_files;
+  for (const auto& name : yamlNames("robots")) robot_files.push_back(dataDir() + "/robots/" + name + ".yaml");
+  robot_files.push_back(c.robot_config.file);
+  const std::vector<std::string> known = fieldKeys();
+  std::map<std::string, bool> robot_owned;
+  for (const auto& file : robot_files) {
+    if (!fs::exists(file)) continue;
+    for (const auto& leaf : ConfigTree::fromFile(file).leaves()) {
+      if (leaf.key.rfind("architectures.", 0) == 0) {
+        const std::string rest = leaf.key.substr(std::string("architectures.").size());
+        const auto dot = rest.find('.');
+        if (dot == std::string::npos) continue;
+        const std::string key = rest.substr(dot + 1);
+        const std::string who = fs::path(file).stem().string() + " " + rest.substr(0, dot);
+        if (preset_owned[key].find(who) == std::string::npos)
+          preset_owned[key] += (preset_owned[key].empty() ? "" : ", ") + who;
+      } else if (std::find(known.begin(), known.end(), leaf.key) != known.end() && leaf.key != "robot") {
+        robot_owned[leaf.key] = true;
+      }
+    }
+  }
   auto annotate = [&](const std::string& key) {
     ParamWriter::Note n;
     const auto o = origin.find(key);
@@ -225,13 +249,17 @@ std::string resolveConfigYaml(const std::vector<std::string>& files, const std::
     if (p != preset_owned.end() && !by_user) {
       n.commented = true;
       n.text += "; follows the architecture (set by the presets " + p->second + ")";
+    } else if (robot_owned.count(key) && !by_user) {
+      n.commented = true;
+      n.text += "; follows the robot (set by its robot file)";
     }
     return n;
   };
   return "# dcmwalk configuration in force. Units in brackets, admissible ranges in parentheses, then where the\n"
          "# value comes from: default < command default < architecture preset (data/architectures/<type>_<mode>.yaml)\n"
-         "# < config files < command line. Fields an architecture preset sets are commented out unless a file or the\n"
-         "# command line sets them: read back with --config, this file keeps each architecture's preset in force.\n" +
+         "# < config files < command line (a robot file's config sections go below the presets, its per-architecture\n"
+         "# ones above them). Fields an architecture preset or the robot file sets are commented out unless a file or\n"
+         "# the command line sets them: read back with --config, this file keeps each architecture's and robot's values.\n" +
          dumpParams(c, annotate);
 }
 
