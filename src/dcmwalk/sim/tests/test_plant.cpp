@@ -576,6 +576,7 @@ TEST(Plant, ImuOrientationCarriesTheProfilesBiasAndNoise) {
 TEST(Plant, SaveModelWritesTheModelAndThrowsWithThePathWhenItCannot) {
   Plant p(icub(), SimParams{}, 0);
   const std::string dir = tmpDir("save");
+  std::filesystem::create_directories(dir);
   p.saveModel(dir + "/model.mjb");
   EXPECT_GT(std::filesystem::file_size(dir + "/model.mjb"), 100000u);
   std::filesystem::create_directories(dir + "/taken.mjb");  // a folder where the file should go
