@@ -232,8 +232,7 @@ def cmd_walk(args):
                 _file_stamp(os.path.join(out, "summary.json")) not in (None, before):
             figs = []
             if not args.no_figures:
-                geom = tuple(json.load(open(os.path.join(out, "summary.json"))).get(
-                    "foot_geometry", (0.16, 0.072, 0.0265, 0.0)))
+                geom = tuple(json.load(open(os.path.join(out, "summary.json")))["foot_geometry"])  # robot file
                 figs = report.walk_figures(out, geom)
             video = None
             if args.video:
