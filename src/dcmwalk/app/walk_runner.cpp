@@ -152,8 +152,6 @@ std::string runStand(const Config& c, double duration_s, const std::string& serv
 }
 
 // ------------------------------------------------------------------------------------------------- walk
-namespace {
-
 controller::ControllerParams controllerParams(const Config& c) {
   controller::ControllerParams p;
   p.planner = c.planner;
@@ -165,6 +163,8 @@ controller::ControllerParams controllerParams(const Config& c) {
   p.feedforward_only = c.scenario.feedforward_only;
   return p;
 }
+
+namespace {
 
 /// The plant at rest in its home posture, with the scenario's push, after one tick holding the posture (so that
 /// every sensor has been sampled once).

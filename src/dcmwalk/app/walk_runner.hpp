@@ -12,6 +12,7 @@
 #include <string>
 
 #include "dcmwalk/app/config.hpp"
+#include "dcmwalk/controller/walking_controller.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
 #include "dcmwalk/planner/walking_plan.hpp"
 #include "dcmwalk/sim/plant.hpp"
@@ -33,6 +34,10 @@ struct WalkResult {
 /// The robot's readings as the estimator takes them (encoders, IMU, foot wrenches in the sole frames). No allocation
 /// once `in` has the robot's sizes.
 void readSensors(const sim::SensorReadings& sr, estimation::SensorInput& in);
+
+/// The controller's parameters from a resolved config (its sections planner, dcm_controller, zmp_com, wholebody,
+/// estimation, sim.control_dt and scenario.feedforward_only).
+controller::ControllerParams controllerParams(const Config& c);
 
 /// The walking command of the scenario (checked: finite, reachable within the planner limits).
 planner::WalkCommand scenarioCommand(const Config& c);
