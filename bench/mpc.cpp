@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
   std::vector<Eigen::Vector2d> ours_r_prev(ticks), ours_r0(ticks);
   std::vector<Eigen::Matrix<double, 2, Eigen::Dynamic>> ours_plan(ticks);
   std::vector<char> ours_active(ticks, 0);
+  std::vector<double> ours_iters;
   for (const std::string be : kBackends) {
     if (be != "ours" && only.find("," + be + ",") == std::string::npos) continue;
     DcmMpcParams p = base;
@@ -122,6 +123,7 @@ int main(int argc, char** argv) {
       if (be == "ours") {
         ours_r_prev[k] = in.W_r_prev, ours_r0[k] = r_prev, ours_active[k] = st == DcmStatus::clamped;
         ours_plan[k] = m.output().W_r_plan;
+        ours_iters.push_back(m.output().iterations);
       } else {
         row.max_dr0 = std::max(row.max_dr0, (r_prev - ours_r0[k]).cwiseAbs().maxCoeff());
         row.max_dplan = std::max(row.max_dplan, (m.output().W_r_plan - ours_plan[k]).cwiseAbs().maxCoeff());
@@ -166,8 +168,13 @@ int main(int argc, char** argv) {
     std::printf("| %s | %d | %.1f | %.1f | %.1f | %d, %.1f, %.1f | %d, %.1f, %.1f | %d | %d | %.1e | %.1e |\n",
                 r.name.c_str(), r.all.n, r.all.med, r.all.p99, r.all.med / rows[0].all.med, r.free.n, r.free.med,
                 r.free.p99, r.con.n, r.con.med, r.con.p99, r.active, r.fallbacks, r.max_dr0, r.max_dplan);
-  std::printf("{\"bench\": \"mpc\", \"N\": %d, \"constrain_horizon\": %s, \"push_m\": %g, \"ticks_constrained\": %d",
-              N, base.constrain_horizon ? "true" : "false", sc.push_m, n_con);
+  const Stat it = stat(ours_iters);
+  const double it_max = *std::max_element(ours_iters.begin(), ours_iters.end());
+  std::printf("\nours: iterations per tick median %.0f, p99 %.0f, max %.0f%s\n", it.med, it.p99, it_max,
+              base.constrain_horizon ? " (active-set iterations, each one O(N) Riccati pass)" : "");
+  std::printf("{\"bench\": \"mpc\", \"N\": %d, \"constrain_horizon\": %s, \"push_m\": %g, \"ticks_constrained\": %d, "
+              "\"ours_iterations\": {\"median\": %.0f, \"p99\": %.0f, \"max\": %.0f}",
+              N, base.constrain_horizon ? "true" : "false", sc.push_m, n_con, it.med, it.p99, it_max);
   for (const auto& r : rows)
     std::printf(", \"%s\": {\"ticks\": %d, \"median_us\": %.2f, \"p99_us\": %.2f, \"unconstrained\": {\"ticks\": %d, "
                 "\"median_us\": %.2f, \"p99_us\": %.2f}, \"constrained\": {\"ticks\": %d, \"median_us\": %.2f, "

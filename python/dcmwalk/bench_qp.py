@@ -19,7 +19,7 @@ the C++ bench of the same instances.
 set up once from the first file, then per tick updated with that file's data and solved, warm-started from the
 previous solution where the solver allows it (OSQP, ProxQP, DAQP keep their state; PIQP, an interior-point
 method, has no warm start), with the same tolerance (--eps, absolute, on the scaled problem), timed the same way
-(Python wall time of the update and solve calls, perf_counter). Rows of G that change between ticks keep a fixed
+(Python wall time of the update and solve calls, perf_counter; the first, cold, solve of a run excluded). Rows of G that change between ticks keep a fixed
 pattern (8 rows per constrained step, zero padded) so that the solvers' update paths apply. It prints medians
 and 99th percentiles on unconstrained and constrained ticks apart, over --repeat runs (the spread is min-max of
 the per-run medians), and the largest difference of each solver's r plan from ours.
@@ -510,7 +510,8 @@ def compare(d, eps=1e-8, repeat=3, only=None, modes=("first_step", "horizon"), m
                         if time.perf_counter() - t_run > budget_s:  # a slow solver: the ticks so far only
                             break
                         ok, x, dt, _ = a.step(pr)
-                        (tc if active[k] else tf).append(1e6 * dt)
+                        if c > 0:  # the first solve of a run is cold: not in the warm-started statistics
+                            (tc if active[k] else tf).append(1e6 * dt)
                         if rep == 0:
                             fails += not ok
                             if ok and x is not None:
