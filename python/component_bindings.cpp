@@ -210,16 +210,16 @@ class PyWalkingController {
     d["base_des"] = homogeneous(o.W_H_B_des);
     d["q_des"] = vec(o.s_des);
     d["dq_des"] = vec(o.s_dot_des);
-    // Estimates.
-    d["dcm"] = vec(e.W_xi);
-    d["zmp"] = vec(e.W_zmp);
-    d["zmp_valid"] = e.zmp_valid;
-    d["com"] = vec(e.W_p_com);
-    d["com_vel"] = vec(e.W_v_com);
-    d["base"] = homogeneous(e.W_H_B);
-    d["base_twist"] = e.nu.size() >= 6 ? vec(e.nu.head<6>()) : vec(Eigen::VectorXd::Zero(6));
-    d["left_foot"] = homogeneous(e.W_H_L);
-    d["right_foot"] = homogeneous(e.W_H_R);
+    // Estimates (*_meas: the estimator's output from the readings of this tick).
+    d["dcm_meas"] = vec(e.W_xi);
+    d["zmp_meas"] = vec(e.W_zmp);
+    d["zmp_meas_valid"] = e.zmp_valid;
+    d["com_meas"] = vec(e.W_p_com);
+    d["com_vel_meas"] = vec(e.W_v_com);
+    d["base_meas"] = homogeneous(e.W_H_B);
+    d["base_twist_meas"] = e.nu.size() >= 6 ? vec(e.nu.head<6>()) : vec(Eigen::VectorXd::Zero(6));
+    d["left_foot_meas"] = homogeneous(e.W_H_L);
+    d["right_foot_meas"] = homogeneous(e.W_H_R);
     d["anchor"] = e.anchor == estimation::Anchor::left ? "left" : "right";
     // Statuses and tick times [us].
     d["dcm_status"] = simplified::toString(o.dcm_status);
@@ -342,7 +342,9 @@ void bindComponents(nb::module_& m) {
            "flat on the ground; default: the world origin). Drops pending commands.")
       .def("state", &PyWalkingController::state,
            "The references and estimates of the last tick as a dict of floats, strings and NumPy arrays (world "
-           "frame W of the controller, SI units).")
+           "frame W of the controller, SI units): *_ref the plan at plan_time (dcm, zmp, com, feet, support "
+           "polygon), *_des the layer-2/3 outputs (zmp, com, base, q, dq), *_meas the estimates (dcm, zmp, com, "
+           "base, feet), phase, walking, dcm_status, ik_status, ik_warning, tick_times_us.")
       .def("footsteps", &PyWalkingController::footsteps,
            "Every footstep executed and planned so far (foot, position, yaw, t_liftoff, t_touchdown [s]).")
       .def_prop_ro("joint_names", [](const PyWalkingController& c) { return c.config().robot_config.controlled_joints; })

@@ -27,11 +27,14 @@ def walked(text):
 
 @pytest.fixture(scope="module")
 def cpp_example(tmp_path_factory):
-    """Installs the dev component of build/py into a temporary prefix, builds examples/cpp against it, runs it."""
+    """Installs the dev component of build/py into a temporary prefix, builds examples/cpp against it, runs it.
+    The layer libraries are brought up to date with the headers first (a no-op after scripts/setup)."""
     tmp = tmp_path_factory.mktemp("cpp_example")
     prefix, build = tmp / "prefix", tmp / "build"
-    subprocess.run(["flock", LOCK, "cmake", "--install", str(BUILD), "--component", "dev", "--prefix", str(prefix)],
-                   check=True, capture_output=True, timeout=120)
+    install = (f"cmake --build '{BUILD}' --target dcmwalk_app -j2 && "
+               f"cmake --install '{BUILD}' --component dev --prefix '{prefix}'")
+    p = subprocess.run(["flock", LOCK, "sh", "-c", install], capture_output=True, text=True, timeout=1200)
+    assert p.returncode == 0, p.stdout + p.stderr
     cfg = subprocess.run(["cmake", "-S", str(ROOT / "examples" / "cpp"), "-B", str(build), "-G", "Ninja",
                           "-DCMAKE_BUILD_TYPE=Release", f"-DCMAKE_PREFIX_PATH={prefix}"],
                          capture_output=True, text=True, timeout=120)
@@ -96,7 +99,7 @@ def test_python_bindings_walk_the_same_distance_as_the_cpp_loop(cpp_example):
     walking = [s for s in states if s["walking"]]
     assert walking and {s["phase"] for s in walking} >= {"left_stance", "right_stance", "double_support"}
     # The state's estimates follow its references while walking (the paper's DCM bound is 5 cm).
-    dcm_err = max(np.linalg.norm(s["dcm"] - s["dcm_ref"]) for s in walking)
+    dcm_err = max(np.linalg.norm(s["dcm_meas"] - s["dcm_ref"]) for s in walking)
     assert dcm_err < 0.05
     assert all(s["ik_status"] in ("ok", "relaxed") for s in states)
     assert states[-1]["tick_times_us"]["total"] > 0
