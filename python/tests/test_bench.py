@@ -51,13 +51,14 @@ def test_bench_option_values_are_checked_with_the_option_named():
 
 
 @pytest.mark.parametrize("name", sorted(BENCHES))
-def test_dcmwalk_bench_passes_help_and_bad_arguments_through(name):
+def test_dcmwalk_bench_passes_help_and_bad_arguments_through(name, tmp_path):
     h = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "bench", name, "--help"], capture_output=True,
                        text=True, timeout=60)
     assert h.returncode == 0 and "usage" in h.stdout, h
     assert "OSQP" not in h.stdout  # the OSQP column does not run after a help text
-    b = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "bench", name, "--bogus"], capture_output=True,
-                       text=True, timeout=60)
+    required = {"export": ["--out", str(tmp_path)], "qp": [str(tmp_path)]}.get(name, [])
+    b = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "bench", name] + required + ["--bogus"],
+                       capture_output=True, text=True, timeout=60)
     assert b.returncode == 2 and "--bogus" in b.stderr, b
 
 
