@@ -151,14 +151,15 @@ void checkCommandLimits(const Config& c, double speed, double yaw_rate_deg, cons
 }  // namespace
 
 std::string configFilePath(const std::string& name_or_path) {
-  if (fs::is_directory(name_or_path))  // it would read as an empty config (found by the fuzz test)
+  std::error_code ec;  // non-throwing: a name too long for a path is just not found (found by the fuzz test)
+  if (fs::is_directory(name_or_path, ec))  // it would read as an empty config (found by the fuzz test)
     throw ConfigError(expectedGot("--config", "a config file or a preset name", "'" + name_or_path + "' (a folder)"));
-  if (fs::exists(name_or_path)) return name_or_path;
+  if (fs::exists(name_or_path, ec)) return name_or_path;
   const std::string stem = fs::path(name_or_path).extension() == ".yaml" ? fs::path(name_or_path).stem().string()
                                                                           : name_or_path;
   if (name_or_path.find('/') == std::string::npos) {
     const std::string preset = dataDir() + "/presets/" + stem + ".yaml";
-    if (fs::exists(preset)) return preset;
+    if (fs::exists(preset, ec)) return preset;
   }
   throw ConfigError(expectedGot("--config", "an existing file or a preset name (" + joined(yamlNames("presets")) +
                                                "; `dcmwalk config --list-presets`)",

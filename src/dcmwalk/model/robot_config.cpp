@@ -217,15 +217,17 @@ RobotConfig RobotConfig::load(const std::string& name_or_path) {
                        name_or_path.find(".yaml") == std::string::npos;
   if (is_name) {
     file = (fs::path(dataDir()) / "robots" / (name_or_path + ".yaml")).string();
-    if (!fs::exists(file)) {
+    std::error_code ec;  // the non-throwing overloads: a name too long for a path is just not found (fuzz test)
+    if (!fs::exists(file, ec)) {
       std::string known;
       for (const auto& r : bundledRobots()) known += (known.empty() ? "" : ", ") + r;
       throw ConfigError("robot: unknown robot '" + name_or_path + "' (known: " + known + ")");
     }
   }
-  if (!fs::exists(file)) throw ConfigError("robot: expected a robot file or a bundled robot name, got '" + file + "'");
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw ConfigError("robot: expected a robot file or a bundled robot name, got '" + file + "'");
   // A folder or a device: reading it throws std::ios_base::failure (found by the fuzz test: --robot DIR).
-  if (!fs::is_regular_file(file))
+  if (!fs::is_regular_file(file, ec))
     throw ConfigError("robot: expected a robot file or a bundled robot name, got '" + file + "' (not a file)");
   YAML::Node root;
   try {
