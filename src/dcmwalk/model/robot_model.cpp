@@ -214,8 +214,11 @@ void update(const RobotModel& m, RobotData& d, const Pose& W_H_B, const Eigen::R
   D.q.segment<4>(3) = quat.coeffs();
   for (int i = 0; i < m.nJoints(); ++i) D.q[M.idx_q[i]] = s[i];
   D.W_R_B = quat.toRotationMatrix();
+  // One forward pass: joint placements oMi, joint Jacobians data.J and the CoM with its Jacobian. The frame
+  // placements are not updated here (an SE3 product per frame of the description, ~2/3 of this function's
+  // instructions on iCub, measured with callgrind): framePose() and getFrameJacobian() compose oMi with the
+  // frame's fixed placement for the one frame they are asked for.
   pinocchio::jacobianCenterOfMass(M.model, D.data, D.q, false);
-  pinocchio::updateFramePlacements(M.model, D.data);
   D.nu.setZero();
 }
 
@@ -227,8 +230,9 @@ void update(const RobotModel& m, RobotData& d, const Pose& W_H_B, const Eigen::R
   D.nu.tail(m.nJoints()) = s_dot;
 }
 
-Pose framePose(const RobotModel&, const RobotData& d, int frame) {
-  const auto& oMf = d.impl().data.oMf[frame];
+Pose framePose(const RobotModel& m, const RobotData& d, int frame) {
+  const pinocchio::Frame& f = m.impl().model.frames[static_cast<size_t>(frame)];
+  const pinocchio::SE3 oMf = d.impl().data.oMi[f.parentJoint] * f.placement;
   Pose P;
   P.p = oMf.translation();
   P.R = oMf.rotation();

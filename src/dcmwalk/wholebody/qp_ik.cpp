@@ -58,9 +58,12 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
   qs.eps_abs = params.eps_abs;
   qs.max_iter = params.max_iter;
   qs.warm_start = true;
-  qp_ = qp::makeQpSolver(params.backend, qs, "wholebody.backend");
+  ours_ = params.backend == "ours";
+  const std::string generic = ours_ ? "proxqp" : params.backend;  // ours falls back to ProxQP
+  qp_ = qp::makeQpSolver(generic, qs, "wholebody.backend");
   qp_->setup({nv_, 15, n_});
-  qp_relaxed_ = qp::makeQpSolver(params.backend, qs, "wholebody.backend");
+  box_.setup(nv_, 15, n_);
+  qp_relaxed_ = qp::makeQpSolver(generic, qs, "wholebody.backend");
   qp_relaxed_->setup({nv_, 0, n_});
 
   s_d_.resize(n_);
@@ -103,6 +106,7 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
 
 void WholeBodyIk::reset() {
   have_state_ = false;
+  box_.resetActiveSet();
   int_k_.setZero();
   int_L_.setZero();
   int_R_.setZero();
@@ -222,15 +226,28 @@ void WholeBodyIk::solveAndPost() {
   if (input_ok_ && injected) {
     out_.qp_status = qp::QpStatus::failed;  // an injected failure of both solves
   } else if (input_ok_) {
-    out_.qp_status = qp_->solve();
-    out_.qp_iterations = qp_->iterations();
-    if (out_.qp_status == qp::QpStatus::solved && qp_->solution().allFinite()) {
+    out_.qp_fallback = false;
+    out_.active_bounds = -1;
+    const qp::QpProblem& p = qp_->problem();
+    if (ours_ && box_.solve(p.H, p.g, A_, b_, lo_, hi_)) {
+      out_.qp_status = qp::QpStatus::solved;
+      out_.qp_iterations = box_.iterations();
+      out_.active_bounds = box_.activeBounds();
+    } else {
+      out_.qp_fallback = ours_;
+      if (ours_) box_.resetActiveSet();
+      out_.qp_status = qp_->solve();
+      out_.qp_iterations = qp_->iterations();
+    }
+    if (ours_ && !out_.qp_fallback) {
+      sol = &box_.x();
+      have = true;
+    } else if (out_.qp_status == qp::QpStatus::solved && qp_->solution().allFinite()) {
       sol = &qp_->solution();
       have = true;
     } else {
       // Relax the hard tasks into heavily weighted soft ones.
       qp::QpProblem& r = qp_relaxed_->problem();
-      const qp::QpProblem& p = qp_->problem();
       const double w = params_.relaxed_task_weight;
       r.H = p.H;
       r.H.noalias() += w * A_.transpose() * A_;

@@ -25,6 +25,11 @@
 // joints) at 0.9 of its speed per held tick, velocity mode repeats the previous s_dot_cmd clipped to this
 // tick's bounds.
 //
+// Backends: "ours" (default) solves (19) by the active-set method of box_eq_qp.hpp, which exploits its structure
+// (equalities (16), bounds (18) on s_dot only, few active) and verifies the KKT conditions; when it cannot (a
+// factorisation fails, the active set does not settle, the check fails) the tick falls back to ProxQP (and to the
+// relaxed problem as above). "proxqp" and "qpoases" solve (19) as a generic dense QP.
+//
 // Modes (paper Sec. III-C-1), one switch:
 //   velocity: the QP is evaluated at the measured state; output joint velocities s_dot_cmd (s_des = s + s_dot dt).
 //   position: the QP is evaluated at the integrated desired state (base and joints, initialised from the
@@ -40,12 +45,14 @@
 #include "dcmwalk/common/params.hpp"
 #include "dcmwalk/model/robot_model.hpp"
 #include "dcmwalk/qp/qp_solver.hpp"
+#include "dcmwalk/wholebody/box_eq_qp.hpp"
 
 namespace dcmwalk::wholebody {
 
 struct WholeBodyParams {
   std::string mode = "position";  ///< position | velocity
-  std::string backend = "proxqp"; ///< proxqp | qpoases
+  // Backend: measured with dcmwalk-bench-ik (iCub, 10-step walk, position mode), see bench/ik.cpp and the commit.
+  std::string backend = "ours";   ///< ours | proxqp | qpoases
   double dt = 0.01;               ///< control period [s]
   double foot_kp = 30.0;          ///< K_p of the feet position [1/s]
   double foot_ki = 0.0;           ///< K_i of the feet position [1/s^2]
@@ -73,7 +80,8 @@ struct WholeBodyParams {
   template <class V>
   void visit(V& v) {
     v.choice("mode", mode, {"position", "velocity"}, "Position- or velocity-controlled robot (paper Sec. III-C-1)");
-    v.choice("backend", backend, {"proxqp", "qpoases"}, "QP solver");
+    v.choice("backend", backend, {"ours", "proxqp", "qpoases"},
+             "QP solver (ours: structured active set with a ProxQP fallback)");
     v.num("dt", dt, "s", gt(0.0), "Control period");
     v.num("foot_kp", foot_kp, "1/s", ge(0.0), "Feet position gain K_p");
     v.num("foot_ki", foot_ki, "1/s^2", ge(0.0), "Feet position integral gain K_i");
@@ -131,6 +139,8 @@ struct WholeBodyOut {
   bool hard_relaxed = false;  ///< hard tasks were relaxed
   bool held = false;          ///< previous solution held
   int qp_iterations = 0;
+  int active_bounds = 0;      ///< joint velocity bounds active in the solution (backend ours; else -1)
+  bool qp_fallback = false;   ///< backend ours could not solve this tick; ProxQP did
   qp::QpStatus qp_status = qp::QpStatus::not_setup;
   Eigen::Vector3d W_k_com = Eigen::Vector3d::Zero();  ///< A_k nu of the solution [kg m^2/s] (task on only)
 };
@@ -157,6 +167,8 @@ class WholeBodyIk {
   /// The state at which the last QP was evaluated (measured or integrated desired).
   const model::Pose& evalBasePose() const { return W_H_B_eval_; }
   const Eigen::VectorXd& evalJoints() const { return s_eval_; }
+  /// The QP (19) of the last prepare(): H, g, A = [J_LF; J_RF; J_C], b, C = [0 I], l, u (for tests and export).
+  const qp::QpProblem& qpProblem() const { return qp_->problem(); }
 
  private:
   void solveAndPost();
@@ -164,6 +176,8 @@ class WholeBodyIk {
   const model::RobotModel* model_ = nullptr;
   std::unique_ptr<model::RobotData> data_;
   std::unique_ptr<qp::QpSolver> qp_, qp_relaxed_;
+  BoxEqQp box_;
+  bool ours_ = false;
   WholeBodyIn in_;
   WholeBodyOut out_;
   bool velocity_mode_ = false;

@@ -143,7 +143,7 @@ TEST(HomePosture, SolesFlatFeet16cmApartCom53cmHighOverFeetCentre) {
 }
 
 TEST(WholeBodyIk, PositionModeTracksWalkWithin1mmAndHalfDegree) {
-  for (const std::string backend : {"proxqp", "qpoases"}) {
+  for (const std::string backend : {"ours", "proxqp", "qpoases"}) {
     const WalkErrors e = runWalk("position", backend);
     EXPECT_LT(e.foot_pos, 1e-3) << backend;
     EXPECT_LT(e.foot_deg, 0.5) << backend;
@@ -154,12 +154,14 @@ TEST(WholeBodyIk, PositionModeTracksWalkWithin1mmAndHalfDegree) {
 }
 
 TEST(WholeBodyIk, VelocityModeTracksWalkOnExactlyIntegratedKinematics) {
-  const WalkErrors e = runWalk("velocity", "proxqp");
-  EXPECT_LT(e.foot_pos, 1e-3);
-  EXPECT_LT(e.foot_deg, 0.5);
-  EXPECT_LT(e.com, 1e-3);
-  EXPECT_LE(e.limit_violation, 1e-9);
-  EXPECT_EQ(e.not_ok, 0);
+  for (const std::string backend : {"ours", "proxqp"}) {
+    const WalkErrors e = runWalk("velocity", backend);
+    EXPECT_LT(e.foot_pos, 1e-3) << backend;
+    EXPECT_LT(e.foot_deg, 0.5) << backend;
+    EXPECT_LT(e.com, 1e-3) << backend;
+    EXPECT_LE(e.limit_violation, 1e-9) << backend;
+    EXPECT_EQ(e.not_ok, 0) << backend;
+  }
 }
 
 TEST(WholeBodyIk, AngularMomentumTaskReducesCentroidalAngularMomentumAndKeepsTracking) {
@@ -227,18 +229,19 @@ TEST(WholeBodyIk, JointPositionLimitsStopWithinOneTick) {
   EXPECT_NEAR(max_s, m.jointPositionMax()[elbow], 1e-4);
 }
 
-/// Params of a test variant: "proxqp", "qpoases", or "proxqp+k" (ProxQP with the angular momentum task on).
+/// Params of a test variant: "ours", "proxqp", "qpoases", or "proxqp+k"/"ours+k" (the angular momentum task on).
 WholeBodyParams paramsForVariant(const std::string& variant) {
   WholeBodyParams p;
-  p.backend = variant == "proxqp+k" ? "proxqp" : variant;
-  if (variant == "proxqp+k") p.angular_momentum_weight = 10.0, p.angular_momentum_gain = 1.0;
+  const bool k = variant.size() > 2 && variant.compare(variant.size() - 2, 2, "+k") == 0;
+  p.backend = k ? variant.substr(0, variant.size() - 2) : variant;
+  if (k) p.angular_momentum_weight = 10.0, p.angular_momentum_gain = 1.0;
   return p;
 }
 
 TEST(WholeBodyIk, UnreachableFootReferenceRelaxesOrHoldsWithWarningAndNoNan) {
   const RobotModel& m = icub();
   const Standing st = walkref::standingAtHome(m);
-  for (const std::string backend : {"proxqp", "qpoases", "proxqp+k"}) {
+  for (const std::string backend : {"ours", "proxqp", "qpoases", "proxqp+k", "ours+k"}) {
     const WholeBodyParams p = paramsForVariant(backend);
     WholeBodyIk ik;
     ik.initialize(p, m);
@@ -339,7 +342,7 @@ TEST(WholeBodyIk, ControlTickMakesNoHeapAllocationInOurCode) {
   const RobotModel& m = icub();
   const Standing st = walkref::standingAtHome(m);
   const WalkReference ref(st);
-  for (const std::string backend : {"proxqp", "qpoases", "proxqp+k"}) {
+  for (const std::string backend : {"ours", "proxqp", "qpoases", "proxqp+k", "ours+k"}) {
     const WholeBodyParams p = paramsForVariant(backend);
     WholeBodyIk ik;
     ik.initialize(p, m);
@@ -368,6 +371,8 @@ TEST(WholeBodyIk, ControlTickMakesNoHeapAllocationInOurCode) {
                 backend.c_str(), setinput_allocs, prepare_allocs, advance_allocs);
     EXPECT_EQ(setinput_allocs, 0) << backend;
     EXPECT_EQ(prepare_allocs, 0) << backend;
+    // Our solver allocates nothing either (ProxQP and qpOASES do, inside their solves).
+    if (backend.rfind("ours", 0) == 0) EXPECT_EQ(advance_allocs, 0) << backend;
   }
 }
 
