@@ -1,5 +1,6 @@
 #include "dcmwalk/estimation/state_estimator.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "dcmwalk/common/so3.hpp"
@@ -51,6 +52,7 @@ void StateEstimator::reset(Anchor anchor, const Pose& W_H_anchor) {
   W_H_anchor_ = W_H_anchor;
   filt_init_ = false;
   zmp_filt_init_ = false;
+  imu_filt_init_ = false;
 }
 
 void StateEstimator::setAnchor(Anchor a) {
@@ -69,6 +71,25 @@ void StateEstimator::setAnchor(Anchor a, const Pose& W_H_anchor) {
   P.R = rotZ(yawOf(P.R));
   out_.anchor = a;
   W_H_anchor_ = P;
+}
+
+Eigen::Matrix3d StateEstimator::imuOrientation(const SensorInput& in) {
+  if (!(p_.imu_orientation_cutoff_hz > 0)) return in.W_R_imu;
+  if (!imu_filt_init_) {
+    W_R_imu_filt_ = in.W_R_imu;
+    imu_filt_init_ = true;
+    return W_R_imu_filt_;
+  }
+  // Prediction by the gyro (IMU frame), then a step of a = 1 - exp(-2 pi f_c dt) towards the measured orientation.
+  const Eigen::Vector3d w = in.imu_omega * dt_;
+  if (w.norm() > 0) W_R_imu_filt_ = W_R_imu_filt_ * Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix();
+  const Eigen::AngleAxisd e(W_R_imu_filt_.transpose() * in.W_R_imu);
+  const double a = 1.0 - std::exp(-2.0 * M_PI * p_.imu_orientation_cutoff_hz * dt_);
+  W_R_imu_filt_ = W_R_imu_filt_ * Eigen::AngleAxisd(a * e.angle(), e.axis()).toRotationMatrix();
+  // Re-orthonormalize (the products accumulate rounding).
+  const Eigen::Quaterniond q(W_R_imu_filt_);
+  W_R_imu_filt_ = q.normalized().toRotationMatrix();
+  return W_R_imu_filt_;
 }
 
 void StateEstimator::advance() {
@@ -93,9 +114,10 @@ void StateEstimator::advance() {
   const Pose B_H_imu = model::framePose(m, d, imu_frame_);
   const Pose B_H_A = model::framePose(m, d, anchor_frame);
 
-  // 2) Base pose: orientation from the IMU, position from the anchor foot.
+  // 2) Base pose: orientation from the IMU (optionally through the complementary filter), position from the
+  //    anchor foot.
   Pose& B = out_.W_H_B;
-  B.R = in.W_R_imu * B_H_imu.R.transpose();
+  B.R = imuOrientation(in) * B_H_imu.R.transpose();
   B.p = W_H_anchor_.p - B.R * B_H_A.p;
 
   // 3) Kinematics at the estimated base; base velocity from the gyro and the non-sliding anchor.

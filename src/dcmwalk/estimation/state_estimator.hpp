@@ -34,6 +34,14 @@ struct EstimatorParams {
   /// filter removes it (1.0 mm) and keeps the walking gains: 10 m at 0.2 m/s under nominal for all four
   /// architectures with DCM error max 1.8-3.3 cm (was 2.5-3.7 cm).
   double zmp_cutoff_hz = 10.0;
+  /// Complementary filter on the IMU orientation [Hz], 0 = off (the IMU's orientation taken as it is): the
+  /// orientation is propagated by the gyro and pulled towards the IMU's orientation with this cut-off, so that
+  /// sample-to-sample noise of the attitude does not reach the base pose. Measured (nominal realism, whose IMU
+  /// orientation has 0.11 deg bias and 0.06 deg white noise per sample): unfiltered, instantaneous+velocity falls
+  /// on the 1.5 m-radius quarter arc for seeds 0 and 1 (walks with the IMU noise switched off); at 1, 2 and 5 Hz
+  /// it walks for seeds 0-2 (DCM max 3.5-4.2 cm), and the 10 m walks of all four architectures, seeds 0-2, walk
+  /// with estimator-frame DCM max 1.6-3.4 cm (unfiltered 1.9-3.9 cm).
+  double imu_orientation_cutoff_hz = 2.0;
   template <class V>
   void visit(V& v) {
     v.num("min_normal_force", min_normal_force, "N", gt(0.0), "Normal force below which a foot is ignored");
@@ -41,6 +49,8 @@ struct EstimatorParams {
           "Low-pass cut-off on measured joint velocities (0 = unfiltered, as in the paper)");
     v.num("zmp_cutoff_hz", zmp_cutoff_hz, "Hz", ge(0.0),
           "Low-pass cut-off on the measured ZMP (0 = unfiltered)");
+    v.num("imu_orientation_cutoff_hz", imu_orientation_cutoff_hz, "Hz", ge(0.0),
+          "Complementary filter of the IMU orientation with the gyro (0 = the IMU orientation as it is)");
     v.choice("anchor", anchor, {"planned", "odometry"},
              "Pose of a new stance foot in leg odometry: its planned footstep or its current estimate");
   }
@@ -113,6 +123,9 @@ class StateEstimator {
   bool filt_init_ = false;
   bool zmp_filt_init_ = false;
   Eigen::Vector2d zmp_filt_ = Eigen::Vector2d::Zero();
+  bool imu_filt_init_ = false;
+  Eigen::Matrix3d W_R_imu_filt_ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d imuOrientation(const SensorInput& in);
 };
 
 }  // namespace dcmwalk::estimation

@@ -115,3 +115,51 @@ TEST(ZmpFromWrenches, IsTheForceWeightedMeanOfTheContactPointsOfVerticalForces) 
   EXPECT_NEAR((z - (R.p + R.R * pr).head<2>()).norm(), 0.0, 1e-12);
   EXPECT_FALSE(dcmwalk::estimation::zmpFromWrenches(L, Vector6d::Zero(), R, Vector6d::Zero(), 5.0, 5.0, z));
 }
+
+// The complementary filter of the IMU orientation: when the gyro and the orientation agree (a base turning at a
+// constant rate), it has no lag and gives the measured orientation back; noise on the orientation alone is
+// attenuated (white noise of 1 mrad per axis and sample, 2 Hz cut-off at 100 Hz: the output's error is a fraction
+// of the input's).
+TEST_F(Fixture, ImuComplementaryFilterHasNoLagWhenGyroAgreesAndAttenuatesOrientationNoise) {
+  EstimatorParams p;
+  p.imu_orientation_cutoff_hz = 2.0;
+  StateEstimator est;
+  est.initialize(p, m, 4.3, 0.01);
+  model::update(m, d, model::Pose::identity(), m.homePosture());
+  est.reset(Anchor::left, model::framePose(m, d, m.leftSoleFrame()));
+  SensorInput in;
+  in.s = m.homePosture();
+  in.s_dot = Eigen::VectorXd::Zero(n);
+  const Eigen::Vector3d w(0.1, -0.2, 0.5);  // [rad/s], IMU frame
+  Eigen::Matrix3d R = model::expSO3(Eigen::Vector3d(0.02, 0.01, 0.3));
+  double worst = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    if (k > 0) R = R * model::expSO3(w * 0.01);
+    in.W_R_imu = R;
+    in.imu_omega = w;
+    est.setInput(in);
+    est.advance();
+    // The IMU frame of iCub is the base frame (root_link): the base orientation is the filtered IMU orientation.
+    worst = std::max(worst, Eigen::AngleAxisd(est.output().W_H_B.R.transpose() * R).angle());
+  }
+  EXPECT_LT(worst, 1e-9);
+
+  std::srand(7);
+  StateEstimator noisy;
+  noisy.initialize(p, m, 4.3, 0.01);
+  noisy.reset(Anchor::left, model::Pose::identity());
+  in.imu_omega.setZero();
+  const Eigen::Matrix3d R0 = model::expSO3(Eigen::Vector3d(0.0, 0.0, 0.4));
+  double in_sq = 0, out_sq = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3d e = 1e-3 * Eigen::Vector3d::Random() * std::sqrt(3.0);  // uniform, std 1 mrad per axis
+    in.W_R_imu = R0 * model::expSO3(e);
+    noisy.setInput(in);
+    noisy.advance();
+    if (k < 200) continue;  // start-up
+    in_sq += e.squaredNorm();
+    out_sq += std::pow(Eigen::AngleAxisd(R0.transpose() * noisy.output().W_H_B.R).angle(), 2);
+  }
+  // A first-order low-pass with a = 1 - exp(-2 pi 2 Hz 0.01 s) = 0.118 passes sqrt(a / (2 - a)) = 0.25 of white noise.
+  EXPECT_LT(std::sqrt(out_sq / in_sq), 0.35);
+}
