@@ -142,6 +142,9 @@ TEST(BoxEqQp, AgreesWithProxQpTo1e6OnRecordedWalkProblemsWithAndWithoutActiveBou
               "bounds, %.2f active on average, %d declined)\n",
               compared, max_diff, max_diff_active, with_active, static_cast<double>(active_total) / std::max(1, with_active), declined);
   EXPECT_GT(with_active, compared / 4);
+  // Measured: 559 of the 4203 tightened problems declined (a working set on the way lost rank; the PDAS update
+  // has no ratio test), none of the walk's own. WholeBodyIk then solves the tick with ProxQP.
+  EXPECT_LE(declined, 0.15 * (compared / 2));
 }
 
 TEST(BoxEqQp, RefusesARankDeficientEqualitySetInsteadOfAnsweringWrong) {
