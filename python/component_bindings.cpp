@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dcmwalk/app/config.hpp"
+#include "dcmwalk/app/walk_runner.hpp"
 #include "dcmwalk/common/error.hpp"
 #include "dcmwalk/controller/walking_controller.hpp"
 #include "dcmwalk/model/robot_model.hpp"
@@ -78,18 +79,6 @@ app::Config loadConfigOf(nb::handle config, const std::optional<std::string>& ro
   return app::loadConfig(files, overrides);
 }
 
-controller::ControllerParams controllerParamsOf(const app::Config& c) {
-  controller::ControllerParams p;
-  p.planner = c.planner;
-  p.dcm_controller = c.dcm_controller;
-  p.zmp_com = c.zmp_com;
-  p.wholebody = c.wholebody;
-  p.estimation = c.estimation;
-  p.dt = c.sim.control_dt;
-  p.feedforward_only = c.scenario.feedforward_only;
-  return p;
-}
-
 /// A pose from a 4x4 homogeneous transform (rotation re-orthonormalized).
 model::Pose poseOf(const InMat& H, const char* name) {
   if (H.shape(0) != 4 || H.shape(1) != 4)
@@ -127,7 +116,7 @@ class PyWalkingController {
   PyWalkingController(nb::handle config, const std::optional<std::string>& robot,
                       const std::vector<std::string>& overrides)
       : cfg_(loadConfigOf(config, robot, overrides)), model_(std::make_unique<model::RobotModel>(cfg_.robot_config)) {
-    ctrl_.initialize(controllerParamsOf(cfg_), *model_);
+    ctrl_.initialize(app::controllerParams(cfg_), *model_);
     const int n = model_->nJoints();
     in_.s = Eigen::VectorXd::Zero(n);
     in_.s_dot = Eigen::VectorXd::Zero(n);

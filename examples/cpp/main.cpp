@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "dcmwalk/app/config.hpp"
+#include "dcmwalk/app/walk_runner.hpp"  // app::controllerParams, app::readSensors
 #include "dcmwalk/common/error.hpp"
 #include "dcmwalk/controller/walking_controller.hpp"
 #include "dcmwalk/model/robot_model.hpp"
@@ -24,27 +25,6 @@
 using namespace dcmwalk;
 
 namespace {
-
-controller::ControllerParams controllerParams(const app::Config& c) {
-  controller::ControllerParams p;
-  p.planner = c.planner;
-  p.dcm_controller = c.dcm_controller;
-  p.zmp_com = c.zmp_com;
-  p.wholebody = c.wholebody;
-  p.estimation = c.estimation;
-  p.dt = c.sim.control_dt;
-  p.feedforward_only = c.scenario.feedforward_only;
-  return p;
-}
-
-void toSensorInput(const sim::SensorReadings& r, estimation::SensorInput& in) {
-  in.s = r.s;
-  in.s_dot = r.s_dot;
-  in.W_R_imu = r.W_R_imu;
-  in.imu_omega = r.imu_omega;
-  in.L_wrench = r.L_f_left;
-  in.R_wrench = r.R_f_right;
-}
 
 int run(int argc, char** argv) {
   double speed = 0.2, walk_time = 3.0;
@@ -70,7 +50,7 @@ int run(int argc, char** argv) {
   const model::RobotModel model(cfg.robot_config);
   sim::Plant plant(cfg.robot_config, cfg.sim, static_cast<std::uint64_t>(cfg.scenario.seed));
   controller::WalkingController ctrl;
-  ctrl.initialize(controllerParams(cfg), model);
+  ctrl.initialize(app::controllerParams(cfg), model);
   ctrl.reset(plant.leftSolePose());  // the controller's world = the plant's (up to the sole's flattening)
 
   sim::JointCommand cmd;
@@ -86,7 +66,7 @@ int run(int argc, char** argv) {
       ctrl.setCommand(planner::WalkCommand::velocity(speed, 0.0, walk_time));
       commanded = true;
     }
-    toSensorInput(plant.sensors(), in);
+    app::readSensors(plant.sensors(), in);
     ctrl.setInput(in, t);
     ctrl.advance();
     if (commanded && ctrl.started()) t_end = std::min(t_end, ctrl.planEndTime() + stand_after);

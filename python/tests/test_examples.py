@@ -2,6 +2,7 @@
 package, the Python bindings (WalkingController, Plant) in a Python loop, and examples/python_loop.py on its own
 MuJoCo model. The C++ loop and the Python loop over the same plant and controller must walk the same distance
 (two front ends, one computation)."""
+import json
 import os
 import re
 import subprocess
@@ -31,8 +32,14 @@ def cpp_example(tmp_path_factory):
     The layer libraries are brought up to date with the headers first (a no-op after scripts/setup)."""
     tmp = tmp_path_factory.mktemp("cpp_example")
     prefix, build = tmp / "prefix", tmp / "build"
-    install = (f"cmake --build '{BUILD}' --target dcmwalk_app -j2 && "
-               f"cmake --install '{BUILD}' --component dev --prefix '{prefix}'")
+    # The same build of the module (_core, copied next to the prefix) walks the Python loop of the cross-check.
+    core = tmp / "core"
+    pkg = core / "dcmwalk"
+    pkg.mkdir(parents=True)
+    src = ROOT / "python" / "dcmwalk"
+    install = (f"cmake --build '{BUILD}' --target dcmwalk_app _core -j2 && "
+               f"cmake --install '{BUILD}' --component dev --prefix '{prefix}' && "
+               f"cp '{BUILD}'/_core*.so '{src}/__init__.py' '{pkg}' && cp -r '{src}/data' '{pkg}'")
     p = subprocess.run(["flock", LOCK, "sh", "-c", install], capture_output=True, text=True, timeout=1200)
     assert p.returncode == 0, p.stdout + p.stderr
     cfg = subprocess.run(["cmake", "-S", str(ROOT / "examples" / "cpp"), "-B", str(build), "-G", "Ninja",
@@ -45,11 +52,11 @@ def cpp_example(tmp_path_factory):
     env.pop("DCMWALK_DATA_DIR", None)  # the example must find the installed robot configs itself
     run = subprocess.run([str(build / "walk_example"), "--walk-time", "3"], capture_output=True, text=True,
                          timeout=300, env=env)
-    return prefix, run
+    return prefix, run, core
 
 
 def test_cpp_example_builds_against_the_installed_package_and_walks(cpp_example):
-    prefix, run = cpp_example
+    prefix, run, _ = cpp_example
     assert run.returncode == 0, run.stdout + run.stderr
     distance, fell = walked(run.stdout)
     assert fell == "no"
@@ -66,9 +73,9 @@ def test_wheel_install_carries_no_development_files():
     assert not dev, dev
 
 
-def python_loop_over_plant(walk_time=3.0, stand_before=1.0, stand_after=1.0):
-    """The loop of examples/cpp/main.cpp through the Python bindings."""
-    ctrl, plant = dcmwalk.WalkingController(), dcmwalk.Plant(seed=0)
+def python_loop_over_plant(core=dcmwalk, walk_time=3.0, stand_before=1.0, stand_after=1.0):
+    """The loop of examples/cpp/main.cpp through the Python bindings (of the module `core`)."""
+    ctrl, plant = core.WalkingController(), core.Plant(seed=0)
     ctrl.reset(left_sole=plant.left_sole_pose())
     x0 = plant.base_position()[0]
     tick, t_end, commanded, states = 0, stand_before + walk_time + 30.0, False, []
@@ -89,13 +96,32 @@ def python_loop_over_plant(walk_time=3.0, stand_before=1.0, stand_after=1.0):
     return plant.base_position()[0] - x0, plant, states
 
 
+CROSS_CHECK = """
+import json, sys
+sys.path.insert(0, sys.argv[1])
+import dcmwalk
+sys.path.insert(0, sys.argv[2])
+from test_examples import python_loop_over_plant
+distance, plant, _ = python_loop_over_plant(dcmwalk)
+print(json.dumps({"distance": distance, "fell": plant.fell}))
+"""
+
+
 def test_python_bindings_walk_the_same_distance_as_the_cpp_loop(cpp_example):
-    _, run = cpp_example
+    _, run, core = cpp_example
     cpp_distance, _ = walked(run.stdout)
+    # The module of the same build as the C++ example's libraries (other sessions may rebuild the tree meanwhile).
+    p = subprocess.run([sys.executable, "-c", CROSS_CHECK, str(core), str(Path(__file__).parent)],
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stdout + p.stderr
+    same_build = json.loads(p.stdout.splitlines()[-1])
+    assert not same_build["fell"]
+    # Same controller, same plant, same schedule: the same walk (the C++ example prints 6 significant digits).
+    assert same_build["distance"] == pytest.approx(cpp_distance, abs=2e-6)
+    # The installed module: the same loop, with the references and estimates it reports.
     distance, plant, states = python_loop_over_plant()
     assert not plant.fell, plant.fall_reason
-    # Same controller, same plant, same schedule: the same walk (the C++ example prints 6 significant digits).
-    assert distance == pytest.approx(cpp_distance, abs=2e-6)
+    assert distance > 0.45
     walking = [s for s in states if s["walking"]]
     assert walking and {s["phase"] for s in walking} >= {"left_stance", "right_stance", "double_support"}
     # The state's estimates follow its references while walking (the paper's DCM bound is 5 cm).
