@@ -12,19 +12,9 @@
 #include "dcmwalk/controller/walking_controller.hpp"
 #include "dcmwalk/model/robot_config.hpp"
 
-// Heap allocation counter for this test binary (counts only while g_count_allocs is set).
-static std::atomic<bool> g_count_allocs{false};
-static std::atomic<long> g_allocs{0};
-void* operator new(std::size_t n) {
-  if (g_count_allocs.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "dcmwalk/common/test_alloc_counter.hpp"  // this binary counts its heap allocations
+using dcmwalk::testing::g_allocs;
+using dcmwalk::testing::g_count_allocs;
 
 using namespace dcmwalk;
 using namespace dcmwalk::controller;

@@ -16,16 +16,9 @@
 #include "dcmwalk/simplified/polygon.hpp"
 #include "dcmwalk/simplified/zmp_com.hpp"
 
-// Counting global operator new (for the no-allocation test).
-static std::atomic<long> g_allocs{0};
-static std::atomic<bool> g_count{false};
-void* operator new(std::size_t n) {
-  if (g_count) ++g_allocs;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "dcmwalk/common/test_alloc_counter.hpp"  // this binary counts its heap allocations
+using dcmwalk::testing::g_allocs;
+using dcmwalk::testing::g_count_allocs;
 
 using namespace dcmwalk;
 using namespace dcmwalk::simplified;
@@ -226,7 +219,7 @@ TEST(DcmControllers, AdvanceDoesNotAllocate) {
   zc.initialize(ZmpComParams{}, 4.3);
   ZmpComIn zi;
   g_allocs = 0;
-  g_count = true;
+  g_count_allocs = true;
   for (int k = 0; k < 10; ++k) {
     m.setInput(in);
     m.advance();
@@ -236,7 +229,7 @@ TEST(DcmControllers, AdvanceDoesNotAllocate) {
     zc.setInput(zi);
     zc.advance();
   }
-  g_count = false;
+  g_count_allocs = false;
   EXPECT_EQ(g_allocs.load(), 0);
   EXPECT_EQ(m.output().status, DcmStatus::clamped);
   // Ours with the polygon on every step (active-set Riccati solver), constraints active on many steps.
@@ -249,13 +242,13 @@ TEST(DcmControllers, AdvanceDoesNotAllocate) {
   for (auto& s : hi.support) s = HalfPlanes::box({-0.05, -0.03}, {0.05, 0.03});
   for (int k = 0; k <= 200; ++k) hi.W_xi_ref.col(k) = Vector2d(0.001 * k, 0.04);
   g_allocs = 0;
-  g_count = true;
+  g_count_allocs = true;
   for (int k = 0; k < 5; ++k) {
     hi.W_xi.x() = 0.01 * k;
     h.setInput(hi);
     h.advance();
   }
-  g_count = false;
+  g_count_allocs = false;
   EXPECT_EQ(g_allocs.load(), 0);
   EXPECT_EQ(h.output().status, DcmStatus::clamped);
 }
