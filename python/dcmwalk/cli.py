@@ -125,6 +125,10 @@ def _list_presets():
 
 
 def cmd_config(args):
+    if args.markdown:
+        from . import docs
+        print(docs.config_markdown(list(config_fields().values())), end="")
+        return 0
     if args.list_presets:
         for name, purpose in _list_presets():
             print(f"{name:20s} {purpose}")
@@ -360,6 +364,9 @@ def build_parser():
     c.add_argument("--dump", action="store_true",
                    help="the same output (kept for scripts): every field, documented, reading back as a config")
     c.add_argument("--list-presets", action="store_true", help="list the presets (--preset NAME) with their purpose")
+    c.add_argument("--markdown", action="store_true",
+                   help="the configuration reference (docs/configuration.md): one table per section, every field "
+                        "with type, unit, range, schema default and description")
     add_arch_args(c)
     c.add_argument("--realism", choices=field_choices("sim.profile"), help=field_help("sim.profile"))
     _add_config_args(c)
