@@ -109,6 +109,11 @@ CASES = [
     # Messages use the unit of the option typed.
     ("yaw_rate_in_deg", ["walk", "--speed", "0.1", "--yaw-rate", "40", "--out", "{tmp}/w"], 2,
      ["scenario.yaw_rate_deg (--yaw-rate): expected |yaw rate| <= ", " deg/s, got 40"]),
+    # A footstep the planner cannot place names the options and fields to change, not its internal command fields.
+    ("planner_refusal_names_options", ["plan", "--speed", "0.2", "--yaw-rate", "27", "--duration", "5",
+                                       "--set", "planner.step_width_min=0.159", "--out", "{tmp}/p"], 2,
+     ["no admissible impact time", "planner.step_width_min", "lower the speed (--speed, scenario.speed)",
+      "(--yaw-rate, scenario.yaw_rate_deg)"]),
     # A speed above the gait limits names the preset that admits it.
     ("speed_names_preset", ["walk", "--speed", "0.41", "--distance", "2", "--out", "{tmp}/w"], 2,
      ["scenario.speed (--speed): expected <= 0.218", "a preset admits it: --preset fast_gait (up to 0.6",
