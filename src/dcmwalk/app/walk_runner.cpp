@@ -83,6 +83,11 @@ planner::WalkCommand scenarioCommand(const Config& c) {
     if (s.speed == 0.0 && s.distance > 0)
       throw PlanError(expectedGot("scenario.speed", "a non-zero speed for a walk of scenario.distance > 0", s.speed));
     const double duration = s.distance > 0 ? s.distance / std::abs(s.speed) : s.duration;
+    if (s.distance > 0 && duration > 3600.0)  // the planner's limit on a command's duration, in the user's terms
+      throw PlanError(expectedGot("scenario.distance (--distance)",
+                                  "a walk of at most 3600 s at scenario.speed = " + std::to_string(s.speed) + " m/s, i.e. <= " +
+                                      std::to_string(3600.0 * std::abs(s.speed)) + " m",
+                                  s.distance));
     cmd = planner::WalkCommand::velocity(s.speed, s.yaw_rate_deg * M_PI / 180.0, duration);
   }
   checkScenarioCommand(c.planner, cmd, "scenario.");
@@ -406,7 +411,10 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
   } catch (...) {
     r.interrupted = true;
     r.fall_reason = "exception";
-    finish();
+    try {
+      finish();  // keep what was logged; a failure to write it must not hide the original exception
+    } catch (...) {
+    }
     throw;
   }
   finish();

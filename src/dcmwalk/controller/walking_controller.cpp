@@ -29,9 +29,6 @@ model::Pose poseOf(const planner::FootSample& f) {
   return P;
 }
 
-simplified::HalfPlanes halfplanes(const planner::SupportPolygon& p) {
-  return simplified::HalfPlanes::fromVertices(p.W_v.data(), p.n, "support polygon");
-}
 
 /// Heading of the feet: the circular mean of the two sole yaws (a plain average of wrapped angles is wrong by pi
 /// when they lie on both sides of +-pi).
@@ -312,10 +309,10 @@ void WalkingController::sampleReferences() {
   if (p_.dcm_controller.mpc.constrain_horizon) {
     for (int i = 0; i < N; ++i) {
       plan_.supportAt(tp + i * T, sp_);
-      mpc_in_.support[i] = halfplanes(sp_);
+      mpc_in_.support[i] = sp_.halfPlanes();
     }
   } else {
-    mpc_in_.support[0] = halfplanes(out_.ref.support);
+    mpc_in_.support[0] = out_.ref.support.halfPlanes();
   }
 }
 
@@ -333,7 +330,7 @@ void WalkingController::runDcmController() {
     inst_in_.W_xi = es.W_xi;
     inst_in_.W_xi_ref = ps.W_xi;
     inst_in_.W_xi_ref_dot = ps.W_xi_dot;
-    inst_in_.support = halfplanes(ps.support);
+    inst_in_.support = ps.support.halfPlanes();
     inst_.setInput(inst_in_);
     out_.dcm_status = inst_.advance();
     out_.W_zmp_des = inst_.output().W_r_zmp;

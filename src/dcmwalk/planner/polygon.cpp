@@ -1,4 +1,4 @@
-#include "dcmwalk/simplified/polygon.hpp"
+#include "dcmwalk/planner/polygon.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "dcmwalk/common/error.hpp"
 
-namespace dcmwalk::simplified {
+namespace dcmwalk::planner {
 
 HalfPlanes HalfPlanes::fromVertices(const Eigen::Vector2d* v, int count, const std::string& field) {
   if (count < 3) throw ConfigError(expectedGot(field, "a convex polygon of at least 3 vertices", count));
@@ -116,4 +116,4 @@ bool minimizeOverPolygon(const Eigen::Vector2d& h, const Eigen::Vector2d& c, con
   return found;
 }
 
-}  // namespace dcmwalk::simplified
+}  // namespace dcmwalk::planner

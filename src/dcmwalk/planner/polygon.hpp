@@ -1,4 +1,5 @@
-// Convex support polygons as halfplanes, and the exact small QP over one of them used by the DCM controllers.
+// Convex support polygons as halfplanes (the H-representation of planner::SupportPolygon, the one polygon type of
+// the planner and of the DCM controllers), and the exact small QP over one of them used by the DCM controllers.
 //
 // HalfPlanes: A r <= b, rows [0, n) used, at most kMax = 8 rows, A (8 x 2) unit outward normals, b (8) [m].
 // Ground-plane 2-D points r [m] in the world frame W. Fixed size: no heap allocation anywhere here.
@@ -7,7 +8,7 @@
 #include <Eigen/Core>
 #include <string>
 
-namespace dcmwalk::simplified {
+namespace dcmwalk::planner {
 
 struct HalfPlanes {
   static constexpr int kMax = 8;
@@ -36,4 +37,4 @@ struct HalfPlanes {
 bool minimizeOverPolygon(const Eigen::Vector2d& h, const Eigen::Vector2d& c, const HalfPlanes& P,
                          Eigen::Vector2d& r);
 
-}  // namespace dcmwalk::simplified
+}  // namespace dcmwalk::planner

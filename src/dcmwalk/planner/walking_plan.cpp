@@ -60,25 +60,20 @@ SupportPolygon SupportPolygon::convexHull(const std::array<Eigen::Vector2d, kMax
   return poly;
 }
 
-void SupportPolygon::halfplanes(Eigen::Matrix<double, kMax, 2>& A, Eigen::Matrix<double, kMax, 1>& b) const {
-  A.setZero();
-  b.setZero();
+HalfPlanes SupportPolygon::halfPlanes() const {
+  HalfPlanes H;
+  H.n = n;
   for (int i = 0; i < n; ++i) {
     const Vec2 e = W_v[(i + 1) % n] - W_v[i];
     const Vec2 nrm = Vec2(e.y(), -e.x()).normalized();
-    A.row(i) = nrm.transpose();
-    b[i] = nrm.dot(W_v[i]);
+    H.A.row(i) = nrm.transpose();
+    H.b[i] = nrm.dot(W_v[i]);
   }
+  return H;
 }
 
 double SupportPolygon::margin(const Eigen::Vector2d& r) const {
-  double m = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n; ++i) {
-    const Vec2 e = W_v[(i + 1) % n] - W_v[i];
-    const Vec2 nrm = Vec2(e.y(), -e.x()).normalized();
-    m = std::min(m, nrm.dot(W_v[i]) - nrm.dot(r));
-  }
-  return m;
+  return n > 0 ? -halfPlanes().violation(r) : std::numeric_limits<double>::infinity();
 }
 
 Eigen::Vector2d WalkingPlan::rectangleCentre(Foot f, const FootPose& pose) const {

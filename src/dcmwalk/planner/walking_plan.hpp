@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "dcmwalk/planner/footstep_planner.hpp"
+#include "dcmwalk/planner/polygon.hpp"
 #include "dcmwalk/planner/planner_params.hpp"
 
 namespace dcmwalk::planner {
@@ -39,8 +40,9 @@ struct SupportPolygon {
   static constexpr int kMax = 8;
   std::array<Eigen::Vector2d, kMax> W_v;  ///< vertices [m]
   int n = 0;
-  /// Halfplanes A r <= b: rows [0, n) are used, outward normals (unit), the rest zero.
-  void halfplanes(Eigen::Matrix<double, kMax, 2>& A, Eigen::Matrix<double, kMax, 1>& b) const;
+  /// Its H-representation A r <= b (rows [0, n), unit outward normals; the rest zero), from the vertices as they
+  /// are (counter-clockwise, convex by construction: no validation, no allocation).
+  HalfPlanes halfPlanes() const;
   /// Signed distance of r to the boundary, > 0 inside [m].
   double margin(const Eigen::Vector2d& r) const;
   /// Convex hull of the first n (<= 8) points, counter-clockwise, collinear points dropped.

@@ -313,7 +313,9 @@ TEST(Support, HalfplanesAgreeWithMarginAndPolygonIsCcwConvex) {
       const Eigen::Vector2d e1 = poly.W_v[(i + 2) % poly.n] - poly.W_v[(i + 1) % poly.n];
       EXPECT_GT(e0.x() * e1.y() - e0.y() * e1.x(), 0.0);
     }
-    poly.halfplanes(A, b);
+    const HalfPlanes H = poly.halfPlanes();
+    A = H.A;
+    b = H.b;
     PlanSample s;
     w.sample(t, s);
     const bool inside = ((A * s.W_zmp - b).array() <= 1e-12).all();

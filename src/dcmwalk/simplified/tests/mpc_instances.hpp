@@ -36,8 +36,7 @@ inline planner::WalkingPlan scenarioPlan() {
 inline void fillSupport(const planner::WalkingPlan& plan, double t, HalfPlanes& hp) {
   planner::SupportPolygon sp;
   plan.supportAt(t, sp);
-  sp.halfplanes(hp.A, hp.b);
-  hp.n = sp.n;
+  hp = sp.halfPlanes();
 }
 
 /// The instances of the scenario for the MPC `p` (its horizon, T and constrain_horizon).

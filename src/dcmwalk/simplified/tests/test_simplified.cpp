@@ -365,8 +365,6 @@ WalkResult walk(const std::string& type, double kick_y, double tau = 0.01) {
   Vector2d xi = s.W_xi, x = s.W_p_com.head<2>(), zmp = s.W_zmp, r_prev = s.W_zmp;
   zc.reset(x, true);
   SupportPolygon sp;
-  Eigen::Matrix<double, 8, 2> A;
-  Eigen::Matrix<double, 8, 1> b;
   WalkResult res;
   double sum = 0, sumv = 0;
   int n = 0;
@@ -375,11 +373,7 @@ WalkResult walk(const std::string& type, double kick_y, double tau = 0.01) {
     plan.sample(t, s);
     if (kick_y != 0 && std::abs(t - t_kick) < 0.5 * dt) xi.y() += kick_y;
     plan.supportAt(t, sp);
-    sp.halfplanes(A, b);
-    HalfPlanes P;
-    P.n = sp.n;
-    P.A = A;
-    P.b = b;
+    const HalfPlanes P = sp.halfPlanes();
     Vector2d r_des;
     if (type == "mpc") {
       mi.omega = om;
