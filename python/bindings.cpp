@@ -113,8 +113,8 @@ NB_MODULE(_core, m) {
   m.def(
       "robot_check_json",
       [](const std::vector<std::string>& files, const std::vector<std::string>& overrides, double stand_s,
-         const std::vector<std::string>&) {
-        const app::Config c = app::loadConfig(files, overrides);
+         const std::vector<std::string>& defaults) {
+        const app::Config c = app::loadConfig(files, overrides, defaults);
         return sim::checkRobot(c.robot_config, c.sim, stand_s, static_cast<std::uint64_t>(c.scenario.seed)).json;
       },
       nb::arg("files"), nb::arg("overrides"), nb::arg("stand_s"), nb::arg("defaults") = std::vector<std::string>{},
