@@ -14,7 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 DES = dict(color="tab:blue", lw=1.2, label="desired")
-MEAS = dict(color="tab:orange", lw=1.0, label="measured")
+MEAS = dict(color="tab:orange", lw=1.0, label="measured (estimator frame)")
 REF = dict(color="0.5", lw=0.8, ls="--", label="planned")
 
 
@@ -174,7 +174,7 @@ def topview_axes(ax, log, steps=None, geom=(0.16, 0.072, 0.0265, 0.0), goal=None
             ax.plot(log[f"{base}_x_meas"], log[f"{base}_y_meas"], color=color, lw=1, label=f"{lab} measured",
                     alpha=0.7)
     if _has(log, "base_x_true", "base_y_true"):
-        ax.plot(log["base_x_true"], log["base_y_true"], color="tab:orange", lw=1, label="base path")
+        ax.plot(log["base_x_true"], log["base_y_true"], color="tab:orange", lw=1, label="base path (ground truth)")
     _ground_axes(ax, "Top view: footsteps (green: left, red: right), DCM and CoM" +
                  (", goal" if goal is not None else ""))
 
