@@ -25,8 +25,11 @@ void BoxEqQp::setup(int n, int m, int nb) {
   x_.setZero(n);
   r_.setZero(n);
   y_.setZero(n);
-  llt_K_ = Eigen::LLT<Eigen::MatrixXd>(n);
-  llt_S_ = Eigen::LLT<Eigen::MatrixXd>(m);
+  // Factorize identities once: allocates the factors' storage here (not in solve) and leaves every member of
+  // the LLT objects initialized (Eigen's LLT(size) constructor leaves its info unset, which moving it copies:
+  // undefined behaviour, seen by UBSan).
+  llt_K_.compute(Eigen::MatrixXd::Identity(n, n));
+  llt_S_.compute(Eigen::MatrixXd::Identity(m, m));
   state_.assign(static_cast<size_t>(nb), 0);
   iterations_ = 0;
 }
