@@ -120,7 +120,7 @@ void WalkMetrics::write(Json& j, const controller::ControllerOutput& last, const
       .num("drift_true_m", (mid_true - mid_plan).norm());
   if (has_goal_) {
     const double yl = yawOf(plant.leftSolePose().R), yr = yawOf(plant.rightSolePose().R);
-    const double heading = std::atan2(std::sin(yl) + std::sin(yr), std::cos(yl) + std::cos(yr));
+    const double heading = controller::feetHeading(yl, yr);
     j.num("goal_position_error_true_m", (mid_true - Eigen::Vector2d(goal_x_, goal_y_)).norm())
         .num("goal_yaw_error_true_deg", wrapAngle(heading - goal_yaw_) * 180.0 / M_PI);
   }

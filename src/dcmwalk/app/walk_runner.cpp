@@ -105,7 +105,7 @@ std::string runPlan(const Config& c, const std::string& out_dir) {
   // Turn the stance so that the robot faces +x with the middle of the feet at the origin.
   planner::FootPose fl = controller::flatFootPose(L), fr = controller::flatFootPose(R);
   const Eigen::Vector3d mid = 0.5 * (fl.W_p + fr.W_p);
-  const double heading = std::atan2(std::sin(fl.yaw) + std::sin(fr.yaw), std::cos(fl.yaw) + std::cos(fr.yaw));
+  const double heading = controller::feetHeading(fl.yaw, fr.yaw);
   const Eigen::Matrix3d Rz = rotZ(-heading);
   for (planner::FootPose* f : {&fl, &fr}) {
     f->W_p = Rz * (f->W_p - mid);
@@ -196,7 +196,7 @@ planner::WalkCommand worldCommand(const planner::WalkCommand& cmd, const model::
   if (cmd.mode != planner::WalkCommand::Mode::Goal) return cmd;
   const planner::FootPose fl0 = controller::flatFootPose(L0), fr0 = controller::flatFootPose(R0);
   const Eigen::Vector3d mid = 0.5 * (fl0.W_p + fr0.W_p);
-  const double h = std::atan2(std::sin(fl0.yaw) + std::sin(fr0.yaw), std::cos(fl0.yaw) + std::cos(fr0.yaw));
+  const double h = controller::feetHeading(fl0.yaw, fr0.yaw);
   const Eigen::Vector3d g = rotZ(h) * Eigen::Vector3d(cmd.goal_x, cmd.goal_y, 0.0);
   return planner::WalkCommand::goal(mid.x() + g.x(), mid.y() + g.y(), wrapAngle(cmd.goal_yaw + h));
 }

@@ -29,12 +29,9 @@ model::Pose poseOf(const planner::FootSample& f) {
   return P;
 }
 
-
-/// Heading of the feet: the circular mean of the two sole yaws (a plain average of wrapped angles is wrong by pi
-/// when they lie on both sides of +-pi).
+/// Heading of the feet from their sole orientations.
 double meanYaw(const Eigen::Matrix3d& W_R_L, const Eigen::Matrix3d& W_R_R) {
-  const double a = yawOf(W_R_L), b = yawOf(W_R_R);
-  return std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b));
+  return feetHeading(yawOf(W_R_L), yawOf(W_R_R));
 }
 
 bool allFinite(const estimation::SensorInput& in) {
@@ -52,6 +49,8 @@ planner::FootGeometry footGeometryOf(const model::RobotConfig& r) {
   g.offset_y = r.foot_offset_y;
   return g;
 }
+
+double feetHeading(double a, double b) { return std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b)); }
 
 planner::FootPose flatFootPose(const model::Pose& P) {
   planner::FootPose f;
