@@ -443,6 +443,8 @@ def build_parser():
     t.set_defaults(func=cmd_benchmark)
     robots.add_parsers(sub, _add_config_args)
     _add_sweep(sub)
+    from . import pushes  # `dcmwalk pushes`: python/dcmwalk/pushes.py
+    pushes.add_parser(sub)
     _add_view(sub)
     _add_report(sub)
     return p
