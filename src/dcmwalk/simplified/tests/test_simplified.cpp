@@ -14,6 +14,7 @@
 #include "dcmwalk/simplified/dcm_instantaneous.hpp"
 #include "dcmwalk/simplified/dcm_mpc.hpp"
 #include "dcmwalk/simplified/polygon.hpp"
+#include "dcmwalk/simplified/step_adapter.hpp"
 #include "dcmwalk/simplified/zmp_com.hpp"
 
 #include "dcmwalk/common/test_alloc_counter.hpp"  // this binary counts its heap allocations
@@ -566,4 +567,24 @@ TEST(ClosedLoopLip, MpcKeepsZmpInsidePolygonWhenReferenceWouldPushItOut) {
             << " m in its own run; MPC r_0 max violation " << m.mpc_violation << " m, LIP ZMP min margin "
             << m.realized_margin << " m; final DCM error mpc " << m.final_dcm_error << " m, instantaneous "
             << i.final_dcm_error << " m\n";
+}
+
+TEST(StepAdapter, SolveNeverAllocates) {
+  StepAdapter a;
+  a.initialize(StepAdjustmentParams{}, 4.3);
+  StepAdapterIn in;
+  in.stance_foot = HalfPlanes::box({-0.05, -0.1}, {0.1, -0.04});
+  in.W_p_stance = {0.0, -0.08};
+  in.W_u_nom = {0.13, 0.08};
+  in.W_xi_td_nom = {0.07, -0.03};
+  in.T_nom = 0.3;
+  g_allocs = 0;
+  g_count_allocs = true;
+  for (int k = 0; k < 10; ++k) {
+    in.W_xi = {0.02 * k, 0.01 * k};  // from capturable to far outside the foot
+    a.solve(in);
+  }
+  g_count_allocs = false;
+  EXPECT_EQ(g_allocs.load(), 0);
+  EXPECT_FALSE(a.output().capturable);
 }

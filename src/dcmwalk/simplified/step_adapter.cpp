@@ -1,0 +1,123 @@
+#include "dcmwalk/simplified/step_adapter.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
+
+#include "dcmwalk/common/error.hpp"
+
+namespace dcmwalk::simplified {
+
+void StepAdjustmentParams::check() const {
+  if (width_min > width_max)
+    throw ConfigError(expectedGot("step_adjustment.width_min, step_adjustment.width_max", "width_min <= width_max",
+                                  std::to_string(width_min) + " > " + std::to_string(width_max)));
+}
+
+bool minimizeOverBox3(const Eigen::Matrix3d& H, const Eigen::Vector3d& g, const Eigen::Vector3d& lo,
+                      const Eigen::Vector3d& hi, Eigen::Vector3d& x) {
+  double best = std::numeric_limits<double>::infinity();
+  bool found = false;
+  for (int code = 0; code < 27; ++code) {
+    int state[3] = {code % 3, (code / 3) % 3, code / 9};  // 0 free, 1 at lo, 2 at hi
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    int free_idx[3], nf = 0;
+    for (int i = 0; i < 3; ++i) {
+      if (state[i] == 1) c[i] = lo[i];
+      else if (state[i] == 2) c[i] = hi[i];
+      else free_idx[nf++] = i;
+    }
+    // Free variables: H_ff x_f = -(g_f + H_fb x_b).
+    if (nf > 0) {
+      Eigen::Matrix3d Hf = Eigen::Matrix3d::Identity();
+      Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+      for (int a = 0; a < nf; ++a) {
+        const int i = free_idx[a];
+        double r = -g[i];
+        for (int j = 0; j < 3; ++j)
+          if (state[j] != 0) r -= H(i, j) * c[j];
+        rhs[a] = r;
+        for (int b = 0; b < nf; ++b) Hf(a, b) = H(i, free_idx[b]);
+      }
+      const Eigen::LDLT<Eigen::Matrix3d> ldlt(Hf);
+      const Eigen::Vector3d xf = ldlt.solve(rhs);
+      for (int a = 0; a < nf; ++a) c[free_idx[a]] = xf[a];
+    }
+    bool ok = true;
+    for (int i = 0; i < 3; ++i) ok = ok && c[i] >= lo[i] - 1e-12 && c[i] <= hi[i] + 1e-12;
+    if (!ok) continue;
+    const double J = 0.5 * c.dot(H * c) + g.dot(c);
+    if (J < best) {
+      best = J;
+      x = c.cwiseMax(lo).cwiseMin(hi);
+      found = true;
+    }
+  }
+  return found;
+}
+
+void StepAdapter::initialize(const StepAdjustmentParams& p, double omega) {
+  validateParams(p, "step_adjustment");
+  if (!(omega > 0) || !std::isfinite(omega)) throw ConfigError(expectedGot("omega", "> 0 1/s", omega));
+  p_ = p;
+  omega_ = omega;
+  out_ = StepAdapterOut();
+}
+
+const StepAdapterOut& StepAdapter::solve(const StepAdapterIn& in) {
+  DCMWALK_CHECK(in.T_nom > 0.0 && in.T_min > 0.0 && in.T_min <= in.T_max,
+                "StepAdapter: times T_nom " << in.T_nom << ", T_min " << in.T_min << ", T_max " << in.T_max);
+  const double tau_nom = std::exp(omega_ * in.T_nom);
+  StepAdapterOut& o = out_;
+  // Eq. (2): the ZMP that lands the DCM on the plan's touchdown value at the planned time.
+  o.W_r_req = (tau_nom * in.W_xi - in.W_xi_td_nom) / (tau_nom - 1.0);
+  planner::HalfPlanes shrunk = in.stance_foot;
+  for (int i = 0; i < shrunk.n; ++i) shrunk.b[i] -= p_.zmp_margin;
+  o.capturable = shrunk.contains(o.W_r_req);
+  if (o.capturable) {
+    o.W_r = o.W_r_req;
+    o.W_u = in.W_u_nom;
+    o.W_b = in.W_xi_td_nom - in.W_u_nom;
+    o.T = in.T_nom;
+    o.tau = tau_nom;
+    o.cost = 0.0;
+    return o;
+  }
+  if (!planner::minimizeOverPolygon(Eigen::Vector2d::Ones(), o.W_r_req, shrunk, o.W_r))
+    planner::minimizeOverPolygon(Eigen::Vector2d::Ones(), o.W_r_req, in.stance_foot, o.W_r);
+  // The QP in the stance sole frame S (rotations keep the norms of the cost).
+  const double cy = std::cos(in.stance_yaw), sy = std::sin(in.stance_yaw);
+  Eigen::Matrix2d W_R_S;
+  W_R_S << cy, -sy, sy, cy;
+  const Eigen::Vector2d u_nom = W_R_S.transpose() * (in.W_u_nom - in.W_p_stance);
+  const Eigen::Vector2d r = W_R_S.transpose() * (o.W_r - in.W_p_stance);
+  const Eigen::Vector2d xi = W_R_S.transpose() * (in.W_xi - in.W_p_stance);
+  const Eigen::Vector2d b_nom = W_R_S.transpose() * (in.W_xi_td_nom - in.W_u_nom);
+  // Residual b - b_nom = c + a tau - u with a = xi - r, c = r - b_nom.
+  const Eigen::Vector2d a = xi - r, c = r - b_nom;
+  const double wu = p_.weight_position, wb = p_.weight_offset, wt = p_.weight_time;
+  Eigen::Matrix3d H;
+  H.topLeftCorner<2, 2>() = 2.0 * (wu + wb) * Eigen::Matrix2d::Identity();
+  H.topRightCorner<2, 1>() = -2.0 * wb * a;
+  H.bottomLeftCorner<1, 2>() = -2.0 * wb * a.transpose();
+  H(2, 2) = 2.0 * (wt + wb * a.squaredNorm());
+  Eigen::Vector3d g;
+  g.head<2>() = -2.0 * (wu * u_nom + wb * c);
+  g[2] = 2.0 * (-wt * tau_nom + wb * a.dot(c));
+  const double side = in.swing_left ? 1.0 : -1.0;
+  Eigen::Vector3d lo(-p_.backward_max, side > 0 ? p_.width_min : -p_.width_max, std::exp(omega_ * in.T_min));
+  Eigen::Vector3d hi(p_.forward_max, side > 0 ? p_.width_max : -p_.width_min, std::exp(omega_ * in.T_max));
+  Eigen::Vector3d z(u_nom.x(), u_nom.y(), tau_nom);
+  const bool ok = minimizeOverBox3(H, g, lo, hi, z);
+  DCMWALK_CHECK(ok, "StepAdapter: empty box");
+  const Eigen::Vector2d u = z.head<2>();
+  o.tau = z[2];
+  o.T = std::log(o.tau) / omega_;
+  o.W_u = in.W_p_stance + W_R_S * u;
+  o.W_b = W_R_S * (r + a * o.tau - u);
+  const Eigen::Vector2d res = c + a * o.tau - u;
+  o.cost = wu * (u - u_nom).squaredNorm() + wt * (o.tau - tau_nom) * (o.tau - tau_nom) + wb * res.squaredNorm();
+  return o;
+}
+
+}  // namespace dcmwalk::simplified

@@ -1,0 +1,134 @@
+// Online step adjustment on the LIP's DCM dynamics (beyond the paper: its Sec. V names push recovery as future
+// work; the formulation follows the idea of the step adapters of Khadiv et al. 2016 and Shafiee, Romualdi et
+// al. 2019: the next footstep position and the step time are the decision variables of a small QP on the DCM).
+//
+// Law. In single support with the ZMP held at a point r inside the stance foot, the DCM obeys
+// xi_dot = omega (xi - r) (paper eq. 2), so at the touchdown T seconds ahead
+//     xi_td = r + (xi - r) tau,        tau = exp(omega T)                                        (1)
+// with xi the measured DCM now. The plan expects xi_td_nom at its touchdown, i.e. the DCM offset
+// b_nom = xi_td_nom - u_nom from the nominal footstep u_nom (sole position).
+//  - Capture test. The ZMP that brings xi to xi_td_nom at the nominal time is
+//        r_req = (tau_nom xi - xi_td_nom) / (tau_nom - 1);                                       (2)
+//    if r_req lies in the stance foot shrunk by zmp_margin, the DCM controller can do it: no adjustment
+//    (the output is the nominal step, exactly).
+//  - Otherwise r is r_req projected into the shrunk foot (the best the ankle can do) and
+//        minimize   w_u |u - u_nom|^2 + w_tau (tau - tau_nom)^2 + w_b |b - b_nom|^2
+//        over       u (2), tau, with b = r + (xi - r) tau - u        (eq. 1: b is the DCM offset at touchdown)
+//        s.t.       u in the stance sole frame S: x in [-backward_max, forward_max],
+//                   lateral y on the swing side in [width_min, width_max] (no leg crossing),
+//                   tau in [exp(omega T_min), exp(omega T_max)] (minimum remaining / total swing time).
+//    b eliminated, it is a strictly convex QP in (u_x^S, u_y^S, tau) with box bounds, solved exactly by
+//    enumerating the 27 candidate active sets (each variable free, at its lower or at its upper bound): the
+//    feasible candidate of least cost is the optimum. Fixed-size, no heap allocation.
+//  - For the ideal LIP (the ZMP at r until the touchdown at T), the DCM at touchdown is u + b; when no bound is
+//    active, w_b large makes b -> b_nom: the DCM offset of the plan is restored at the new foot.
+//
+// Units SI; points [m] in the world frame W (ground plane), the stance sole frame S (origin the stance sole,
+// x along its yaw). Times [s].
+#pragma once
+
+#include <Eigen/Core>
+
+#include "dcmwalk/common/params.hpp"
+#include "dcmwalk/planner/planner_params.hpp"
+#include "dcmwalk/planner/polygon.hpp"
+
+namespace dcmwalk::simplified {
+
+/// Config section "step_adjustment".
+struct StepAdjustmentParams {
+  bool enabled = false;             ///< adjust the swing in progress (walking) and take recovery steps (standing)
+  double zmp_margin = 0.01;         ///< [m] the ZMP counted on stays this far inside the stance foot
+  double forward_max = 0.25;        ///< [m] swing sole x in S, at most
+  double backward_max = 0.15;       ///< [m] swing sole x in S, at least -backward_max
+  double width_min = 0.14;          ///< [m] lateral distance of the feet in S, at least (no leg crossing)
+  double width_max = 0.30;          ///< [m] lateral distance of the feet in S, at most
+  double remaining_min = 0.15;      ///< [s] time from an adjustment to the touchdown, at least
+  double swing_min = 0.30;          ///< [s] lift-off to touchdown, at least
+  double delay_max = 0.10;          ///< [s] a touchdown may come at most this much later than planned
+  double weight_position = 1.0;     ///< w_u [1/m^2]
+  double weight_offset = 10.0;      ///< w_b [1/m^2]
+  double weight_time = 0.1;         ///< w_tau [-]
+  double replan_distance = 0.01;    ///< [m] the plan is regenerated when the footstep moves at least this much
+  double replan_time = 0.02;        ///< [s] ... or the touchdown moves at least this much
+  bool standing_recovery = true;    ///< standing: a recovery step when the DCM leaves the support polygon
+  double standing_margin = 0.0;     ///< [m] recovery step when the DCM is this far outside the (shrunk) polygon
+  double recovery_double_support = 0.10;  ///< [s] double support before a recovery step
+  double recovery_swing = 0.40;           ///< [s] swing duration of a recovery step
+  template <class V>
+  void visit(V& v) {
+    v.flag("enabled", enabled,
+           "Online step adjustment: the swing in progress retargets when the DCM leaves the foot's capture region; "
+           "standing, a push beyond the feet triggers recovery steps");
+    v.num("zmp_margin", zmp_margin, "m", closed(0.0, 0.05), "The ZMP counted on stays this far inside the stance foot");
+    v.num("forward_max", forward_max, "m", closed(0.0, 1.0), "Swing sole ahead of the stance sole, at most");
+    v.num("backward_max", backward_max, "m", closed(0.0, 1.0), "Swing sole behind the stance sole, at most");
+    v.num("width_min", width_min, "m", closed(0.0, 1.0), "Lateral distance of the feet, at least (no crossing)");
+    v.num("width_max", width_max, "m", closed(0.0, 1.0), "Lateral distance of the feet, at most");
+    v.num("remaining_min", remaining_min, "s", closed(0.02, 1.0), "Time from an adjustment to the touchdown, at least");
+    v.num("swing_min", swing_min, "s", closed(0.05, 2.0), "Swing duration (lift-off to touchdown), at least");
+    v.num("delay_max", delay_max, "s", closed(0.0, 1.0), "Largest delay of a touchdown");
+    v.num("weight_position", weight_position, "1/m^2", open(0.0, 1e6), "Cost weight on the footstep displacement");
+    v.num("weight_offset", weight_offset, "1/m^2", ge(0.0), "Cost weight on the DCM offset error at touchdown");
+    v.num("weight_time", weight_time, "", open(0.0, 1e6), "Cost weight on tau = exp(omega T) - its nominal value");
+    v.num("replan_distance", replan_distance, "m", closed(0.0, 1.0),
+          "The plan is regenerated when the adapted footstep moves at least this much");
+    v.num("replan_time", replan_time, "s", closed(0.0, 1.0),
+          "... or when the adapted touchdown time moves at least this much");
+    v.flag("standing_recovery", standing_recovery,
+           "Standing: a recovery step when the DCM leaves the support polygon, then back to standing");
+    v.num("standing_margin", standing_margin, "m", closed(-0.05, 0.2),
+          "A recovery step when the DCM is this far outside the support polygon shrunk by zmp_margin");
+    v.num("recovery_double_support", recovery_double_support, "s", closed(0.02, 1.0),
+          "Double support before a recovery step");
+    v.num("recovery_swing", recovery_swing, "s", closed(0.1, 2.0), "Swing duration of a recovery step");
+  }
+  /// Cross-field conditions: width_min <= width_max. Throws ConfigError naming the fields.
+  void check() const;
+};
+
+struct StepAdapterIn {
+  Eigen::Vector2d W_xi = Eigen::Vector2d::Zero();         ///< measured DCM [m]
+  Eigen::Vector2d W_xi_td_nom = Eigen::Vector2d::Zero();  ///< planned DCM at the planned touchdown [m]
+  Eigen::Vector2d W_u_nom = Eigen::Vector2d::Zero();      ///< planned swing sole position at touchdown [m]
+  Eigen::Vector2d W_p_stance = Eigen::Vector2d::Zero();   ///< stance sole position [m]
+  double stance_yaw = 0.0;                                ///< [rad]
+  bool swing_left = true;                                 ///< the swing foot is the left one (lands at +y in S)
+  planner::HalfPlanes stance_foot;                        ///< the stance foot rectangle in W
+  double T_nom = 0.3;            ///< [s] planned time to touchdown (> 0)
+  double T_min = 0.15, T_max = 0.4;  ///< [s] bounds of the time to touchdown, 0 < T_min <= T_max
+};
+
+struct StepAdapterOut {
+  bool capturable = true;  ///< r_req (eq. 2) inside the shrunk foot: the nominal step, no adjustment
+  Eigen::Vector2d W_r_req = Eigen::Vector2d::Zero();  ///< eq. (2) [m]
+  Eigen::Vector2d W_r = Eigen::Vector2d::Zero();      ///< the ZMP held until touchdown (r_req projected) [m]
+  Eigen::Vector2d W_u = Eigen::Vector2d::Zero();      ///< footstep (swing sole at touchdown) [m]
+  Eigen::Vector2d W_b = Eigen::Vector2d::Zero();      ///< DCM offset at touchdown xi_td - u [m]
+  double T = 0.0;     ///< [s] time to touchdown
+  double tau = 1.0;   ///< exp(omega T)
+  double cost = 0.0;  ///< the QP's cost at the solution
+};
+
+/// Exact minimizer of 1/2 x' H x + g' x over lo <= x <= hi (x in R^3, H symmetric positive definite) by
+/// enumeration of the 27 active sets. Returns false when no candidate is feasible (lo > hi somewhere).
+bool minimizeOverBox3(const Eigen::Matrix3d& H, const Eigen::Vector3d& g, const Eigen::Vector3d& lo,
+                      const Eigen::Vector3d& hi, Eigen::Vector3d& x);
+
+class StepAdapter {
+ public:
+  /// Validates (ConfigError naming "step_adjustment.<field>").
+  void initialize(const StepAdjustmentParams& p, double omega);
+  /// One solve. No heap allocation.
+  const StepAdapterOut& solve(const StepAdapterIn& in);
+  const StepAdapterOut& output() const { return out_; }
+  const StepAdjustmentParams& params() const { return p_; }
+  double omega() const { return omega_; }
+
+ private:
+  StepAdjustmentParams p_;
+  double omega_ = 1.0;
+  StepAdapterOut out_;
+};
+
+}  // namespace dcmwalk::simplified

@@ -1,0 +1,201 @@
+// Tests of the step adapter (step_adapter.hpp): its exact active-set solution against ProxQP on the same QP
+// written with the DCM offset b as a variable and an equality constraint (eq. 1), the capture test (no adjustment
+// inside the foot's capture region), the DCM offset restored at touchdown on an integrated ideal LIP, and the
+// reach bounds (no leg crossing). The no-allocation test is in test_simplified.cpp (the binary's counter).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dcmwalk/common/error.hpp"
+#include "dcmwalk/qp/qp_solver.hpp"
+#include "dcmwalk/simplified/step_adapter.hpp"
+
+using namespace dcmwalk;
+using namespace dcmwalk::simplified;
+using Eigen::Vector2d;
+
+namespace {
+
+constexpr double kOmega = 4.3;  // about sqrt(9.81 / 0.53)
+
+/// The stance foot rectangle (length 0.16, width 0.072, centred 2.65 cm ahead of the sole) at p, yaw.
+planner::HalfPlanes footAt(const Vector2d& p, double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  Eigen::Matrix2d R;
+  R << c, -s, s, c;
+  const Vector2d loc[4] = {{0.1065, -0.036}, {0.1065, 0.036}, {-0.0535, 0.036}, {-0.0535, -0.036}};
+  Vector2d v[4];
+  for (int i = 0; i < 4; ++i) v[i] = p + R * loc[i];
+  return planner::HalfPlanes::fromVertices(v, 4, "test");
+}
+
+/// A nominal single support of a walk at about 0.2 m/s: right stance at p, the left foot lands 0.13 m ahead and
+/// 0.16 m to the left after T_nom, the DCM moves from behind the foot centre to the planned offset.
+StepAdapterIn nominalStep(const Vector2d& p, double yaw, double T_nom) {
+  StepAdapterIn in;
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  Eigen::Matrix2d R;
+  R << c, -s, s, c;
+  in.W_p_stance = p;
+  in.stance_yaw = yaw;
+  in.swing_left = true;
+  in.stance_foot = footAt(p, yaw);
+  in.W_u_nom = p + R * Vector2d(0.13, 0.16);
+  const Vector2d r = p + R * Vector2d(0.0265, 0.0);
+  in.W_xi_td_nom = p + R * Vector2d(0.07, 0.05);
+  in.W_xi = r + (in.W_xi_td_nom - r) * std::exp(-kOmega * T_nom);  // on the plan (eq. 1 backwards)
+  in.T_nom = T_nom;
+  in.T_min = 0.15;
+  in.T_max = T_nom + 0.1;
+  return in;
+}
+
+/// The same QP for ProxQP: x = (u (2, in W), tau, b (2, in W)); b = r + (xi - r) tau - u as 2 equality rows,
+/// the reach box in the stance frame and the tau bounds as inequality rows.
+Eigen::VectorXd proxqpSolution(const StepAdjustmentParams& p, const StepAdapterIn& in, const StepAdapterOut& o) {
+  auto qp = qp::makeQpSolver("proxqp", qp::QpSettings{1e-12, 0.0, 10000, false});
+  qp->setup({5, 2, 3});
+  auto& P = qp->problem();
+  const double tau_nom = std::exp(kOmega * in.T_nom);
+  const Vector2d b_nom = in.W_xi_td_nom - in.W_u_nom;
+  P.H.setZero();
+  P.g.setZero();
+  P.H.topLeftCorner<2, 2>() = 2.0 * p.weight_position * Eigen::Matrix2d::Identity();
+  P.g.head<2>() = -2.0 * p.weight_position * in.W_u_nom;
+  P.H(2, 2) = 2.0 * p.weight_time;
+  P.g[2] = -2.0 * p.weight_time * tau_nom;
+  P.H.bottomRightCorner<2, 2>() = 2.0 * p.weight_offset * Eigen::Matrix2d::Identity();
+  P.g.tail<2>() = -2.0 * p.weight_offset * b_nom;
+  // u + b - (xi - r) tau = r
+  P.A.setZero();
+  P.A.leftCols<2>() = Eigen::Matrix2d::Identity();
+  P.A.col(2) = -(in.W_xi - o.W_r);
+  P.A.rightCols<2>() = Eigen::Matrix2d::Identity();
+  P.b = o.W_r;
+  const double c = std::cos(in.stance_yaw), s = std::sin(in.stance_yaw);
+  P.C.setZero();
+  P.C(0, 0) = c;  // x in S
+  P.C(0, 1) = s;
+  P.C(1, 0) = -s;  // y in S
+  P.C(1, 1) = c;
+  P.C(2, 2) = 1.0;
+  const double xs = c * in.W_p_stance.x() + s * in.W_p_stance.y(), ys = -s * in.W_p_stance.x() + c * in.W_p_stance.y();
+  P.l << xs - p.backward_max, ys + (in.swing_left ? p.width_min : -p.width_max), std::exp(kOmega * in.T_min);
+  P.u << xs + p.forward_max, ys + (in.swing_left ? p.width_max : -p.width_min), std::exp(kOmega * in.T_max);
+  EXPECT_EQ(qp->solve(), qp::QpStatus::solved);
+  return qp->solution();
+}
+
+}  // namespace
+
+TEST(StepAdapter, AgreesWithProxQpOnRandomPushesTo1e6) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  StepAdjustmentParams p;
+  StepAdapter a;
+  a.initialize(p, kOmega);
+  int adjusted = 0, bound_active = 0;
+  for (int k = 0; k < 300; ++k) {
+    StepAdapterIn in = nominalStep(Vector2d(u(rng), u(rng)), M_PI * u(rng), 0.25 + 0.15 * (u(rng) + 1));
+    in.swing_left = k % 2 == 0;
+    if (!in.swing_left) {  // mirror: left stance, the right foot lands to the right
+      const double c = std::cos(in.stance_yaw), s = std::sin(in.stance_yaw);
+      const Vector2d left(-s, c);
+      in.W_u_nom -= 2.0 * 0.16 * left;
+      in.W_xi_td_nom -= 2.0 * 0.05 * left;
+      in.W_xi -= 2.0 * left.dot(in.W_xi - in.W_p_stance) * left;
+    }
+    in.W_xi += 0.08 * Vector2d(u(rng), u(rng));  // a push
+    const StepAdapterOut& o = a.solve(in);
+    if (o.capturable) continue;
+    ++adjusted;
+    const Eigen::VectorXd x = proxqpSolution(p, in, o);
+    EXPECT_NEAR((o.W_u - x.head<2>()).norm(), 0.0, 1e-6) << "case " << k;
+    EXPECT_NEAR(o.tau, x[2], 1e-6) << "case " << k;
+    EXPECT_NEAR((o.W_b - x.tail<2>()).norm(), 0.0, 1e-6) << "case " << k;
+    const double c = std::cos(in.stance_yaw), s = std::sin(in.stance_yaw);
+    const Vector2d d = o.W_u - in.W_p_stance, uS(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+    if (std::abs(std::abs(uS.y()) - p.width_min) < 1e-9 || std::abs(uS.x() - p.forward_max) < 1e-9 ||
+        std::abs(o.T - in.T_min) < 1e-9)
+      ++bound_active;
+  }
+  EXPECT_GT(adjusted, 100);     // most pushes of 8 cm need a step
+  EXPECT_GT(bound_active, 10);  // and the bounds are exercised
+}
+
+TEST(StepAdapter, NoAdjustmentWhenTheRequiredZmpIsInsideTheFoot) {
+  StepAdjustmentParams p;
+  StepAdapter a;
+  a.initialize(p, kOmega);
+  const StepAdapterIn nominal = nominalStep(Vector2d(0.3, -0.08), 0.2, 0.35);
+  // On the plan the required ZMP (eq. 2) is the plan's own ZMP, the foot centre.
+  const StepAdapterOut o0 = a.solve(nominal);
+  EXPECT_TRUE(o0.capturable);
+  EXPECT_NEAR((o0.W_r_req - (nominal.W_p_stance + Vector2d(std::cos(0.2), std::sin(0.2)) * 0.0265)).norm(), 0.0, 1e-12);
+  // A small DCM error (5 mm): still capturable, the nominal step exactly.
+  StepAdapterIn in = nominal;
+  in.W_xi += Vector2d(0.003, -0.004);
+  const StepAdapterOut& o = a.solve(in);
+  EXPECT_TRUE(o.capturable);
+  EXPECT_EQ(o.W_u, in.W_u_nom);
+  EXPECT_EQ(o.T, in.T_nom);
+  // Independently: holding r_req, the LIP lands on the planned DCM at the planned time (eq. 1 forward).
+  const Vector2d xi_td = o.W_r_req + (in.W_xi - o.W_r_req) * std::exp(kOmega * in.T_nom);
+  EXPECT_NEAR((xi_td - in.W_xi_td_nom).norm(), 0.0, 1e-12);
+  // A large one (4 cm sideways): not capturable, the step moves.
+  in.W_xi = nominal.W_xi + Vector2d(-0.04 * std::sin(0.2), 0.04 * std::cos(0.2));
+  const StepAdapterOut& o2 = a.solve(in);
+  EXPECT_FALSE(o2.capturable);
+  EXPECT_GT((o2.W_u - in.W_u_nom).norm(), 0.02);
+}
+
+TEST(StepAdapter, RestoresTheDcmOffsetAtTouchdownOfTheIdealLip) {
+  StepAdjustmentParams p;
+  p.weight_offset = 1e6;  // the offset dominates: restored up to w_u / w_b
+  StepAdapter a;
+  a.initialize(p, kOmega);
+  StepAdapterIn in = nominalStep(Vector2d(0.0, 0.0), 0.0, 0.35);
+  in.W_xi += Vector2d(0.07, 0.04);  // pushed forward and outward (towards the swing side): room to step
+  const StepAdapterOut& o = a.solve(in);
+  ASSERT_FALSE(o.capturable);
+  // The ideal LIP, integrated (RK4, 0.1 ms) with the ZMP held at o.W_r, until the adapted touchdown.
+  Vector2d xi = in.W_xi;
+  const double h = 1e-4;
+  const int n = static_cast<int>(std::round(o.T / h));
+  const double hh = o.T / n;
+  auto f = [&](const Vector2d& x) { return Vector2d(kOmega * (x - o.W_r)); };
+  for (int k = 0; k < n; ++k) {
+    const Vector2d k1 = f(xi), k2 = f(xi + 0.5 * hh * k1), k3 = f(xi + 0.5 * hh * k2), k4 = f(xi + hh * k3);
+    xi += hh / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  EXPECT_NEAR((xi - o.W_u - o.W_b).norm(), 0.0, 1e-9);  // eq. (1) is the LIP's solution
+  EXPECT_NEAR((xi - o.W_u - (in.W_xi_td_nom - in.W_u_nom)).norm(), 0.0, 1e-5);  // offset restored
+  EXPECT_GT((o.W_u - in.W_u_nom).norm(), 0.02);
+}
+
+TEST(StepAdapter, APushTowardsTheStanceSideNeverCrossesTheLegsAndShortensTheStep) {
+  StepAdjustmentParams p;
+  StepAdapter a;
+  a.initialize(p, kOmega);
+  StepAdapterIn in = nominalStep(Vector2d(0.0, 0.0), 0.0, 0.35);
+  in.W_xi += Vector2d(0.0, -0.06);  // right stance, pushed to the right: the left foot cannot follow
+  const StepAdapterOut& o = a.solve(in);
+  ASSERT_FALSE(o.capturable);
+  EXPECT_NEAR(o.W_u.y() - in.W_p_stance.y(), p.width_min, 1e-12);
+  EXPECT_LT(o.T, in.T_nom);  // the sooner the foot lands, the less the DCM runs away
+  EXPECT_GE(o.T, in.T_min - 1e-12);
+}
+
+TEST(StepAdapter, AWidthRangeThatIsEmptyIsAConfigErrorNamingBothFields) {
+  StepAdjustmentParams p;
+  p.width_min = 0.3;
+  p.width_max = 0.2;
+  StepAdapter a;
+  try {
+    a.initialize(p, kOmega);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("step_adjustment.width_min, step_adjustment.width_max"), std::string::npos);
+  }
+}
