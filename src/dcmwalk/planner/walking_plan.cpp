@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "dcmwalk/common/error.hpp"
 #include "dcmwalk/common/so3.hpp"
 
 namespace dcmwalk::planner {
@@ -82,17 +84,38 @@ Eigen::Vector2d WalkingPlan::rectangleCentre(Foot f, const FootPose& pose) const
   return pose.W_p.head<2>() + Vec2(c * geom_.offset_x - s * oy, s * geom_.offset_x + c * oy);
 }
 
-WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, const PlanStart& start_in,
-                               const WalkCommand& c) {
-  // Unwrapped yaws: the right foot within pi of the left one, a kept swing's target within pi of its lift-off
-  // yaw, so that every yaw of the plan is continuous and yaw differences are plain differences.
+namespace {
+/// Unwrapped yaws: the right foot within pi of the left one, a kept swing's target within pi of its lift-off
+/// yaw, so that every yaw of the plan is continuous and yaw differences are plain differences.
+PlanStart unwrapped(const PlanStart& start_in) {
   PlanStart start = start_in;
   start.right.yaw = unwrapNear(start.right.yaw, start.left.yaw);
   if (start.has_swing)
     start.swing.pose.yaw = unwrapNear(start.swing.pose.yaw, start.swing.foot == Foot::Left ? start.left.yaw : start.right.yaw);
+  return start;
+}
+}  // namespace
+
+WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, const PlanStart& start_in,
+                               const WalkCommand& c) {
+  const PlanStart start = unwrapped(start_in);
   validateParams(p, "planner");
   checkFootGeometry(g);
   checkCommand(p, c);
+  FootPose feet[2] = {start.left, start.right};
+  int next = start.next_swing;
+  if (start.has_swing) {
+    feet[static_cast<int>(start.swing.foot)] = start.swing.pose;
+    next = static_cast<int>(other(start.swing.foot));
+  }
+  return buildFromSteps(p, g, start, planFootsteps(p, feet[0], feet[1], c, next));
+}
+
+WalkingPlan WalkingPlan::buildFromSteps(const PlannerParams& p, const FootGeometry& g, const PlanStart& start_in,
+                                        const std::vector<Footstep>& fs) {
+  const PlanStart start = unwrapped(start_in);
+  validateParams(p, "planner");
+  checkFootGeometry(g);
   requireFinite(start.W_xi, "start.W_xi");
   requireFinite(start.W_xi_dot, "start.W_xi_dot");
   requireFinite(start.W_p_com, "start.W_p_com");
@@ -107,17 +130,23 @@ WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, co
 
   FootPose feet[2] = {start.left, start.right};
   double t_ds = 0.0;  // start of the double support before the first new lift-off
-  int next = start.next_swing;
   if (start.has_swing) {
     DCMWALK_CHECK(start.swing.t_touchdown > 0.0, "a kept swing must land after the merge time");
     const int f = static_cast<int>(start.swing.foot);
     plan.steps_.push_back(start.swing);
-    plan.swings_[f].push_back({start.swing.t_liftoff, start.swing.t_touchdown, feet[f], start.swing.pose});
+    Swing sw{start.swing.t_liftoff, start.swing.t_touchdown, feet[f], start.swing.pose};
+    if (start.retarget) {
+      sw.retarget = true;
+      sw.ts = 0.0;
+      sw.p0 = start.swing_W_p;
+      sw.v0 = start.swing_W_v;
+      sw.yaw0 = unwrapNear(start.swing_yaw, start.swing.pose.yaw);
+      sw.yaw_rate0 = start.swing_yaw_rate;
+    }
+    plan.swings_[f].push_back(sw);
     feet[f] = start.swing.pose;
     t_ds = start.swing.t_touchdown;
-    next = static_cast<int>(other(start.swing.foot));
   }
-  const std::vector<Footstep> fs = planFootsteps(p, feet[0], feet[1], c, next);
 
   // Single-support phases: lift-off, touchdown, stance foot, ZMP.
   struct SS {
@@ -133,6 +162,7 @@ WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, co
     ss.push_back({0.0, start.swing.t_touchdown, st, plan.rectangleCentre(st, start.left), 0,
                   st == Foot::Left ? start.left : start.right, {}});
     ss.back().z = plan.rectangleCentre(st, ss.back().stance_pose);
+    if (start.W_zmp_swing.allFinite()) ss.back().z = start.W_zmp_swing;  // step adjustment: the ZMP held
   }
   const double r = p.double_support_ratio;
   double td_prev = t_ds, tu_prev = 0.0;
@@ -304,12 +334,44 @@ void WalkingPlan::supportAt(double t, SupportPolygon& polygon) const {
   polygon = segs_[segmentAt(t)].support;
 }
 
+// A swing retargeted in flight: x, y and yaw go from the planned state at ts (p0, v0, yaw0, yaw_rate0) to the new
+// target with zero velocity at th = max(the planned end of the horizontal motion, ts + swing_horizontal_ratio of
+// the remaining swing); z from (p0.z, v0.z) through the apex if it is still ahead (at swing_apex_ratio of the
+// new swing duration), else straight to the touchdown. Position and velocity are continuous at ts.
+void WalkingPlan::evalRetargeted(const Swing& s, double t, FootSample& out) const {
+  const double T = s.t1 - s.t0, hr = params_.swing_horizontal_ratio;
+  const double th = std::min(s.t1, std::max(s.t0 + hr * T, s.ts + hr * (s.t1 - s.ts)));
+  double yaw = s.to.yaw, yaw_rate = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    out.W_p[i] = s.to.W_p[i];
+    out.W_v[i] = 0.0;
+    if (t < th) hermite(s.p0[i], s.v0[i], s.to.W_p[i], 0.0, th - s.ts, t - s.ts, out.W_p[i], out.W_v[i]);
+  }
+  if (t < th) hermite(s.yaw0, s.yaw_rate0, s.to.yaw, 0.0, th - s.ts, t - s.ts, yaw, yaw_rate);
+  const double ta = s.t0 + params_.swing_apex_ratio * T;
+  const double za = std::max(s.from.W_p.z(), s.to.W_p.z()) + params_.swing_height;
+  double z, vz;
+  if (s.ts < ta && t < ta) hermite(s.p0.z(), s.v0.z(), za, 0.0, ta - s.ts, t - s.ts, z, vz);
+  else if (s.ts < ta) hermite(za, 0.0, s.to.W_p.z(), -params_.landing_velocity, s.t1 - ta, t - ta, z, vz);
+  else hermite(s.p0.z(), s.v0.z(), s.to.W_p.z(), -params_.landing_velocity, s.t1 - s.ts, t - s.ts, z, vz);
+  out.W_p.z() = z;
+  out.W_v.z() = vz;
+  out.W_R = rotZ(yaw);
+  out.yaw = yaw;
+  out.W_omega = Eigen::Vector3d(0.0, 0.0, yaw_rate);
+  out.in_contact = false;
+}
+
 void WalkingPlan::evalFoot(int f, double t, FootSample& out) const {
   const std::vector<Swing>& sw = swings_[f];
   auto it = std::upper_bound(sw.begin(), sw.end(), t, [](double v, const Swing& s) { return v < s.t0; });
   const FootPose* pose = &initial_[f];
   if (it != sw.begin()) {
     const Swing& s = *(it - 1);
+    if (t < s.t1 && s.retarget) {
+      evalRetargeted(s, t, out);
+      return;
+    }
     if (t < s.t1) {
       const double T = s.t1 - s.t0, tau = t - s.t0;
       // x, y and yaw move during the first swing_horizontal_ratio of the swing, so that the foot comes down
@@ -426,6 +488,99 @@ WalkingPlan replan(const WalkingPlan& cur, double t, const WalkCommand& c) {
   st.left = feet[0];
   st.right = feet[1];
   return WalkingPlan::build(p, cur.geom_, st, c);
+}
+
+namespace {
+FootPose poseOfSample(const FootSample& f) {
+  FootPose p;
+  p.W_p = f.W_p;
+  p.yaw = f.yaw;
+  return p;
+}
+}  // namespace
+
+WalkingPlan adjustStep(const WalkingPlan& cur, double t, const StepAdjustment& a) {
+  t = std::clamp(t, 0.0, cur.t_end_);
+  requireFinite(a.W_xi, "step_adjustment.W_xi");
+  requireFinite(a.W_zmp, "step_adjustment.W_zmp");
+  requireFinite(a.W_u, "step_adjustment.W_u");
+  if (!(a.time_to_touchdown > 0.0) || !std::isfinite(a.time_to_touchdown))
+    throw PlanError(expectedGot("step_adjustment.time_to_touchdown", "> 0 s", a.time_to_touchdown));
+  PlanSample smp;
+  cur.sample(t, smp);
+  const WalkingPlan::Segment& seg = cur.segs_[cur.segmentAt(t)];
+  if (seg.phase == Phase::DoubleSupport)
+    throw PlanError(expectedGot("step_adjustment", "a time in single support", "t = " + std::to_string(t) + " s"));
+  const int k = seg.step, n = static_cast<int>(cur.steps_.size());
+  Footstep sw = cur.steps_[k];
+  const int f = static_cast<int>(sw.foot);
+  FootPose feet[2] = {poseOfSample(smp.feet[0]), poseOfSample(smp.feet[1])};
+  for (const auto& s : cur.swings_[f])
+    if (s.t0 <= t && t < s.t1) feet[f] = s.from;
+  const Vec2 d = a.W_u - sw.pose.W_p.head<2>();
+  PlanStart st;
+  st.left = feet[0];
+  st.right = feet[1];
+  st.W_xi = a.W_xi;
+  st.W_xi_dot = cur.omega_ * (a.W_xi - a.W_zmp);
+  st.W_p_com = smp.W_p_com;
+  st.W_zmp_swing = a.W_zmp;
+  st.has_swing = true;
+  sw.pose.W_p.head<2>() = a.W_u;
+  sw.t_liftoff -= t;
+  sw.t_touchdown = a.time_to_touchdown;
+  st.swing = sw;
+  st.retarget = true;
+  st.swing_W_p = smp.feet[f].W_p;
+  st.swing_W_v = smp.feet[f].W_v;
+  st.swing_yaw = smp.feet[f].yaw;
+  st.swing_yaw_rate = smp.feet[f].W_omega.z();
+  // The later footsteps, moved by d, with their step durations and the double support after the touchdown.
+  std::vector<Footstep> later;
+  double td_prev = cur.steps_[k].t_touchdown, cum = 0.0;
+  st.first_ds_duration = k + 1 < n ? cur.steps_[k + 1].t_liftoff - td_prev : 0.0;
+  for (int j = k + 1; j < n; ++j) {
+    Footstep s = cur.steps_[j];
+    s.pose.W_p.head<2>() += d;
+    cum += s.t_touchdown - td_prev;
+    td_prev = s.t_touchdown;
+    s.t_touchdown = cum;
+    s.t_liftoff = std::numeric_limits<double>::quiet_NaN();
+    later.push_back(s);
+  }
+  return WalkingPlan::buildFromSteps(cur.params_, cur.geom_, st, later);
+}
+
+WalkingPlan recoverySteps(const WalkingPlan& cur, double t, const RecoveryStep& r) {
+  t = std::clamp(t, 0.0, cur.t_end_);
+  requireFinite(r.W_xi, "step_adjustment.W_xi");
+  requireFinite(r.W_zmp, "step_adjustment.W_zmp");
+  requireFinite(r.W_u, "step_adjustment.W_u");
+  PlanSample smp;
+  cur.sample(t, smp);
+  if (smp.phase != Phase::DoubleSupport)
+    throw PlanError(expectedGot("step_adjustment", "a recovery step from double support", "t = " + std::to_string(t) + " s"));
+  const int f = static_cast<int>(r.swing), o = 1 - f;
+  const FootPose feet[2] = {poseOfSample(smp.feet[0]), poseOfSample(smp.feet[1])};
+  PlanStart st;
+  st.left = feet[0];
+  st.right = feet[1];
+  st.W_xi = r.W_xi;
+  st.W_xi_dot = cur.omega_ * (r.W_xi - r.W_zmp);
+  st.W_p_com = smp.W_p_com;
+  st.next_swing = f;
+  st.first_ds_duration = r.double_support;
+  const double T = r.swing_duration / (1.0 - cur.params_.double_support_ratio);  // swing = (1 - ratio) T
+  std::vector<Footstep> steps(2);
+  steps[0].foot = r.swing;
+  steps[0].pose = feet[f];
+  steps[0].pose.W_p.head<2>() = r.W_u;
+  steps[0].t_touchdown = T;
+  steps[1].foot = other(r.swing);
+  steps[1].pose = feet[o];
+  steps[1].pose.W_p.head<2>() += r.W_u - feet[f].W_p.head<2>();
+  steps[1].t_touchdown = 2.0 * T;
+  return WalkingPlan::buildFromSteps(cur.params_, cur.geom_, st, steps);
 }
 
 }  // namespace dcmwalk::planner

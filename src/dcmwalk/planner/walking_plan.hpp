@@ -85,7 +85,16 @@ struct PlanStart {
   Footstep swing;
   int next_swing = -1;          ///< the foot of the first new step (-1: chosen from the command)
   double first_ds_duration = 1.0;  ///< [s] double support before the first new lift-off (with a kept swing: min of it)
+  /// Step adjustment (adjustStep): the ZMP of the kept swing's single support [m] (NaN: the stance rectangle
+  /// centre), and the swing foot retargeted in flight from its pose and velocity at plan time 0.
+  Eigen::Vector2d W_zmp_swing = Eigen::Vector2d::Constant(NAN);
+  bool retarget = false;
+  Eigen::Vector3d swing_W_p = Eigen::Vector3d::Zero(), swing_W_v = Eigen::Vector3d::Zero();  ///< [m], [m/s]
+  double swing_yaw = 0.0, swing_yaw_rate = 0.0;  ///< [rad], [rad/s]
 };
+
+struct StepAdjustment;
+struct RecoveryStep;
 
 class WalkingPlan {
  public:
@@ -112,6 +121,10 @@ class WalkingPlan {
   /// Builds a plan (the footsteps from planFootsteps). Throws ConfigError / PlanError.
   static WalkingPlan build(const PlannerParams& p, const FootGeometry& g, const PlanStart& start,
                            const WalkCommand& c);
+  /// The same from given footsteps (after the kept swing), in planFootsteps' convention: t_touchdown is
+  /// cumulative (each step lasts t_touchdown - the previous one, the first counted from 0); ends at rest.
+  static WalkingPlan buildFromSteps(const PlannerParams& p, const FootGeometry& g, const PlanStart& start,
+                                    const std::vector<Footstep>& steps);
 
  private:
   struct Segment {
@@ -127,11 +140,17 @@ class WalkingPlan {
   struct Swing {
     double t0, t1;
     FootPose from, to;
+    // Retargeted in flight (step adjustment): from the state (p0, v0, yaw0, yaw_rate0) at ts to `to` at t1.
+    bool retarget = false;
+    double ts = 0.0;
+    Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), v0 = Eigen::Vector3d::Zero();
+    double yaw0 = 0.0, yaw_rate0 = 0.0;
   };
   int segmentAt(double t) const;
   void evalDcm(const Segment& s, double t, Eigen::Vector2d& xi, Eigen::Vector2d& xid) const;
   void evalComXp(const Segment& s, double t, Eigen::Vector2d& xp) const;
   void evalFoot(int f, double t, FootSample& out) const;
+  void evalRetargeted(const Swing& s, double t, FootSample& out) const;
 
   PlannerParams params_;
   FootGeometry geom_;
@@ -141,6 +160,8 @@ class WalkingPlan {
   FootPose initial_[2];
   std::vector<Swing> swings_[2];
   friend WalkingPlan replan(const WalkingPlan&, double, const WalkCommand&);
+  friend WalkingPlan adjustStep(const WalkingPlan&, double, const StepAdjustment&);
+  friend WalkingPlan recoverySteps(const WalkingPlan&, double, const RecoveryStep&);
 };
 
 /// Plans a walk from both feet at rest (DCM and CoM over the middle of the foot rectangles).
@@ -154,5 +175,28 @@ WalkingPlan planWalk(const PlannerParams& p, const FootGeometry& g, const FootPo
 /// current plan was stopping / at rest; the same after a kept swing that ends the current walk). The foot of
 /// the next planned footstep stays the next swing foot. The new command drives the unicycle from the middle of the feet.
 WalkingPlan replan(const WalkingPlan& current, double t, const WalkCommand& c);
+
+/// Step adjustment of the swing in progress at time t of `current` (simplified/step_adapter.hpp chooses it):
+/// the swing foot lands at W_u (x, y; its planned yaw and height) after time_to_touchdown [s], retargeted from
+/// its planned pose and velocity at t (no jump in the foot references); the DCM restarts from W_xi [m] (the
+/// measured one) with the ZMP held at W_zmp [m] until the touchdown (eq. 1 of step_adapter.hpp), the CoM from
+/// the current plan's. The later footsteps of `current` follow, moved by the same displacement W_u - planned,
+/// with their step durations. New plan time 0 = t. Throws PlanError when t is not in single support.
+struct StepAdjustment {
+  Eigen::Vector2d W_xi = Eigen::Vector2d::Zero(), W_zmp = Eigen::Vector2d::Zero(), W_u = Eigen::Vector2d::Zero();
+  double time_to_touchdown = 0.3;
+};
+WalkingPlan adjustStep(const WalkingPlan& current, double t, const StepAdjustment& a);
+
+/// Recovery steps from double support at time t of `current`: `swing` lifts off after double_support [s] and
+/// lands at W_u after swing_duration [s] (yaw kept), then the other foot comes beside it (the feet's current
+/// relative pose) and the plan ends at rest. The DCM starts from W_xi (measured) with its velocity set so that
+/// the ZMP reference starts at W_zmp [m] (inside the support polygon); the CoM from the current plan's.
+struct RecoveryStep {
+  Foot swing = Foot::Left;
+  Eigen::Vector2d W_u = Eigen::Vector2d::Zero(), W_xi = Eigen::Vector2d::Zero(), W_zmp = Eigen::Vector2d::Zero();
+  double double_support = 0.1, swing_duration = 0.4;
+};
+WalkingPlan recoverySteps(const WalkingPlan& current, double t, const RecoveryStep& r);
 
 }  // namespace dcmwalk::planner
