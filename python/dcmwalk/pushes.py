@@ -300,13 +300,15 @@ def write_figures(out, results, meta):
             ds = [d for d in dirs if d in by_dir]
             if not ds:
                 continue
-            th = [math.radians(DIRECTIONS[d]) for d in ds]
+            th = [math.radians(DIRECTIONS[d] % 360.0) for d in ds]
             imp = [by_dir[d]["lo_N"] * PUSH_DURATION_S for d in ds]
             if len(ds) > 1:
                 th, imp = th + th[:1], imp + imp[:1]
             ax.plot(th, imp, "o-", label=phase.replace("_", " "))
-        ax.set_xticks([math.radians(DIRECTIONS[d]) for d in dirs])
+        ax.set_thetalim(0.0, 2.0 * math.pi)
+        ax.set_xticks([math.radians(DIRECTIONS[d] % 360.0) for d in dirs])
         ax.set_xticklabels(dirs)
+        ax.set_rlim(0.0, None)
         ax.set_title(f"{arch}: largest impulse survived [N s]\n{meta['realism']}, seeds {meta['seeds']}, "
                      f"{PUSH_DURATION_S} s push", fontsize=10)
         ax.legend(loc="lower left", bbox_to_anchor=(-0.15, -0.15), fontsize=8)
