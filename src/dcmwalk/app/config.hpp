@@ -15,6 +15,7 @@
 #include "dcmwalk/sim/sim_params.hpp"
 #include "dcmwalk/simplified/dcm_params.hpp"
 #include "dcmwalk/simplified/zmp_com.hpp"
+#include "dcmwalk/wholebody/foot_cop.hpp"
 #include "dcmwalk/wholebody/qp_ik.hpp"
 
 namespace dcmwalk::app {
@@ -83,6 +84,7 @@ struct Config {
   simplified::ZmpComParams zmp_com;
   wholebody::WholeBodyParams wholebody;
   estimation::EstimatorParams estimation;
+  wholebody::FootCopParams foot_cop;
   sim::SimParams sim;
   ScenarioParams scenario;
   model::RobotConfig robot_config;  ///< loaded from `robot` (not a YAML section of its own)
@@ -95,6 +97,7 @@ struct Config {
     v.section("zmp_com", zmp_com);
     v.section("wholebody", wholebody);
     v.section("estimation", estimation);
+    v.section("foot_cop", foot_cop);
     v.section("sim", sim);
     v.section("scenario", scenario);
   }

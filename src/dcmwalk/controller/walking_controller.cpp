@@ -83,6 +83,7 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   zc_.initialize(p_.zmp_com, omega_);
   p_.wholebody.dt = p_.dt;
   ik_.initialize(p_.wholebody, model);
+  fcop_.initialize(p_.foot_cop, footGeometryOf(model.config()), p_.dt);
   torso_frame_ = p_.wholebody.torso_frame.empty()
                      ? model.torsoFrame()
                      : model.frameIndex(p_.wholebody.torso_frame, "wholebody.torso_frame");
@@ -115,6 +116,7 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   out_.fault = ControllerFault();
   if (m_) s_safe_ = m_->homePosture();
   ik_.reset();
+  fcop_.reset();
   inst_.reset();
   if (use_mpc_) mpc_.reset();
 }
@@ -364,6 +366,7 @@ void WalkingController::runWholeBody() {
   wb_in_.W_H_R_ref = poseOf(ps.feet[1]);
   wb_in_.W_v_L_ref << ps.feet[0].W_v, ps.feet[0].W_omega;
   wb_in_.W_v_R_ref << ps.feet[1].W_v, ps.feet[1].W_omega;
+  runFootCop();
   if (p_.feedforward_only) {
     wb_in_.W_p_com_ref = ps.W_p_com;
     wb_in_.W_v_com_ref = ps.W_v_com;
@@ -383,6 +386,28 @@ void WalkingController::runWholeBody() {
   out_.W_H_B_des = io.W_H_B_des;
   out_.s_des = out_.position_mode ? io.s_des : es.s;
   out_.s_dot_des = io.s_dot_cmd;
+}
+
+// Foot CoP control (wholebody/foot_cop.hpp): the stance soles' references turned so that each foot's measured
+// CoP follows its share of the desired ZMP. Off (foot_cop.enabled = false): the plan's references unchanged.
+void WalkingController::runFootCop() {
+  if (!p_.foot_cop.enabled) return;
+  const auto& es = out_.estimate;
+  fcop_in_.L_wrench = in_.L_wrench;
+  fcop_in_.R_wrench = in_.R_wrench;
+  fcop_in_.W_H_L = es.W_H_L;
+  fcop_in_.W_H_R = es.W_H_R;
+  fcop_in_.W_zmp_des = out_.W_zmp_des;
+  fcop_in_.L_stance = out_.ref.feet[0].in_contact;
+  fcop_in_.R_stance = out_.ref.feet[1].in_contact;
+  fcop_.setInput(fcop_in_);
+  fcop_.advance();
+  out_.foot_cop = fcop_.output();
+  Eigen::Vector3d w_L = wb_in_.W_v_L_ref.tail<3>(), w_R = wb_in_.W_v_R_ref.tail<3>();
+  fcop_.apply(0, wb_in_.W_H_L_ref.R, w_L);
+  fcop_.apply(1, wb_in_.W_H_R_ref.R, w_R);
+  wb_in_.W_v_L_ref.tail<3>() = w_L;
+  wb_in_.W_v_R_ref.tail<3>() = w_R;
 }
 
 }  // namespace dcmwalk::controller

@@ -31,6 +31,7 @@
 #include "dcmwalk/simplified/dcm_instantaneous.hpp"
 #include "dcmwalk/simplified/dcm_mpc.hpp"
 #include "dcmwalk/simplified/zmp_com.hpp"
+#include "dcmwalk/wholebody/foot_cop.hpp"
 #include "dcmwalk/wholebody/qp_ik.hpp"
 
 namespace dcmwalk::controller {
@@ -50,6 +51,7 @@ struct ControllerParams {
   simplified::ZmpComParams zmp_com;
   wholebody::WholeBodyParams wholebody;
   estimation::EstimatorParams estimation;
+  wholebody::FootCopParams foot_cop;
   double dt = 0.01;               ///< control period [s]
   bool feedforward_only = false;  ///< ablation: layer 2 bypassed, the IK tracks the planned CoM
 };
@@ -86,6 +88,7 @@ struct ControllerOutput {
   simplified::DcmStatus dcm_status = simplified::DcmStatus::ok;
   wholebody::IkStatus ik_status = wholebody::IkStatus::not_initialized;
   bool ik_warning = false;  ///< the IK relaxed its hard tasks or held its previous solution
+  wholebody::FootCopOut foot_cop;  ///< foot CoP control: per-foot orientation offsets, desired/measured CoP
   ControllerFault fault;    ///< latched: the first non-finite signal and the safe hold it started
   TickTimes times;
 };
@@ -151,6 +154,7 @@ class WalkingController {
   void runDcmController();
   void runZmpCom();
   void runWholeBody();
+  void runFootCop();
   bool guard(bool finite, const char* block, const char* signal);
   void holdSafePosture();
 
@@ -166,6 +170,8 @@ class WalkingController {
   simplified::DcmMpc mpc_;
   simplified::ZmpCom zc_;
   wholebody::WholeBodyIk ik_;
+  wholebody::FootCop fcop_;
+  wholebody::FootCopIn fcop_in_;
   estimation::SensorInput in_;
   simplified::DcmMpcIn mpc_in_;
   simplified::DcmInstantaneousIn inst_in_;

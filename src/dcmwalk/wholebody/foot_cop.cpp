@@ -1,0 +1,103 @@
+#include "dcmwalk/wholebody/foot_cop.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "dcmwalk/common/error.hpp"
+
+namespace dcmwalk::wholebody {
+
+SoleBox soleBox(const planner::FootGeometry& g, planner::Foot f, double margin) {
+  const double oy = f == planner::Foot::Left ? g.offset_y : -g.offset_y;
+  const double hx = std::max(0.0, 0.5 * g.length - margin), hy = std::max(0.0, 0.5 * g.width - margin);
+  SoleBox b;
+  b.lo << g.offset_x - hx, oy - hy;
+  b.hi << g.offset_x + hx, oy + hy;
+  return b;
+}
+
+namespace {
+
+/// World point (z = 0) -> sole coordinates (x, y) of the sole pose P.
+Eigen::Vector2d toSole(const model::Pose& P, const Eigen::Vector2d& W_r) {
+  const Eigen::Vector3d d(W_r.x() - P.p.x(), W_r.y() - P.p.y(), -P.p.z());
+  return (P.R.transpose() * d).head<2>();
+}
+
+Eigen::Vector2d toWorld(const model::Pose& P, const Eigen::Vector2d& S_r) {
+  return (P.p + P.R * Eigen::Vector3d(S_r.x(), S_r.y(), 0.0)).head<2>();
+}
+
+}  // namespace
+
+void distributeZmp(const Eigen::Vector2d& W_zmp_des, const model::Pose W_H[2], const SoleBox box[2],
+                   const bool active[2], const double f_z[2], Eigen::Vector2d cop_des[2]) {
+  for (int i = 0; i < 2; ++i) cop_des[i] = box[i].centre();
+  if (active[0] && active[1]) {
+    const Eigen::Vector2d a0 = toWorld(W_H[0], box[0].centre()), a1 = toWorld(W_H[1], box[1].centre());
+    const Eigen::Vector2d delta = W_zmp_des - (f_z[0] * a0 + f_z[1] * a1) / (f_z[0] + f_z[1]);
+    cop_des[0] = box[0].clamp(toSole(W_H[0], a0 + delta));
+    cop_des[1] = box[1].clamp(toSole(W_H[1], a1 + delta));
+  } else {
+    for (int i = 0; i < 2; ++i)
+      if (active[i]) cop_des[i] = box[i].clamp(toSole(W_H[i], W_zmp_des));
+  }
+}
+
+void FootCop::initialize(const FootCopParams& p, const planner::FootGeometry& g, double dt) {
+  validateParams(p, "foot_cop");
+  if (!(dt > 0) || !std::isfinite(dt)) throw ConfigError(expectedGot("foot_cop: dt", "a control period > 0 s", dt));
+  p_ = p;
+  dt_ = dt;
+  box_[0] = soleBox(g, planner::Foot::Left, p.margin);
+  box_[1] = soleBox(g, planner::Foot::Right, p.margin);
+  beta_ = p.cutoff_hz > 0 ? 1.0 - std::exp(-2.0 * M_PI * p.cutoff_hz * dt) : 1.0;
+  max_angle_ = p.max_angle_deg * M_PI / 180.0;
+  reset();
+}
+
+void FootCop::reset() { out_ = FootCopOut(); }
+
+void FootCop::advance() {
+  const model::Vector6d* w[2] = {&in_.L_wrench, &in_.R_wrench};
+  const model::Pose W_H[2] = {in_.W_H_L, in_.W_H_R};
+  const bool stance[2] = {in_.L_stance, in_.R_stance};
+  bool active[2];
+  double f_z[2];
+  for (int i = 0; i < 2; ++i) {
+    f_z[i] = (*w[i])(2);
+    active[i] = p_.enabled && stance[i] && f_z[i] >= p_.min_normal_force && w[i]->allFinite();
+  }
+  Eigen::Vector2d cop_des[2];
+  distributeZmp(in_.W_zmp_des, W_H, box_, active, f_z, cop_des);
+  for (int i = 0; i < 2; ++i) {
+    FootCopFoot& o = out_.foot[i];
+    o.active = active[i];
+    const Eigen::Vector2d theta0 = o.theta;
+    if (active[i]) {
+      const double tx = (*w[i])(3), ty = (*w[i])(4);
+      o.cop_meas << -ty / f_z[i], tx / f_z[i];
+      o.cop_des = cop_des[i];
+      const Eigen::Vector2d e(tx - o.cop_des.y() * f_z[i], ty + o.cop_des.x() * f_z[i]);
+      o.err_f += beta_ * (e - o.err_f);
+      const Eigen::Vector2d rate = p_.admittance * o.err_f - theta0 / p_.leak_time;
+      o.theta = (theta0 + dt_ * rate).cwiseMax(-max_angle_).cwiseMin(max_angle_);
+    } else {  // no weight on the foot: exact exponential return to flat (no overshoot for any dt)
+      o.err_f.setZero();
+      o.theta = theta0 * std::exp(-dt_ / p_.swing_leak_time);
+    }
+    if (!o.theta.allFinite()) o.theta.setZero();
+    o.theta_dot = (o.theta - theta0) / dt_;
+  }
+}
+
+void FootCop::apply(int i, Eigen::Matrix3d& W_R_ref, Eigen::Vector3d& W_omega_ref) const {
+  const FootCopFoot& o = out_.foot[i];
+  const Eigen::Vector3d th(o.theta.x(), o.theta.y(), 0.0);
+  const double a = th.norm();
+  W_omega_ref += W_R_ref * Eigen::Vector3d(o.theta_dot.x(), o.theta_dot.y(), 0.0);
+  if (a > 0) W_R_ref = W_R_ref * Eigen::AngleAxisd(a, th / a).toRotationMatrix();
+}
+
+}  // namespace dcmwalk::wholebody
