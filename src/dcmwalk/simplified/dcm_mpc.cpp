@@ -103,7 +103,10 @@ class RiccatiBackend final : public DcmMpc::Backend {
 // >= 0 is optimal, else the most negative row is dropped. The feasible start is the previous solution shifted
 // by one step with its working set (projected into the new polygons where they moved), or the polygon centres
 // on a cold start. Only stages <= the changed one need a new backward pass (the recursion runs from N down).
-// Cost: O(N) per iteration, workspace allocated at construction.
+// Cost: O(N) per iteration (about 6 us for N = 200 here), workspace allocated at construction. The iterations of a
+// tick are bounded by iteration_budget: a push can need hundreds (470 at most on the bench walk, one row added or
+// dropped per iteration); a tick that runs out answers with the first-step problem's exact solution (polygon on r_0
+// only, RiccatiBackend) and keeps its feasible iterate, which the next tick continues from.
 class HorizonActiveSetBackend final : public DcmMpc::Backend {
   using M2 = Eigen::Matrix2d;
   using V2 = Eigen::Vector2d;
@@ -114,7 +117,7 @@ class HorizonActiveSetBackend final : public DcmMpc::Backend {
   };
 
  public:
-  explicit HorizonActiveSetBackend(const DcmMpcParams& p) : p_(p) {
+  explicit HorizonActiveSetBackend(const DcmMpcParams& p) : p_(p), first_step_(p) {
     const int N = p.horizon;
     Pxx_.resize(N + 1), Pxr_.resize(N + 1), Prr_.resize(N + 1), px_.resize(N + 1), pr_.resize(N + 1);
     Kx_.resize(N), Kr_.resize(N), kf_.resize(N), u_.resize(N), ue_.resize(N), xi_.resize(N + 1);
@@ -127,12 +130,15 @@ class HorizonActiveSetBackend final : public DcmMpc::Backend {
   bool solve(const DcmMpcIn& in, DcmMpcOut& out, bool& active) override {
     const int N = p_.horizon;
     a_ = std::exp(in.omega * p_.T), g_ = 1.0 - a_;
+    out.truncated = false;
     if (!start(in)) return false;
     Pxx_[N] = QN_, Pxr_[N].setZero(), Prr_[N].setZero();
     px_[N] = -QN_ * in.W_xi_ref.col(N), pr_[N].setZero();
     int from = N - 1, it = 0;
     bool optimal = false;
-    for (; it < p_.max_iter && !optimal; ++it) {
+    const bool budgeted = p_.iteration_budget > 0;
+    const int limit = budgeted ? std::min(p_.iteration_budget, p_.max_iter) : p_.max_iter;
+    for (; it < limit && !optimal; ++it) {
       backward(in, from);
       forward(in);
       // Step u -> ue: the first row outside W that blocks it.
@@ -192,7 +198,17 @@ class HorizonActiveSetBackend final : public DcmMpc::Backend {
       w.j[--w.m] = -1;
       from = kw;
     }
-    if (!optimal) return false;
+    if (!optimal && !budgeted) return false;
+    if (!optimal) {
+      // Budget spent. u_ is feasible (every step stays in the polygons) and the next tick continues from it; this
+      // tick's answer is the exact solution with the polygon on r_0 only (the paper's MPC, RiccatiBackend).
+      prev_u_ = u_, prev_ws_ = ws_;
+      have_prev_ = true;
+      const bool ok = first_step_.solve(in, out, active);
+      out.truncated = true;
+      out.iterations = it;
+      return ok;
+    }
     active = false;
     for (int k = 0; k < N; ++k) {
       out.W_r_plan.col(k) = u_[k];
@@ -308,6 +324,7 @@ class HorizonActiveSetBackend final : public DcmMpc::Backend {
   std::vector<V2> px_, pr_, kf_, u_, ue_, xi_, prev_u_;
   std::vector<Ws> ws_, prev_ws_;
   bool have_prev_ = false;
+  RiccatiBackend first_step_;  ///< the answer of a tick that runs out of its iteration budget
 };
 
 // ------------------------------------------------------------------------------------------------------

@@ -17,8 +17,11 @@
 //    With constrain_horizon: a primal active-set method on the 2-D stage structure (state (xi_k, r_{k-1}) in 2-D,
 //    input r_k in 2-D; the polygons couple x and y), each working set's equality-constrained QP solved exactly
 //    by a Riccati recursion in 2x2 blocks, warm-started from the previous plan shifted by one step; O(N) per
-//    active-set change (see dcm_mpc.cpp). Agrees with ProxQP to 1.4e-9 m on recorded walk ticks with active
-//    constraints (test DcmMpcHorizon.OursAgreesWithProxqpOnRecordedWalkTicksIncludingActiveConstraints).
+//    active-set change (see dcm_mpc.cpp). Without a budget it agrees with ProxQP to 1.4e-9 m on recorded walk
+//    ticks with active constraints (test DcmMpcHorizon.OursAgreesWithProxqpOnRecordedWalkTicksIncludingActive-
+//    Constraints). The iteration budget (iteration_budget, default 20) bounds a tick's time: a tick that runs out
+//    answers with the exact solution of the problem with the polygon on r_0 only (the first-step MPC above,
+//    truncated = true) and keeps its feasible iterate, which the next tick continues from.
 //  - "proxqp_dense", "proxqp_sparse", "qpoases": the full QP in w = (xi_0..xi_N, r_0..r_{N-1}) (4N + 2
 //    variables, 2N + 2 equalities), cost scaled by 1 / max weight, warm-started from the previous tick.
 // A failed solve (or a NaN) gives status fallback: the previous plan shifted by one step, clamped into the
@@ -51,6 +54,9 @@ struct DcmMpcOut {
   Eigen::Matrix<double, 2, Eigen::Dynamic> W_xi_plan; ///< (2 x N+1) predicted DCMs [m]
   DcmStatus status = DcmStatus::ok;  ///< ok, clamped (constraint active), fallback, failed
   int iterations = 0;  ///< of the QP backend (ours first-step: 0 unconstrained, 1 clamped; horizon: active-set iterations)
+  /// Ours with constrain_horizon: the iteration budget ran out; the plan is then the first-step MPC's (polygon on
+  /// r_0 only), not the whole-horizon optimum.
+  bool truncated = false;
 };
 
 class DcmMpc {

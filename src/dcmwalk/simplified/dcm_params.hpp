@@ -34,6 +34,11 @@ struct DcmMpcParams {
   bool constrain_horizon = false;     ///< ZMP in a (per-step) polygon on every step, not only the first
   double eps = 1e-9;                  ///< tolerance of the generic QP backends (on the scaled problem)
   int max_iter = 1000;                ///< iterations of the generic QP backends / of ours along the horizon
+  /// Ours with constrain_horizon: active-set iterations per tick (about 6 us each for N = 200). A tick that runs
+  /// out answers with the exact solution with the polygon on r_0 only (DcmMpcOut::truncated) and the next tick
+  /// continues from its feasible iterate. 0: no budget (iterate to the optimum or max_iter, else fallback).
+  /// 20: measured on `dcmwalk bench mpc --constrain-horizon 1` (p99 1.2-2.1 ms -> 0.16 ms; see README).
+  int iteration_budget = 20;
   template <class V>
   void visit(V& v) {
     v.num("T", T, "s", gt(0.0), "Sampling time of the discretized DCM dynamics, eq. (9)");
@@ -48,6 +53,9 @@ struct DcmMpcParams {
            "Constrain the ZMP on every step of the horizon (per-step polygons) instead of the first only");
     v.num("eps", eps, "-", open(0.0, 1.0), "Tolerance of the generic QP backends");
     v.num("max_iter", max_iter, "-", ge(1), "Iteration limit of the QP solvers");
+    v.num("iteration_budget", iteration_budget, "-", ge(0),
+          "Ours with constrain_horizon: active-set iterations per tick; a tick that runs out uses the solution with "
+          "the polygon on r_0 only and the next continues from its iterate (0: iterate to the optimum)");
   }
 };
 

@@ -21,6 +21,7 @@ DcmMpcParams horizonParams(const std::string& backend) {
   p.constrain_horizon = true;
   p.eps = 1e-10;
   p.max_iter = 10000;
+  p.iteration_budget = 0;  // the exact solver (the budget: test_dcm_mpc_budget.cpp)
   return p;
 }
 int activeSteps(const DcmMpcIn& in, const DcmMpcOut& out) {
