@@ -147,7 +147,7 @@ if(DCMWALK_BUILD_PYTHON)
   execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir OUTPUT_STRIP_TRAILING_WHITESPACE
     OUTPUT_VARIABLE nanobind_ROOT)
   find_package(nanobind CONFIG REQUIRED)
-  nanobind_add_module(_core NB_STATIC python/bindings.cpp python/component_bindings.cpp)
+  nanobind_add_module(_core NB_STATIC python/bindings.cpp python/component_bindings.cpp python/qp_bindings.cpp)
   target_link_libraries(_core PRIVATE dcmwalk_app)
   set_target_properties(_core PROPERTIES INSTALL_RPATH "${CMAKE_INSTALL_RPATH}")
   install(TARGETS _core LIBRARY DESTINATION dcmwalk)

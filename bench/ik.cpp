@@ -3,13 +3,17 @@
 // structured active set of wholebody/box_eq_qp.hpp; ProxQP and qpOASES dense). Also the median of prepare() alone
 // (model update, task Jacobians, QP filled in place: the part before the solve), timed on the same inputs just
 // before each advance(), so that "solve + integration" = advance - prepare. Prints a markdown table, one JSON line.
+// --export FILE writes the QPs of ours' first run with ours' answers and solve times (exportQps below), from which
+// `dcmwalk bench export` makes qpsolvers files and `dcmwalk bench qp` compares the generic solvers.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "bench_args.hpp"
+#include "dcmwalk/wholebody/box_eq_qp.hpp"
 #include "dcmwalk/wholebody/qp_ik.hpp"
 #include "dcmwalk/wholebody/tests/walk_reference.hpp"
 
@@ -21,7 +25,44 @@ struct Stats {
   int ticks = 0, not_ok = 0, fallbacks = 0, ticks_with_active_bounds = 0;
 };
 
-Stats run(const model::RobotModel& m, const std::string& backend, int repeats) {
+/// One QP (19) of the reference walk as WholeBodyIk built it, with ours' answer (the IK's nu).
+struct RecordedQp {
+  Eigen::MatrixXd H, A;
+  Eigen::VectorXd g, b, lo, hi, x;
+  bool fallback = false;
+};
+
+/// Export file (--export, for `dcmwalk bench export`, python/dcmwalk/bench_qp.py): float64 little-endian, a header
+/// (n, m, nb, count) then per QP: H (n x n, row-major), g (n), A (m x n, row-major), b (m), lo (nb), hi (nb) (bounds
+/// on the last nb variables), ours' x (n), ours' solve time [us] (BoxEqQp::solve on the recorded sequence,
+/// warm-started from the previous QP's active set as in the IK), its active bounds, 1 if ours fell back to ProxQP.
+void exportQps(const std::vector<RecordedQp>& qps, const std::string& path) {
+  const int n = static_cast<int>(qps[0].H.rows()), m = static_cast<int>(qps[0].A.rows()),
+            nb = static_cast<int>(qps[0].lo.size());
+  wholebody::BoxEqQp box;
+  box.setup(n, m, nb);
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error("--export: cannot write " + path);
+  auto put = [&](const double* p, size_t k) { std::fwrite(p, sizeof(double), k, f); };
+  const double head[4] = {double(n), double(m), double(nb), double(qps.size())};
+  put(head, 4);
+  using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  for (const auto& q : qps) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = box.solve(q.H, q.g, q.A, q.b, q.lo, q.hi);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    if (!ok) box.resetActiveSet();
+    const RowMat H = q.H, A = q.A;
+    put(H.data(), H.size()), put(q.g.data(), n), put(A.data(), A.size()), put(q.b.data(), m);
+    put(q.lo.data(), nb), put(q.hi.data(), nb), put(q.x.data(), n);
+    const double tail[3] = {us, double(ok ? box.activeBounds() : -1), double(q.fallback)};
+    put(tail, 3);
+  }
+  std::fclose(f);
+}
+
+Stats run(const model::RobotModel& m, const std::string& backend, int repeats,
+          std::vector<RecordedQp>* record = nullptr) {
   const auto st = wholebody::walkref::standingAtHome(m);
   const wholebody::walkref::WalkReference ref(st);
   std::vector<double> us, prep;
@@ -50,6 +91,10 @@ Stats run(const model::RobotModel& m, const std::string& backend, int repeats) {
       iters += ik.output().qp_iterations;
       s.fallbacks += ik.output().qp_fallback;
       s.ticks_with_active_bounds += ik.output().active_bounds > 0;
+      if (record && r == 0 && status == wholebody::IkStatus::ok) {
+        const qp::QpProblem& q = ik.qpProblem();
+        record->push_back({q.H, q.A, q.g, q.b, q.l, q.u, ik.output().nu, ik.output().qp_fallback});
+      }
       in.W_H_B = ik.output().W_H_B_des;
       in.s = ik.output().s_des;
       in.s_dot = ik.output().s_dot_cmd;
@@ -74,20 +119,25 @@ int main(int argc, char** argv) {
                    "table and one JSON line on stdout.");
   args.opt("repeats", "3", "times the reference walk is replayed per backend");
   args.opt("robot", "icub_v2_5", "robot name (python/dcmwalk/data/robots/) or robot YAML path");
+  args.opt("export", "", "write the QPs of the first ours run with ours' answers and solve times to this binary "
+                         "file (layout: exportQps in bench/ik.cpp), for `dcmwalk bench export`");
   args.parse(argc, argv);
   const int repeats = args.integer("repeats", 1);
+  const std::string export_file = args.str("export");
+  std::vector<RecordedQp> recorded;
   const model::RobotModel m(model::RobotConfig::load(args.str("robot")));
   std::vector<std::string> backends = {"ours", "proxqp", "qpoases"};
   std::vector<Stats> res;
   for (const auto& b : backends) {
     std::fprintf(stderr, "ik: %s, %d x the reference walk\n", b.c_str(), repeats);
     try {
-      res.push_back(run(m, b, repeats));
+      res.push_back(run(m, b, repeats, b == "ours" && !export_file.empty() ? &recorded : nullptr));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s: %s\n", b.c_str(), e.what());
       res.push_back(Stats{});
     }
   }
+  if (!export_file.empty() && !recorded.empty()) exportQps(recorded, export_file);
   std::printf("| backend | ticks | median [us] | p99 [us] | prepare median [us] | mean QP iterations | ticks not ok | "
               "ours: fallbacks to ProxQP | ours: ticks with active bounds |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");

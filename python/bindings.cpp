@@ -17,6 +17,7 @@ namespace nb = nanobind;
 using namespace dcmwalk;
 
 void bindComponents(nb::module_& m);  // WalkingController and Plant (component_bindings.cpp)
+void bindQp(nb::module_& m);          // DenseQp: our QpSolver backends for bench_qp.py (qp_bindings.cpp)
 
 namespace {
 /// Wraps a Python progress callable; returns false (stop) once Ctrl-C is pending, leaving the error set.
@@ -67,6 +68,7 @@ NB_MODULE(_core, m) {
   m.doc() = "dcmwalk C++ core";
   registerExceptions(m);
   bindComponents(m);
+  bindQp(m);
   m.def("version", [] { return std::string(dcmwalk::version()); });
   m.def("default_config_yaml", &app::defaultConfigYaml,
         "The full default config as documented YAML (every field: value, unit, range, description).");

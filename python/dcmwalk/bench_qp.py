@@ -22,7 +22,9 @@ method, has no warm start), with the same tolerance (--eps, absolute, on the sca
 (Python wall time of the update and solve calls, perf_counter; the first, cold, solve of a run excluded). Rows of G that change between ticks keep a fixed
 pattern (8 rows per constrained step, zero padded) so that the solvers' update paths apply. It prints medians
 and 99th percentiles on unconstrained and constrained ticks apart, over --repeat runs (the spread is min-max of
-the per-run medians), and the largest difference of each solver's r plan from ours.
+the per-run medians), and the largest difference of each solver's r plan from ours. qpOASES (no wheel here) runs
+through our C++ backend (_core.DenseQp, python/qp_bindings.cpp) on the condensed (dense) formulation. The export
+also writes the whole-body IK's QPs to `ik/` and the comparison solves them too: see bench_qp_ik.py.
 """
 import argparse
 import glob
@@ -188,7 +190,7 @@ def run_cpp_bench(args_list, exe=None):
     return json.loads([x for x in p.stdout.splitlines() if x.startswith('{"bench": "mpc"')][-1])
 
 
-def export(out, ticks=200, every=1, exe=None):
+def export(out, ticks=200, every=1, exe=None, ik_exe=None):
     os.makedirs(out, exist_ok=True)
     summary = {}
     for mode, flag in (("first_step", "0"), ("horizon", "1")):
@@ -217,8 +219,10 @@ def export(out, ticks=200, every=1, exe=None):
                             ours_constrained_median_us=js["ours"]["constrained"]["median_us"],
                             N=N, S=prm["S"], omega=prm["omega"])
         summary[mode] = {"files": 2 * len(kept), "ticks": len(kept), "active": int(sum(inst[k]["active"] for k in kept))}
+    from . import bench_qp_ik  # the whole-body IK QPs (eq. 19) in DIR/ik/
+    summary["ik"] = bench_qp_ik.export(out, ik_exe)
     with open(os.path.join(out, "README.md"), "w") as f:
-        f.write(__doc__)
+        f.write(__doc__ + "\n" + bench_qp_ik.__doc__)
     print(json.dumps({"bench": "export", "out": out, **summary}))
     return summary
 
@@ -461,11 +465,46 @@ class Daqp(Adapter):
         return flag == 1, np.array(x), dt, info.get("iterations", -1) if isinstance(info, dict) else -1
 
 
-SOLVERS = {"osqp": Osqp, "proxqp_dense": ProxDense, "proxqp_sparse": ProxSparse, "piqp": Piqp, "daqp": Daqp}
+class QpOases(Adapter):
+    """qpOASES (SQProblem, dense, hotstarted from the previous active set) through our C++ QpSolver backend
+    (_core.DenseQp: no qpOASES wheel here); the constant Hessian and equality matrix are passed once, the polygon
+    rows only when they change. qpOASES is an active-set method: it has no eps_abs (it solves to machine
+    precision), so --eps does not apply to it."""
+    name = "qpoases"
+
+    def setup(self, pr):
+        from . import _core
+        n = len(pr.q)
+        G, h = _padded_G(pr, n, self.S, self.col0)
+        neq = 0 if pr.A is None or pr.A.ndim == 0 else pr.A.shape[0]
+        self.neq = neq
+        self.qp = _core.DenseQp("qpoases", n, neq, len(h), self.eps, 100000, True)
+        self.l = np.full(len(h), -np.inf)
+        self.P, self.A = np.ascontiguousarray(pr.P, dtype=float), (np.ascontiguousarray(pr.A, dtype=float) if neq else None)
+        self.G = None
+
+    def step(self, pr):
+        n = len(pr.q)
+        G, h = _padded_G(pr, n, self.S, self.col0)
+        hu = np.where(h >= BIG, np.inf, h)
+        newG = self.G is None or not np.array_equal(G, self.G)
+        Gc = np.ascontiguousarray(G) if newG else None
+        b = np.ascontiguousarray(pr.b, dtype=float) if self.neq else None
+        t0 = time.perf_counter()
+        status, x, it = self.qp.solve(np.ascontiguousarray(pr.q, dtype=float), b, Gc, self.l, hu, self.P, self.A)
+        dt = time.perf_counter() - t0
+        self.P = self.A = None  # kept by the solver
+        if newG:
+            self.G = G
+        return status == "solved", x, dt, it
+
+
+SOLVERS = {"osqp": Osqp, "proxqp_dense": ProxDense, "proxqp_sparse": ProxSparse, "piqp": Piqp, "daqp": Daqp,
+           "qpoases": QpOases}
 # Formulations each solver takes: DAQP is a dense solver (condensed only); ProxQP dense on the sparse-sized
 # problem is measured by the C++ bench (0.07-0.3 s a tick), not here.
 PAIRS = [("osqp", "sparse"), ("osqp", "condensed"), ("proxqp_sparse", "sparse"), ("proxqp_dense", "condensed"),
-         ("piqp", "sparse"), ("piqp", "condensed"), ("daqp", "condensed")]
+         ("piqp", "sparse"), ("piqp", "condensed"), ("daqp", "condensed"), ("qpoases", "condensed")]
 
 
 def _pct(x, p):
@@ -473,12 +512,12 @@ def _pct(x, p):
     return x[min(len(x) - 1, int(p * len(x)))] if x else float("nan")
 
 
-def compare(d, eps=1e-8, repeat=3, only=None, modes=("first_step", "horizon"), max_ticks=None, budget_s=60.0,
+def compare(d, eps=1e-8, repeat=3, only=None, modes=("first_step", "horizon", "ik"), max_ticks=None, budget_s=60.0,
             start=40, out=sys.stdout):
     results = []
     for mode in modes:
         md = os.path.join(d, mode)
-        if not os.path.isdir(md):
+        if mode == "ik" or not os.path.isdir(md):  # ik: bench_qp_ik.compare below
             continue
         ours = np.load(os.path.join(md, "ours.npz"))
         ticks = [int(t) for t in ours["ticks"] if int(t) >= start][:max_ticks]
@@ -541,6 +580,11 @@ def compare(d, eps=1e-8, repeat=3, only=None, modes=("first_step", "horizon"), m
                   f"{row['constrained_p99_us']:.0f} | {fails} | {dr0:.1e}" + (f" / {dplan:.1e}" if S > 1 else "")
                   + " |", file=out)
     print(json.dumps({"bench": "qp_compare", "eps": eps, "repeat": repeat, "results": results}), file=out)
+    if "ik" in modes:
+        from . import bench_qp_ik
+        ik_only = {s for s in only if s in bench_qp_ik.IK_SOLVERS} if only else None
+        if not only or ik_only:
+            results += bench_qp_ik.compare(d, eps, repeat, ik_only, max_ticks, out)
     return results
 
 
@@ -552,19 +596,22 @@ def main(argv=()):
     e.add_argument("--ticks", type=int, default=200, help="ticks of the walk to export (default 200: two pushes)")
     e.add_argument("--every", type=int, default=1, help="keep every K-th tick (default 1)")
     e.add_argument("--bench-exe", help="the dcmwalk-bench-mpc to run (default: the installed one)")
+    e.add_argument("--ik-bench-exe", help="the dcmwalk-bench-ik to run (default: the installed one)")
     c = sub.add_parser("compare", help="solve the exported files with each generic solver")
     c.add_argument("dir", metavar="DIR", help="a folder written by export")
     c.add_argument("--eps", type=float, default=1e-8, help="absolute tolerance for every solver (default 1e-8)")
     c.add_argument("--repeat", type=int, default=3, help="timed runs per solver (default 3)")
-    c.add_argument("--solvers", help="comma-separated subset of " + ",".join(SOLVERS))
+    c.add_argument("--solvers", help="comma-separated subset of " + ",".join(SOLVERS) + " (ik: osqp, proxqp_dense, "
+                   "piqp, daqp, qpoases)")
     c.add_argument("--max-ticks", type=int, help="use only K exported ticks")
     c.add_argument("--start", type=int, default=40, help="first tick used (default 40: the first push is at 50-69)")
-    c.add_argument("--modes", default="first_step,horizon", help="first_step,horizon (default both)")
+    c.add_argument("--modes", default="first_step,horizon,ik",
+                   help="first_step,horizon (the MPC), ik (the whole-body IK) (default all three)")
     c.add_argument("--budget", type=float, default=60.0, help="seconds per solver and run; a slower solver is timed "
                    "on the ticks it reached (default 60)")
     a = ap.parse_args(list(argv))
     if a.cmd == "export":
-        export(a.out, a.ticks, a.every, a.bench_exe)
+        export(a.out, a.ticks, a.every, a.bench_exe, a.ik_bench_exe)
         return 0
     only = set(a.solvers.split(",")) if a.solvers else None
     if only and only - set(SOLVERS):

@@ -279,7 +279,8 @@ def _bin(name):
 BENCHES = {"planner": "time to plan a 20-step walk", "mpc": "DCM MPC solve time per backend (N = 200)",
            "ik": "whole-body IK tick per backend", "plant": "real-time factor of the MuJoCo plant alone",
            "tick": "full controller tick per architecture",
-           "export": "write the DCM MPC QPs of the bench walk as .npz files for qpsolvers (--out DIR)",
+           "loop": "where a closed-loop walk's time goes: plant, controller (wall and CPU time), logging",
+           "export": "write the DCM MPC and whole-body IK QPs of the bench walks as .npz files for qpsolvers (--out DIR)",
            "qp": "generic QP solvers on the files of `bench export` (DIR), each on its best formulation"}
 
 
