@@ -108,7 +108,7 @@ void StateEstimator::advance() {
   }
   filt_init_ = true;
 
-  // 1) Kinematics at the identity base: B_R_imu and B_H_anchor.
+  // 1) The tick's one kinematics pass, at the identity base (B coordinates): B_R_imu and B_H_anchor.
   model::update(m, d, Pose::identity(), out_.s);
   const int anchor_frame = out_.anchor == Anchor::left ? m.leftSoleFrame() : m.rightSoleFrame();
   const Pose B_H_imu = model::framePose(m, d, imu_frame_);
@@ -120,21 +120,35 @@ void StateEstimator::advance() {
   B.R = imuOrientation(in) * B_H_imu.R.transpose();
   B.p = W_H_anchor_.p - B.R * B_H_A.p;
 
-  // 3) Kinematics at the estimated base; base velocity from the gyro and the non-sliding anchor.
-  model::update(m, d, B, out_.s);
-  model::frameJacobian(m, d, anchor_frame, J_);
+  // 3) Everything at the estimated base from the same kinematics pass (one pass per tick, not two): the robot's
+  //    configuration is the one at the identity base moved rigidly by W_H_B, so W_H_F = W_H_B B_H_F, W_p = W_R_B B_p
+  //    + W_p_B, and (nu world-aligned, robot_model.hpp) a point P of the robot moves at
+  //    W_pdot_P = W_pdot_B + W_omega_B x (W_R_B B_p_P) + W_R_B B_J_P s_dot, with B_J_P the joint columns of its
+  //    Jacobian at the identity base. Base velocity from the gyro and the non-sliding anchor (W_pdot_A = 0).
+  const int n = m.nJoints();
+  model::frameJacobian(m, d, anchor_frame, J_);  // at the identity base
   const Eigen::Vector3d W_omega_B = in.W_R_imu * in.imu_omega;
-  Eigen::Vector3d W_v_B = -(J_.block<3, 3>(0, 3) * W_omega_B + J_.block(0, 6, 3, m.nJoints()) * out_.s_dot);
+  Eigen::Vector3d B_v;  // B_J s_dot of the anchor, then of the CoM
+  B_v.noalias() = J_.block<3, Eigen::Dynamic>(0, 6, 3, n) * out_.s_dot;
+  const Eigen::Vector3d W_v_B = -(W_omega_B.cross(B.R * B_H_A.p) + B.R * B_v);
   out_.nu.head<3>() = W_v_B;
   out_.nu.segment<3>(3) = W_omega_B;
-  out_.nu.tail(m.nJoints()) = out_.s_dot;
+  out_.nu.tail(n) = out_.s_dot;
 
-  out_.W_p_com = model::comPosition(m, d);
+  const Eigen::Vector3d W_r_com = B.R * model::comPosition(m, d);  // base origin to CoM, world coordinates
   model::comJacobian(m, d, Jcom_);
-  out_.W_v_com.noalias() = Jcom_ * out_.nu;
+  B_v.noalias() = Jcom_.rightCols(n) * out_.s_dot;
+  out_.W_p_com = B.p + W_r_com;
+  out_.W_v_com = W_v_B + W_omega_B.cross(W_r_com) + B.R * B_v;
   out_.W_xi = out_.W_p_com.head<2>() + out_.W_v_com.head<2>() / omega_;
-  out_.W_H_L = model::framePose(m, d, m.leftSoleFrame());
-  out_.W_H_R = model::framePose(m, d, m.rightSoleFrame());
+  const auto atBase = [&B](const Pose& B_H_F) {
+    Pose W_H_F;
+    W_H_F.p = B.p + B.R * B_H_F.p;
+    W_H_F.R = B.R * B_H_F.R;
+    return W_H_F;
+  };
+  out_.W_H_L = atBase(model::framePose(m, d, m.leftSoleFrame()));
+  out_.W_H_R = atBase(model::framePose(m, d, m.rightSoleFrame()));
 
   // 4) ZMP from the foot wrenches.
   Eigen::Vector2d z;
