@@ -80,7 +80,10 @@ void WalkingController::initialize(const ControllerParams& params, const model::
     mpc_in_ = mpc_.makeInput();
     mpc_in_.omega = omega_;
   }
-  zc_.initialize(p_.zmp_com, omega_);
+  const bool stiff_servo = p_.wholebody.mode == "position";  // the servo model of zmp_com.hpp
+  zc_.initialize(p_.zmp_com, omega_, p_.dt, stiff_servo);
+  if (stiff_servo && !p_.feedforward_only)
+    simplified::checkZmpLoopMargin(p_.zmp_com, omega_, p_.dt, zc_.cutoffHz(), "zmp_com.zmp_cutoff_hz");
   p_.wholebody.dt = p_.dt;
   ik_.initialize(p_.wholebody, model);
   fcop_.initialize(p_.foot_cop, footGeometryOf(model.config()), p_.dt);
@@ -347,7 +350,9 @@ void WalkingController::runZmpCom() {
   zc_in_.W_x_ref = ps.W_p_com.head<2>();
   zc_in_.W_x_dot_ref = ps.W_v_com.head<2>();
   zc_in_.W_r_ref = out_.W_zmp_des;
-  zc_in_.W_r = es.zmp_valid ? es.W_zmp : out_.W_zmp_des;
+  zc_in_.W_r = es.W_zmp_raw;  // unfiltered: the block's own low-pass is part of its loop design
+  zc_in_.r_valid = es.zmp_valid;
+  zc_in_.W_x_dot = es.W_v_com.head<2>();
   zc_in_.walking = out_.walking;
   zc_.setInput(zc_in_);
   zc_.advance();

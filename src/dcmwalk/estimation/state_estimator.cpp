@@ -155,6 +155,7 @@ void StateEstimator::advance() {
   out_.zmp_valid = zmpFromWrenches(out_.W_H_L, in.L_wrench, out_.W_H_R, in.R_wrench, p_.min_normal_force,
                                    p_.min_normal_force, z);
   if (out_.zmp_valid) {
+    out_.W_zmp_raw = z;
     if (p_.zmp_cutoff_hz > 0) {
       const double a = 1.0 - std::exp(-2.0 * M_PI * p_.zmp_cutoff_hz * dt_);
       if (!zmp_filt_init_) zmp_filt_ = z;

@@ -85,7 +85,8 @@ struct EstimatedState {
   Eigen::Vector3d W_p_com = Eigen::Vector3d::Zero();
   Eigen::Vector3d W_v_com = Eigen::Vector3d::Zero();
   Eigen::Vector2d W_xi = Eigen::Vector2d::Zero();   ///< DCM on the ground plane
-  Eigen::Vector2d W_zmp = Eigen::Vector2d::Zero();  ///< measured ZMP
+  Eigen::Vector2d W_zmp = Eigen::Vector2d::Zero();  ///< measured ZMP, low-passed at zmp_cutoff_hz
+  Eigen::Vector2d W_zmp_raw = Eigen::Vector2d::Zero();  ///< measured ZMP of this tick's wrenches, unfiltered
   bool zmp_valid = false;
   model::Pose W_H_L, W_H_R;  ///< estimated sole poses
   Anchor anchor = Anchor::left;

@@ -2,13 +2,37 @@
 //   com_dot* = x_dot_ref - K_zmp (r_ref - r) + K_com (x_ref - x),   0 < K_zmp < omega,  K_com > omega
 // (diagonal gains, per axis). Two gain sets, walking and standing; on a switch the gains blend from the
 // old set to the new one with a minimum-jerk profile s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 over
-// blend_time [s]. Inputs (world W, ground plane, SI): CoM x and reference x_ref (2) [m], reference CoM
-// velocity x_dot_ref (2) [m/s], desired ZMP r_ref (from the DCM controller) and measured ZMP r (2) [m],
-// walking flag, dt [s]. Output: desired CoM velocity com_dot* (2) [m/s] and its integral (the desired
-// CoM position, 2) [m]. No heap allocation.
+// blend_time [s]. Inputs (world W, ground plane, SI): CoM x, its velocity x_dot and reference x_ref (2) [m],
+// reference CoM velocity x_dot_ref (2) [m/s], desired ZMP r_ref (from the DCM controller) and measured ZMP r
+// (filtered, and raw) (2) [m], walking flag, dt [s]. Output: desired CoM velocity com_dot* (2) [m/s] and its
+// integral (the desired CoM position, 2) [m]. No heap allocation.
+//
+// Two discrete laws (`law`):
+//  velocity (default; the paper's eq. 13 as written, evaluated each tick on the measured ZMP low-passed here
+//    at fc = zmp_cutoff_hz). Closed through a stiff position servo it is a delayed loop:
+//    a velocity step dv of the command is a CoM acceleration dv/dt, which the measured ZMP follows at once
+//    (LIP: r = x - x_ddot / omega^2, here with n extra ticks of actuation delay and beta times the LIP's
+//    response), and eq. 13 feeds it back through the filter F(z) = alpha / (1 - (1 - alpha) z^-1),
+//    alpha = 1 - exp(-2 pi fc dt):
+//      v_k = -K_zmp F(z) r_k,    r_k = -beta (v_{k-1-n} - v_{k-2-n}) / (omega^2 dt)
+//    with the per-tick gain a = beta K_zmp / (omega^2 dt) (a = 5.4 for K_zmp = 1, iCub at 100 Hz). Unfiltered it
+//    is stable only for a < 1/2 (Jury), i.e. K_zmp < 0.09 1/s. zmpLoopGainMargin() below gives the factor on beta
+//    K_zmp that the loop tolerates for a filter; measured for iCub (omega = 4.30 1/s, dt = 0.01 s, n = 1):
+//      K_zmp = 1.0: fc 10 Hz -> 0.31 (unstable: the 15-20 cm limit cycle of the true CoP while standing),
+//                   3 Hz -> 0.99, 2.5 Hz -> 1.18, 1.5 Hz -> 1.97;   K_zmp = 0.6: 2.5 Hz -> 1.97;  0.5: 3 Hz -> 1.98.
+//    zmp_cutoff_hz = 0 (the default) takes the largest fc with loop_gain_margin (2) on the larger K_zmp of both
+//    gain sets: iCub 1.48 Hz (K_zmp 1), 2.46 Hz (0.6); Talos (omega = 3.34 1/s) 0.89 Hz. WalkingController::
+//    initialize refuses a position-mode configuration whose margin is below 1. A velocity servo realizes the
+//    commanded velocity through its own lag, so the stiff-servo model does not hold there: the automatic cutoff
+//    is then 10 Hz (measured: 2 m walks at 0.2 m/s, nominal, both velocity architectures walk at 10 Hz and fall
+//    at 2.5 Hz) and no margin is checked.
+//  acceleration (experimental, off by default). Eq. 13 in continuous time with the LIP r = x - x_ddot/omega^2 is
+//    the same closed loop as the ZMP target and the LIP acceleration that realizes it:
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <string>
 
 #include "dcmwalk/common/params.hpp"
 
@@ -24,15 +48,43 @@ struct ZmpComGains {
   }
 };
 
+inline constexpr int kMaxDelayTicks = 8;
+
 struct ZmpComParams {
+  std::string law = "velocity";  ///< velocity (paper eq. 13 as written) | acceleration (see the header)
   ZmpComGains walking{{1.0, 1.0}, {5.0, 5.0}};
   ZmpComGains standing{{0.5, 0.5}, {6.0, 6.0}};
   double blend_time = 0.1;  ///< [s] minimum-jerk blend between gain sets
+  double zmp_cutoff_hz = 0.0;     ///< [Hz] low-pass of the measured ZMP (velocity law); 0: chosen (see header)
+  double loop_gain_margin = 2.0;  ///< gain margin the automatic cutoff gives the velocity law's ZMP loop
+  double disturbance_gain = 0.5;        ///< g of the ZMP disturbance observer (acceleration law), [0, 1]
+  double disturbance_cutoff_hz = 10.0;  ///< [Hz] low-pass of the disturbance estimate (acceleration law)
+  int command_delay_ticks = 1;  ///< ticks between a command and the measured ZMP it causes, beyond one tick
+  double velocity_feedback_hz = 5.0;  ///< [Hz] x_dot in r_target: command + LPF(measured - command), 0: command
   template <class V>
   void visit(V& v) {
+    v.choice("law", law, {"velocity", "acceleration"},
+             "Discrete ZMP-CoM law: velocity (eq. 13 as written; unstable through a stiff servo for K_zmp > "
+             "omega^2 dt / 2) or acceleration (eq. 13 through the LIP with a ZMP disturbance observer)");
     v.section("walking", walking);
     v.section("standing", standing);
     v.num("blend_time", blend_time, "s", ge(0.0), "Duration of the minimum-jerk gain blend");
+    v.num("zmp_cutoff_hz", zmp_cutoff_hz, "Hz", ge(0.0),
+          "Velocity law: low-pass cutoff of the measured ZMP; 0: the largest cutoff giving the ZMP loop "
+          "loop_gain_margin through a position servo (iCub: 1.5 Hz for K_zmp = 1), 10 Hz for a velocity servo");
+    v.num("loop_gain_margin", loop_gain_margin, "", ge(1.0),
+          "Velocity law: gain margin of the ZMP loop that the automatic cutoff (zmp_cutoff_hz = 0) gives");
+    v.num("disturbance_gain", disturbance_gain, "", closed(0.0, 1.0),
+          "Acceleration law: weight g of the measured ZMP disturbance (stable for a plant ZMP response beta "
+          "times the LIP's with g |1 - beta| < 1)");
+    v.num("disturbance_cutoff_hz", disturbance_cutoff_hz, "Hz", gt(0.0),
+          "Acceleration law: low-pass cutoff of the ZMP disturbance estimate");
+    v.num("command_delay_ticks", command_delay_ticks, "", closed(0, kMaxDelayTicks),
+              "Acceleration law: actuation and sensing delay, in ticks beyond the one-tick step, between a "
+              "commanded CoM acceleration and the measured ZMP it causes (the observer's alignment)");
+    v.num("velocity_feedback_hz", velocity_feedback_hz, "Hz", ge(0.0),
+          "Acceleration law: the CoM velocity of eq. 13's velocity error is the last command plus the measured "
+          "deviation from it low-passed at this cutoff (0: the command alone)");
   }
 };
 
@@ -41,7 +93,9 @@ struct ZmpComIn {
   Eigen::Vector2d W_x_ref = Eigen::Vector2d::Zero();      ///< CoM reference [m]
   Eigen::Vector2d W_x_dot_ref = Eigen::Vector2d::Zero();  ///< CoM velocity reference [m/s]
   Eigen::Vector2d W_r_ref = Eigen::Vector2d::Zero();      ///< desired ZMP [m]
-  Eigen::Vector2d W_r = Eigen::Vector2d::Zero();          ///< measured ZMP [m]
+  Eigen::Vector2d W_r = Eigen::Vector2d::Zero();          ///< measured ZMP, unfiltered [m] (the block filters it)
+  bool r_valid = true;                                    ///< W_r is a measurement (feet loaded)
+  Eigen::Vector2d W_x_dot = Eigen::Vector2d::Zero();      ///< CoM velocity [m/s] (acceleration law)
   bool walking = true;
   double dt = 0.01;  ///< [s]
 };
@@ -50,22 +104,53 @@ struct ZmpComOut {
   Eigen::Vector2d W_x_dot_des = Eigen::Vector2d::Zero();  ///< com_dot* [m/s]
   Eigen::Vector2d W_x_des = Eigen::Vector2d::Zero();      ///< integral of com_dot* [m]
   Eigen::Vector2d k_zmp = Eigen::Vector2d::Zero(), k_com = Eigen::Vector2d::Zero();  ///< gains in use
+  Eigen::Vector2d W_r_target = Eigen::Vector2d::Zero();   ///< acceleration law: ZMP target [m]
+  Eigen::Vector2d W_x_ddot_des = Eigen::Vector2d::Zero(); ///< acceleration law: x_ddot* [m/s^2]
+  Eigen::Vector2d W_d_hat = Eigen::Vector2d::Zero();      ///< acceleration law: ZMP disturbance estimate [m]
   bool ok = true;
 };
 
+/// Gain margin of the velocity law's ZMP loop through a stiff position servo (the model in the header): the
+/// largest factor m such that the loop with m * k_zmp is stable (spectral radius < 1), searched in [0, 100] to
+/// 1e-6 relative; < 1 means the loop as configured is unstable. k_zmp [1/s], omega [1/s], dt [s], cutoff_hz [Hz]
+/// (0: unfiltered), delay_ticks >= 0 (actuation delay beyond the tick).
+double zmpLoopGainMargin(double k_zmp, double omega, double dt, double cutoff_hz, int delay_ticks = 1);
+/// Refuses (ConfigError naming `cutoff_field` and the gain) a velocity-law configuration whose ZMP loop through a
+/// stiff position servo has a gain margin below 1 for either gain set and axis, saying the largest stable cutoff.
+/// A no-op for the acceleration law.
+void checkZmpLoopMargin(const ZmpComParams& p, double omega, double dt, double cutoff_hz,
+                        const std::string& cutoff_field);
+/// [Hz] the largest cutoff in (0, 50] whose loop has at least `margin` (bisection to 1e-4 Hz); 0 if none.
+double zmpCutoffForMargin(double k_zmp, double omega, double dt, double margin, int delay_ticks = 1);
+/// Spectral radius of that loop (the largest root modulus of its characteristic polynomial).
+double zmpLoopSpectralRadius(double k_zmp, double omega, double dt, double cutoff_hz, int delay_ticks = 1);
+
 class ZmpCom {
  public:
-  /// Validates (ConfigError naming "zmp_com.<set>.<gain>" against omega) and resets.
-  void initialize(const ZmpComParams& p, double omega);
-  /// Sets the integrated desired CoM and the gain set without a blend.
+  /// Validates (ConfigError naming "zmp_com.<set>.<gain>" against omega), resolves the automatic cutoff for the
+  /// control period dt [s] and the servo kind (stiff_servo: position-controlled joints), and resets.
+  void initialize(const ZmpComParams& p, double omega, double dt = 0.01, bool stiff_servo = true);
+  /// [Hz] the measured-ZMP cutoff in use (the automatic one resolved).
+  double cutoffHz() const { return cutoff_hz_; }
+  /// Sets the integrated desired CoM (velocity and acceleration at rest) and the gain set without a blend.
   void reset(const Eigen::Vector2d& W_x_des, bool walking);
   void setInput(const ZmpComIn& in) { in_ = in; }
   bool advance();
   const ZmpComOut& output() const { return out_; }
 
  private:
+  Eigen::Vector2d velocityLaw() const;
+  Eigen::Vector2d accelerationLaw(Eigen::Vector2d& r_target, Eigen::Vector2d& d_hat, Eigen::Vector2d& v_dev) const;
+
   ZmpComParams p_;
   double omega_ = 1.0;
+  bool acceleration_ = false;
+  double cutoff_hz_ = 10.0;
+  bool r_filt_init_ = false;
+  Eigen::Vector2d r_filt_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d v_dev_ = Eigen::Vector2d::Zero();  ///< low-passed (measured - commanded) CoM velocity
+  std::array<Eigen::Vector2d, kMaxDelayTicks + 1> a_hist_{};  ///< x_ddot* of the last ticks, ring buffer
+  int a_head_ = 0;
   ZmpComIn in_;
   ZmpComOut out_;
   bool mode_walking_ = true;
