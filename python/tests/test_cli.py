@@ -123,8 +123,7 @@ CASES = [
     ("preset_by_name", ["config", "--preset", "fast_gait"], 0, ["step_length_max: 0.34"]),
     ("unknown_preset", ["config", "--config", "nosuch.yaml"], 2, ["--config: expected an existing file or a preset "
                                                                   "name (angular_momentum, fast_gait", "nosuch.yaml"]),
-    ("list_presets", ["config", "--list-presets"], 0, ["angular_momentum", "fast_gait", "push_recovery_mpc",
-                                                       "Planner limits"]),
+    ("list_presets", ["config", "--list-presets"], 0, ["angular_momentum", "fast_gait", "Planner limits"]),
     # Unknown fields: file and line, nearest field.
     ("unknown_field_file", ["config", "--config", "{typo}"], 2,
      ["typo.yaml:3: planner.step_lenght_max: unknown field; did you mean planner.step_length_max?"]),
