@@ -27,12 +27,10 @@ struct EstimatorParams {
   /// estimate, the references and the position-mode IK stay in one frame; measured: with "odometry" the estimated
   /// soles drift ~1 mm/step from the plan) or "odometry" (its current estimate, projected on the ground).
   std::string anchor = "planned";
-  /// First-order low-pass on the measured ZMP [Hz], 0 = off. Measured: the ZMP-CoM loop (eq. 13) closes through
-  /// the robot's CoM acceleration within one 10 ms tick (stiff servos), so its per-tick gain is about
-  /// K_zmp / (omega^2 dt) = 2.7 for K_zmp = 0.5: unfiltered, the standing robot's CoP oscillates with a 4.5 cm
-  /// standard deviation at the tick rate (1 mm with K_zmp <= 0.15, which is too weak for walking). A 10 Hz
-  /// filter removes it (1.0 mm) and keeps the walking gains: 10 m at 0.2 m/s under nominal for all four
-  /// architectures with DCM error max 1.8-3.3 cm (was 2.5-3.7 cm).
+  /// First-order low-pass on the estimate's measured ZMP W_zmp [Hz], 0 = off: what the logs and the user see.
+  /// The ZMP-CoM controller no longer takes it: it filters the raw ZMP (W_zmp_raw) itself, with a cutoff chosen
+  /// from the analysis of its loop (zmp_com.zmp_cutoff_hz, simplified/zmp_com.hpp). 10 Hz was that loop's filter
+  /// before issue 11: a gain margin of 0.31 at K_zmp = 1, i.e. a 15-20 cm peak-to-peak limit cycle of the true CoP.
   double zmp_cutoff_hz = 10.0;
   /// Complementary filter on the IMU orientation [Hz], 0 = off (the IMU's orientation taken as it is): the
   /// orientation is propagated by the gyro and pulled towards the IMU's orientation with this cut-off, so that
@@ -48,7 +46,8 @@ struct EstimatorParams {
     v.num("joint_velocity_cutoff_hz", joint_velocity_cutoff_hz, "Hz", ge(0.0),
           "Low-pass cut-off on measured joint velocities (0 = unfiltered, as in the paper)");
     v.num("zmp_cutoff_hz", zmp_cutoff_hz, "Hz", ge(0.0),
-          "Low-pass cut-off on the measured ZMP (0 = unfiltered)");
+          "Low-pass cut-off on the estimate's measured ZMP, as logged (0 = unfiltered); the ZMP-CoM loop uses "
+          "zmp_com.zmp_cutoff_hz");
     v.num("imu_orientation_cutoff_hz", imu_orientation_cutoff_hz, "Hz", ge(0.0),
           "Complementary filter of the IMU orientation with the gyro (0 = the IMU orientation as it is)");
     v.choice("anchor", anchor, {"planned", "odometry"},
