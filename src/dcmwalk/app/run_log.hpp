@@ -32,6 +32,7 @@ class CsvLog {
  private:
   std::vector<std::string> names_;
   std::vector<double> row_;
+  std::vector<char> line_;  ///< the formatted row
   std::FILE* f_ = nullptr;
   int pending_ = 0;
 };
