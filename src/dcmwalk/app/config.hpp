@@ -14,6 +14,7 @@
 #include "dcmwalk/planner/planner_params.hpp"
 #include "dcmwalk/sim/sim_params.hpp"
 #include "dcmwalk/simplified/dcm_params.hpp"
+#include "dcmwalk/simplified/step_adapter.hpp"
 #include "dcmwalk/simplified/zmp_com.hpp"
 #include "dcmwalk/wholebody/foot_cop.hpp"
 #include "dcmwalk/wholebody/qp_ik.hpp"
@@ -84,6 +85,7 @@ struct Config {
   simplified::ZmpComParams zmp_com;
   wholebody::WholeBodyParams wholebody;
   estimation::EstimatorParams estimation;
+  simplified::StepAdjustmentParams step_adjustment;
   wholebody::FootCopParams foot_cop;
   sim::SimParams sim;
   ScenarioParams scenario;
@@ -97,6 +99,7 @@ struct Config {
     v.section("zmp_com", zmp_com);
     v.section("wholebody", wholebody);
     v.section("estimation", estimation);
+    v.section("step_adjustment", step_adjustment);
     v.section("foot_cop", foot_cop);
     v.section("sim", sim);
     v.section("scenario", scenario);

@@ -164,6 +164,7 @@ controller::ControllerParams controllerParams(const Config& c) {
   p.zmp_com = c.zmp_com;
   p.wholebody = c.wholebody;
   p.estimation = c.estimation;
+  p.step_adjustment = c.step_adjustment;
   p.foot_cop = c.foot_cop;
   p.dt = c.sim.control_dt;
   p.feedforward_only = c.scenario.feedforward_only;

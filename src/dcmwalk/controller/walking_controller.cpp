@@ -82,6 +82,7 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   }
   const bool stiff_servo = p_.wholebody.mode == "position";  // the servo model of zmp_com.hpp
   zc_.initialize(p_.zmp_com, omega_, p_.dt, stiff_servo);
+  adapter_.initialize(p_.step_adjustment, omega_);
   if (stiff_servo && !p_.feedforward_only)
     simplified::checkZmpLoopMargin(p_.zmp_com, omega_, p_.dt, zc_.cutoffHz(), "zmp_com.zmp_cutoff_hz");
   p_.wholebody.dt = p_.dt;
@@ -113,6 +114,7 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   have_input_ = false;
   input_ok_ = false;
   replans_ = 0;
+  adjustments_ = recoveries_ = 0;
   pending_.clear();
   footsteps_.clear();
   out_.walking = false;
@@ -190,6 +192,10 @@ void WalkingController::planCommand(const planner::WalkCommand& cmd) {
     next = planner::replan(plan_, tp, cmd);
     ++replans_;
   }
+  installPlan(std::move(next));
+}
+
+void WalkingController::installPlan(planner::WalkingPlan&& next) {
   // Footsteps: those landed (and a swing in progress, which the new plan keeps first) stay in the history.
   while (!footsteps_.empty() && footsteps_.back().t_touchdown > t_) footsteps_.pop_back();
   for (planner::Footstep f : next.footsteps()) {
@@ -237,6 +243,7 @@ bool WalkingController::advance() {
              "estimation", "estimate (W_xi, W_p_com, nu, W_H_B, W_zmp)"))
     return false;
   const auto t1 = Clock::now();
+  adjustSteps();
   sampleReferences();
   if (!guard(ps.W_xi.allFinite() && ps.W_p_com.allFinite() && ps.W_v_com.allFinite() &&
                  (!use_mpc_ || mpc_in_.W_xi_ref.allFinite()),
@@ -413,6 +420,102 @@ void WalkingController::runFootCop() {
   fcop_.apply(1, wb_in_.W_H_R_ref.R, w_R);
   wb_in_.W_v_L_ref.tail<3>() = w_L;
   wb_in_.W_v_R_ref.tail<3>() = w_R;
+}
+
+// ------------------------------------------------------------------------------------------ step adjustment
+// Online step adjustment (simplified/step_adapter.hpp). Walking, in single support: when the measured DCM has
+// left the capture region of the stance foot, the swing in progress retargets (planner::adjustStep: the plan
+// restarts from the measured DCM with the ZMP held where the adapter counts on it, so the DCM controller's
+// error and its ZMP command carry on without a jump; the feet and CoM references are continuous). Standing:
+// when the DCM leaves the support polygon, a recovery step and the other foot beside it (planner::recoverySteps).
+// Replanning allocates, inside the planner only, and only on a tick that adjusts (a walk whose DCM stays
+// capturable never does: test_controller's no-allocation test walks with step adjustment on).
+void WalkingController::adjustSteps() {
+  if (!p_.step_adjustment.enabled || first_tick_ || p_.feedforward_only) return;
+  const bool walking = !resting_ && t_ - t_plan0_ < plan_.duration();
+  if (walking && out_.ref.phase != planner::Phase::DoubleSupport) adjustSwing();
+  else if (!walking && p_.step_adjustment.standing_recovery) recoverStanding();
+}
+
+void WalkingController::adjustSwing() {
+  const auto& sa = p_.step_adjustment;
+  const auto& ps = out_.ref;
+  const planner::Footstep& step = plan_.footsteps()[ps.step_index];
+  const double tp = out_.plan_time, T_nom = step.t_touchdown - tp;
+  if (T_nom < sa.remaining_min) return;  // too late to move the foot
+  const int st = 1 - static_cast<int>(step.foot);
+  Eigen::Vector2d xi_td, xid_td;
+  plan_.dcmAt(step.t_touchdown, xi_td, xid_td);
+  adapter_in_.W_xi = out_.estimate.W_xi;
+  adapter_in_.W_xi_td_nom = xi_td;
+  adapter_in_.W_u_nom = step.pose.W_p.head<2>();
+  adapter_in_.W_p_stance = ps.feet[st].W_p.head<2>();
+  adapter_in_.stance_yaw = ps.feet[st].yaw;
+  adapter_in_.swing_left = step.foot == planner::Foot::Left;
+  adapter_in_.stance_foot = ps.support.halfPlanes();
+  adapter_in_.T_nom = T_nom;
+  adapter_in_.T_min = std::min(T_nom, std::max(sa.remaining_min, sa.swing_min - (tp - step.t_liftoff)));
+  adapter_in_.T_max = T_nom + sa.delay_max;
+  const simplified::StepAdapterOut& o = adapter_.solve(adapter_in_);
+  if (o.capturable) return;
+  if ((o.W_u - adapter_in_.W_u_nom).norm() < sa.replan_distance && std::abs(o.T - T_nom) < sa.replan_time) return;
+  planner::StepAdjustment adj;
+  adj.W_xi = adapter_in_.W_xi;
+  adj.W_zmp = o.W_r;
+  adj.W_u = o.W_u;
+  adj.time_to_touchdown = o.T;
+  try {
+    installPlan(planner::adjustStep(plan_, tp, adj));
+  } catch (const std::exception&) {
+    return;  // the planner refused it (PlanError): the current plan goes on
+  }
+  ++adjustments_;
+  out_.plan_time = 0.0;
+  plan_.sample(0.0, out_.ref);
+}
+
+void WalkingController::recoverStanding() {
+  const auto& sa = p_.step_adjustment;
+  const auto& ps = out_.ref;
+  const Eigen::Vector2d xi = out_.estimate.W_xi;
+  planner::HalfPlanes shrunk = ps.support.halfPlanes();
+  for (int i = 0; i < shrunk.n; ++i) shrunk.b[i] -= sa.zmp_margin;
+  if (!(shrunk.violation(xi) > sa.standing_margin)) return;
+  Eigen::Vector2d r;  // the ZMP reference starts at the polygon's point nearest to the DCM
+  if (!planner::minimizeOverPolygon(Eigen::Vector2d::Ones(), xi, shrunk, r)) return;
+  // The foot on the side the DCM went steps; the other one holds the ZMP at its point nearest to the DCM.
+  const double h = ps.heading;
+  const Eigen::Vector2d left(-std::sin(h), std::cos(h)), fwd(std::cos(h), std::sin(h));
+  const Eigen::Vector2d mid = 0.5 * (ps.feet[0].W_p + ps.feet[1].W_p).head<2>();
+  const planner::Foot swing = left.dot(xi - mid) >= 0.0 ? planner::Foot::Left : planner::Foot::Right;
+  const int f = static_cast<int>(swing), st = 1 - f;
+  planner::FootPose stance_pose;
+  stance_pose.W_p = ps.feet[st].W_p;
+  stance_pose.yaw = ps.feet[st].yaw;
+  const Eigen::Vector2d z = plan_.rectangleCentre(static_cast<planner::Foot>(st), stance_pose);
+  const Eigen::Vector2d xi_td = z + (xi - z) * std::exp(omega_ * (sa.recovery_double_support + sa.recovery_swing));
+  // The swing foot's rectangle centre under the predicted touchdown DCM, within the reach of the legs.
+  const Eigen::Vector2d c_off = plan_.rectangleCentre(swing, planner::FootPose{ps.feet[f].W_p, ps.feet[f].yaw}) -
+                                ps.feet[f].W_p.head<2>();
+  const Eigen::Vector2d d = xi_td - c_off - ps.feet[st].W_p.head<2>();
+  const double side = swing == planner::Foot::Left ? 1.0 : -1.0;
+  const double x = std::clamp(fwd.dot(d), -sa.backward_max, sa.forward_max);
+  const double y = side * std::clamp(side * left.dot(d), sa.width_min, sa.width_max);
+  planner::RecoveryStep rs;
+  rs.swing = swing;
+  rs.W_u = ps.feet[st].W_p.head<2>() + x * fwd + y * left;
+  rs.W_xi = xi;
+  rs.W_zmp = r;
+  rs.double_support = sa.recovery_double_support;
+  rs.swing_duration = sa.recovery_swing;
+  try {
+    installPlan(planner::recoverySteps(plan_, out_.plan_time, rs));
+  } catch (const std::exception&) {
+    return;
+  }
+  ++recoveries_;
+  out_.plan_time = 0.0;
+  plan_.sample(0.0, out_.ref);
 }
 
 }  // namespace dcmwalk::controller

@@ -30,6 +30,7 @@
 #include "dcmwalk/planner/walking_plan.hpp"
 #include "dcmwalk/simplified/dcm_instantaneous.hpp"
 #include "dcmwalk/simplified/dcm_mpc.hpp"
+#include "dcmwalk/simplified/step_adapter.hpp"
 #include "dcmwalk/simplified/zmp_com.hpp"
 #include "dcmwalk/wholebody/foot_cop.hpp"
 #include "dcmwalk/wholebody/qp_ik.hpp"
@@ -51,6 +52,7 @@ struct ControllerParams {
   simplified::ZmpComParams zmp_com;
   wholebody::WholeBodyParams wholebody;
   estimation::EstimatorParams estimation;
+  simplified::StepAdjustmentParams step_adjustment;  ///< online step adjustment, standing recovery steps
   wholebody::FootCopParams foot_cop;
   double dt = 0.01;               ///< control period [s]
   bool feedforward_only = false;  ///< ablation: layer 2 bypassed, the IK tracks the planned CoM
@@ -141,6 +143,9 @@ class WalkingController {
   const std::vector<planner::Footstep>& footsteps() const { return footsteps_; }
   /// Number of replans (commands merged while walking).
   int replans() const { return replans_; }
+  /// Number of step adjustments (swings retargeted) and standing recovery steps since reset().
+  int stepAdjustments() const { return adjustments_; }
+  int recoverySteps() const { return recoveries_; }
   const planner::WalkingPlan& plan() const { return plan_; }
   const ControllerParams& params() const { return p_; }
   const model::RobotModel& model() const { return *m_; }
@@ -151,6 +156,10 @@ class WalkingController {
   void planCommand(const planner::WalkCommand& cmd);
   void estimate();
   void sampleReferences();
+  void adjustSteps();
+  void adjustSwing();
+  void recoverStanding();
+  void installPlan(planner::WalkingPlan&& next);
   void runDcmController();
   void runZmpCom();
   void runWholeBody();
@@ -178,6 +187,9 @@ class WalkingController {
   simplified::ZmpComIn zc_in_;
   wholebody::WholeBodyIn wb_in_;
   planner::SupportPolygon sp_;
+  simplified::StepAdapter adapter_;
+  simplified::StepAdapterIn adapter_in_;
+  int adjustments_ = 0, recoveries_ = 0;
 
   planner::WalkingPlan plan_;
   std::vector<planner::Footstep> footsteps_;

@@ -262,7 +262,7 @@ WalkingPlan WalkingPlan::buildFromSteps(const PlannerParams& p, const FootGeomet
     s.phase = ss[j].stance == Foot::Left ? Phase::LeftStance : Phase::RightStance;
     s.step = ss[j].step;
     std::array<Vec2, 4> q;
-    rectangle(ss[j].z, ss[j].stance_pose.yaw, g.length, g.width, q);
+    rectangle(plan.rectangleCentre(ss[j].stance, ss[j].stance_pose), ss[j].stance_pose.yaw, g.length, g.width, q);
     s.support.n = 4;
     for (int i = 0; i < 4; ++i) s.support.W_v[i] = q[i];
     finishSeg(s);
@@ -469,7 +469,17 @@ WalkingPlan replan(const WalkingPlan& cur, double t, const WalkCommand& c) {
     Footstep sw = cur.steps_[seg.step];
     const int f = static_cast<int>(sw.foot);
     for (const auto& s : cur.swings_[f])
-      if (s.t0 <= t && t < s.t1) feet[f] = s.from;
+      if (s.t0 <= t && t < s.t1) {
+        feet[f] = s.from;
+        if (s.retarget) {  // a swing adjusted in flight goes on from where its reference is
+          st.retarget = true;
+          st.swing_W_p = smp.feet[f].W_p;
+          st.swing_W_v = smp.feet[f].W_v;
+          st.swing_yaw = smp.feet[f].yaw;
+          st.swing_yaw_rate = smp.feet[f].W_omega.z();
+        }
+      }
+    if (seg.kind == 0) st.W_zmp_swing = seg.z;  // the ZMP of this single support (adjusted or not)
     sw.t_liftoff -= t;
     sw.t_touchdown -= t;
     st.has_swing = sw.t_touchdown > 0.0;

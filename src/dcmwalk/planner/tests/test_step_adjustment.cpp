@@ -55,6 +55,8 @@ TEST(AdjustStep, FeetAndComReferencesAreContinuousAtTheMergeAndTheSwingLandsWher
   EXPECT_NEAR((b.W_xi - adj.W_xi).norm(), 0.0, 1e-12);
   EXPECT_NEAR((b.W_zmp - adj.W_zmp).norm(), 0.0, 1e-12);
   EXPECT_EQ(b.phase, a.phase);
+  ASSERT_EQ(b.support.n, a.support.n);  // the stance foot, wherever the ZMP is held
+  for (int i = 0; i < a.support.n; ++i) EXPECT_NEAR((b.support.W_v[i] - a.support.W_v[i]).norm(), 0.0, 1e-12);
   // The swing lands at W_u after time_to_touchdown, and the ZMP is held until then.
   const int f = static_cast<int>(planned.foot);
   PlanSample c;
