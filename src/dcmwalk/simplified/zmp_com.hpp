@@ -20,8 +20,14 @@
 //    K_zmp that the loop tolerates for a filter; measured for iCub (omega = 4.30 1/s, dt = 0.01 s, n = 1):
 //      K_zmp = 1.0: fc 10 Hz -> 0.31 (unstable: the 15-20 cm limit cycle of the true CoP while standing),
 //                   3 Hz -> 0.99, 2.5 Hz -> 1.18, 1.5 Hz -> 1.97;   K_zmp = 0.6: 2.5 Hz -> 1.97;  0.5: 3 Hz -> 1.98.
-//    zmp_cutoff_hz = 0 (the default) takes the largest fc with loop_gain_margin (2) on the larger K_zmp of both
-//    gain sets: iCub 1.48 Hz (K_zmp 1), 2.46 Hz (0.6); Talos (omega = 3.34 1/s) 0.89 Hz. WalkingController::
+//    zmp_cutoff_hz = 0 (the default) takes the largest fc with loop_gain_margin on the larger K_zmp of both gain
+//    sets. The margin trades the standing buzz against the ZMP feedback's bandwidth, which pushes while walking
+//    need (measured, mpc+position, nominal, `dcmwalk pushes`, seeds 0-1, largest impulse survived in single
+//    support forward / left: 10 Hz (margin 0.31, the limit cycle) 3.0 / 3.0 N s; 2.5 Hz (1.18) 2.5 / 2.0;
+//    2.0 Hz (1.48) 2.0 / 1.5; 1.48 Hz (1.97) 0.5 / 0: the lag of a low cutoff costs more than the margin buys;
+//    standing, the true contact CoP peak to peak is 1.2-1.3 cm at 1.5 and 2.5 Hz, 16-19 cm at 10 Hz). Default 1.2:
+//    iCub 2.47 Hz (K_zmp 1), 4.15 Hz (0.6, the instantaneous presets); Talos (omega = 3.34 1/s) 1.49 Hz (its
+//    automatic cutoff for margin 2, 0.89 Hz, fells mpc+position at 0.66 m). WalkingController::
 //    initialize refuses a position-mode configuration whose margin is below 1. A velocity servo realizes the
 //    commanded velocity through its own lag, so the stiff-servo model does not hold there: the automatic cutoff
 //    is then 10 Hz (measured: 2 m walks at 0.2 m/s, nominal, both velocity architectures walk at 10 Hz and fall
@@ -56,7 +62,7 @@ struct ZmpComParams {
   ZmpComGains standing{{0.5, 0.5}, {6.0, 6.0}};
   double blend_time = 0.1;  ///< [s] minimum-jerk blend between gain sets
   double zmp_cutoff_hz = 0.0;     ///< [Hz] low-pass of the measured ZMP (velocity law); 0: chosen (see header)
-  double loop_gain_margin = 2.0;  ///< gain margin the automatic cutoff gives the velocity law's ZMP loop
+  double loop_gain_margin = 1.2;  ///< gain margin the automatic cutoff gives the velocity law's ZMP loop
   double disturbance_gain = 0.5;        ///< g of the ZMP disturbance observer (acceleration law), [0, 1]
   double disturbance_cutoff_hz = 10.0;  ///< [Hz] low-pass of the disturbance estimate (acceleration law)
   int command_delay_ticks = 1;  ///< ticks between a command and the measured ZMP it causes, beyond one tick
@@ -71,7 +77,7 @@ struct ZmpComParams {
     v.num("blend_time", blend_time, "s", ge(0.0), "Duration of the minimum-jerk gain blend");
     v.num("zmp_cutoff_hz", zmp_cutoff_hz, "Hz", ge(0.0),
           "Velocity law: low-pass cutoff of the measured ZMP; 0: the largest cutoff giving the ZMP loop "
-          "loop_gain_margin through a position servo (iCub: 1.5 Hz for K_zmp = 1), 10 Hz for a velocity servo");
+          "loop_gain_margin through a position servo (iCub: 2.47 Hz for K_zmp = 1), 10 Hz for a velocity servo");
     v.num("loop_gain_margin", loop_gain_margin, "", ge(1.0),
           "Velocity law: gain margin of the ZMP loop that the automatic cutoff (zmp_cutoff_hz = 0) gives");
     v.num("disturbance_gain", disturbance_gain, "", closed(0.0, 1.0),

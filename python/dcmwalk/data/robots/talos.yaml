@@ -67,12 +67,3 @@ sim:
   # walked with more drift (ground-truth drift 18.7 cm against 7.8 cm).
   velocity_kp: 400
   velocity_ki: 30000
-architectures:
-  mpc_position:
-    zmp_com:
-      # The ZMP-CoM loop's measured-ZMP filter (simplified/zmp_com.hpp). Talos's omega (3.34 1/s) makes the loop's
-      # per-tick gain K_zmp / (omega^2 dt) 1.65x iCub's: the automatic cutoff for a gain margin of 2 is 0.89 Hz,
-      # whose lag fells mpc+position at 0.66 m (2 m at 0.2 m/s, nominal, seed 0; 1.2 Hz: falls at 1.95 m of 10 m;
-      # K_zmp 0.6 at its automatic 1.48 Hz: falls at 1.51 m). 1.5 Hz (margin 1.2): 10 m at 0.2 m/s, nominal, seeds
-      # 0/1 walk, DCM error max 2.36/2.44 cm, CoM 1.18/1.00 cm (estimator frame). 1.78 Hz is the stability limit.
-      zmp_cutoff_hz: 1.5

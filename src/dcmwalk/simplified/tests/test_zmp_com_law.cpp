@@ -230,11 +230,15 @@ TEST(ZmpComLaw, AnUnstableVelocityLoopIsRefusedNamingTheCutoffAndTheStableLimit)
 }
 
 TEST(ZmpComLaw, TheAutomaticCutoffGivesTheRequestedMarginForTheLargerGainOfBothSets) {
-  ZmpComParams p;  // walking K_zmp 1, standing 0.5, margin 2
+  ZmpComParams p;  // walking K_zmp 1, standing 0.5, margin 1.2
   ZmpCom zc;
   zc.initialize(p, kOmega, 0.01, true);
-  EXPECT_NEAR(zmpLoopGainMargin(1.0, kOmega, 0.01, zc.cutoffHz()), 2.0, 1e-3);
+  EXPECT_NEAR(zmpLoopGainMargin(1.0, kOmega, 0.01, zc.cutoffHz()), 1.2, 1e-3);
+  EXPECT_NEAR(zc.cutoffHz(), 2.47, 0.01);
+  p.loop_gain_margin = 2.0;
+  zc.initialize(p, kOmega, 0.01, true);
   EXPECT_NEAR(zc.cutoffHz(), 1.48, 0.01);
+  p.loop_gain_margin = 1.2;
   zc.initialize(p, kOmega, 0.01, false);  // a velocity servo: the measured 10 Hz
   EXPECT_EQ(zc.cutoffHz(), 10.0);
   p.zmp_cutoff_hz = 4.0;  // given: kept
