@@ -262,7 +262,8 @@ def cmd_walk(args):
         for k in keys:
             if k in summary:
                 print(f"  {k:32s} {summary[k]}")
-        ct = summary.get("cycle_time_us", {}).get("total", {})
+        from .runfiles import read_timing
+        ct = read_timing(out).get("cycle_time_us", {}).get("total", {})
         if ct:
             print(f"  {'cycle_time_us':32s} median {ct['median']:.1f}  p99 {ct['p99']:.1f}")
         print(_wrote(out, t0))
@@ -288,12 +289,13 @@ def bench_tick(args):
     """Full controller tick (estimation, plan sampling, layer 2, layer 3) per architecture, as timed by the C++
     loop during a short closed-loop walk (the plant's own stepping is not included)."""
     import tempfile
+    from .runfiles import read_timing
     rows = []
     for dcm, wb in ARCHS:
         out = tempfile.mkdtemp(prefix=f"dcmwalk-tick-{dcm}-{wb}-")
         s = json.loads(_core.walk_json([], [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "scenario.speed=0.15",
                                             "scenario.distance=0.6", "scenario.log_joints=false"], out, None))
-        ct = s["cycle_time_us"]
+        ct = read_timing(out)["cycle_time_us"]
         rows.append((dcm, wb, ct, s))
     print("| DCM controller | whole-body | ticks | total median [us] | total p99 [us] | estimation | plan previews | "
           "DCM ctrl | ZMP-CoM | QP-IK | robot fell |")
@@ -444,6 +446,8 @@ def build_parser():
     t.set_defaults(func=cmd_benchmark)
     robots.add_parsers(sub, _add_config_args)
     _add_sweep(sub)
+    from . import robustness  # `dcmwalk robustness`: python/dcmwalk/robustness.py
+    robustness.add_parser(sub)
     from . import pushes  # `dcmwalk pushes`: python/dcmwalk/pushes.py
     pushes.add_parser(sub)
     _add_view(sub)

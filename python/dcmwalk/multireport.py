@@ -3,8 +3,8 @@
 The paper's figures compare architectures on the same walk; this overlays the runs on shared axes: for the DCM, the
 ZMP and the CoM, the desired (dashed) and measured (solid) x and y of every run, in one colour per run, and the norm
 of the tracking error (desired - measured, horizontal) over time. The summary metrics of all runs make one table
-(every key of summary.json, flattened with dots, so keys added later show up without a change here). Reads only
-what `dcmwalk walk` wrote (log.csv, summary.json).
+(every key of summary.json, then of timing.json, flattened with dots, so keys added later show up without a change
+here). Reads only what `dcmwalk walk` wrote (log.csv, summary.json, timing.json).
 """
 import json
 import os
@@ -112,6 +112,8 @@ def write_report(run_dirs, out, labels=None):
                 summary = json.load(f)
         except (OSError, ValueError):
             summary = {}
+        from .runfiles import read_timing
+        summary.update({k: v for k, v in read_timing(d).items() if k not in summary})  # the wall clock apart
         runs.append((name, read_csv(os.path.join(d, "log.csv")), summary))
     os.makedirs(out, exist_ok=True)
     figs = [figure_signal(runs, sig, title, os.path.join(out, f"{sig}.png")) for sig, title in SIGNALS]

@@ -1,7 +1,7 @@
 """Figures and reports of a run directory (reads what the C++ core wrote; computes nothing of the controller).
 
 A run directory holds log.csv (one row per controller tick, columns <signal>_<axis>_des / _meas),
-summary.json, footsteps.csv, and optionally model.mjb + qpos.csv for the video.
+summary.json, timing.json (wall clock), footsteps.csv, and optionally model.mjb + qpos.csv for the video.
 """
 import json
 import os
@@ -244,11 +244,15 @@ def write_report(out, figures, video=None):
     lines += ["| quantity | value |", "|---|---|"]
     for k in ("fell", "fall_reason", "fall_time_s", "duration_s", "distance_m", "commanded_speed_mps",
               "mean_speed_mps", "dcm_error_rms_m", "dcm_error_max_m", "com_error_rms_m", "com_error_max_m",
-              "zmp_error_rms_m", "foot_error_rms_m", "zmp_in_polygon_ratio", "real_time_factor"):
+              "zmp_error_rms_m", "foot_error_rms_m", "zmp_in_polygon_ratio"):
         if k in s:
             v = s[k]
             lines.append(f"| {k} | {v:.4g} |" if isinstance(v, float) else f"| {k} | {v} |")
-    ct = s.get("cycle_time_us", {})
+    from .runfiles import read_timing
+    timing = read_timing(out)  # the wall clock: timing.json
+    if "real_time_factor" in timing:
+        lines.append(f"| real_time_factor (wall clock) | {timing['real_time_factor']:.4g} |")
+    ct = timing.get("cycle_time_us", {})
     if ct:
         lines += ["", "Controller cycle time [us]:", "", "| part | median | p99 |", "|---|---|---|"]
         for part, v in ct.items():

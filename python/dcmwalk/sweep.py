@@ -30,7 +30,7 @@ is derived from the walk's config files and overrides, so that a rerun of the sa
 (exit status 2, e.g. a field out of range) or that crashed is a row with its status and message; the sweep goes on.
 
 Outputs: DIR/results.parquet and DIR/results.csv (one row per walk: id, status, the swept values, and every key
-of summary.json flattened with dots, e.g. `cycle_time_us.total.median`), DIR/figures/<field>.png (each metric
+of summary.json and timing.json flattened with dots, e.g. `dcm_error_max_m`, `cycle_time_us.total.median`), DIR/figures/<field>.png (each metric
 against each swept field, one series per architecture) and DIR/sweep.md.
 """
 import hashlib
@@ -42,6 +42,8 @@ import shutil
 import subprocess
 import sys
 import time
+
+from .runfiles import read_timing
 
 ARCHS = ["mpc+velocity", "mpc+position", "instantaneous+velocity", "instantaneous+position"]
 DEFAULT_METRICS = ["dcm_error_max_m", "com_error_max_m", "zmp_error_rms_m", "zmp_in_polygon_ratio", "distance_m"]
@@ -262,7 +264,7 @@ def finished_record(run_dir):
         status = "fallen" if s.get("fell") else "failed" if s.get("failed") else "ok"
         st = {"rc": 0 if status == "ok" else 1, "status": status, "error": s.get("failure", "") or "",
               "wall_s": float("nan")}
-    return dict(st, summary=s, resumed=True)
+    return dict(st, summary=s, timing=read_timing(run_dir), resumed=True)
 
 
 def _worker_address():
@@ -275,7 +277,8 @@ def _worker_address():
 
 
 def run_walk(run_dir, config, overrides, keep_states=False, figures=False, timeout_s=0.0):
-    """One walk (a Dask task): `dcmwalk walk` in a child process; returns {status, rc, error, wall_s, summary}.
+    """One walk (a Dask task): `dcmwalk walk` in a child process; returns {status, rc, error, wall_s, summary,
+    timing} (summary.json and timing.json of the walk).
 
     status: ok (walked to the end), fallen, failed (exit 1 without a fall: the run failed, e.g. a solver for good or
     a replan refused mid-walk; `error` holds summary.json's `failure`), error (exit 2:
@@ -329,7 +332,7 @@ def run_walk(run_dir, config, overrides, keep_states=False, figures=False, timeo
           "config": config, "overrides": overrides}
     with open(os.path.join(run_dir, "sweep_status.json"), "w") as f:
         json.dump(st, f, indent=1)
-    return dict(st, summary=summary, resumed=False)
+    return dict(st, summary=summary, timing=read_timing(run_dir), resumed=False)
 
 
 # ------------------------------------------------------------------------------------------------ engine
@@ -454,6 +457,8 @@ def result_row(walk, rec):
     row.update(walk["swept"])
     for k, v in flatten(rec.get("summary") or {}).items():
         row[k if k not in row else f"summary.{k}"] = v
+    for k, v in flatten(rec.get("timing") or {}).items():  # wall clock: cycle_time_us.*, real_time_factor
+        row[k if k not in row else f"timing.{k}"] = v
     return row
 
 

@@ -51,7 +51,7 @@ def _trial(arch, speed, args, out, client):
             rec = f.result()
         except Exception as e:  # the task failed (a worker died): the trial did not walk
             rec = {"status": "crashed", "error": f"{type(e).__name__}: {e}", "summary": {}}
-        s = dict(rec.get("summary") or {})
+        s = {**(rec.get("summary") or {}), **(rec.get("timing") or {})}  # the table shows both (cycle_time_us)
         if rec["status"] == "error":
             s.setdefault("fell", True)
             s["fall_reason"] = "refused: " + rec.get("error", "")

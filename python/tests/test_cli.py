@@ -84,7 +84,8 @@ def test_sim_stand_writes_log_and_summary(tmp_path):
     s = json.load(open(tmp_path / "summary.json"))
     assert s["fell"] is False and s["duration_s"] == pytest.approx(2.0, abs=0.02)
     assert s["fall_time_s"] is None and "fall_time" not in s  # one schema with walk's summary
-    assert s["real_time_factor"] > 1
+    assert "real_time_factor" not in s  # the wall clock is in timing.json: summary.json is reproducible
+    assert json.load(open(tmp_path / "timing.json"))["real_time_factor"] > 1
     assert os.path.getsize(tmp_path / "log.csv") > 1000
 
 

@@ -78,3 +78,13 @@ def test_a_name_too_long_for_a_path_is_bad_input():
     long = "x" * 5000
     assert_error(run("config", "--robot", long), "robot")
     assert_error(run("config", "--config", long), "--config")
+
+
+# case(0, 9577) of the long run: the same name from the config file gave a one-line error of 5000 characters, longer
+# than the fuzz driver keeps of stderr (4000), which then saw no error line; a long value is echoed abbreviated
+def test_an_unknown_robot_with_a_huge_name_gives_a_short_error_line_that_names_it(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text("robot: " + "x" * 5000 + "\n")
+    p = run("config", "--config", str(f))
+    assert_error(p, "robot: unknown robot 'xxxx", "(5000 characters)", "known: ")
+    assert len(p.stderr.strip().splitlines()[-1]) < 400

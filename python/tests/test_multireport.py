@@ -33,7 +33,7 @@ def test_report_overlays_runs_and_tabulates_every_summary_key(tmp_path):
     assert cells[1:] == [f"{s['dcm_error_max_m']:.4g}" for s in summaries]
     cells = [c.strip() for c in rows["architecture.wholebody"].strip("| ").split("|")]
     assert cells[1:] == ["position", "velocity"]
-    assert "cycle_time_us.total.median" in rows
+    assert "cycle_time_us.total.median" in rows  # from timing.json
     assert (cmp_dir / "metrics.csv").read_text().count("\n") == len(rows)  # a header and the same metrics
 
 

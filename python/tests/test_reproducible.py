@@ -1,5 +1,5 @@
-"""Reproducible runs: the same config, seed and version give a bit-identical log.csv and summary.json (wall-clock
-tick times go to timing.csv; the summary's wall-clock fields are left out of the comparison)."""
+"""Reproducible runs: the same config, seed and version give a bit-identical log.csv and summary.json (the wall
+clock goes to timing.csv and timing.json, which are not compared)."""
 import hashlib
 import json
 import subprocess
@@ -8,8 +8,6 @@ import sys
 import pytest
 
 DCMWALK = [sys.executable, "-m", "dcmwalk.cli"]
-# Measured on the wall clock, so different in every run (to be moved out of summary.json).
-WALL_CLOCK_KEYS = ("cycle_time_us", "real_time_factor")
 WALK = ["walk", "--speed", "0.2", "--distance", "0.4", "--realism", "nominal", "--set", "scenario.stand_after=0.5",
         "--no-figures", "--quiet"]
 
@@ -17,12 +15,7 @@ WALK = ["walk", "--speed", "0.2", "--distance", "0.4", "--realism", "nominal", "
 def _walk(out, seed):
     subprocess.run(DCMWALK + WALK + ["--seed", str(seed), "--out", str(out)], check=True, timeout=600,
                    capture_output=True)
-    summary = json.loads((out / "summary.json").read_text())
-    return (out / "log.csv").read_bytes(), summary
-
-
-def _deterministic(summary):
-    return {k: v for k, v in summary.items() if k not in WALL_CLOCK_KEYS}
+    return (out / "log.csv").read_bytes(), (out / "summary.json").read_bytes()
 
 
 @pytest.fixture(scope="module")
@@ -36,8 +29,18 @@ def test_the_same_config_and_seed_give_a_bit_identical_log_and_summary(runs):
     _, log_b, sum_b = runs["b"]
     assert len(log_a) > 10000
     assert log_a == log_b
-    assert json.dumps(_deterministic(sum_a), sort_keys=True) == json.dumps(_deterministic(sum_b), sort_keys=True)
-    assert sum_a["fell"] is False and sum_a["n_steps"] > 0
+    assert sum_a == sum_b  # the whole file, byte for byte
+    s = json.loads(sum_a)
+    assert s["fell"] is False and s["n_steps"] > 0
+
+
+def test_the_wall_clock_is_in_timing_json_not_in_the_summary(runs):
+    out, _, summary = runs["a"]
+    s = json.loads(summary)
+    timing = json.loads((out / "timing.json").read_text())
+    assert "cycle_time_us" not in s and "real_time_factor" not in s
+    assert timing["real_time_factor"] > 0 and timing["wall_time_s"] > 0
+    assert timing["cycle_time_us"]["total"]["median"] > 0
 
 
 def test_another_seed_gives_another_log(runs):
@@ -46,10 +49,11 @@ def test_another_seed_gives_another_log(runs):
 
 
 def test_the_summary_records_the_config_hash_the_seed_and_the_version(runs):
-    out, _, s = runs["a"]
+    out, _, summary = runs["a"]
+    s = json.loads(summary)
     if "config_sha256" not in s:
         pytest.skip("summary.json has no config_sha256 / version yet (walk_runner.cpp, the lead's file)")
     from dcmwalk import __version__
     assert s["config_sha256"] == hashlib.sha256((out / "config.yaml").read_bytes()).hexdigest()
     assert s["seed"] == 3 and s["version"] == __version__
-    assert runs["b"][2]["config_sha256"] == s["config_sha256"]
+    assert json.loads(runs["b"][2])["config_sha256"] == s["config_sha256"]

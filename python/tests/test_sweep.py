@@ -49,7 +49,8 @@ def test_a_local_sweep_tabulates_every_walk_records_refused_ones_and_resumes(tmp
         s = _summary(out, r.run_id)
         row = df[df["run_id"] == r.run_id].iloc[0]
         assert row["dcm_error_max_m"] == pytest.approx(s["dcm_error_max_m"])
-        assert row["cycle_time_us.total.median"] == pytest.approx(s["cycle_time_us"]["total"]["median"])
+        timing = json.load(open(out / "runs" / r.run_id / "timing.json"))  # the wall clock, beside the summary
+        assert row["cycle_time_us.total.median"] == pytest.approx(timing["cycle_time_us"]["total"]["median"])
         assert row["architecture.dcm_controller"] == s["architecture"]["dcm_controller"] == \
             row["architecture"].split("+")[0]
         assert not s["fell"] and s["distance_m"] > 0.25

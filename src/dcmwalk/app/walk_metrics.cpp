@@ -127,6 +127,9 @@ void WalkMetrics::write(Json& j, const controller::ControllerOutput& last, const
   j.num("zmp_in_polygon_ratio", polygon_samples_ ? double(in_polygon_) / polygon_samples_ : 0.0)
       .num("ik_warnings", ik_warnings_)
       .num("dcm_fallbacks", dcm_fallbacks_);
+}
+
+void WalkMetrics::writeTiming(Json& j) const {
   Json ct;
   ct.obj("estimation", statsJson(tt_est_))
       .obj("planner", statsJson(tt_plan_))

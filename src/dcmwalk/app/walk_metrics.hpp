@@ -11,7 +11,8 @@
 //    of the double support after its touchdown, at most 0.1 s after it) against the planned footstep;
 //    drift: the true middle of the feet at the end against the plan's final middle of the feet;
 //    goal (goal mode): the true middle of the feet and heading at the end against the goal pose.
-// Errors are RMS and max over the ticks of the run [m]; cycle times are per-tick wall-clock statistics [us].
+// Errors are RMS and max over the ticks of the run [m]; cycle times are per-tick wall-clock statistics [us], kept
+// apart in timing.json so that summary.json is the same bytes for the same config, seed and version.
 #pragma once
 
 #include <string>
@@ -36,6 +37,9 @@ class WalkMetrics {
   void setGoal(double x, double y, double yaw);
   /// The metric fields of summary.json; `last` is the output of the last tick.
   void write(Json& j, const controller::ControllerOutput& last, const sim::Plant& plant) const;
+  /// The wall-clock fields of timing.json: cycle_time_us.{estimation,planner,dcm_controller,zmp_com,wholebody,
+  /// total}.{median,p99,mean,max} [us].
+  void writeTiming(Json& j) const;
 
  private:
   const model::RobotConfig& robot_;

@@ -314,7 +314,7 @@ struct Walk {
 };
 
 std::string summaryJson(const Walk& w, const WalkMetrics& metrics, const FaultInjector& faults, double t,
-                        double wall_s, const WalkResult& r) {
+                        const WalkResult& r) {
   const auto& c = w.c;
   const auto& plant = *w.plant;
   const auto& steps = w.ctrl.footsteps();
@@ -349,9 +349,16 @@ std::string summaryJson(const Walk& w, const WalkMetrics& metrics, const FaultIn
       .str("safe_hold_signal", fault.active ? std::string(fault.block) + ": " + fault.signal : "")
       .num("safe_hold_time_s", fault.active ? fault.t : NAN);
   if (faults.any()) j.obj("faults", faults.json(plant.fell()));
-  j.num("real_time_factor", wall_s > 0 ? t / wall_s : 0.0)
-      .nums("foot_geometry", {c.robot_config.foot_length, c.robot_config.foot_width, c.robot_config.foot_offset_x,
+  j.nums("foot_geometry", {c.robot_config.foot_length, c.robot_config.foot_width, c.robot_config.foot_offset_x,
                               c.robot_config.foot_offset_y});
+  return j.text();
+}
+
+/// timing.json: what the wall clock measured (differs between two runs of the same config, unlike summary.json).
+std::string timingJson(const WalkMetrics& metrics, double t, double wall_s) {
+  Json j;
+  j.num("wall_time_s", wall_s).num("real_time_factor", wall_s > 0 ? t / wall_s : 0.0);
+  metrics.writeTiming(j);
   return j.text();
 }
 
@@ -383,7 +390,9 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
     r.fell = w.plant->fell();
     if (r.fell) r.fall_reason = w.plant->fallReason();
     else if (r.fall_reason.empty() && r.interrupted) r.fall_reason = "interrupted";
-    r.summary_json = summaryJson(w, metrics, faults, t, wall, r);
+    r.summary_json = summaryJson(w, metrics, faults, t, r);
+    r.timing_json = timingJson(metrics, t, wall);
+    writeFileAtomic(out_dir + "/timing.json", r.timing_json + "\n");
     writeFileAtomic(out_dir + "/summary.json", r.summary_json + "\n");
   };
   try {

@@ -4,7 +4,7 @@
 // (estimation, coordinator, layer 2: instantaneous eq. 7 | MPC eqs. 9-12 and ZMP-CoM eq. 13, layer 3: QP-IK
 // eqs. 14-19; see walking_controller.hpp), with the scenario's commands given when their time comes, the injected
 // faults (faults.hpp), a per-tick log (walk_log.hpp: log.csv, timing.csv) and the metrics (walk_metrics.hpp:
-// summary.json). The command is held over the tick by the plant. Logs are flushed on a fall, on an interrupt and
+// summary.json; the wall-clock statistics in timing.json). The command is held over the tick by the plant. Logs are flushed on a fall, on an interrupt and
 // at the end.
 #pragma once
 
@@ -28,7 +28,8 @@ struct WalkResult {
   bool interrupted = false;
   std::string fall_reason;
   std::string failure;       ///< why the run failed without a fall (a replan the planner refused), "" if it did not
-  std::string summary_json;  ///< the text of summary.json
+  std::string summary_json;  ///< the text of summary.json (the same bytes for the same config, seed and version)
+  std::string timing_json;   ///< the text of timing.json (wall clock: cycle_time_us, real_time_factor, wall_time_s)
 };
 
 /// The robot's readings as the estimator takes them (encoders, IMU, foot wrenches in the sole frames). No allocation

@@ -25,6 +25,13 @@ class PlanError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A value as an error message echoes it: at most max_chars characters, a longer one cut and its length given (the
+/// fuzz test's 5000-character robot name made a 5000-character error line).
+inline std::string abbreviated(const std::string& s, std::size_t max_chars = 120) {
+  if (s.size() <= max_chars) return s;
+  return s.substr(0, max_chars) + "... (" + std::to_string(s.size()) + " characters)";
+}
+
 /// Formats "field: expected <what>, got <value>" (the one shape every input error takes).
 template <class T>
 std::string expectedGot(const std::string& field, const std::string& what, const T& got) {

@@ -221,7 +221,7 @@ RobotConfig RobotConfig::load(const std::string& name_or_path) {
     if (!fs::exists(file, ec)) {
       std::string known;
       for (const auto& r : bundledRobots()) known += (known.empty() ? "" : ", ") + r;
-      throw ConfigError("robot: unknown robot '" + name_or_path + "' (known: " + known + ")");
+      throw ConfigError("robot: unknown robot '" + abbreviated(name_or_path) + "' (known: " + known + ")");
     }
   }
   std::error_code ec;

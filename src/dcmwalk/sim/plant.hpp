@@ -158,8 +158,8 @@ struct StandResult {
 /// Stands the robot in its home posture (position servo: s_des = home, s_dot_des = 0; velocity servo: s_dot_des =
 /// 10 (home - s)) for duration_s, with the
 /// given pushes, writing out_dir/log.csv as it goes (time, base pose, measured joint positions, F/T readings,
-/// measured ZMP; flushed at the end and on a fall) and out_dir/summary.json (fell, fall_reason, duration_s,
-/// real_time_factor, interrupted). Creates out_dir. Throws ConfigError on bad input.
+/// measured ZMP; flushed at the end and on a fall), out_dir/summary.json (fell, fall_reason, duration_s,
+/// interrupted) and out_dir/timing.json (wall_time_s, real_time_factor). Creates out_dir. Throws ConfigError on bad input.
 /// progress(t, duration_s) is called every 10 control ticks; when it returns false the episode stops there (log
 /// flushed, summary written with interrupted: true), as a walk does on Ctrl-C.
 StandResult runStandingEpisode(const model::RobotConfig& robot, const SimParams& params, std::uint64_t seed,

@@ -98,8 +98,11 @@ StandResult runStandingEpisode(const model::RobotConfig& robot, const SimParams&
   js << "{\"fell\": " << (r.fell ? "true" : "false") << ", \"fall_reason\": \"" << jsonEscape(r.fall_reason)
      << "\", \"fall_time_s\": " << (r.fell ? std::to_string(r.fall_time) : std::string("null"))
      << ", \"duration_s\": " << r.duration_s
-     << ", \"interrupted\": " << (r.interrupted ? "true" : "false")
-     << ", \"real_time_factor\": " << r.real_time_factor << "}\n";
+     << ", \"interrupted\": " << (r.interrupted ? "true" : "false") << "}\n";
+  // The wall clock apart (timing.json), so that summary.json is the same bytes for the same config and seed.
+  std::ostringstream tj;
+  tj << "{\"wall_time_s\": " << wall << ", \"real_time_factor\": " << r.real_time_factor << "}\n";
+  writeFileAtomic((fs::path(out_dir) / "timing.json").string(), tj.str());
   writeFileAtomic((fs::path(out_dir) / "summary.json").string(), js.str());
   return r;
 }
