@@ -416,8 +416,8 @@ void WalkingController::runFootCop() {
   fcop_.advance();
   out_.foot_cop = fcop_.output();
   Eigen::Vector3d w_L = wb_in_.W_v_L_ref.tail<3>(), w_R = wb_in_.W_v_R_ref.tail<3>();
-  fcop_.apply(0, wb_in_.W_H_L_ref.R, w_L);
-  fcop_.apply(1, wb_in_.W_H_R_ref.R, w_R);
+  fcop_.apply(0, wb_in_.W_H_L_ref.R, w_L, out_.position_mode);  // velocity IK: the rate only (foot_cop.hpp)
+  fcop_.apply(1, wb_in_.W_H_R_ref.R, w_R, out_.position_mode);
   wb_in_.W_v_L_ref.tail<3>() = w_L;
   wb_in_.W_v_R_ref.tail<3>() = w_R;
 }

@@ -92,12 +92,12 @@ void FootCop::advance() {
   }
 }
 
-void FootCop::apply(int i, Eigen::Matrix3d& W_R_ref, Eigen::Vector3d& W_omega_ref) const {
+void FootCop::apply(int i, Eigen::Matrix3d& W_R_ref, Eigen::Vector3d& W_omega_ref, bool turn_reference) const {
   const FootCopFoot& o = out_.foot[i];
   const Eigen::Vector3d th(o.theta.x(), o.theta.y(), 0.0);
   const double a = th.norm();
   W_omega_ref += W_R_ref * Eigen::Vector3d(o.theta_dot.x(), o.theta_dot.y(), 0.0);
-  if (a > 0) W_R_ref = W_R_ref * Eigen::AngleAxisd(a, th / a).toRotationMatrix();
+  if (turn_reference && a > 0) W_R_ref = W_R_ref * Eigen::AngleAxisd(a, th / a).toRotationMatrix();
 }
 
 }  // namespace dcmwalk::wholebody

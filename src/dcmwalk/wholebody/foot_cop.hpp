@@ -21,18 +21,59 @@
 //               e_f += beta (e - e_f),  beta = 1 - exp(-2 pi cutoff_hz dt)  (beta = 1 when cutoff_hz = 0)
 //   admittance  thetadot = A e_f - theta / leak_time   (active);   thetadot = -theta / swing_leak_time (not)
 //               theta <- clamp(theta + dt thetadot, +-max_angle)    theta = (roll, pitch) [rad], sole frame
-// The IK then takes the planned sole reference turned by theta about the sole axes and the planned angular
-// velocity plus the offset's rate (apply()): W_R*_i = W_R_plan,i exp([roll, pitch, 0]x) (sole axes),
-// W_omega*_i = W_omega_plan,i + W_R_plan,i (rolldot, pitchdot, 0). The position-controlled IK integrates that
-// reference into its joint command (the servo then presses the sole against the floor); the velocity-controlled
-// IK gets the same term as a foot angular-velocity reference (its orientation error term uses the same offset, so
-// it does not pull the foot back). Sign: a CoP measured ahead of the desired one (tau_y more negative) gives a
+// The IK then takes the planned sole angular velocity plus the offset's rate, W_omega*_i = W_omega_plan,i +
+// W_R_plan,i (rolldot, pitchdot, 0) (apply()), and:
+//   position-controlled IK: the sole orientation reference turned by the offset, W_R*_i = W_R_plan,i
+//     exp([roll, pitch, 0]x) (sole axes). The IK is evaluated at its integrated desired state, whose sole then
+//     follows the turned reference exactly (hard task, the rate as feed-forward); the joint command carries the
+//     offset and the stiff servo presses the sole against the floor.
+//   velocity-controlled IK: the rate alone (the orientation reference stays the plan's). The IK is evaluated at
+//     the measured state, where a sole pressed on the floor stays flat, so its orientation term K_o e stays ~0
+//     and the offset's rate passes to the joint velocity command; the velocity servo's integral term integrates
+//     it into the same offset. (Turning the reference too would add K_o theta to the rate every tick, a second
+//     integrator in the loop.)
+// Sign: a CoP measured ahead of the desired one (tau_y more negative) gives a
 // negative pitch rate (toe up, heel pressed), which moves the CoP back; likewise for roll.
 //
-// Discrete loop (dt = 10 ms, stiff position servos kp = 20000 N m/rad, MuJoCo soft foot contacts with time
-// constant 5 ms, one tick of actuation delay under nominal realism, F/T averaged over the tick): see the
-// analysis next to FootCopParams::admittance below, measured by an open-loop step of the ankle command.
-//
+// Discrete loop (dt = 10 ms, stiff position servos kp = 20000 N m/rad, kd = 200, MuJoCo soft foot contacts with
+// time constant 5 ms, F/T averaged over the tick). Plant measured by an open-loop step of +2 mrad on one ankle
+// joint command of the standing robot (sim::Plant, home posture held by the servos, both feet down): the sole
+// torque per rad of command is K1 = 7410 N m/rad (pitch) and 2980 N m/rad (roll) in the first tick that sees it
+// (the servo pressing the foot before the body moves), 5500 / ~0 in the second, settling to K_inf = 1610 / 890
+// N m/rad after ~10 ticks (the body has moved). The first tick that sees it is the next one under `ideal`
+// (d = 1 tick of delay in the loop) and the one after under `nominal` (d = 2: one tick of actuation delay). The IK
+// adds no lag (its foot task is a hard constraint with the offset's rate as feed-forward). Per-tick loop gain
+// L = A dt K1; with a pure d-tick delay the loop theta_k = theta_{k-1} - L theta_{k-d} has the characteristic
+// polynomial z^d - z^(d-1) + L, stable for L < 2 (d = 1), L < 1 (d = 2), L < 0.618 (d = 3). Closing the loop on
+// the measured step responses (their impulse responses as an FIR plant), the admittance at which it goes
+// unstable is 0.009 (pitch) / 0.014 (roll) rad/(N m s) under `nominal` and 0.026 / 0.038 under `ideal`.
+// That double-support plant bounds A from above only loosely: in single support the whole weight is on one sole and
+// the loop is stiffer. Measured closed loop (dcmwalk walk, mpc+position, 2 m at 0.2 m/s, nominal, seed 0, with
+// estimation.zmp_cutoff_hz = 2 so that the ZMP-CoM loop of eq. 13 does not limit-cycle by itself): the stance
+// sole's true CoP (zmp_*_true) stays >= 5 mm inside the sole on every single-support tick for A = 0.0003, 0.001,
+// 0.0015; at A = 0.002 0.4 % of the ticks are within 5 mm of an edge, at 0.0025 6.8 %, at 0.003 17 %: a pitch
+// limit cycle of period 4 ticks (25 Hz, toe edge <-> heel edge; a pure-delay integrator loop would ring at 6-10
+// ticks, so it is a resonance of the servo-body-contact plant that the loop gain crosses). Onset A_crit ~ 0.002.
+// Chosen A = 0.001: gain margin ~2 (6 dB) against that onset; per-tick loop gain on the double-support plant
+// L = A dt K1 = 0.074 (pitch) / 0.030 (roll), margin 9 / 14 there; the slow loop 1 / (A K_inf) = 0.62 s (pitch) /
+// 1.1 s (roll). leak_time = 1 s: a steady CoP error is reduced to 1 / (1 + A T K_inf) = 38 % (pitch) / 53 % (roll)
+// by this loop alone (the ZMP-CoM loop acts on the rest). No filter: a first-order low-pass adds phase lag at the
+// 25 Hz crossover, and the integrator's own gain at the Nyquist rate is L / 2.
+// Measured with the default ZMP-CoM loop (velocity law, estimation.zmp_cutoff_hz = 10, which limit-cycles at the
+// tick rate by itself, issue 11), A = 0.001, nominal, back to back on one build (HEAD f96e3f1 + this block), the
+// switch foot_cop.enabled off / on:
+//   pushes (dcmwalk pushes --phase single_support --direction forward --direction left, seeds 0-1), largest
+//   impulse survived [N s], forward / left: mpc+position 3.0 / 3.0 -> 3.5 / 3.5; mpc+velocity 2.0 / 4.0 ->
+//   2.0 / 4.0; instantaneous+position 2.0 / 2.5 -> 3.0 / 2.5; instantaneous+velocity 1.5 / 3.0 -> 2.0 / 3.5.
+//   plain walks (10 m at 0.2 m/s, seeds 0-1): instantaneous+velocity seed 1 falls at 47.4 s with it on (walks
+//   off); the fraction of single-support ticks whose true CoP is within 5 mm of the sole edge goes 0.10 / 0.12 ->
+//   0.23 / 0.22 (mpc+position) and 0.11 / 0.11 -> 0.06 / 0.08 (instantaneous+position), unchanged (0.36-0.53)
+//   for the velocity architectures; the true DCM error max moves with the drift (both ways).
+// With estimation.zmp_cutoff_hz = 2 instead (the ZMP-CoM loop then has margin; mpc+position): no single-support
+// tick within 5 mm of an edge either way (2 m walk, seed 0), the CoP's 5th-percentile distance to the edge 10.9 ->
+// 15.6 mm; pushes forward / left 2.5 / 1.5 -> 3.0 / 1.5 N s. So `enabled` defaults to false: it is the
+// stabilizer's ankle loop on top of a ZMP-CoM loop with margin, but on top of today's limit cycle it feeds the same
+// ZMP error and worsens the plain walks; to be re-measured with the redesigned ZMP-CoM loop (zmp_com.law).
 // Inputs (FootCopIn): measured sole wrenches (6 x 1, (f; tau) in sole coordinates), estimated sole poses W_H_L,
 // W_H_R (to put the desired ZMP into the sole frames), the desired ZMP W_zmp_des (2 x 1, W) [m], the planned
 // stance flags. Outputs (FootCopOut): per foot theta, thetadot (2 x 1) [rad, rad/s], the desired and measured CoP
@@ -49,8 +90,8 @@ namespace dcmwalk::wholebody {
 
 struct FootCopParams {
   bool enabled = false;  ///< off: theta = 0, the IK gets the plan's feet references unchanged
-  /// A [rad/(N m s)]. See the loop analysis in foot_cop.cpp (kFootCopAnalysis) and the header note.
-  double admittance = 0.003;
+  /// A [rad/(N m s)]: gain margin ~2 against the single-support limit cycle at A ~ 0.002 (measured, see above).
+  double admittance = 0.001;
   double cutoff_hz = 0.0;         ///< [Hz] first-order low-pass on the torque error, 0 = off
   double leak_time = 1.0;         ///< [s] return of the offset to flat while in contact
   double swing_leak_time = 0.05;  ///< [s] return to flat when the foot carries no weight (swing)
@@ -114,8 +155,9 @@ class FootCop {
   void setInput(const FootCopIn& in) { in_ = in; }
   void advance();
   const FootCopOut& output() const { return out_; }
-  /// The planned sole reference turned by foot i's offset (see the header): R and omega (W) in place.
-  void apply(int i, Eigen::Matrix3d& W_R_ref, Eigen::Vector3d& W_omega_ref) const;
+  /// Foot i's offset on its planned sole reference, in place (see the header): omega (W) gets the offset's rate;
+  /// R is turned by the offset when `turn_reference` (the position-controlled IK), else left as planned.
+  void apply(int i, Eigen::Matrix3d& W_R_ref, Eigen::Vector3d& W_omega_ref, bool turn_reference = true) const;
   const FootCopParams& params() const { return p_; }
 
  private:

@@ -340,3 +340,30 @@ TEST(FootCop, AdvanceAndApplyDoNotAllocate) {
   dcmwalk::testing::g_count_allocs = false;
   EXPECT_EQ(dcmwalk::testing::g_allocs, 0);
 }
+
+TEST(FootCop, VelocityIkGetsTheRateOnlyPositionIkAlsoTheTurnedReference) {
+  FootCop fc;
+  fc.initialize(onParams(), icubFoot(), 0.01);
+  FootCopIn in;
+  in.W_H_L = sole(0, 0.07, 0.5);
+  in.W_H_R = sole(0, -0.07, 0.5);
+  in.R_stance = false;
+  in.W_zmp_des = in.W_H_L.p.head<2>();
+  in.L_wrench = wrenchAt(300, Eigen::Vector2d(0.08, 0.02));
+  for (int k = 0; k < 5; ++k) {
+    fc.setInput(in);
+    fc.advance();
+  }
+  const auto& o = fc.output().foot[0];
+  const Eigen::Vector3d w_expect = in.W_H_L.R * Eigen::Vector3d(o.theta_dot.x(), o.theta_dot.y(), 0.0);
+  Eigen::Matrix3d Rv = in.W_H_L.R, Rp = in.W_H_L.R;
+  Eigen::Vector3d wv = Eigen::Vector3d::Zero(), wp = Eigen::Vector3d::Zero();
+  fc.apply(0, Rv, wv, false);
+  fc.apply(0, Rp, wp, true);
+  EXPECT_EQ(Rv, in.W_H_L.R);
+  EXPECT_LT((wv - w_expect).norm(), 1e-15);
+  EXPECT_LT((wp - w_expect).norm(), 1e-15);
+  // Way 2 for the turned reference: its rotation from the plan, expressed in the sole axes, is the offset.
+  const Eigen::AngleAxisd d(in.W_H_L.R.transpose() * Rp);
+  EXPECT_LT((d.angle() * d.axis() - Eigen::Vector3d(o.theta.x(), o.theta.y(), 0.0)).norm(), 1e-12);
+}
