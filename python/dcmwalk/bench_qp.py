@@ -220,7 +220,7 @@ def export(out, ticks=200, every=1, exe=None, ik_exe=None):
                             N=N, S=prm["S"], omega=prm["omega"])
         summary[mode] = {"files": 2 * len(kept), "ticks": len(kept), "active": int(sum(inst[k]["active"] for k in kept))}
     from . import bench_qp_ik  # the whole-body IK QPs (eq. 19) in DIR/ik/
-    summary["ik"] = bench_qp_ik.export(out, ik_exe)
+    summary["ik"] = bench_qp_ik.export(out, ik_exe, every)
     with open(os.path.join(out, "README.md"), "w") as f:
         f.write(__doc__ + "\n" + bench_qp_ik.__doc__)
     print(json.dumps({"bench": "export", "out": out, **summary}))
@@ -594,7 +594,7 @@ def main(argv=()):
     e = sub.add_parser("export", help="write the MPC QPs of the bench walk as .npz files (qpsolvers layout)")
     e.add_argument("--out", required=True, metavar="DIR", help="output folder")
     e.add_argument("--ticks", type=int, default=200, help="ticks of the walk to export (default 200: two pushes)")
-    e.add_argument("--every", type=int, default=1, help="keep every K-th tick (default 1)")
+    e.add_argument("--every", type=int, default=1, help="keep every K-th tick (MPC and IK; default 1)")
     e.add_argument("--bench-exe", help="the dcmwalk-bench-mpc to run (default: the installed one)")
     e.add_argument("--ik-bench-exe", help="the dcmwalk-bench-ik to run (default: the installed one)")
     c = sub.add_parser("compare", help="solve the exported files with each generic solver")

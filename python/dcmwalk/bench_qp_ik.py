@@ -52,7 +52,7 @@ def read_export(path):
     return {"n": n, "m": m, "nb": nb}, out
 
 
-def export(out, exe=None):
+def export(out, exe=None, every=1):
     from .bench_qp import save_problem
     from .cli import _bin
     exe = exe or _bin("ik")
@@ -68,13 +68,15 @@ def export(out, exe=None):
             raise SystemExit(f"dcmwalk-bench-ik failed:\n{p.stderr}")
         dims, qps = read_export(path)
     n, nb = dims["n"], dims["nb"]
-    for k, q in enumerate(qps):
+    kept = list(range(0, len(qps), every))
+    qps = [qps[k] for k in kept]
+    for k, q in zip(kept, qps):
         lb = np.concatenate([np.full(n - nb, -np.inf), q["lo"]])
         ub = np.concatenate([np.full(n - nb, np.inf), q["hi"]])
         save_problem(os.path.join(d, f"tick_{k:04d}.npz"),
                      {"P": q["H"], "q": q["g"], "A": q["A"], "b": q["b"], "lb": lb, "ub": ub})
     us = np.array([q["us"] for q in qps])
-    np.savez_compressed(os.path.join(d, "ours.npz"), ticks=np.arange(len(qps)), x=np.array([q["x"] for q in qps]),
+    np.savez_compressed(os.path.join(d, "ours.npz"), ticks=np.array(kept), x=np.array([q["x"] for q in qps]),
                         ours_us=us, active=np.array([q["active"] for q in qps]),
                         fallback=np.array([q["fallback"] for q in qps]), n=n, m=dims["m"], nb=nb)
     print(f"export: ik: {len(qps)} QPs (n = {n}, {dims['m']} equalities, {nb} bounds), ours median "
@@ -263,10 +265,11 @@ def compare(d, eps=1e-8, repeat=3, only=None, max_ticks=None, out=sys.stdout):
         return []
     ours = np.load(os.path.join(md, "ours.npz"))
     ticks = [int(t) for t in ours["ticks"]][:max_ticks]
+    pos = {k: i for i, k in enumerate(int(t) for t in ours["ticks"])}  # tick -> index in ours.npz
     nb = int(ours["nb"])
     probs = [Problem.load(os.path.join(md, f"tick_{k:04d}.npz")) for k in ticks]
-    active = {k: int(ours["active"][k]) > 0 for k in ticks}
-    us = ours["ours_us"][ticks]
+    active = {k: int(ours["active"][pos[k]]) > 0 for k in ticks}
+    us = ours["ours_us"][[pos[k] for k in ticks]]
     uf = [u for k, u in zip(ticks, us) if not active[k]]
     uc = [u for k, u in zip(ticks, us) if active[k]]
     print(f"\nik: {len(ticks)} QPs (n = {int(ours['n'])}, {int(ours['m'])} equalities, {nb} bounds), active bounds at "
@@ -294,7 +297,7 @@ def compare(d, eps=1e-8, repeat=3, only=None, max_ticks=None, out=sys.stdout):
                     if rep == 0:
                         fails += not ok
                         if ok and x is not None:
-                            dx = max(dx, float(np.abs(np.asarray(x) - ours["x"][k]).max()))
+                            dx = max(dx, float(np.abs(np.asarray(x) - ours["x"][pos[k]]).max()))
                 meds_f.append(_pct(tf, 0.5)), meds_c.append(_pct(tc, 0.5))
                 p99f.append(_pct(tf, 0.99)), p99c.append(_pct(tc, 0.99))
                 print(f"compare: ik {name}: run {rep + 1}/{repeat}", file=sys.stderr)

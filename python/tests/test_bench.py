@@ -64,7 +64,8 @@ def test_dcmwalk_bench_passes_help_and_bad_arguments_through(name, tmp_path):
 
 def test_exported_mpc_qps_load_in_qpsolvers_and_solve_to_ours_plan(tmp_path):
     """`dcmwalk bench export` writes files that qpsolvers.Problem.load reads; an independent solver (ProxQP through
-    qpsolvers) on either formulation gives ours' plan, on ticks with and without active polygon rows."""
+    qpsolvers) on either formulation gives ours' plan, on ticks with and without active polygon rows; the same for
+    the whole-body IK's QPs (ik/) and ours' IK answer."""
     np = pytest.importorskip("numpy")
     qpsolvers = pytest.importorskip("qpsolvers")
     p = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "bench", "export", "--out", str(tmp_path), "--ticks",
@@ -89,3 +90,12 @@ def test_exported_mpc_qps_load_in_qpsolvers_and_solve_to_ours_plan(tmp_path):
                 assert np.abs(r[:rows] - m[:rows]).max() < 1e-6, (mode, k, form)
             checked[int(ours["active"][i])] += 1
     assert checked[0] >= 2 and checked[1] >= 2, checked
+    # The IK QPs (19): every 4th of the bench ik walk; ProxQP through qpsolvers gives ours' answer.
+    assert s["ik"]["files"] >= 300
+    ours = np.load(tmp_path / "ik" / "ours.npz")
+    for i in (0, 50, len(ours["ticks"]) - 1):
+        k = int(ours["ticks"][i])
+        pr = qpsolvers.Problem.load(str(tmp_path / "ik" / f"tick_{k:04d}.npz"))
+        sol = qpsolvers.solve_problem(pr, solver="proxqp", eps_abs=1e-10, eps_rel=0)
+        assert sol.found, k
+        assert np.abs(sol.x - ours["x"][i]).max() < 1e-6, k
