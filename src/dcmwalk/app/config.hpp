@@ -9,6 +9,7 @@
 
 #include "dcmwalk/app/faults.hpp"
 #include "dcmwalk/common/params.hpp"
+#include "dcmwalk/controller/tick_period.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
 #include "dcmwalk/model/robot_config.hpp"
 #include "dcmwalk/planner/planner_params.hpp"
@@ -87,6 +88,7 @@ struct Config {
   estimation::EstimatorParams estimation;
   simplified::StepAdjustmentParams step_adjustment;
   wholebody::FootCopParams foot_cop;
+  controller::TickPeriodParams controller;  ///< section "controller": the integrators' step after a late tick
   sim::SimParams sim;
   ScenarioParams scenario;
   model::RobotConfig robot_config;  ///< loaded from `robot` (not a YAML section of its own)
@@ -101,6 +103,7 @@ struct Config {
     v.section("estimation", estimation);
     v.section("step_adjustment", step_adjustment);
     v.section("foot_cop", foot_cop);
+    v.section("controller", controller);
     v.section("sim", sim);
     v.section("scenario", scenario);
   }

@@ -168,6 +168,7 @@ controller::ControllerParams controllerParams(const Config& c) {
   p.foot_cop = c.foot_cop;
   p.dt = c.sim.control_dt;
   p.feedforward_only = c.scenario.feedforward_only;
+  p.timing = c.controller;
   return p;
 }
 

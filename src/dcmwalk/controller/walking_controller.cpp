@@ -67,6 +67,7 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   if (!(params.dt > 0) || !std::isfinite(params.dt))
     throw ConfigError(expectedGot("sim.control_dt", "a control period > 0 s", params.dt));
   validateParams(params.planner, "planner");
+  validateParams(params.timing, "controller");
   p_ = params;
   m_ = &model;
   md_ = std::make_unique<model::RobotData>(model);
@@ -115,6 +116,7 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   input_ok_ = false;
   replans_ = 0;
   adjustments_ = recoveries_ = 0;
+  t_last_ = NAN;
   pending_.clear();
   footsteps_.clear();
   out_.walking = false;
@@ -237,6 +239,8 @@ bool WalkingController::advance() {
   const auto& es = out_.estimate;
   const auto& ps = out_.ref;
   const auto t0 = Clock::now();
+  inst_in_.dt = zc_in_.dt = tickPeriod(p_.timing, p_.dt, t_, t_last_);  // a late tick: the elapsed time
+  ik_.setPeriod(zc_in_.dt);
   estimate();
   if (!guard(es.W_xi.allFinite() && es.W_p_com.allFinite() && es.nu.allFinite() && es.W_H_B.p.allFinite() &&
                  es.W_H_B.R.allFinite() && es.W_zmp.allFinite(),
@@ -261,6 +265,7 @@ bool WalkingController::advance() {
   if (!guard(out_.s_des.allFinite() && out_.s_dot_des.allFinite(), "wholebody", "s_des, s_dot_des")) return false;
   const auto t5 = Clock::now();
   first_tick_ = false;
+  t_last_ = t_;
   s_safe_ = out_.s_des;
   out_.times = {us(t0, t1), us(t1, t2), us(t2, t3), us(t3, t4), us(t4, t5), us(t0, t5)};
   return true;

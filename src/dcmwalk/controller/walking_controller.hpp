@@ -18,14 +18,15 @@
 // by default flat at the world origin) and plans the pending command from the estimated feet; setCommand()
 // plans (or merges by replanning) at the time of the last setInput(). Planning allocates; advance() never does.
 //
-// Frames: W is the estimator's world (z up, ground plane z = 0). Times: t [s] is the caller's clock; it must
-// increase by dt per tick (the integrators of layers 2 and 3 assume it).
+// Frames: W is the estimator's world (z up, ground plane z = 0). Times: t [s] is the caller's clock; it should
+// increase by dt per tick. A late tick (t - t_last > dt) is integrated over the elapsed time (tick_period.hpp).
 #pragma once
 
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
 
+#include "dcmwalk/controller/tick_period.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
 #include "dcmwalk/planner/walking_plan.hpp"
 #include "dcmwalk/simplified/dcm_instantaneous.hpp"
@@ -56,6 +57,7 @@ struct ControllerParams {
   wholebody::FootCopParams foot_cop;
   double dt = 0.01;               ///< control period [s]
   bool feedforward_only = false;  ///< ablation: layer 2 bypassed, the IK tracks the planned CoM
+  TickPeriodParams timing;        ///< the integrators' time step after a late tick (section "controller")
 };
 
 /// Wall-clock time of each part of the last tick [us].
@@ -197,6 +199,7 @@ class WalkingController {
   model::Pose W_H_left0_ = model::Pose::identity();
   double t_ = 0.0;           ///< time of the last setInput
   double t_plan0_ = 0.0;     ///< caller's time of plan time 0
+  double t_last_ = NAN;      ///< time of the last tick that ran (NaN: none since reset)
   bool started_ = false;
   bool resting_ = true;      ///< at rest, no command executed yet (the plan is a placeholder at the stance)
   bool first_tick_ = true;   ///< layer-2/3 states are initialized from the first estimate

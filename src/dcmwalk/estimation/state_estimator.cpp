@@ -44,6 +44,7 @@ void StateEstimator::initialize(const EstimatorParams& p, const model::RobotMode
   out_.s_dot = Eigen::VectorXd::Zero(n);
   s_dot_filt_ = Eigen::VectorXd::Zero(n);
   J_ = Eigen::MatrixXd::Zero(6, 6 + n);
+  tilt_.initialize(p.tilt_correction_hz, p.tilt_correction_min_share, dt);
   Jcom_ = Eigen::MatrixXd::Zero(3, 6 + n);
 }
 
@@ -53,6 +54,7 @@ void StateEstimator::reset(Anchor anchor, const Pose& W_H_anchor) {
   filt_init_ = false;
   zmp_filt_init_ = false;
   imu_filt_init_ = false;
+  tilt_.reset();
 }
 
 void StateEstimator::setAnchor(Anchor a) {
@@ -114,10 +116,14 @@ void StateEstimator::advance() {
   const Pose B_H_imu = model::framePose(m, d, imu_frame_);
   const Pose B_H_A = model::framePose(m, d, anchor_frame);
 
-  // 2) Base pose: orientation from the IMU (optionally through the complementary filter), position from the
-  //    anchor foot.
+  // 2) Base pose: orientation from the IMU (optionally through the complementary filter, then the tilt
+  //    correction from the soles' kinematics), position from the anchor foot.
   Pose& B = out_.W_H_B;
-  B.R = imuOrientation(in) * B_H_imu.R.transpose();
+  const Eigen::Matrix3d W_R_imu =
+      tilt_.enabled() ? tilt_.apply(imuOrientation(in), B_H_imu.R, model::framePose(m, d, m.leftSoleFrame()).R,
+                                    model::framePose(m, d, m.rightSoleFrame()).R, in.L_wrench[2], in.R_wrench[2])
+                      : imuOrientation(in);
+  B.R = W_R_imu * B_H_imu.R.transpose();
   B.p = W_H_anchor_.p - B.R * B_H_A.p;
 
   // 3) Everything at the estimated base from the same kinematics pass (one pass per tick, not two): the robot's
@@ -127,7 +133,7 @@ void StateEstimator::advance() {
   //    Jacobian at the identity base. Base velocity from the gyro and the non-sliding anchor (W_pdot_A = 0).
   const int n = m.nJoints();
   model::frameJacobian(m, d, anchor_frame, J_);  // at the identity base
-  const Eigen::Vector3d W_omega_B = in.W_R_imu * in.imu_omega;
+  const Eigen::Vector3d W_omega_B = in.W_R_imu * (tilt_.correction() * in.imu_omega);
   Eigen::Vector3d B_v;  // B_J s_dot of the anchor, then of the CoM
   B_v.noalias() = J_.block<3, Eigen::Dynamic>(0, 6, 3, n) * out_.s_dot;
   const Eigen::Vector3d W_v_B = -(W_omega_B.cross(B.R * B_H_A.p) + B.R * B_v);

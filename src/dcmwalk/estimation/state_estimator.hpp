@@ -1,6 +1,8 @@
 // State estimation for walking (the "measured" quantities of the paper's loops).
 //
-//   base orientation  W_R_B = W_R_imu * (B_R_imu)^T             (IMU orientation, kinematics B_R_imu(s))
+//   base orientation  W_R_B = W_R_imu * R_c * (B_R_imu)^T       (IMU orientation, kinematics B_R_imu(s); R_c the
+//                                                                tilt correction from the soles while both feet
+//                                                                are loaded, tilt_correction.hpp; I when off)
 //   base position     W_p_B = W_p_A - W_R_B B_p_A(s)            (leg odometry: the anchor foot A, the stance
 //                                                                foot, is held fixed in the world)
 //   base velocity     W_omega_B = W_R_imu imu_omega             (gyro)
@@ -16,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "dcmwalk/estimation/tilt_correction.hpp"
 #include "dcmwalk/model/robot_model.hpp"
 
 namespace dcmwalk::estimation {
@@ -40,6 +43,13 @@ struct EstimatorParams {
   /// it walks for seeds 0-2 (DCM max 3.5-4.2 cm), and the 10 m walks of all four architectures, seeds 0-2, walk
   /// with estimator-frame DCM max 1.6-3.4 cm (unfiltered 1.9-3.9 cm).
   double imu_orientation_cutoff_hz = 2.0;
+  /// Tilt correction of the IMU orientation from leg kinematics in double support [Hz], 0 = off (tilt_correction.hpp).
+  /// Measured (2 m at 0.2 m/s, nominal, seed 0, a 2 deg IMU roll bias step at 4 s): off, every architecture fell
+  /// (6.6-7.0 s); 0.5 Hz: mpc+velocity and instantaneous+velocity walk on; 2 Hz: instantaneous+position too;
+  /// mpc+position falls at 6.5 s either way (its MPC saturates from 5 s on; not analysed). Without a fault the 2 m
+  /// walks of the four architectures give the same DCM max at 2 Hz as at 0.5 Hz (1.3-3.4 cm).
+  double tilt_correction_hz = 2.0;
+  double tilt_correction_min_share = 0.1;  ///< share of the total normal force each foot needs for it
   template <class V>
   void visit(V& v) {
     v.num("min_normal_force", min_normal_force, "N", gt(0.0), "Normal force below which a foot is ignored");
@@ -50,6 +60,10 @@ struct EstimatorParams {
           "zmp_com.zmp_cutoff_hz");
     v.num("imu_orientation_cutoff_hz", imu_orientation_cutoff_hz, "Hz", ge(0.0),
           "Complementary filter of the IMU orientation with the gyro (0 = the IMU orientation as it is)");
+    v.num("tilt_correction_hz", tilt_correction_hz, "Hz", ge(0.0),
+          "Cut-off of the IMU tilt correction from leg kinematics while both feet are loaded (0 = off)");
+    v.num("tilt_correction_min_share", tilt_correction_min_share, "-", closed(0.0, 0.5),
+          "Share of the total normal force each foot needs for the tilt correction to run");
     v.choice("anchor", anchor, {"planned", "odometry"},
              "Pose of a new stance foot in leg odometry: its planned footstep or its current estimate");
   }
@@ -107,6 +121,8 @@ class StateEstimator {
   void advance();
   const EstimatedState& output() const { return out_; }
   double omega() const { return omega_; }
+  /// The IMU tilt correction (its angle, whether it ran this tick).
+  const TiltCorrection& tiltCorrection() const { return tilt_; }
 
  private:
   EstimatorParams p_;
@@ -125,6 +141,7 @@ class StateEstimator {
   Eigen::Vector2d zmp_filt_ = Eigen::Vector2d::Zero();
   bool imu_filt_init_ = false;
   Eigen::Matrix3d W_R_imu_filt_ = Eigen::Matrix3d::Identity();
+  TiltCorrection tilt_;
   Eigen::Matrix3d imuOrientation(const SensorInput& in);
 };
 

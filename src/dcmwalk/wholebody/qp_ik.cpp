@@ -14,6 +14,7 @@ const char* toString(IkStatus s) {
     case IkStatus::ok: return "ok";
     case IkStatus::relaxed: return "relaxed";
     case IkStatus::held: return "held";
+    case IkStatus::least_squares: return "least_squares";
     case IkStatus::not_initialized: return "not_initialized";
   }
   return "unknown";
@@ -65,6 +66,9 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
   box_.setup(nv_, 15, n_);
   qp_relaxed_ = qp::makeQpSolver(generic, qs, "wholebody.backend");
   qp_relaxed_->setup({nv_, 0, n_});
+  ls_.initialize(nv_);
+  ls_on_ = params_.fallback == "least_squares";
+  dt_ = params_.dt;
 
   s_d_.resize(n_);
   lambda_.setConstant(n_, params.posture_weight);
@@ -139,7 +143,7 @@ void WholeBodyIk::setInput(const WholeBodyIn& in) {
 void WholeBodyIk::prepare() {
   const model::RobotModel& m = *model_;
   model::RobotData& d = *data_;
-  const double dt = params_.dt;
+  const double dt = dt_;
   if (velocity_mode_ || !have_state_) {
     W_H_B_eval_ = in_.W_H_B;
     s_eval_ = in_.s;
@@ -268,6 +272,13 @@ void WholeBodyIk::solveAndPost() {
       }
     }
   }
+  out_.least_squares = false;
+  if (!have && input_ok_ && ls_on_ &&
+      ls_.solve(qp_->problem().H, qp_->problem().g, A_, b_, lo_, hi_, params_.relaxed_task_weight)) {
+    sol = &ls_.x();
+    have = true;
+    out_.least_squares = true;
+  }
   if (have) {
     out_.nu = *sol;
     out_.s_dot_cmd = out_.nu.tail(n_);
@@ -296,18 +307,21 @@ void WholeBodyIk::solveAndPost() {
   prev_nu_ = out_.nu;
   if (params_.angular_momentum_weight > 0.0) {
     out_.W_k_com.noalias() = A_G_.bottomRows<3>() * out_.nu;
-    int_k_ += out_.W_k_com * params_.dt;
+    int_k_ += out_.W_k_com * dt_;
   }
   // Integrate (position mode: the desired state; velocity mode: a one-tick prediction from the measured state).
   out_.W_H_B_des = W_H_B_eval_;
   out_.s_des = s_eval_;
-  model::integrate(out_.W_H_B_des, out_.s_des, out_.nu, params_.dt);
+  model::integrate(out_.W_H_B_des, out_.s_des, out_.nu, dt_);
   if (!velocity_mode_) {
     W_H_B_eval_ = out_.W_H_B_des;
     s_eval_ = out_.s_des;
   }
-  out_.warning = out_.hard_relaxed || out_.held;
-  out_.status = out_.held ? IkStatus::held : (out_.hard_relaxed ? IkStatus::relaxed : IkStatus::ok);
+  out_.warning = out_.hard_relaxed || out_.held || out_.least_squares;
+  out_.status = out_.held            ? IkStatus::held
+                : out_.least_squares ? IkStatus::least_squares
+                : out_.hard_relaxed  ? IkStatus::relaxed
+                                     : IkStatus::ok;
 }
 
 IkStatus WholeBodyIk::advance() {

@@ -20,8 +20,10 @@
 // task lets the arms and the trunk counter it.
 //
 // Fallbacks (never a NaN to the joints): if the QP fails, the hard tasks are relaxed into soft ones of weight
-// `relaxed_task_weight` (status relaxed, warning set); if that fails too (or the input holds NaNs) the previous
-// solution is held (status held, warning set): position mode continues the previous solution nu (base and
+// `relaxed_task_weight` (status relaxed, warning set); if that fails too, the same relaxed problem without its
+// bounds is solved by a Cholesky factorisation and the joint velocities clipped to them (fallback =
+// least_squares, ik_fallback.hpp; status least_squares, warning set); if that fails too, with fallback = hold, or
+// when the input holds NaNs, the previous solution is held (status held, warning set): position mode continues the previous solution nu (base and
 // joints) at 0.9 of its speed per held tick, velocity mode repeats the previous s_dot_cmd clipped to this
 // tick's bounds.
 //
@@ -46,6 +48,7 @@
 #include "dcmwalk/model/robot_model.hpp"
 #include "dcmwalk/qp/qp_solver.hpp"
 #include "dcmwalk/wholebody/box_eq_qp.hpp"
+#include "dcmwalk/wholebody/ik_fallback.hpp"
 
 namespace dcmwalk::wholebody {
 
@@ -71,6 +74,7 @@ struct WholeBodyParams {
   std::string torso_frame;              ///< torso task frame ("" = the robot config's torso_frame)
   double base_regularization = 1e-6;    ///< weight on |nu_base|^2 keeping H positive definite
   double relaxed_task_weight = 1e4;     ///< weight of the hard tasks when relaxed after a failed solve
+  std::string fallback = "least_squares";  ///< least_squares | hold: when no QP solves (ik_fallback.hpp)
   double angular_momentum_weight = 0.0;  ///< w_k [s^2/(kg^2 m^4)] (0: task off)
   std::vector<double> angular_momentum_axes = {1.0, 1.0, 1.0};  ///< D_k diagonal (world x, y, z)
   double angular_momentum_gain = 0.0;   ///< K_k on the integral of k [1/s] (0: k* = 0)
@@ -97,6 +101,9 @@ struct WholeBodyParams {
     v.text("torso_frame", torso_frame, "Torso task frame (empty: robot.torso_frame)");
     v.num("base_regularization", base_regularization, "-", gt(0.0), "Regularisation of the base velocity");
     v.num("relaxed_task_weight", relaxed_task_weight, "-", gt(0.0), "Weight of hard tasks once relaxed");
+    v.choice("fallback", fallback, {"least_squares", "hold"},
+             "When no QP solves: least_squares (the relaxed tasks without bounds, velocities clipped) or hold "
+             "(the previous solution continued)");
     v.num("angular_momentum_weight", angular_momentum_weight, "s^2/(kg^2 m^4)", ge(0.0),
           "Weight of the centroidal angular momentum task (0: off)");
     v.nums("angular_momentum_axes", angular_momentum_axes, "-", ge(0.0),
@@ -126,7 +133,7 @@ struct WholeBodyIn {
   Eigen::Matrix3d W_R_T_ref = Eigen::Matrix3d::Identity(); ///< torso orientation reference
 };
 
-enum class IkStatus { ok, relaxed, held, not_initialized };
+enum class IkStatus { ok, relaxed, held, not_initialized, least_squares };
 const char* toString(IkStatus s);
 
 struct WholeBodyOut {
@@ -138,6 +145,7 @@ struct WholeBodyOut {
   bool warning = false;       ///< relaxed or held this tick
   bool hard_relaxed = false;  ///< hard tasks were relaxed
   bool held = false;          ///< previous solution held
+  bool least_squares = false; ///< no QP solved; the least-squares fallback did (ik_fallback.hpp)
   int qp_iterations = 0;
   int active_bounds = 0;      ///< joint velocity bounds active in the solution (backend ours; else -1)
   bool qp_fallback = false;   ///< backend ours could not solve this tick; ProxQP did
@@ -161,6 +169,9 @@ class WholeBodyIk {
   /// Fault injection: the QP solves of the next `ticks` advance() calls are reported failed (status failed), so
   /// that the fallbacks run as on a real failure (relaxed hard tasks, then the previous solution held).
   void injectSolverFailures(int ticks) { inject_failures_ = ticks; }
+  /// The time step of the next advance() [s] (> 0; params.dt until set): the time since the last tick, for the
+  /// integrals and the position-mode integration, and the step of the joint position limits (18).
+  void setPeriod(double dt) { dt_ = dt; }
   /// The first part of advance(): model update at the evaluation state, tasks, QP filled in place.
   void prepare();
   const WholeBodyParams& params() const { return params_; }
@@ -177,13 +188,15 @@ class WholeBodyIk {
   std::unique_ptr<model::RobotData> data_;
   std::unique_ptr<qp::QpSolver> qp_, qp_relaxed_;
   BoxEqQp box_;
-  bool ours_ = false;
+  LeastSquaresFallback ls_;
+  bool ours_ = false, ls_on_ = true;
   WholeBodyIn in_;
   WholeBodyOut out_;
   bool velocity_mode_ = false;
   bool have_state_ = false;
   bool input_ok_ = false;
   int inject_failures_ = 0;
+  double dt_ = 0.01;
   int n_ = 0, nv_ = 0;
   int torso_frame_ = -1;
   model::Pose W_H_B_eval_;

@@ -241,7 +241,9 @@ TEST(WalkingController, AnEstimateThatIsNotFiniteLatchesASafeHoldNamingTheBlockA
 
 TEST(WalkingController, AnInjectedQpFailureIsCaughtByTheIkFallbacksWithoutAFault) {
   WalkingController c;
-  c.initialize(paramsFor("mpc", "position"), icub());
+  ControllerParams p = paramsFor("mpc", "position");
+  p.wholebody.fallback = "hold";  // the fallback below the least-squares one (tested next)
+  c.initialize(p, icub());
   KinematicRobot robot(icub());
   double t = 0.0;
   run(c, robot, t, 10);
@@ -306,5 +308,78 @@ TEST(WalkingController, StepAdjustmentAllocatesOnlyOnTheTicksThatAdjustAndRetarg
     EXPECT_EQ(adjusted.foot, planner::Foot::Left);
     EXPECT_EQ(c.output().ref.phase, planner::Phase::RightStance);
     EXPECT_GT((adjusted.pose.W_p - planned.pose.W_p).norm(), 0.01) << dcm;
+  }
+}
+
+// A 0.5 s QP outage mid-walk: the IK's least-squares fallback (wholebody.fallback = least_squares, the default)
+// solves every tick of it, the walk goes on tracking the plan's feet and layer 2's CoM, without allocation and
+// without a fault.
+TEST(WalkingController, AHalfSecondQpOutageIsBridgedByTheLeastSquaresFallback) {
+  for (const std::string wb : {"position", "velocity"}) {
+    WalkingController c;
+    c.initialize(paramsFor("mpc", wb), icub());
+    KinematicRobot robot(icub());
+    double t = 0.0;
+    run(c, robot, t, 10);
+    c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 3.0));
+    run(c, robot, t, 100);
+    c.injectIkFailures(50);
+    double foot = 0.0, com = 0.0;
+    long allocs = 0;
+    for (int k = 0; k < 50; ++k) {
+      allocs += run(c, robot, t, 1);
+      const ControllerOutput& o = c.output();
+      EXPECT_EQ(o.ik_status, wholebody::IkStatus::least_squares) << wb << " tick " << k;
+      EXPECT_TRUE(o.ik_warning);
+      foot = std::max({foot, (o.estimate.W_H_L.p - o.ref.feet[0].W_p).norm(),
+                       (o.estimate.W_H_R.p - o.ref.feet[1].W_p).norm()});
+      com = std::max(com, (o.estimate.W_p_com.head<2>() - o.W_com_des).norm());
+    }
+    EXPECT_EQ(allocs, 0) << wb;
+    EXPECT_LT(foot, 5e-3) << wb;
+    EXPECT_LT(com, 5e-3) << wb;
+    run(c, robot, t, 1);
+    EXPECT_EQ(c.output().ik_status, wholebody::IkStatus::ok) << wb;
+    EXPECT_FALSE(c.output().fault.active) << wb;
+  }
+}
+
+// A late tick (the caller's clock jumped by 4 periods: the servos held the command for 3): with
+// controller.integration = elapsed, the integrated states move by the elapsed time, in step with the plan sampled
+// at the caller's clock (the ZMP-CoM desired CoM by 4 dt times its velocity, the position-mode IK's joints by
+// 4 dt times their velocity); with nominal, by one period.
+TEST(WalkingController, ALateTickIsIntegratedOverTheElapsedTime) {
+  for (const std::string integration : {"elapsed", "nominal"}) {
+    ControllerParams p = paramsFor("instantaneous", "position");
+    p.timing.integration = integration;
+    WalkingController c;
+    c.initialize(p, icub());
+    KinematicRobot robot(icub());
+    double t = 0.0;
+    run(c, robot, t, 10);
+    c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 3.0));
+    run(c, robot, t, 100);
+    const Eigen::Vector2d com0 = c.output().W_com_des;
+    const Eigen::VectorXd s0 = c.output().s_des;
+    t += 3 * p.dt;  // three ticks not run
+    run(c, robot, t, 1);
+    const double h = (integration == "elapsed" ? 4 : 1) * p.dt;
+    const ControllerOutput& o = c.output();
+    ASSERT_GT(o.W_com_dot_des.norm(), 0.01);
+    EXPECT_LT((o.W_com_des - com0 - h * o.W_com_dot_des).norm(), 1e-9) << integration;
+    EXPECT_LT((o.s_des - s0 - h * o.s_dot_des).norm(), 1e-9) << integration;
+    EXPECT_FALSE(o.fault.active);
+  }
+}
+
+TEST(WalkingController, TheLateTickBoundIsCheckedNamingTheField) {
+  ControllerParams p = paramsFor("mpc", "position");
+  p.timing.max_late_ticks = 0.5;
+  WalkingController c;
+  try {
+    c.initialize(p, icub());
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.max_late_ticks"), std::string::npos) << e.what();
   }
 }

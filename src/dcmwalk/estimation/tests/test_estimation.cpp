@@ -163,3 +163,40 @@ TEST_F(Fixture, ImuComplementaryFilterHasNoLagWhenGyroAgreesAndAttenuatesOrienta
   // A first-order low-pass with a = 1 - exp(-2 pi 2 Hz 0.01 s) = 0.118 passes sqrt(a / (2 - a)) = 0.25 of white noise.
   EXPECT_LT(std::sqrt(out_sq / in_sq), 0.35);
 }
+
+// The tilt correction (tilt_correction.hpp): a 2 deg roll bias of the IMU (the fault that toppled every
+// architecture) is removed while both feet are loaded, with the first-order time constant 1 / (2 pi f_c), and the
+// heading stays the IMU's; with one foot unloaded, or with the correction off, the bias stays.
+TEST_F(Fixture, TiltCorrectionRemovesAnImuTiltBiasWhileBothFeetAreLoadedAndKeepsTheHeading) {
+  model::update(m, d, model::Pose::identity(), m.homePosture());
+  const model::Pose L0 = model::framePose(m, d, m.leftSoleFrame());
+  const Eigen::Matrix3d R_true = rotZ(0.3) * L0.R.transpose();  // the IMU (= base) orientation of flat feet
+  const Eigen::Matrix3d bias = model::expSO3(Eigen::Vector3d(2.0 * M_PI / 180.0, 0.0, 0.0));
+  auto tiltAfter = [&](double cutoff_hz, double fz_right, int ticks) {
+    EstimatorParams p;
+    p.tilt_correction_hz = cutoff_hz;
+    StateEstimator est;
+    est.initialize(p, m, 4.3, 0.01);
+    est.reset(Anchor::left, L0);
+    SensorInput in;
+    in.s = m.homePosture();
+    in.s_dot = Eigen::VectorXd::Zero(n);
+    in.W_R_imu = R_true * bias;
+    in.L_wrench[2] = 160.0;
+    in.R_wrench[2] = fz_right;
+    for (int k = 0; k < ticks; ++k) {
+      est.setInput(in);
+      est.advance();
+    }
+    const Eigen::Matrix3d& R = est.output().W_H_B.R;
+    EXPECT_NEAR(yawOf(R), yawOf(R_true), 1e-3) << cutoff_hz << " Hz, right foot " << fz_right << " N";
+    // tilt: the angle between the estimated and the true vertical in the base frame [deg]
+    const Eigen::Vector3d up = R.transpose().col(2), up_true = R_true.transpose().col(2);
+    return std::atan2(up.cross(up_true).norm(), up.dot(up_true)) * 180.0 / M_PI;
+  };
+  // 0.5 Hz: a = 1 - exp(-pi 0.01) = 0.031 per tick; after 1 s (100 ticks) exp(-pi) = 4.3 % of the bias is left.
+  EXPECT_NEAR(tiltAfter(0.5, 160.0, 100), 2.0 * std::exp(-M_PI), 0.02);
+  EXPECT_LT(tiltAfter(0.5, 160.0, 400), 0.01);
+  EXPECT_NEAR(tiltAfter(0.5, 2.0, 400), 2.0, 1e-6);   // single support: not observed, left as it is
+  EXPECT_NEAR(tiltAfter(0.0, 160.0, 400), 2.0, 1e-6);  // off
+}

@@ -50,8 +50,11 @@ struct WalkErrors {
 };
 
 // Runs the walk; the "robot" is the kinematic model integrated exactly: in position mode the measured state is
-// the IK's desired state, in velocity mode the IK's nu is integrated from the measured state.
-WalkErrors runWalk(const std::string& mode, const std::string& backend, double k_weight = 0.0) {
+// the IK's desired state, in velocity mode the IK's nu is integrated from the measured state. `outage_ticks` > 0:
+// every QP solve fails on that many ticks from t = 1 s (injectSolverFailures), with the given fallback; the
+// allocations of those ticks' advance() are counted in `outage_allocs`.
+WalkErrors runWalk(const std::string& mode, const std::string& backend, double k_weight = 0.0, int outage_ticks = 0,
+                   const std::string& fallback = "least_squares", long* outage_allocs = nullptr) {
   const RobotModel& m = icub();
   RobotData d(m);
   const Standing st = walkref::standingAtHome(m);
@@ -60,10 +63,12 @@ WalkErrors runWalk(const std::string& mode, const std::string& backend, double k
   p.mode = mode;
   p.backend = backend;
   p.angular_momentum_weight = k_weight;
+  p.fallback = fallback;
   WholeBodyIk ik;
   ik.initialize(p, m);
   WholeBodyIn in = standingInput(st);
   Eigen::MatrixXd A_G(6, m.nv());
+  int tick = 0;
   Pose W_H_B = st.W_H_B;
   Eigen::VectorXd s = st.s;
   WalkErrors e;
@@ -75,7 +80,14 @@ WalkErrors runWalk(const std::string& mode, const std::string& backend, double k
     in.W_v_B = nu.head<6>();
     ref.fill(t, in);
     ik.setInput(in);
+    if (outage_ticks > 0 && tick == 100) ik.injectSolverFailures(outage_ticks);
+    const bool outage = outage_ticks > 0 && tick >= 100 && tick < 100 + outage_ticks;
+    g_allocs = 0;
+    g_count_allocs = outage;
     if (ik.advance() != IkStatus::ok) ++e.not_ok;
+    g_count_allocs = false;
+    if (outage && outage_allocs) *outage_allocs += g_allocs;
+    ++tick;
     const WholeBodyOut& o = ik.output();
     nu = o.nu;
     // Angular momentum about the CoM of the solution, at the state the QP was evaluated at.
@@ -151,6 +163,24 @@ TEST(WholeBodyIk, VelocityModeTracksWalkOnExactlyIntegratedKinematics) {
     EXPECT_LT(e.com, 1e-3) << backend;
     EXPECT_LE(e.limit_violation, 1e-9) << backend;
     EXPECT_EQ(e.not_ok, 0) << backend;
+  }
+}
+
+// A 0.5 s outage of every QP solve mid-walk (the fault that toppled every architecture when the IK held its
+// previous motion): the least-squares fallback (ik_fallback.hpp) keeps the feet and the CoM on their references
+// within millimetres, with no allocation; holding the previous motion (fallback = hold) loses them by centimetres.
+TEST(WholeBodyIk, AHalfSecondQpOutageIsBridgedByTheLeastSquaresFallbackWithinMillimetres) {
+  for (const std::string mode : {"position", "velocity"}) {
+    long allocs = 0;
+    const WalkErrors ls = runWalk(mode, "ours", 0.0, 50, "least_squares", &allocs);
+    EXPECT_EQ(ls.not_ok, 50) << mode;  // every outage tick says so (status least_squares, warning set)
+    EXPECT_LT(ls.foot_pos, 2e-3) << mode;
+    EXPECT_LT(ls.foot_deg, 0.5) << mode;
+    EXPECT_LT(ls.com, 2e-3) << mode;
+    EXPECT_LE(ls.limit_violation, 1e-9) << mode;
+    EXPECT_EQ(allocs, 0) << mode;
+    const WalkErrors hold = runWalk(mode, "ours", 0.0, 50, "hold");
+    EXPECT_GT(hold.foot_pos + hold.com, 10.0 * (ls.foot_pos + ls.com)) << mode;
   }
 }
 

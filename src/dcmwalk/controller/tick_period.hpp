@@ -1,0 +1,40 @@
+// The time step that the integrators of one controller tick use (not in the paper; config section
+// "controller"). The plan is sampled at the caller's clock, so after a late tick (the control thread overran and
+// the servos held the command for k periods) the references have moved on by (k + 1) dt. With integration =
+// elapsed, the integrated states move by the time that really passed since the last tick that ran:
+//   h = clamp(t - t_last, dt / 2, max_late_ticks * dt),   h = dt when |t - t_last - dt| <= 1e-6 dt,
+// used by the ZMP-CoM controller's desired CoM (x_des += xdot* h), the instantaneous DCM controller's integral
+// and the whole-body IK (its task integrals, the position-mode integration of the desired state, the step of the
+// joint position limits (18)). With integration = nominal, h = dt always (every tick assumed on time).
+// The snap to dt keeps an on-time tick bit-identical to the nominal step (t_k = k dt is rounded).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "dcmwalk/common/params.hpp"
+
+namespace dcmwalk::controller {
+
+struct TickPeriodParams {
+  std::string integration = "elapsed";  ///< elapsed | nominal
+  double max_late_ticks = 5.0;          ///< bound of h [control periods]
+  template <class V>
+  void visit(V& v) {
+    v.choice("integration", integration, {"elapsed", "nominal"},
+             "Time step of the integrators after a late tick: the time elapsed since the last tick that ran, "
+             "or the control period");
+    v.num("max_late_ticks", max_late_ticks, "ticks", closed(1.0, 100.0),
+          "Upper bound of the elapsed-time step, in control periods");
+  }
+};
+
+/// h [s] above; t_last NaN (no tick ran yet): dt.
+inline double tickPeriod(const TickPeriodParams& p, double dt, double t, double t_last) {
+  const double e = t - t_last;
+  if (p.integration != "elapsed" || !std::isfinite(e) || std::abs(e - dt) <= 1e-6 * dt) return dt;
+  return std::clamp(e, 0.5 * dt, p.max_late_ticks * dt);
+}
+
+}  // namespace dcmwalk::controller
