@@ -37,6 +37,11 @@ namespace dcmwalk::simplified {
 
 /// Config section "step_adjustment".
 struct StepAdjustmentParams {
+  // Off by default (on in the mpc+velocity architecture preset): measured (iCub, nominal, 0.2 s chest pushes,
+  // off/on back to back on one build; README "Step adjustment") it saves 5 of 84 walking pushes in single support
+  // (seeds 0-1) and loses none, but only mpc+velocity gains a push for every seed (6 N s left); the plain 10 m walks
+  // are unchanged where they do not fall; standing it saves none of 64: the falls come from the feet tipping over
+  // an edge, which the flat-foot leg odometry does not see in the DCM until late.
   bool enabled = false;             ///< adjust the swing in progress (walking) and take recovery steps (standing)
   double zmp_margin = 0.01;         ///< [m] the ZMP counted on stays this far inside the stance foot
   double forward_max = 0.25;        ///< [m] swing sole x in S, at most
@@ -52,7 +57,9 @@ struct StepAdjustmentParams {
   double replan_distance = 0.01;    ///< [m] the plan is regenerated when the footstep moves at least this much
   double replan_time = 0.02;        ///< [s] ... or the touchdown moves at least this much
   bool standing_recovery = true;    ///< standing: a recovery step when the DCM leaves the support polygon
-  double standing_margin = 0.0;     ///< [m] recovery step when the DCM is this far outside the (shrunk) polygon
+  // 0.03: with 0, 40 N (8 N s) standing pushes that the ankles take triggered a recovery step and fell (forward:
+  // mpc+position and instantaneous+position, backward: instantaneous+position, seed 0); with 0.03 all three stand.
+  double standing_margin = 0.03;    ///< [m] recovery step when the DCM is this far outside the (shrunk) polygon
   double recovery_double_support = 0.10;  ///< [s] double support before a recovery step
   double recovery_swing = 0.40;           ///< [s] swing duration of a recovery step
   template <class V>

@@ -281,7 +281,7 @@ TEST(WalkingController, StepAdjustmentAllocatesOnlyOnTheTicksThatAdjustAndRetarg
     allocs += run(c, robot, t, 150);
     EXPECT_EQ(allocs, 0) << dcm;
     EXPECT_EQ(c.stepAdjustments(), 0) << dcm;
-    // Run to the early single support of a left swing, then tilt the IMU reading.
+    // Run to the early single support of a left swing, then add the ankle roll velocity.
     const double weight = icub().totalMass() * 9.81;
     for (int k = 0; k < 200 && !(c.output().ref.phase == planner::Phase::RightStance &&
                                  c.output().plan_time - c.plan().footsteps()[c.output().ref.step_index].t_liftoff < 0.05);
