@@ -253,13 +253,10 @@ class QpOases(IkAdapter):
 IK_SOLVERS = {"osqp": Osqp, "proxqp_dense": ProxDense, "piqp": Piqp, "daqp": Daqp, "qpoases": QpOases}
 
 
-def _pct(x, p):
-    x = sorted(x)
-    return x[min(len(x) - 1, int(p * len(x)))] if x else float("nan")
-
-
 def compare(d, eps=1e-8, repeat=3, only=None, max_ticks=None, out=sys.stdout):
     from qpsolvers import Problem
+
+    from .bench_qp import _pct
     md = os.path.join(d, "ik")
     if not os.path.isdir(md):
         return []
