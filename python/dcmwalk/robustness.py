@@ -11,7 +11,8 @@ must walk, or outside it, where the config check must refuse it naming the field
 marks a walk that falls inside the range, and a value outside it that is accepted, as failures of the defaults.
 
 Walks run in-process (`_core.walk_json`, as `dcmwalk walk` does) in `--jobs` worker processes, each in its own
-folder DIR/runs/<param>-<value>-<architecture>-s<seed>. Writes DIR/robustness.csv (one row per walk) and
+folder DIR/runs/<param>-<value>-<architecture>-s<seed> (the default point: DIR/runs/default-<architecture>-s<seed>,
+one walk for every parameter's row). `--set KEY=VALUE` adds an override to every walk (e.g. an off switch). Writes DIR/robustness.csv (one row per walk) and
 DIR/robustness.md (walked / fell per value and architecture, with the fall distance), and a progress line.
 """
 import concurrent.futures as cf
@@ -63,8 +64,10 @@ def _step_width(w):
 # name -> (what, unit, values, overrides(value), values outside the documented range: the check must refuse them)
 GRID = {
     "planner.com_height": ("CoM height of the LIP (home posture 0.530 m)", "m",
-                           [0.44, 0.47, 0.50, 0.53, 0.55, 0.57],
-                           lambda v: _at_speed(SPEED, [f"planner.com_height={v}"]), ()),
+                           [0.50, 0.52, 0.53, 0.54, 0.56, 0.57],
+                           lambda v: _at_speed(SPEED, [f"planner.com_height={v}"]),
+                           # outside the robot file's planner.com_height_min/max (0.52, 0.56 m)
+                           (0.50, 0.57)),
     "planner.swing_height": ("swing apex height", "m", [0.01, 0.02, 0.03, 0.05, 0.07, 0.10],
                              lambda v: _at_speed(SPEED, [f"planner.swing_height={v}"]), ()),
     "planner.step_duration_nominal": ("step duration (min/max = nominal -/+ 0.1 s)", "s",
@@ -176,7 +179,8 @@ def write_tables(rows, out, archs, seeds, wall_s, header="", n_walks=None):
         w.writerows(rows)
     n_bad = sum(1 for r in rows if not r["ok"])
     lines = ["# Parameter robustness", "",
-             (header + " " if header else "") + f"{len(rows)} results of {n_walks or len(rows)} walks ({len(archs)} architectures x seeds "
+             (header + " " if header else "") +
+             f"{len(rows)} results of {n_walks or len(rows)} walks ({len(archs)} architectures x seeds "
              f"{', '.join(map(str, seeds))}; the default point is one walk for every parameter), {wall_s:.0f} s "
              f"wall time; {n_bad} not as expected. Each walk: 2 m at 0.2 m/s, `nominal` realism, every other field "
              "at its default (a speed of 0, the yaw-rate rows and a speed below 0.2 m/s: 10 s; `speed` is the "
@@ -270,12 +274,13 @@ def add_parser(sub):
 
 
 def cmd_robustness(args):
-    from .cli import UsageError, _out_dir
-    if args.values is not None and (not args.param or len(args.param) != 1):
-        raise UsageError("--values: expected exactly one --param to apply to, got "
-                         f"{len(args.param or [])}")
-    if args.seeds < 1:
-        raise UsageError(f"--seeds: expected >= 1, got {args.seeds}")
+    from .cli import _out_dir
+    bad = ("--values: expected exactly one --param to apply to, got " f"{len(args.param or [])}"
+           if args.values is not None and (not args.param or len(args.param) != 1) else
+           f"--seeds: expected >= 1, got {args.seeds}" if args.seeds < 1 else None)
+    if bad:  # bad input: one line, exit status 2 (as cli.main does for a UsageError)
+        print(f"dcmwalk: error: {bad}", file=sys.stderr)
+        return 2
     out = _out_dir(args.out)
     note = " ".join([args.note] + ([f"Every walk with --set {' '.join(args.set)}."] if args.set else []))
     rows, n_bad = run(out, args.param, args.values, args.arch, list(range(args.seeds)), args.jobs, args.quiet,

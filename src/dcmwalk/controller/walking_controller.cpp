@@ -1,5 +1,6 @@
 #include "dcmwalk/controller/walking_controller.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -165,6 +166,9 @@ void WalkingController::start() {
   t_plan0_ = t_;
   resting_ = true;
   started_ = true;
+  planner::PlanSample ps0;  // from the CoM height the robot stands at to the plan's (com_height_transition.hpp)
+  plan_.sample(0.0, ps0);
+  com_height_.start(t_, es.W_p_com.z(), ps0.W_p_com.z(), p_.planner.com_height_speed);
   for (const auto& c : pending_) planCommand(c);
   pending_.clear();
 }
@@ -189,7 +193,10 @@ void WalkingController::planCommand(const planner::WalkCommand& cmd) {
     fl.yaw = yawOf(ps.feet[0].W_R);
     fr.W_p = ps.feet[1].W_p;
     fr.yaw = yawOf(ps.feet[1].W_R);
-    next = planner::planWalk(p_.planner, footGeometryOf(m_->config()), fl, fr, cmd);
+    planner::PlannerParams pp = p_.planner;  // the first lift-off waits for the CoM height transition
+    pp.initial_double_support_duration =
+        std::max(pp.initial_double_support_duration, std::min(20.0, com_height_.endTime() - t_));
+    next = planner::planWalk(pp, footGeometryOf(m_->config()), fl, fr, cmd);
   } else {
     next = planner::replan(plan_, tp, cmd);
     ++replans_;
@@ -298,6 +305,7 @@ void WalkingController::estimate() {
   out_.t = t_;
   out_.plan_time = std::clamp(t_ - t_plan0_, 0.0, plan_.duration());
   plan_.sample(out_.plan_time, out_.ref);
+  com_height_.apply(t_, out_.ref.W_p_com.z(), out_.ref.W_v_com.z());
   const auto& ps = out_.ref;
   const bool planned = p_.estimation.anchor != "odometry";
   if (ps.phase == planner::Phase::LeftStance) {

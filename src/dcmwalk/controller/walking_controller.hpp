@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "dcmwalk/controller/tick_period.hpp"
+#include "dcmwalk/controller/com_height_transition.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
 #include "dcmwalk/planner/walking_plan.hpp"
 #include "dcmwalk/simplified/dcm_instantaneous.hpp"
@@ -193,6 +194,7 @@ class WalkingController {
   simplified::StepAdapterIn adapter_in_;
   int adjustments_ = 0, recoveries_ = 0;
 
+  ComHeightTransition com_height_;  ///< standing: from the start height to planner.com_height
   planner::WalkingPlan plan_;
   std::vector<planner::Footstep> footsteps_;
   std::vector<planner::WalkCommand> pending_;

@@ -24,6 +24,10 @@ double PlannerParams::maxBackwardStepSpeed() const {
 
 void PlannerParams::check() const {
   const std::string p = "planner.";
+  if (com_height < com_height_min || com_height > com_height_max)
+    throw ConfigError(p + "com_height: expected in [planner.com_height_min, planner.com_height_max] = [" +
+                      num(com_height_min) + ", " + num(com_height_max) + "] m, the CoM heights the robot walks " +
+                      "at (its robot file says why), got " + num(com_height));
   if (step_duration_min > step_duration_max)
     throw ConfigError(p + "step_duration_min, " + p + "step_duration_max: expected step_duration_min <= " +
                       "step_duration_max, got " + num(step_duration_min) + " > " + num(step_duration_max));

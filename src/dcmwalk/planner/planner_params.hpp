@@ -26,6 +26,12 @@ struct PlannerParams {
   // LIP
   double com_height = 0.53;  ///< z0 [m], constant CoM height above the ground (omega = sqrt(g / z0))
   double gravity = 9.81;     ///< g [m/s^2]
+  /// [m] the CoM heights the robot walks at (its robot file; by default no bound): com_height outside is refused
+  double com_height_min = 0.05;
+  double com_height_max = 3.0;
+  /// [m/s] peak vertical CoM speed of the controller's minimum-jerk move from the height the robot stands at to
+  /// com_height, before the first step (controller/com_height_transition.hpp); 0: the reference jumps.
+  double com_height_speed = 0.05;
   // Unicycle and its person-following controller
   double unicycle_ref_distance = 0.10;  ///< D [m], reference point placed D ahead of the unicycle
   double unicycle_gain = 5.0;           ///< K [1/s], gain of the reference-point tracking
@@ -51,6 +57,10 @@ struct PlannerParams {
   double swing_apex_ratio = 0.5;   ///< apex time as a fraction of the swing duration
   double landing_velocity = 0.0;   ///< [m/s] downward sole speed at touchdown (>= 0)
   double swing_horizontal_ratio = 0.8;  ///< fraction of the swing over which x, y, yaw move (then straight down)
+  /// toe-down pitch of the rising swing foot: the toe stays (1 - ratio) of the sole's height above the ground
+  /// (walking_plan.cpp swingPitch; relieves the trailing ankle's dorsiflexion at lift-off); 0: flat swing foot
+  /// (the default; the position-controlled architecture presets set 0.5)
+  double swing_pitch_ratio = 0.0;
   // Start and stop
   double initial_double_support_duration = 1.0;  ///< [s] from rest to the first lift-off
   double final_double_support_duration = 1.0;    ///< [s] from the last touchdown to rest
@@ -58,6 +68,14 @@ struct PlannerParams {
   template <class V>
   void visit(V& v) {
     v.num("com_height", com_height, "m", open(0.05, 3.0), "Constant CoM height z0 of the LIP (eq. 1)");
+    v.num("com_height_speed", com_height_speed, "m/s", closed(0.0, 1.0),
+          "Peak vertical CoM speed of the minimum-jerk move, while standing before the first step, from the "
+          "height the robot starts at (its home posture) to com_height; 0: none (the CoM reference jumps)");
+    v.num("com_height_min", com_height_min, "m", open(0.0, 3.0),
+          "Lowest CoM height the robot walks at (set by its robot file, as measured by `dcmwalk robustness`); "
+          "a lower com_height is refused");
+    v.num("com_height_max", com_height_max, "m", leftOpen(0.0, 3.0),
+          "Highest CoM height the robot walks at (set by its robot file); a higher com_height is refused");
     v.num("gravity", gravity, "m/s^2", open(0.0, 100.0), "Gravity g; omega = sqrt(g / z0)");
     v.num("unicycle_ref_distance", unicycle_ref_distance, "m", open(0.0, 2.0),
           "Distance D ahead of the unicycle of the point that follows the reference (person following)");
@@ -87,6 +105,9 @@ struct PlannerParams {
     v.num("landing_velocity", landing_velocity, "m/s", closed(0.0, 2.0), "Downward sole speed at touchdown");
     v.num("swing_horizontal_ratio", swing_horizontal_ratio, "", leftOpen(0.1, 1.0),
           "Fraction of the swing over which the foot moves horizontally; it then comes straight down");
+    v.num("swing_pitch_ratio", swing_pitch_ratio, "", closed(0.0, 0.9),
+          "Toe-down pitch of the swing foot while it rises: the toe keeps (1 - ratio) of the sole's height above "
+          "the ground, flat again halfway down (relieves the trailing ankle at lift-off); 0: a flat swing foot");
     v.num("initial_double_support_duration", initial_double_support_duration, "s", closed(0.1, 20.0),
           "Double support from rest to the first lift-off");
     v.num("final_double_support_duration", final_double_support_duration, "s", closed(0.1, 20.0),

@@ -14,6 +14,30 @@ namespace {
 using Vec2 = Eigen::Vector2d;
 
 /// Cubic Hermite on [0, T]: value and derivative at s.
+/// Toe-down pitch theta [rad] and its rate [rad/s] of a nominal swing (not in the paper). Rising (tau < ta), the
+/// toe gives up a fraction `ratio` of the sole's height above its lift-off height, dz: sin(theta) = ratio dz /
+/// l_toe (the toe stays (1 - ratio) dz above the ground); then theta returns to 0 with a smoothstep over the first
+/// half of the descent (flat before touchdown, C1 at the apex where dz' = 0). Why: a flat foot lifted from behind
+/// the body needs the trailing ankle to dorsiflex further; iCub's ankle pitch limit (-35 deg, 12 deg beyond its
+/// home -23 deg) was reached at lift-off for swing heights of 5 cm and more, the foot then pitched and the base
+/// tilted until the robot fell (planner.swing_height=0.05, every architecture).
+inline void swingPitch(double ratio, double l_toe, double dz, double vz, double dz_apex, double tau, double ta,
+                       double T, double& theta, double& rate) {
+  theta = rate = 0.0;
+  if (!(ratio > 0.0) || !(l_toe > 0.0)) return;
+  if (tau < ta) {
+    const double a = std::clamp(ratio * dz / l_toe, 0.0, 0.99);
+    theta = std::asin(a);
+    rate = a > 0.0 && a < 0.99 ? ratio * vz / (l_toe * std::sqrt(1.0 - a * a)) : 0.0;
+    return;
+  }
+  const double Tf = 0.5 * (T - ta), v = (tau - ta) / Tf;
+  if (!(Tf > 0.0) || v >= 1.0) return;
+  const double th_a = std::asin(std::clamp(ratio * dz_apex / l_toe, 0.0, 0.99));
+  theta = th_a * (1.0 - v * v * (3.0 - 2.0 * v));
+  rate = -th_a * 6.0 * v * (1.0 - v) / Tf;
+}
+
 inline void hermite(double p0, double v0, double p1, double v1, double T, double s, double& p, double& v) {
   const double a2 = (3.0 * (p1 - p0) - (2.0 * v0 + v1) * T) / (T * T);
   const double a3 = (2.0 * (p0 - p1) + (v0 + v1) * T) / (T * T * T);
@@ -393,9 +417,12 @@ void WalkingPlan::evalFoot(int f, double t, FootSample& out) const {
       }
       out.W_p.z() = z;
       out.W_v.z() = vz;
-      out.W_R = rotZ(yaw);
+      double pitch, pitch_rate;  // toe down while the foot rises (swingPitch above)
+      swingPitch(params_.swing_pitch_ratio, geom_.offset_x + 0.5 * geom_.length, z - s.from.W_p.z(), vz,
+                 za - s.from.W_p.z(), tau, ta, T, pitch, pitch_rate);
+      out.W_R = rotZ(yaw) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
       out.yaw = yaw;
-      out.W_omega = Eigen::Vector3d(0.0, 0.0, dyaw * hd);
+      out.W_omega = Eigen::Vector3d(0.0, 0.0, dyaw * hd) + rotZ(yaw) * Eigen::Vector3d(0.0, pitch_rate, 0.0);
       out.in_contact = false;
       return;
     }

@@ -7,3 +7,13 @@
 # paper reports for its velocity-controlled robot), so they keep 30.
 wholebody:
   foot_kp: 60
+# Toe-down pitch of the rising swing foot (planner.swing_pitch_ratio; schema default 0 = a flat swing foot).
+# Why: lifting a flat foot from behind the body needs more dorsiflexion of its ankle; iCub's ankle pitch reached
+# its -35 deg limit at lift-off with planner.swing_height=0.05 and the robot fell in every architecture.
+# Measured (dcmwalk robustness --param planner.swing_height, 2 m at 0.2 m/s, nominal, seeds 0/1, on 87b0d10 + this
+# change): mpc+position at swing height 0.05 fell at 0.66/0.52 m with 0, walks both seeds with 0.5;
+# instantaneous+position fell at 0.65/0.71 m, walks seed 0 (seed 1 falls at 2.29 m). The velocity-controlled
+# architectures fell more often with it at 0.03 (mpc+velocity seed 1, instantaneous+velocity both seeds): they
+# keep 0. Swing heights of 0.07 m and more still fall in every architecture.
+planner:
+  swing_pitch_ratio: 0.5

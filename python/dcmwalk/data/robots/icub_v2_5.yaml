@@ -49,6 +49,13 @@ joint_armature: 0.05
 # iCub experiments; CoM height = the home posture's (0.530 m, computed by `dcmwalk robot check icub_v2_5`).
 planner:
   com_height: 0.53
+  # The CoM heights iCub walks at with this gait (a lower or higher planner.com_height is refused). Measured with
+  # `dcmwalk robustness --param planner.com_height` (2 m at 0.2 m/s, nominal, seeds 0/1, mpc+position and
+  # instantaneous+position, with the CoM height transition): 0.52-0.56 m walk; 0.51 m falls at 0.72-0.77 m and
+  # 0.57 m at 0.65-0.88 m. Below, the trailing leg's ankle pitch reaches its -35 deg limit (URDF; -23 deg at home,
+  # 0.530 m) before the foot lifts and the base tilts (log of --set planner.com_height=0.50).
+  com_height_min: 0.52
+  com_height_max: 0.56
   step_length_max: 0.20
   step_length_backward_max: 0.18
   step_width_min: 0.14
