@@ -49,9 +49,11 @@ TEST(SwingPitch, ToeKeepsItsShareOfTheSoleHeightFootIsFlatAtTouchdownAndOmegaIsT
       if (a.feet[f].in_contact != c.feet[f].in_contact || t < e) continue;
       const Eigen::Matrix3d dR = (c.feet[f].W_R - a.feet[f].W_R) / (2 * e);
       const Eigen::Matrix3d W = dR * s.W_R.transpose();  // [omega]x
-      EXPECT_NEAR(W(2, 1), s.W_omega.x(), 1e-5) << "t = " << t;
-      EXPECT_NEAR(W(0, 2), s.W_omega.y(), 1e-5) << "t = " << t;
-      EXPECT_NEAR(W(1, 0), s.W_omega.z(), 1e-5) << "t = " << t;
+      // 1e-4: the pitch is C1, not C2, at the apex and where it is flat again; the central difference across
+      // such a point errs by e |jump of the pitch acceleration| / 4, about 3e-5 rad/s here (elsewhere ~1e-9).
+      EXPECT_NEAR(W(2, 1), s.W_omega.x(), 1e-4) << "t = " << t;
+      EXPECT_NEAR(W(0, 2), s.W_omega.y(), 1e-4) << "t = " << t;
+      EXPECT_NEAR(W(1, 0), s.W_omega.z(), 1e-4) << "t = " << t;
     }
   }
   EXPECT_NEAR(pitch_max, std::asin(ratio * 0.05 / l_toe), 2e-3);  // at the apex
