@@ -74,6 +74,13 @@ WalkLog::WalkLog(const std::string& out_dir, const std::vector<std::string>& joi
   c_yaw_des_ = log_.column("base_yaw_des_deg");
   c_yaw_est_ = log_.column("base_yaw_est_deg");
   c_yaw_true_ = log_.column("base_yaw_true_deg");
+  c_lf_yaw_des_ = log_.column("lfoot_yaw_des_deg");
+  c_lf_yaw_meas_ = log_.column("lfoot_yaw_meas_deg");
+  c_lf_yaw_true_ = log_.column("lfoot_yaw_true_deg");
+  c_rf_yaw_des_ = log_.column("rfoot_yaw_des_deg");
+  c_rf_yaw_meas_ = log_.column("rfoot_yaw_meas_deg");
+  c_rf_yaw_true_ = log_.column("rfoot_yaw_true_deg");
+  c_anchor_ = log_.column("anchor");
   c_lc_ = log_.column("contact_left");
   c_rc_ = log_.column("contact_right");
   c_ikst_ = log_.column("ik_status");
@@ -133,6 +140,11 @@ void WalkLog::record(const controller::ControllerOutput& o, const sim::Plant& pl
   log_.set(c_pitch_des_, pitchOf(o.W_H_B_des.R));
   log_.set(c_yaw_des_, yawOf(o.W_H_B_des.R) * kDeg);
   log_.set(c_yaw_est_, yawOf(es.W_H_B.R) * kDeg);
+  log_.set(c_lf_yaw_des_, ps.feet[0].yaw * kDeg);  // unwrapped (continuous) like the plan's
+  log_.set(c_rf_yaw_des_, ps.feet[1].yaw * kDeg);
+  log_.set(c_lf_yaw_meas_, yawOf(es.W_H_L.R) * kDeg);
+  log_.set(c_rf_yaw_meas_, yawOf(es.W_H_R.R) * kDeg);
+  log_.set(c_anchor_, es.anchor == estimation::Anchor::left ? 0.0 : 1.0);
   log_.set(c_ikst_, static_cast<double>(o.ik_status));
   log_.set(c_dcmst_, static_cast<double>(o.dcm_status));
   for (size_t i = 0; i < c_s_des_.size(); ++i) {
@@ -170,6 +182,8 @@ void WalkLog::recordTruth(const sim::Plant& plant, const sim::SensorReadings& sr
   log_.set(c_roll_true_, rollOf(B.R));
   log_.set(c_pitch_true_, pitchOf(B.R));
   log_.set(c_yaw_true_, yawOf(B.R) * kDeg);
+  log_.set(c_lf_yaw_true_, yawOf(L.R) * kDeg);
+  log_.set(c_rf_yaw_true_, yawOf(R.R) * kDeg);
   log_.set(c_lc_, sr.left_contact);
   log_.set(c_rc_, sr.right_contact);
 }

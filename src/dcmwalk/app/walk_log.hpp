@@ -39,6 +39,8 @@ class WalkLog {
   int c_sxmin_, c_sxmax_, c_symin_, c_symax_;
   int c_lf_roll_, c_lf_pitch_, c_rf_roll_, c_rf_pitch_, c_tilt_true_, c_tilt_est_, c_roll_true_, c_pitch_true_,
       c_roll_des_, c_pitch_des_, c_yaw_des_, c_yaw_est_, c_yaw_true_;
+  int c_anchor_;  // the estimator's odometry anchor: 0 left, 1 right
+  int c_lf_yaw_des_, c_lf_yaw_meas_, c_lf_yaw_true_, c_rf_yaw_des_, c_rf_yaw_meas_, c_rf_yaw_true_;  // sole yaws [deg]
   int c_lc_, c_rc_, c_ikst_, c_dcmst_;
   int c_tt_t_, c_tt_est_, c_tt_plan_, c_tt_dcm_, c_tt_zc_, c_tt_ik_, c_tt_tot_;
   std::vector<int> c_s_des_, c_s_meas_;

@@ -42,7 +42,7 @@ void footCorners(const model::RobotConfig& rc, const model::Pose& P, bool left, 
 }  // namespace
 
 WalkMetrics::WalkMetrics(const model::RobotConfig& robot, double omega, int ticks) : robot_(robot), omega_(omega) {
-  for (auto* v : {&e_dcm_, &e_com_, &e_zmp_, &e_dcm_true_, &e_com_true_, &tt_est_, &tt_plan_, &tt_dcm_, &tt_zc_,
+  for (auto* v : {&e_dcm_, &e_com_, &e_zmp_, &e_dcm_true_, &e_com_true_, &e_dcm_stance_true_, &e_com_stance_true_, &tt_est_, &tt_plan_, &tt_dcm_, &tt_zc_,
                   &tt_ik_, &tt_tot_})
     v->reserve(ticks);
   e_foot_.reserve(2 * ticks);
@@ -69,6 +69,17 @@ void WalkMetrics::add(const controller::ControllerOutput& o, const sim::Plant& p
   const Eigen::Vector3d com = plant.comPosition(), vcom = plant.comVelocity();
   e_dcm_true_.push_back((com.head<2>() + vcom.head<2>() / omega_ - ps.W_xi).norm());
   e_com_true_.push_back((com - ps.W_p_com).norm());
+  {  // the same in the frame of the stance sole: true robot on the true foot, plan on the planned foot
+    const bool left = es.anchor == estimation::Anchor::left;
+    const model::Pose S = left ? plant.leftSolePose() : plant.rightSolePose();
+    const planner::FootSample& P = ps.feet[left ? 0 : 1];
+    const Eigen::Matrix3d R_true = rotZ(yawOf(S.R)), R_plan = rotZ(P.yaw);
+    const Eigen::Vector3d xi_true(com.x() + vcom.x() / omega_, com.y() + vcom.y() / omega_, S.p.z());
+    const Eigen::Vector3d xi_ref(ps.W_xi.x(), ps.W_xi.y(), P.W_p.z());
+    e_dcm_stance_true_.push_back((R_true.transpose() * (xi_true - S.p) - R_plan.transpose() * (xi_ref - P.W_p)).norm());
+    e_com_stance_true_.push_back(
+        (R_true.transpose() * (com - S.p) - R_plan.transpose() * (ps.W_p_com - P.W_p)).norm());
+  }
   while (steps_evaluated_ < footsteps.size()) {
     const auto& f = footsteps[steps_evaluated_];
     double settle = 0.1;
@@ -114,6 +125,10 @@ void WalkMetrics::write(Json& j, const controller::ControllerOutput& last, const
       .num("dcm_error_true_max_m", maxOf(e_dcm_true_))
       .num("com_error_true_rms_m", rms(e_com_true_))
       .num("com_error_true_max_m", maxOf(e_com_true_))
+      .num("dcm_error_stance_true_rms_m", rms(e_dcm_stance_true_))
+      .num("dcm_error_stance_true_max_m", maxOf(e_dcm_stance_true_))
+      .num("com_error_stance_true_rms_m", rms(e_com_stance_true_))
+      .num("com_error_stance_true_max_m", maxOf(e_com_stance_true_))
       .num("foot_placement_error_true_rms_m", rms(e_place_true_))
       .num("foot_placement_error_true_max_m", maxOf(e_place_true_))
       .num("footsteps_evaluated", static_cast<double>(e_place_true_.size()))

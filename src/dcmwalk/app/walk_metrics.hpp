@@ -10,6 +10,11 @@
 //    foot placement: each footstep's true sole position (xy) once it has landed and taken weight (at the middle
 //    of the double support after its touchdown, at most 0.1 s after it) against the planned footstep;
 //    drift: the true middle of the feet at the end against the plan's final middle of the feet;
+//    stance-frame tracking (`*_error_stance_true_*`): the true DCM (ground plane) and CoM (3-D) in the frame of
+//    the true stance sole (the odometry anchor: the single-support stance foot, in double support the foot that
+//    was it) against the planned DCM and CoM in the frame of that foot's planned pose (both frames flat, yaw
+//    only). It is the tracking error without the drift of the whole robot from the plan (odometry error, slip),
+//    which the world-frame `*_error_true_*` include;
 //    goal (goal mode): the true middle of the feet and heading at the end against the goal pose.
 // Errors are RMS and max over the ticks of the run [m]; cycle times are per-tick wall-clock statistics [us], kept
 // apart in timing.json so that summary.json is the same bytes for the same config, seed and version.
@@ -45,6 +50,7 @@ class WalkMetrics {
   const model::RobotConfig& robot_;
   double omega_;
   std::vector<double> e_dcm_, e_com_, e_zmp_, e_foot_, e_dcm_true_, e_com_true_, e_place_true_;
+  std::vector<double> e_dcm_stance_true_, e_com_stance_true_;
   std::vector<double> tt_est_, tt_plan_, tt_dcm_, tt_zc_, tt_ik_, tt_tot_;
   int in_polygon_ = 0, polygon_samples_ = 0, ik_warnings_ = 0, dcm_fallbacks_ = 0;
   size_t steps_evaluated_ = 0;

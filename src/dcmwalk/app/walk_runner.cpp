@@ -341,6 +341,7 @@ std::string summaryJson(const Walk& w, const WalkMetrics& metrics, const FaultIn
       .num("commanded_speed_mps", c.scenario.mode == "velocity" ? c.scenario.speed : NAN)
       .num("n_steps", static_cast<double>(steps.size()))
       .flag("replanned", w.ctrl.replans() > 0)
+      .num("reanchors", w.ctrl.reanchors())
       .num("duration_s", t)
       .num("distance_m", (base1 - w.base0).head<2>().norm())
       .num("mean_speed_mps", t_walk > 0 ? (base1 - w.base0).head<2>().norm() / t_walk : 0.0);
@@ -391,6 +392,7 @@ WalkResult runWalk(const Config& c, const std::string& out_dir, const Progress& 
     r.fell = w.plant->fell();
     if (r.fell) r.fall_reason = w.plant->fallReason();
     else if (r.fall_reason.empty() && r.interrupted) r.fall_reason = "interrupted";
+    writeWalkFootsteps(w.ctrl.footsteps(), w.t_walk0, out_dir + "/footsteps.csv");  // as executed (re-anchored)
     r.summary_json = summaryJson(w, metrics, faults, t, r);
     r.timing_json = timingJson(metrics, t, wall);
     writeFileAtomic(out_dir + "/timing.json", r.timing_json + "\n");

@@ -76,6 +76,9 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   const int n = model.nJoints();
   est_.initialize(p_.estimation, model, omega_, p_.dt);
   use_mpc_ = p_.dcm_controller.type == "mpc";
+  anchor_mode_ = p_.estimation.anchor == "odometry"   ? AnchorMode::odometry
+                 : p_.estimation.anchor == "reanchor" ? AnchorMode::reanchor
+                                                      : AnchorMode::planned;
   inst_.initialize(p_.dcm_controller.instantaneous, omega_);
   if (use_mpc_) {
     mpc_.initialize(p_.dcm_controller.mpc);
@@ -116,6 +119,7 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   have_input_ = false;
   input_ok_ = false;
   replans_ = 0;
+  reanchors_ = 0;
   adjustments_ = recoveries_ = 0;
   t_last_ = NAN;
   pending_.clear();
@@ -295,29 +299,81 @@ void WalkingController::holdSafePosture() {
 }
 
 void WalkingController::estimate() {
-  // The new stance foot becomes the odometry anchor at its planned footstep pose, not at its odometry
-  // estimate. Measured (10 m, 0.2 m/s): with the odometry anchor both feet drift ~1 mm inward per step in the
-  // estimate (and in truth: left sole y 0.080 -> 0.059 m after 25 steps) while the position-mode IK keeps
-  // them on the plan in its own integrated world; layers 2-3 then disagree by the accumulated drift and the
-  // robot falls sideways after 20-30 steps. Anchoring on the plan keeps the estimate, the DCM/ZMP references
-  // and the IK in one frame (the jump at each switch is one step's landing error, mm).
-  // estimation.anchor = odometry restores the odometry anchor (diagnostics).
+  // How a new stance foot enters the leg odometry (estimation.anchor):
+  //  - reanchor (default): at its estimated pose, the remaining plan and the IK's world moved onto it
+  //    (reanchorPlan): plan, estimate and IK stay in one frame, and the plan follows where the feet land.
+  //  - planned: at its planned footstep pose. The estimate jumps back onto the plan at each switch (by one step's
+  //    landing error, mm) and the true robot drifts from the plan by the sum of them (see reanchorPlan).
+  //  - odometry (diagnostics): at its estimated pose, the plan unchanged. Measured (10 m, 0.2 m/s): the estimated
+  //    feet drift ~1 mm inward per step from the plan while the position-mode IK keeps them on it in its own
+  //    integrated world; layers 2-3 then disagree by the accumulated drift and the robot falls sideways after
+  //    20-30 steps.
   out_.t = t_;
   out_.plan_time = std::clamp(t_ - t_plan0_, 0.0, plan_.duration());
   plan_.sample(out_.plan_time, out_.ref);
   com_height_.apply(t_, out_.ref.W_p_com.z(), out_.ref.W_v_com.z());
   const auto& ps = out_.ref;
-  const bool planned = p_.estimation.anchor != "odometry";
-  if (ps.phase == planner::Phase::LeftStance) {
-    if (planned) est_.setAnchor(estimation::Anchor::left, poseOf(ps.feet[0]));
-    else est_.setAnchor(estimation::Anchor::left);
-  } else if (ps.phase == planner::Phase::RightStance) {
-    if (planned) est_.setAnchor(estimation::Anchor::right, poseOf(ps.feet[1]));
-    else est_.setAnchor(estimation::Anchor::right);
+  estimation::Anchor landed;
+  if (anchor_mode_ == AnchorMode::reanchor) {
+    if (landedFoot(ps, landed) && landed != est_.output().anchor) {
+      est_.setAnchor(landed);
+      reanchorPlan(landed);
+    }
+  } else if (ps.phase != planner::Phase::DoubleSupport) {
+    const auto a = ps.phase == planner::Phase::LeftStance ? estimation::Anchor::left : estimation::Anchor::right;
+    if (anchor_mode_ == AnchorMode::planned) est_.setAnchor(a, poseOf(ps.feet[a == estimation::Anchor::left ? 0 : 1]));
+    else est_.setAnchor(a);
   }
   est_.setInput(in_);
   est_.advance();
   out_.estimate = est_.output();
+}
+
+// The foot that carries the robot, for re-anchoring: the stance foot in single support; in double support, the
+// foot that landed last, from estimation.anchor_switch_lead before the other foot lifts off (but not before it has
+// taken weight: touchdown + min(0.1 s, half the double support), as the foot-placement metric). False in the
+// initial double support and in one that follows a replan's merge (the landed footstep belongs to the previous
+// plan): the stance foot takes over at the next single support.
+bool WalkingController::landedFoot(const planner::PlanSample& ps, estimation::Anchor& a) const {
+  if (ps.phase != planner::Phase::DoubleSupport) {
+    a = ps.phase == planner::Phase::LeftStance ? estimation::Anchor::left : estimation::Anchor::right;
+    return true;
+  }
+  const auto& steps = plan_.footsteps();
+  const int k = ps.step_index - 1, n = static_cast<int>(steps.size());
+  if (k < 0 || k >= n) return false;
+  const double ds = ps.step_index < n ? steps[ps.step_index].t_liftoff - steps[k].t_touchdown : 0.2;
+  const double t_td = steps[k].t_touchdown;
+  if (ps.t < std::max(t_td + std::min(0.1, 0.5 * ds), t_td + ds - p_.estimation.anchor_switch_lead)) return false;
+  a = steps[k].foot == planner::Foot::Left ? estimation::Anchor::left : estimation::Anchor::right;
+  return true;
+}
+
+// Re-anchoring (estimation.anchor = reanchor): the new stance foot `a` has entered the leg odometry at its estimated
+// pose (no jump in the estimate). The plan, the footsteps still to land and the position-mode IK's integrated
+// world are moved by the rigid motion of the ground plane T that takes the foot's planned pose onto its
+// estimated one (x, y and yaw; the yaw is the IMU's). The remaining footsteps are then placed from where the foot
+// landed, and plan, estimate and IK stay in one frame: the joint command is continuous, the references move by
+// T (the landing error, mm), which is what the controller measured of it. The ZMP-CoM block's integrated CoM is
+// in the estimator's world, which does not move.
+void WalkingController::reanchorPlan(estimation::Anchor a) {
+  const int f = a == estimation::Anchor::left ? 0 : 1;
+  const model::Pose& E = f == 0 ? est_.output().W_H_L : est_.output().W_H_R;  // where the foot landed
+  const planner::FootSample& P = out_.ref.feet[f];                             // where it was planned
+  const double dyaw = wrapAngle(yawOf(E.R) - P.yaw);
+  model::Pose T;
+  T.R = rotZ(dyaw);
+  const Eigen::Matrix2d R2 = T.R.topLeftCorner<2, 2>();
+  T.p.head<2>() = E.p.head<2>() - R2 * P.W_p.head<2>();
+  plan_.moveRigidly(T.p.head<2>(), dyaw);
+  for (auto it = footsteps_.rbegin(); it != footsteps_.rend() && it->t_touchdown > t_; ++it) {
+    it->pose.W_p.head<2>() = R2 * it->pose.W_p.head<2>() + T.p.head<2>();
+    it->pose.yaw += dyaw;
+  }
+  ik_.moveWorld(T);
+  zmp_des_prev_ = R2 * zmp_des_prev_ + T.p.head<2>();
+  plan_.sample(out_.plan_time, out_.ref);
+  ++reanchors_;
 }
 
 void WalkingController::sampleReferences() {

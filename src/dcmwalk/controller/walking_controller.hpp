@@ -146,6 +146,8 @@ class WalkingController {
   const std::vector<planner::Footstep>& footsteps() const { return footsteps_; }
   /// Number of replans (commands merged while walking).
   int replans() const { return replans_; }
+  /// Number of times the plan was moved onto a new stance foot's estimated pose (estimation.anchor = reanchor).
+  int reanchors() const { return reanchors_; }
   /// Number of step adjustments (swings retargeted) and standing recovery steps since reset().
   int stepAdjustments() const { return adjustments_; }
   int recoverySteps() const { return recoveries_; }
@@ -158,6 +160,8 @@ class WalkingController {
   void start();
   void planCommand(const planner::WalkCommand& cmd);
   void estimate();
+  void reanchorPlan(estimation::Anchor a);
+  bool landedFoot(const planner::PlanSample& ps, estimation::Anchor& a) const;
   void sampleReferences();
   void adjustSteps();
   void adjustSwing();
@@ -208,6 +212,8 @@ class WalkingController {
   bool input_ok_ = false;
   bool have_input_ = false;
   int replans_ = 0;
+  int reanchors_ = 0;
+  enum class AnchorMode { planned, odometry, reanchor } anchor_mode_ = AnchorMode::reanchor;  ///< estimation.anchor
   Eigen::Matrix3d F_R_T_ = Eigen::Matrix3d::Identity();  ///< torso orientation in the feet heading frame
   Eigen::Vector2d zmp_des_prev_ = Eigen::Vector2d::Zero();
   Eigen::VectorXd s_safe_;   ///< (n) last finite joint position command [rad]

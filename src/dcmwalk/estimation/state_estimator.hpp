@@ -28,8 +28,22 @@ struct EstimatorParams {
   double joint_velocity_cutoff_hz = 0.0;  ///< first-order low-pass on s_dot, 0 = off (the paper: unfiltered)
   /// Pose given to a new stance foot when it becomes the odometry anchor: "planned" (its planned footstep: the
   /// estimate, the references and the position-mode IK stay in one frame; measured: with "odometry" the estimated
-  /// soles drift ~1 mm/step from the plan) or "odometry" (its current estimate, projected on the ground).
-  std::string anchor = "planned";
+  /// soles drift ~1 mm/step from the plan), "odometry" (its current estimate, projected on the ground) or
+  /// "reanchor" (its current estimate, and the controller moves the remaining plan and the IK's integrated world
+  /// rigidly onto it: WalkingController::reanchorPlan). The estimator treats "reanchor" as "odometry".
+  /// Measured (10 m at 0.2 m/s, nominal, seed 0, four architectures, README "Re-anchoring"): with "planned" the
+  /// true robot drifts from its plan by every landing error (true CoM error max: Talos 4.4-21.1 cm, iCub 3.6-11.1
+  /// cm); with "reanchor" it is 1.2-1.8 cm on Talos and 4.8-9.3 cm on iCub, whose stance foot slides (0.6-1.1 mm
+  /// a step, which leg odometry cannot see).
+  std::string anchor = "reanchor";
+  /// With anchor = reanchor, the foot that landed becomes the anchor this long before the other foot lifts off
+  /// [s]. Measured (Talos, 10 m at 0.2 m/s, nominal, seed 0, all four architectures, commit 4a453cd): the true
+  /// sole origin of the anchor moves while it is the anchor, which the odometry cannot see; switched at the
+  /// lift-off (0), the foot that lifts has started to move (Talos velocity mode: 3.3-3.6 cm forward over 10 m)
+  /// and the true CoM error max is 1.5-3.1 cm; at 0.03 s it is 1.1-1.5 cm (seed 1: 1.4-1.7 cm); at 0.06 s,
+  /// 1.3-2.1 cm; in the middle of the double support 1.2-2.7 cm (the front foot slides while the rear one pushes
+  /// off).
+  double anchor_switch_lead = 0.03;
   /// First-order low-pass on the estimate's measured ZMP W_zmp [Hz], 0 = off: what the logs and the user see.
   /// The ZMP-CoM controller no longer takes it: it filters the raw ZMP (W_zmp_raw) itself, with a cutoff chosen
   /// from the analysis of its loop (zmp_com.zmp_cutoff_hz, simplified/zmp_com.hpp). 10 Hz was that loop's filter
@@ -64,8 +78,11 @@ struct EstimatorParams {
           "Cut-off of the IMU tilt correction from leg kinematics while both feet are loaded (0 = off)");
     v.num("tilt_correction_min_share", tilt_correction_min_share, "-", closed(0.0, 0.5),
           "Share of the total normal force each foot needs for the tilt correction to run");
-    v.choice("anchor", anchor, {"planned", "odometry"},
-             "Pose of a new stance foot in leg odometry: its planned footstep or its current estimate");
+    v.choice("anchor", anchor, {"planned", "odometry", "reanchor"},
+             "Pose of a new stance foot in leg odometry: its planned footstep, its current estimate, or its current "
+             "estimate with the remaining plan moved onto it");
+    v.num("anchor_switch_lead", anchor_switch_lead, "s", ge(0.0),
+          "anchor = reanchor: the foot that landed becomes the anchor this long before the other lifts off");
   }
 };
 

@@ -118,6 +118,12 @@ class WalkingPlan {
   /// Centre of the rectangle of a foot at `pose` [m] (ZMP of its single support).
   Eigen::Vector2d rectangleCentre(Foot f, const FootPose& pose) const;
 
+  /// Moves the whole plan (footsteps, feet, DCM, ZMP, CoM, support polygons) by the rigid motion of the ground
+  /// plane x' = R(yaw) x + W_t (z unchanged, yaws + yaw, times unchanged): the plan the same walk would have from
+  /// a start pose moved that way (planWalk commutes with it). Used to re-anchor the remaining plan on a measured
+  /// stance foot (WalkingController, estimation.anchor = reanchor). No heap allocation.
+  void moveRigidly(const Eigen::Vector2d& W_t, double yaw);
+
   /// Builds a plan (the footsteps from planFootsteps). Throws ConfigError / PlanError.
   static WalkingPlan build(const PlannerParams& p, const FootGeometry& g, const PlanStart& start,
                            const WalkCommand& c);

@@ -166,6 +166,12 @@ class WholeBodyIk {
   const WholeBodyOut& output() const { return out_; }
   /// Position mode: the next advance() restarts the integrated state from the measured one.
   void reset();
+  /// Position mode: moves the integrated state's world by the rigid motion T (W' = T W): the desired base pose
+  /// becomes T W_H_B_des, the joints are kept (so the joint command does not jump) and the world-aligned
+  /// vectors (previous solution, error integrals) are rotated. The caller moves the references by the same T
+  /// (WalkingController's re-anchoring on the measured stance foot). Velocity mode (the state is the measured
+  /// one) and before the first tick: a no-op. No heap allocation.
+  void moveWorld(const model::Pose& T);
   /// Fault injection: the QP solves of the next `ticks` advance() calls are reported failed (status failed), so
   /// that the fallbacks run as on a real failure (relaxed hard tasks, then the previous solution held).
   void injectSolverFailures(int ticks) { inject_failures_ = ticks; }
