@@ -49,9 +49,9 @@
 // unstable is 0.009 (pitch) / 0.014 (roll) rad/(N m s) under `nominal` and 0.026 / 0.038 under `ideal`.
 // That double-support plant bounds A from above only loosely: in single support the whole weight is on one sole and
 // the loop is stiffer. Measured closed loop (dcmwalk walk, mpc+position, 2 m at 0.2 m/s, nominal, seed 0, with
-// estimation.zmp_cutoff_hz = 2 so that the ZMP-CoM loop of eq. 13 does not limit-cycle by itself): the stance
-// sole's true CoP (zmp_*_true) stays >= 5 mm inside the sole on every single-support tick for A = 0.0003, 0.001,
-// 0.0015; at A = 0.002 0.4 % of the ticks are within 5 mm of an edge, at 0.0025 6.8 %, at 0.003 17 %: a pitch
+// estimation.zmp_cutoff_hz = 2 on HEAD f96e3f1, where it still filtered the ZMP-CoM loop's input, so that the
+// loop of eq. 13 does not limit-cycle by itself): the stance sole's true CoP (zmp_*_true) stays >= 5 mm inside
+// the sole on every single-support tick for A = 0.0003, 0.001, 0.0015; at A = 0.002 0.4 % of the ticks are within 5 mm of an edge, at 0.0025 6.8 %, at 0.003 17 %: a pitch
 // limit cycle of period 4 ticks (25 Hz, toe edge <-> heel edge; a pure-delay integrator loop would ring at 6-10
 // ticks, so it is a resonance of the servo-body-contact plant that the loop gain crosses). Onset A_crit ~ 0.002.
 // Chosen A = 0.001: gain margin ~2 (6 dB) against that onset; per-tick loop gain on the double-support plant
@@ -59,21 +59,24 @@
 // 1.1 s (roll). leak_time = 1 s: a steady CoP error is reduced to 1 / (1 + A T K_inf) = 38 % (pitch) / 53 % (roll)
 // by this loop alone (the ZMP-CoM loop acts on the rest). No filter: a first-order low-pass adds phase lag at the
 // 25 Hz crossover, and the integrator's own gain at the Nyquist rate is L / 2.
-// Measured with the default ZMP-CoM loop (velocity law, estimation.zmp_cutoff_hz = 10, which limit-cycles at the
-// tick rate by itself, issue 11), A = 0.001, nominal, back to back on one build (HEAD f96e3f1 + this block), the
-// switch foot_cop.enabled off / on:
+// Measured, nominal, back to back on one build with the switch foot_cop.enabled off -> on (A = 0.001):
+// (a) HEAD d252058 (the ZMP-CoM loop's automatic 2.47 Hz filter, margin 1.2):
 //   pushes (dcmwalk pushes --phase single_support --direction forward --direction left, seeds 0-1), largest
-//   impulse survived [N s], forward / left: mpc+position 3.0 / 3.0 -> 3.5 / 3.5; mpc+velocity 2.0 / 4.0 ->
-//   2.0 / 4.0; instantaneous+position 2.0 / 2.5 -> 3.0 / 2.5; instantaneous+velocity 1.5 / 3.0 -> 2.0 / 3.5.
-//   plain walks (10 m at 0.2 m/s, seeds 0-1): instantaneous+velocity seed 1 falls at 47.4 s with it on (walks
-//   off); the fraction of single-support ticks whose true CoP is within 5 mm of the sole edge goes 0.10 / 0.12 ->
-//   0.23 / 0.22 (mpc+position) and 0.11 / 0.11 -> 0.06 / 0.08 (instantaneous+position), unchanged (0.36-0.53)
-//   for the velocity architectures; the true DCM error max moves with the drift (both ways).
-// With estimation.zmp_cutoff_hz = 2 instead (the ZMP-CoM loop then has margin; mpc+position): no single-support
-// tick within 5 mm of an edge either way (2 m walk, seed 0), the CoP's 5th-percentile distance to the edge 10.9 ->
-// 15.6 mm; pushes forward / left 2.5 / 1.5 -> 3.0 / 1.5 N s. So `enabled` defaults to false: it is the
-// stabilizer's ankle loop on top of a ZMP-CoM loop with margin, but on top of today's limit cycle it feeds the same
-// ZMP error and worsens the plain walks; to be re-measured with the redesigned ZMP-CoM loop (zmp_com.law).
+//   impulse survived [N s], forward / left: mpc+position 3.0 / 1.5 -> 3.5 / 2.0; mpc+velocity 2.0 / 4.0 ->
+//   2.0 / 4.0; instantaneous+position 2.0 / 2.0 -> 3.0 / 2.0; instantaneous+velocity 1.5 / 3.0 -> 2.0 / 3.5.
+//   plain walks (dcmwalk walk --speed 0.2 --distance 10, seeds 0 / 1): single-support ticks with the true CoP
+//   within 5 mm of the sole edge 0.000 / 0.001 -> 0.000 / 0.000 (mpc+position), 0.076 / 0.088 -> 0.027 / 0.033
+//   (instantaneous+position), 0.36-0.53 either way (velocity architectures); ZMP error RMS 3.17 / 3.16 -> 2.99 /
+//   3.00 cm (mpc+position), 3.56 / 3.56 -> 3.14 / 3.18 cm (instantaneous+position); true DCM error max 6.0 / 6.2
+//   -> 5.3 / 6.9 cm (mpc+position), 6.4 / 6.6 -> 7.8 / 10.2 cm (instantaneous+position, with the true drift
+//   5.5 / 5.8 -> 6.8 / 9.7 cm); instantaneous+velocity seed 1 falls at 47.4 s with it on (walks off).
+//   Table I style (dcmwalk benchmark --arch mpc+position --v-min 0.3 --v-max 0.5 --tol 0.05, seed 0, on the
+//   build of HEAD f96e3f1): 0.40 m/s off and on (0.45 falls both).
+// (b) HEAD f96e3f1 (the old 10 Hz ZMP filter, whose loop limit-cycles by itself): pushes as in (a) but
+//   mpc+position 3.0 / 3.0 -> 3.5 / 3.5; the plain walks' edge fraction of mpc+position 0.10 / 0.12 -> 0.23 / 0.22.
+// So `enabled` defaults to false: it helps single-support pushes by 0.5-1 N s (one or two bisection steps) and
+// keeps the CoP off the edges, but the plain 10 m walks are not better on every metric (true DCM max of
+// instantaneous+position, the instantaneous+velocity fall) over two seeds.
 // Inputs (FootCopIn): measured sole wrenches (6 x 1, (f; tau) in sole coordinates), estimated sole poses W_H_L,
 // W_H_R (to put the desired ZMP into the sole frames), the desired ZMP W_zmp_des (2 x 1, W) [m], the planned
 // stance flags. Outputs (FootCopOut): per foot theta, thetadot (2 x 1) [rad, rad/s], the desired and measured CoP
