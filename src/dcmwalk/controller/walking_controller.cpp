@@ -165,7 +165,17 @@ void WalkingController::start() {
   // At rest until a command arrives: a plan to where the robot stands (no footsteps), sampled at its start.
   const Eigen::Vector3d mid = 0.5 * (fl.W_p + fr.W_p);
   const double heading = meanYaw(es.W_H_L.R, es.W_H_R.R);
-  plan_ = planner::planWalk(p_.planner, footGeometryOf(m_->config()), fl, fr,
+  // The rest stance is the feet as they stand: with the planner's own step_width_nominal, a width other than the
+  // feet's (planner.step_width_nominal=0.14, iCub's feet 0.16 m apart) made this goal plan take corrective steps,
+  // the resting references shifted the CoM 6 cm over one foot, and the first command's plan (from rest, CoM at
+  // the centre) met it with a DCM error that saturated the ZMP: the robot rocked and fell at its first step.
+  planner::PlannerParams rest_params = p_.planner;
+  const double w_feet = std::abs((rotZ(-heading) * (fl.W_p - fr.W_p)).y());
+  if (w_feet < rest_params.step_length_max && w_feet < rest_params.step_length_backward_max && w_feet > 0.0) {
+    rest_params.step_width_min = std::min(rest_params.step_width_min, w_feet);
+    rest_params.step_width_nominal = w_feet;
+  }
+  plan_ = planner::planWalk(rest_params, footGeometryOf(m_->config()), fl, fr,
                             planner::WalkCommand::goal(mid.x(), mid.y(), heading));
   t_plan0_ = t_;
   resting_ = true;
