@@ -175,8 +175,13 @@ void WalkingController::start() {
     rest_params.step_width_min = std::min(rest_params.step_width_min, w_feet);
     rest_params.step_width_nominal = w_feet;
   }
-  plan_ = planner::planWalk(rest_params, footGeometryOf(m_->config()), fl, fr,
-                            planner::WalkCommand::goal(mid.x(), mid.y(), heading));
+  try {
+    plan_ = planner::planWalk(rest_params, footGeometryOf(m_->config()), fl, fr,
+                              planner::WalkCommand::goal(mid.x(), mid.y(), heading));
+  } catch (const std::exception&) {  // that width breaks another gait limit: the configured one, as before
+    plan_ = planner::planWalk(p_.planner, footGeometryOf(m_->config()), fl, fr,
+                              planner::WalkCommand::goal(mid.x(), mid.y(), heading));
+  }
   t_plan0_ = t_;
   resting_ = true;
   started_ = true;
