@@ -41,7 +41,9 @@ struct StepAdjustmentParams {
   // off/on back to back on one build; README "Step adjustment") it saves 5 of 84 walking pushes in single support
   // (seeds 0-1) and loses none, but only mpc+velocity gains a push for every seed (6 N s left); the plain 10 m walks
   // are unchanged where they do not fall; standing it saves none of 64: the falls come from the feet tipping over
-  // an edge, which the flat-foot leg odometry does not see in the DCM until late.
+  // an edge, which the flat-foot leg odometry does not see in the DCM until late; `dcmwalk pushes` (seeds 0-1):
+  // mpc+velocity left in single support 4 -> 6 N s, nothing else changes walking, standing the position
+  // architectures lose 1 N s forward and backward (a recovery step fires on a push the ankles would take).
   bool enabled = false;             ///< adjust the swing in progress (walking) and take recovery steps (standing)
   double zmp_margin = 0.01;         ///< [m] the ZMP counted on stays this far inside the stance foot
   double forward_max = 0.25;        ///< [m] swing sole x in S, at most
