@@ -2,8 +2,8 @@
 must reach (issue 11, "How it is measured").
 
 The default run holds one tiny cell (standing, one direction, a 20 N bisection tolerance: about six short runs),
-the phase times checked against the plan, bad input, and the survival tests that pass on the defaults; the other
-architectures' survival tests run with DCMWALK_LONG_TESTS=1."""
+the phase times checked against the plan, bad input, and the survival tests that pass on the defaults; all the
+survival tests run with DCMWALK_LONG_TESTS=1."""
 import csv
 import os
 import subprocess
@@ -102,30 +102,34 @@ def test_bad_input_is_refused_with_exit_status_2_naming_the_option(tmp_path, ext
 
 
 # ------------------------------------------------------------------------------------------------ survival
-# The default run holds the architectures that pass on the defaults; all four with DCMWALK_LONG_TESTS=1 (a test
-# with no architecture in the default run is not collected there).
-DEFAULT_SS = []        # architectures whose 6 N s single-support walking push test runs by default
-DEFAULT_STANDING = []  # architectures whose 12 N s standing push test runs by default
-SS_ARCHS = pushes.ARCHS if LONG else DEFAULT_SS
-STANDING_ARCHS = pushes.ARCHS if LONG else DEFAULT_STANDING
+# Issue 11's default tests: a 6 N s lateral push in single support while walking and a 12 N s lateral push while
+# standing, survived by seeds 0 and 1, each run as `dcmwalk pushes` runs it. The default run holds the
+# (architecture, side) cases that pass on the defaults; all of them run with DCMWALK_LONG_TESTS=1 (a test with no
+# case in the default run is not collected there). In single support the right foot is the stance foot: a push
+# to the right goes out over its outer edge, a push to the left towards the swing foot.
+LATERAL = [(a, d) for a in pushes.ARCHS for d in ("left", "right")]
+DEFAULT_SS = [("mpc+velocity", "left")]  # (architecture, side) of the 6 N s single-support push in the default run
+DEFAULT_STANDING = []  # (architecture, side) of the 12 N s standing push in the default run
+SS_CASES = LATERAL if LONG else DEFAULT_SS
+STANDING_CASES = LATERAL if LONG else DEFAULT_STANDING
 
 
-def _falls(arch, phase, impulse_ns, tmp_path):
-    """The falls of seeds 0 and 1 under a push of impulse_ns to the left and to the right (heading frame), each
-    run as `dcmwalk pushes` runs it: [] when every run survived."""
-    cells = pushes.make_cells([arch], [phase], ["left", "right"], scratch=str(tmp_path / "plan"))
+def _falls(arch, phase, direction, impulse_ns, tmp_path):
+    """The falls of seeds 0 and 1 under a push of impulse_ns in `direction` (heading frame): [] when both
+    survived."""
+    cell, = pushes.make_cells([arch], [phase], [direction], scratch=str(tmp_path / "plan"))
     force = impulse_ns / pushes.PUSH_DURATION_S
-    rows = [pushes.run_once(c, force, seed, str(tmp_path / "run")) for c in cells for seed in (0, 1)]
-    return [(r["direction"], r["seed"], r["fall_time_s"], r["fall_reason"]) for r in rows if not r["survived"]]
+    rows = [pushes.run_once(cell, force, seed, str(tmp_path / "run")) for seed in (0, 1)]
+    return [(r["seed"], r["fall_time_s"], r["fall_reason"]) for r in rows if not r["survived"]]
 
 
-if SS_ARCHS:
-    @pytest.mark.parametrize("arch", SS_ARCHS)
-    def test_walking_survives_a_6_Ns_lateral_push_in_single_support(arch, tmp_path):
-        assert _falls(arch, "single_support", 6.0, tmp_path) == []
+if SS_CASES:
+    @pytest.mark.parametrize("arch, side", SS_CASES)
+    def test_walking_survives_a_6_Ns_lateral_push_in_single_support(arch, side, tmp_path):
+        assert _falls(arch, "single_support", side, 6.0, tmp_path) == []
 
 
-if STANDING_ARCHS:
-    @pytest.mark.parametrize("arch", STANDING_ARCHS)
-    def test_standing_survives_a_12_Ns_lateral_push(arch, tmp_path):
-        assert _falls(arch, "standing", 12.0, tmp_path) == []
+if STANDING_CASES:
+    @pytest.mark.parametrize("arch, side", STANDING_CASES)
+    def test_standing_survives_a_12_Ns_lateral_push(arch, side, tmp_path):
+        assert _falls(arch, "standing", side, 12.0, tmp_path) == []
