@@ -1,7 +1,7 @@
 """`dcmwalk robustness`: one parameter at a time over its useful range, every architecture, walked / fell table.
 
-Default run: three single walks (mpc+position, one seed; about 20 s): a CoM height 2 cm above the home posture's
-with and without the CoM height transition, and a 5 cm swing. DCMWALK_LONG_TESTS=1: the full
+Default run: one walk (mpc+position, one seed; about 10 s) with a step width narrower than the feet stand, and a
+CoM height below the robot file's range (refused by the config check). DCMWALK_LONG_TESTS=1: the full
 sweep (7 parameters x 6 values x 4 architectures x 2 seeds, 2 jobs), which must find every value inside the
 documented ranges walked by every architecture and seed, and every value outside them refused by the config
 check (exit status 0, no cell marked `!`)."""
@@ -26,24 +26,18 @@ def _rows(out):
         return list(csv.DictReader(f))
 
 
-def test_a_changed_com_height_and_a_higher_swing_walk_and_the_table_says_so(tmp_path):
-    # planner.com_height 0.55 (2 cm above the home posture's) fell before the first step without the CoM height
-    # transition (its off switch, planner.com_height_speed = 0, is the cross-check); planner.swing_height 0.05 fell
-    # at lift-off with a flat swing foot (the ankle at its pitch limit) and walks with the toe-down pitch.
-    for name, v, extra, expect in (("planner.com_height", 0.55, [], "walked"),
-                                   ("planner.com_height", 0.55, ["--set", "planner.com_height_speed=0"], "fell"),
-                                   ("planner.swing_height", 0.05, [], "walked")):
-        out = tmp_path / f"{name}-{v}-{len(extra)}"
-        p = _run(out, "--param", name, "--values", str(v), "--arch", "mpc+position", "--seeds", "1", *extra)
-        assert p.returncode == (0 if expect == "walked" else 1), p.stdout + p.stderr
-        assert f"[robustness] 1/1 walks, {0 if expect == 'walked' else 1} not as expected" in p.stderr
-        (r,) = _rows(out)
-        assert (r["param"], float(r["value"]), r["architecture"], r["status"]) == (name, v, "mpc+position", expect)
-        assert float(r["speed_mps"]) == 0.2
-        if expect == "walked":  # 2 m at 0.2 m/s (ground-truth base travel)
-            assert float(r["distance_m"]) > 1.9
-        md = (out / "robustness.md").read_text()
-        assert f"| {name} | {v:g} | 0.2 | walks | {'walked' if expect == 'walked' else '! fell'}" in md
+def test_a_narrower_step_walks_and_the_table_says_so(tmp_path):
+    # planner.step_width_nominal 0.14 (the feet stand 0.16 m apart) fell at the first step in every architecture
+    # before the resting plan took the feet's own width (runs/robustness_before).
+    name, v = "planner.step_width_nominal", 0.14
+    out = tmp_path / "width"
+    p = _run(out, "--param", name, "--values", str(v), "--arch", "mpc+position", "--seeds", "1")
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "[robustness] 1/1 walks, 0 not as expected" in p.stderr  # the progress line
+    (r,) = _rows(out)
+    assert (r["param"], float(r["value"]), r["architecture"], r["status"]) == (name, v, "mpc+position", "walked")
+    assert float(r["speed_mps"]) == 0.2 and float(r["distance_m"]) > 1.9  # 2 m at 0.2 m/s (ground truth)
+    assert f"| {name} | {v:g} | 0.2 | walks | walked |" in (out / "robustness.md").read_text()
     # Below the robot's walkable CoM heights (robot file: planner.com_height_min = 0.52 m) the config check refuses
     # the value naming the field: as expected, so the command succeeds.
     p = _run(tmp_path / "refused", "--param", "planner.com_height", "--values", "0.50", "--arch", "mpc+position",
