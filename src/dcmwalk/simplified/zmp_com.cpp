@@ -169,11 +169,11 @@ bool ZmpCom::advance() {
     a = accelerationLaw(r_target, d_hat, v_dev);
     v = out_.W_x_dot_des + a * in.dt;
   } else {
-    if (in.r_valid) {  // the measured ZMP's low-pass (held while the feet are unloaded)
+    if (in.r_valid) {  // the measured ZMP's low-pass
       const double alpha = 1.0 - std::exp(-2.0 * M_PI * cutoff_hz_ * in.dt);
       r_filt_ = r_filt_init_ ? Eigen::Vector2d(r_filt_ + alpha * (in.W_r - r_filt_)) : in.W_r;
       r_filt_init_ = true;
-    } else if (!r_filt_init_) {
+    } else {  // no measurement (feet unloaded, a sensor out): no ZMP feedback, the filter restarts from r_ref
       r_filt_ = in.W_r_ref;
     }
     v = velocityLaw();
