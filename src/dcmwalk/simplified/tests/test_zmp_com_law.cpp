@@ -26,6 +26,17 @@ struct StiffServoPlant {
     v = o.W_x_dot_des;
     x = o.W_x_des;
   }
+  /// The block's input on this plant while standing at the origin (tick k; no ZMP measured before the first).
+  ZmpComIn standingInput(int k, double dt) const {
+    ZmpComIn in;
+    in.W_x = x;
+    in.W_x_dot = v;
+    in.W_r = r;
+    in.r_valid = k > 0;
+    in.walking = false;
+    in.dt = dt;
+    return in;
+  }
 };
 
 /// Runs `ticks` ticks of a standing hold (all references at the origin, desired ZMP at the origin) from a CoM
@@ -46,14 +57,7 @@ double standingZmpSwing(const std::string& law, double beta, double g, double zm
   zc.reset(plant.x, false);
   double swing = 0;
   for (int k = 0; k < ticks; ++k) {
-    ZmpComIn in;
-    in.W_x = plant.x;
-    in.W_x_dot = plant.v;
-    in.W_r = plant.r;
-    in.r_valid = k > 0;
-    in.walking = false;
-    in.dt = dt;
-    zc.setInput(in);
+    zc.setInput(plant.standingInput(k, dt));
     if (!zc.advance()) return INFINITY;
     plant.step(zc.output(), dt);
     if (!plant.r.allFinite() || plant.r.norm() > 1e3) return INFINITY;
@@ -151,13 +155,7 @@ TEST(ZmpComLaw, TheObserverRejectsAConstantZmpDisturbanceInProportionToItsGain) 
     plant.d = d;
     zc.reset(plant.x, false);
     for (int k = 0; k < 1000; ++k) {
-      ZmpComIn in;
-      in.W_x = plant.x;
-      in.W_x_dot = plant.v;
-      in.W_r = plant.r;
-      in.r_valid = k > 0;
-      in.walking = false;
-      zc.setInput(in);
+      zc.setInput(plant.standingInput(k, 0.01));
       zc.advance();
       plant.step(zc.output(), 0.01);
     }
