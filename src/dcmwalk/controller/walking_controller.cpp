@@ -87,9 +87,9 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   }
   const bool stiff_servo = p_.wholebody.mode == "position";  // the servo model of zmp_com.hpp
   zc_.initialize(p_.zmp_com, omega_, p_.dt, stiff_servo);
-  adapter_.initialize(p_.step_adjustment, omega_);
   if (stiff_servo && !p_.feedforward_only)
     simplified::checkZmpLoopMargin(p_.zmp_com, omega_, p_.dt, zc_.cutoffHz(), "zmp_com.zmp_cutoff_hz");
+  adapter_.initialize(p_.step_adjustment, omega_);
   p_.wholebody.dt = p_.dt;
   ik_.initialize(p_.wholebody, model);
   fcop_.initialize(p_.foot_cop, footGeometryOf(model.config()), p_.dt);

@@ -264,53 +264,6 @@ TEST(WalkingController, AnInjectedQpFailureIsCaughtByTheIkFallbacksWithoutAFault
   EXPECT_FALSE(c.output().fault.active);
 }
 
-// Step adjustment on (step_adjustment.enabled): a walk whose DCM stays in the stance foot's capture region never
-// adjusts a step, so advance() still never allocates; a DCM error of about 5 cm in single support (a stance
-// ankle roll velocity of 3 rad/s added to the readings: the estimated body rolls about the ankle) retargets the
-// swing in flight, with the swing foot reference continuous (no jump at the adjusting tick).
-TEST(WalkingController, StepAdjustmentAllocatesOnlyOnTheTicksThatAdjustAndRetargetsTheSwingWithoutAJump) {
-  for (const char* dcm : {"mpc", "instantaneous"}) {
-    ControllerParams p = paramsFor(dcm, "position");
-    p.step_adjustment.enabled = true;
-    WalkingController c;
-    c.initialize(p, icub());
-    KinematicRobot robot(icub());
-    double t = 0.0;
-    long allocs = run(c, robot, t, 50);
-    c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 4.0));
-    allocs += run(c, robot, t, 150);
-    EXPECT_EQ(allocs, 0) << dcm;
-    EXPECT_EQ(c.stepAdjustments(), 0) << dcm;
-    // Run to the early single support of a left swing, then add the ankle roll velocity.
-    const double weight = icub().totalMass() * 9.81;
-    for (int k = 0; k < 200 && !(c.output().ref.phase == planner::Phase::RightStance &&
-                                 c.output().plan_time - c.plan().footsteps()[c.output().ref.step_index].t_liftoff < 0.05);
-         ++k)
-      run(c, robot, t, 1);
-    ASSERT_EQ(c.output().ref.phase, planner::Phase::RightStance) << dcm;
-    const planner::Footstep planned = c.plan().footsteps()[c.output().ref.step_index];
-    const auto& names = icub().jointNames();
-    const int ankle = static_cast<int>(std::find(names.begin(), names.end(), "r_ankle_roll") - names.begin());
-    ASSERT_LT(ankle, static_cast<int>(names.size()));
-    Eigen::Vector3d foot_prev = c.output().ref.feet[0].W_p;
-    double jump = 0.0;
-    for (int k = 0; k < 15 && c.stepAdjustments() == 0; ++k, t += c.params().dt) {
-      robot.in.s_dot[ankle] += 3.0;
-      c.setInput(robot.in, t);
-      ASSERT_TRUE(c.advance());
-      robot.follow(c.output(), weight);
-      jump = std::max(jump, (c.output().ref.feet[0].W_p - foot_prev).norm());
-      foot_prev = c.output().ref.feet[0].W_p;
-    }
-    ASSERT_GT(c.stepAdjustments(), 0) << dcm;
-    EXPECT_LT(jump, 0.01) << dcm;  // < 1 m/s at 100 Hz: the swing reference does not jump
-    const planner::Footstep& adjusted = c.plan().footsteps()[c.output().ref.step_index];
-    EXPECT_EQ(adjusted.foot, planner::Foot::Left);
-    EXPECT_EQ(c.output().ref.phase, planner::Phase::RightStance);
-    EXPECT_GT((adjusted.pose.W_p - planned.pose.W_p).norm(), 0.01) << dcm;
-  }
-}
-
 // A 0.5 s QP outage mid-walk: the IK's least-squares fallback (wholebody.fallback = least_squares, the default)
 // solves every tick of it, the walk goes on tracking the plan's feet and layer 2's CoM, without allocation and
 // without a fault.
@@ -381,5 +334,52 @@ TEST(WalkingController, TheLateTickBoundIsCheckedNamingTheField) {
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("controller.max_late_ticks"), std::string::npos) << e.what();
+  }
+}
+
+// Step adjustment on (step_adjustment.enabled): a walk whose DCM stays in the stance foot's capture region never
+// adjusts a step, so advance() still never allocates; a DCM error of about 5 cm in single support (a stance
+// ankle roll velocity of 3 rad/s added to the readings: the estimated body rolls about the ankle) retargets the
+// swing in flight, with the swing foot reference continuous (no jump at the adjusting tick).
+TEST(WalkingController, StepAdjustmentAllocatesOnlyOnTheTicksThatAdjustAndRetargetsTheSwingWithoutAJump) {
+  for (const char* dcm : {"mpc", "instantaneous"}) {
+    ControllerParams p = paramsFor(dcm, "position");
+    p.step_adjustment.enabled = true;
+    WalkingController c;
+    c.initialize(p, icub());
+    KinematicRobot robot(icub());
+    double t = 0.0;
+    long allocs = run(c, robot, t, 50);
+    c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 4.0));
+    allocs += run(c, robot, t, 150);
+    EXPECT_EQ(allocs, 0) << dcm;
+    EXPECT_EQ(c.stepAdjustments(), 0) << dcm;
+    // Run to the early single support of a left swing, then add the ankle roll velocity.
+    const double weight = icub().totalMass() * 9.81;
+    for (int k = 0; k < 200 && !(c.output().ref.phase == planner::Phase::RightStance &&
+                                 c.output().plan_time - c.plan().footsteps()[c.output().ref.step_index].t_liftoff < 0.05);
+         ++k)
+      run(c, robot, t, 1);
+    ASSERT_EQ(c.output().ref.phase, planner::Phase::RightStance) << dcm;
+    const planner::Footstep planned = c.plan().footsteps()[c.output().ref.step_index];
+    const auto& names = icub().jointNames();
+    const int ankle = static_cast<int>(std::find(names.begin(), names.end(), "r_ankle_roll") - names.begin());
+    ASSERT_LT(ankle, static_cast<int>(names.size()));
+    Eigen::Vector3d foot_prev = c.output().ref.feet[0].W_p;
+    double jump = 0.0;
+    for (int k = 0; k < 15 && c.stepAdjustments() == 0; ++k, t += c.params().dt) {
+      robot.in.s_dot[ankle] += 3.0;
+      c.setInput(robot.in, t);
+      ASSERT_TRUE(c.advance());
+      robot.follow(c.output(), weight);
+      jump = std::max(jump, (c.output().ref.feet[0].W_p - foot_prev).norm());
+      foot_prev = c.output().ref.feet[0].W_p;
+    }
+    ASSERT_GT(c.stepAdjustments(), 0) << dcm;
+    EXPECT_LT(jump, 0.01) << dcm;  // < 1 m/s at 100 Hz: the swing reference does not jump
+    const planner::Footstep& adjusted = c.plan().footsteps()[c.output().ref.step_index];
+    EXPECT_EQ(adjusted.foot, planner::Foot::Left);
+    EXPECT_EQ(c.output().ref.phase, planner::Phase::RightStance);
+    EXPECT_GT((adjusted.pose.W_p - planned.pose.W_p).norm(), 0.01) << dcm;
   }
 }
