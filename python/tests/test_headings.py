@@ -42,7 +42,11 @@ def test_a_200_degree_turn_through_pi_walks_in_every_architecture(tmp_path, dcm,
     # 0.1 m/s at 20 deg/s for 10 s: a circle of radius 0.29 m through 200 deg, the heading crosses pi at 9 s of
     # the unicycle path (about 10 s into the walk); about 8 s of wall time per architecture.
     out = tmp_path / f"{dcm}_{wb}"
-    s, steps = walk(out, dcm, wb, "--speed", "0.1", "--yaw-rate", "20", "--duration", "10")
+    # The planned anchor: this checks the planner's yaws through pi against the commanded 200 deg. With the default
+    # re-anchoring the executed footsteps also carry the measured yaw slip (about -1.6 deg over this turn for the
+    # velocity architectures), which is the estimator's correction, not the planner's continuity.
+    s, steps = walk(out, dcm, wb, "--speed", "0.1", "--yaw-rate", "20", "--duration", "10",
+                    "--set", "estimation.anchor=planned")
     yaws = [float(r["yaw"]) for r in steps]
     # The planned footstep yaws go continuously past pi (no jump by 2 pi between consecutive footsteps).
     assert max(yaws) > math.pi + 0.1 and abs(yaws[-1] - math.radians(200)) < 0.01, yaws

@@ -18,7 +18,11 @@
 namespace dcmwalk::controller {
 
 struct TickPeriodParams {
-  std::string integration = "elapsed";  ///< elapsed | nominal
+  /// elapsed | nominal. Default nominal, measured (mpc+position, 2 m at 0.2 m/s, nominal, seed 0, the command held
+  /// 3 ticks at 4 s): both walk, but elapsed makes the position command jump by the 4 ticks' worth and the servos'
+  /// kick shows as a 20.0 cm spike of the estimated DCM for 3 ticks (estimator-frame DCM error max 19.95 cm,
+  /// ground truth 3.57 cm); nominal: 3.40 cm (ground truth 3.57 cm).
+  std::string integration = "nominal";
   double max_late_ticks = 5.0;          ///< bound of h [control periods]
   template <class V>
   void visit(V& v) {
