@@ -1,5 +1,7 @@
 #include "dcmwalk/estimation/state_estimator.hpp"
 
+#include "dcmwalk/common/low_pass.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 
@@ -86,7 +88,7 @@ Eigen::Matrix3d StateEstimator::imuOrientation(const SensorInput& in) {
   const Eigen::Vector3d w = in.imu_omega * dt_;
   if (w.norm() > 0) W_R_imu_filt_ = W_R_imu_filt_ * Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix();
   const Eigen::AngleAxisd e(W_R_imu_filt_.transpose() * in.W_R_imu);
-  const double a = 1.0 - std::exp(-2.0 * M_PI * p_.imu_orientation_cutoff_hz * dt_);
+  const double a = lowPassAlpha(p_.imu_orientation_cutoff_hz, dt_);
   W_R_imu_filt_ = W_R_imu_filt_ * Eigen::AngleAxisd(a * e.angle(), e.axis()).toRotationMatrix();
   // Re-orthonormalize (the products accumulate rounding).
   const Eigen::Quaterniond q(W_R_imu_filt_);
@@ -101,7 +103,7 @@ void StateEstimator::advance() {
   auto& d = *d_;
   out_.s = in.s;
   if (p_.joint_velocity_cutoff_hz > 0) {
-    const double a = 1.0 - std::exp(-2.0 * M_PI * p_.joint_velocity_cutoff_hz * dt_);
+    const double a = lowPassAlpha(p_.joint_velocity_cutoff_hz, dt_);
     if (!filt_init_) s_dot_filt_ = in.s_dot;
     s_dot_filt_ += a * (in.s_dot - s_dot_filt_);
     out_.s_dot = s_dot_filt_;
@@ -163,7 +165,7 @@ void StateEstimator::advance() {
   if (out_.zmp_valid) {
     out_.W_zmp_raw = z;
     if (p_.zmp_cutoff_hz > 0) {
-      const double a = 1.0 - std::exp(-2.0 * M_PI * p_.zmp_cutoff_hz * dt_);
+      const double a = lowPassAlpha(p_.zmp_cutoff_hz, dt_);
       if (!zmp_filt_init_) zmp_filt_ = z;
       zmp_filt_ += a * (z - zmp_filt_);
       zmp_filt_init_ = true;

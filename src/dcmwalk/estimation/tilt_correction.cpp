@@ -1,12 +1,14 @@
 #include "dcmwalk/estimation/tilt_correction.hpp"
 
+#include "dcmwalk/common/low_pass.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 
 namespace dcmwalk::estimation {
 
 void TiltCorrection::initialize(double cutoff_hz, double min_share, double dt) {
-  a_ = cutoff_hz > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * cutoff_hz * dt) : 0.0;
+  a_ = cutoff_hz > 0.0 ? lowPassAlpha(cutoff_hz, dt) : 0.0;
   min_share_ = min_share;
   reset();
   updated_ = false;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dcmwalk/common/error.hpp"
+#include "dcmwalk/common/low_pass.hpp"
 
 namespace dcmwalk::simplified {
 
@@ -13,7 +14,7 @@ double zmpLoopSpectralRadius(double k_zmp, double omega, double dt, double cutof
   DCMWALK_CHECK(omega > 0 && dt > 0 && k_zmp >= 0 && cutoff_hz >= 0 && delay_ticks >= 0 && delay_ticks < 32,
                 "zmpLoopSpectralRadius: arguments out of range");
   const double a = k_zmp / (omega * omega * dt);
-  const double alpha = cutoff_hz > 0 ? 1.0 - std::exp(-2.0 * M_PI * cutoff_hz * dt) : 1.0;
+  const double alpha = cutoff_hz > 0 ? lowPassAlpha(cutoff_hz, dt) : 1.0;
   // (1 - (1 - alpha) z^-1) + a alpha z^(-1-n) (1 - z^-1) = 0, times z^(n+2): monic, degree N = n + 2.
   const int N = delay_ticks + 2;
   Eigen::VectorXd c = Eigen::VectorXd::Zero(N + 1);  // c[i]: coefficient of z^(N - i)
@@ -57,11 +58,7 @@ void checkZmpLoopMargin(const ZmpComParams& p, double omega, double dt, double c
   for (const auto& [g, name] : sets) {
     const double k = g->k_zmp.maxCoeff();
     if (zmpLoopGainMargin(k, omega, dt, cutoff_hz) >= 1.0) continue;
-    double lo = 0.0, hi = std::max(cutoff_hz, 1.0);  // the largest stable cutoff (the margin falls with it)
-    for (int i = 0; i < 40; ++i) {
-      const double m = 0.5 * (lo + hi);
-      (m > 0 && zmpLoopGainMargin(k, omega, dt, m) >= 1.0 ? lo : hi) = m;
-    }
+    const double lo = zmpCutoffForMargin(k, omega, dt, 1.0);  // the largest stable cutoff
     std::ostringstream w;
     w.precision(3);
     w << "a cutoff below " << lo << " Hz: with zmp_com." << name << ".k_zmp = " << k << " 1/s, omega = " << omega
@@ -134,7 +131,7 @@ Eigen::Vector2d ZmpCom::accelerationLaw(Eigen::Vector2d& r_target, Eigen::Vector
   const double w2 = omega_ * omega_;
   v_dev = v_dev_;
   if (p_.velocity_feedback_hz > 0)
-    v_dev += (1.0 - std::exp(-2.0 * M_PI * p_.velocity_feedback_hz * in.dt)) * (in.W_x_dot - out_.W_x_dot_des - v_dev);
+    v_dev += lowPassAlpha(p_.velocity_feedback_hz, in.dt) * (in.W_x_dot - out_.W_x_dot_des - v_dev);
   const Eigen::Vector2d x_dot = out_.W_x_dot_des + v_dev;
   r_target = in.W_r_ref - (in.W_x_dot_ref - x_dot + out_.k_com.cwiseProduct(in.W_x_ref - in.W_x))
                               .cwiseQuotient(out_.k_zmp);
@@ -143,7 +140,7 @@ Eigen::Vector2d ZmpCom::accelerationLaw(Eigen::Vector2d& r_target, Eigen::Vector
     const int n = p_.command_delay_ticks;  // the acceleration commanded 1 + n ticks ago
     const Eigen::Vector2d& a_old = a_hist_[(a_head_ + kMaxDelayTicks + 1 - n) % (kMaxDelayTicks + 1)];
     const Eigen::Vector2d d_raw = in.W_r - (in.W_x - a_old / w2);
-    const double alpha = 1.0 - std::exp(-2.0 * M_PI * p_.disturbance_cutoff_hz * in.dt);
+    const double alpha = lowPassAlpha(p_.disturbance_cutoff_hz, in.dt);
     d_hat += alpha * (d_raw - d_hat);
   }
   return w2 * (in.W_x - r_target + p_.disturbance_gain * d_hat);
@@ -170,7 +167,7 @@ bool ZmpCom::advance() {
     v = out_.W_x_dot_des + a * in.dt;
   } else {
     if (in.r_valid) {  // the measured ZMP's low-pass
-      const double alpha = 1.0 - std::exp(-2.0 * M_PI * cutoff_hz_ * in.dt);
+      const double alpha = lowPassAlpha(cutoff_hz_, in.dt);
       r_filt_ = r_filt_init_ ? Eigen::Vector2d(r_filt_ + alpha * (in.W_r - r_filt_)) : in.W_r;
       r_filt_init_ = true;
     } else {  // no measurement (feet unloaded, a sensor out): no ZMP feedback, the filter restarts from r_ref

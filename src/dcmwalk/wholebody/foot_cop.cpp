@@ -1,5 +1,7 @@
 #include "dcmwalk/wholebody/foot_cop.hpp"
 
+#include "dcmwalk/common/low_pass.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -52,7 +54,7 @@ void FootCop::initialize(const FootCopParams& p, const planner::FootGeometry& g,
   dt_ = dt;
   box_[0] = soleBox(g, planner::Foot::Left, p.margin);
   box_[1] = soleBox(g, planner::Foot::Right, p.margin);
-  beta_ = p.cutoff_hz > 0 ? 1.0 - std::exp(-2.0 * M_PI * p.cutoff_hz * dt) : 1.0;
+  beta_ = p.cutoff_hz > 0 ? lowPassAlpha(p.cutoff_hz, dt) : 1.0;
   max_angle_ = p.max_angle_deg * M_PI / 180.0;
   reset();
 }
