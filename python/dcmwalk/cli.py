@@ -134,14 +134,8 @@ def cmd_config(args):
             print(f"{name:20s} {purpose}")
         print("use one with --preset NAME (or --config NAME) on any command")
         return 0
-    o = []
-    if args.dcm_controller:
-        o.append(f"dcm_controller.type={args.dcm_controller}")
-    if args.wholebody:
-        o.append(f"wholebody.mode={args.wholebody}")
-    if args.realism:
-        o.append(f"sim.profile={args.realism}")
-    print(_core.resolve_config(args.config, _overrides(args, o), _command_defaults()), end="")
+    print(_core.resolve_config(args.config, _overrides(args, _architecture_overrides(args)), _command_defaults()),
+          end="")
     return 0
 
 
@@ -196,14 +190,20 @@ def cmd_sim(args):
     return 1 if summary.get("fell") else 0
 
 
-def _walk_overrides(args):
-    o = _command_overrides(args)
+def _architecture_overrides(args):
+    """--dcm-controller, --wholebody and --realism as config overrides (walk and config --dump share them)."""
+    o = []
     if args.dcm_controller:
         o.append(f"dcm_controller.type={args.dcm_controller}")
     if args.wholebody:
         o.append(f"wholebody.mode={args.wholebody}")
     if args.realism:
         o.append(f"sim.profile={args.realism}")
+    return o
+
+
+def _walk_overrides(args):
+    o = _command_overrides(args) + _architecture_overrides(args)
     if args.seed is not None:
         o.append(f"scenario.seed={args.seed}")
     if args.video or getattr(args, "rerun", False):
