@@ -10,6 +10,7 @@
 #include "dcmwalk/app/faults.hpp"
 #include "dcmwalk/common/params.hpp"
 #include "dcmwalk/controller/tick_period.hpp"
+#include "dcmwalk/controller/tip_hold.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
 #include "dcmwalk/model/robot_config.hpp"
 #include "dcmwalk/planner/planner_params.hpp"
@@ -88,6 +89,7 @@ struct Config {
   estimation::EstimatorParams estimation;
   simplified::StepAdjustmentParams step_adjustment;
   wholebody::FootCopParams foot_cop;
+  controller::TipHoldParams tip_hold;  ///< standing: the desired CoM held while a foot is unloaded
   controller::TickPeriodParams controller;  ///< section "controller": the integrators' step after a late tick
   sim::SimParams sim;
   ScenarioParams scenario;
@@ -103,6 +105,7 @@ struct Config {
     v.section("estimation", estimation);
     v.section("step_adjustment", step_adjustment);
     v.section("foot_cop", foot_cop);
+    v.section("tip_hold", tip_hold);
     v.section("controller", controller);
     v.section("sim", sim);
     v.section("scenario", scenario);

@@ -166,6 +166,7 @@ controller::ControllerParams controllerParams(const Config& c) {
   p.estimation = c.estimation;
   p.step_adjustment = c.step_adjustment;
   p.foot_cop = c.foot_cop;
+  p.tip_hold = c.tip_hold;
   p.dt = c.sim.control_dt;
   p.feedforward_only = c.scenario.feedforward_only;
   p.timing = c.controller;
@@ -342,6 +343,9 @@ std::string summaryJson(const Walk& w, const WalkMetrics& metrics, const FaultIn
       .num("n_steps", static_cast<double>(steps.size()))
       .flag("replanned", w.ctrl.replans() > 0)
       .num("reanchors", w.ctrl.reanchors())
+      .num("step_adjustments", w.ctrl.stepAdjustments())
+      .num("recovery_steps", w.ctrl.recoverySteps())
+      .num("tip_holds", w.ctrl.tipHolds())
       .num("duration_s", t)
       .num("distance_m", (base1 - w.base0).head<2>().norm())
       .num("mean_speed_mps", t_walk > 0 ? (base1 - w.base0).head<2>().norm() / t_walk : 0.0);

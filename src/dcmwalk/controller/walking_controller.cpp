@@ -90,6 +90,7 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   if (stiff_servo && !p_.feedforward_only)
     simplified::checkZmpLoopMargin(p_.zmp_com, omega_, p_.dt, zc_.cutoffHz(), "zmp_com.zmp_cutoff_hz");
   adapter_.initialize(p_.step_adjustment, omega_);
+  tip_.initialize(p_.tip_hold);
   p_.wholebody.dt = p_.dt;
   ik_.initialize(p_.wholebody, model);
   fcop_.initialize(p_.foot_cop, footGeometryOf(model.config()), p_.dt);
@@ -121,6 +122,7 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   replans_ = 0;
   reanchors_ = 0;
   adjustments_ = recoveries_ = 0;
+  tip_.reset();
   t_last_ = NAN;
   pending_.clear();
   footsteps_.clear();
@@ -445,6 +447,16 @@ void WalkingController::runZmpCom() {
   zc_in_.r_valid = es.zmp_valid;
   zc_in_.W_x_dot = es.W_v_com.head<2>();
   zc_in_.walking = out_.walking;
+  // Tip hold (tip_hold.hpp): while the robot rocks on a foot edge eq. 13 sees no error (the measured CoM and
+  // ZMP replaced by their references), so the desired CoM moves with the reference velocity only (standing: it
+  // stays); continuous at both ends. Off (tip_hold.enabled = false): eq. 13 on the measurements every tick.
+  const double tilt = std::acos(std::clamp(es.W_H_B.R(2, 2), -1.0, 1.0));
+  if (!first_tick_ && tip_.update(!out_.walking, in_.L_wrench(2), in_.R_wrench(2), tilt, zc_in_.dt)) {
+    zc_in_.W_x = zc_in_.W_x_ref;
+    zc_in_.W_r = zc_in_.W_r_ref;
+    zc_in_.r_valid = true;
+    zc_in_.W_x_dot = zc_in_.W_x_dot_ref;
+  }
   zc_.setInput(zc_in_);
   zc_.advance();
   out_.W_com_des = zc_.output().W_x_des;

@@ -35,6 +35,7 @@
 #include "dcmwalk/simplified/step_adapter.hpp"
 #include "dcmwalk/simplified/zmp_com.hpp"
 #include "dcmwalk/wholebody/foot_cop.hpp"
+#include "dcmwalk/controller/tip_hold.hpp"
 #include "dcmwalk/wholebody/qp_ik.hpp"
 
 namespace dcmwalk::controller {
@@ -56,6 +57,7 @@ struct ControllerParams {
   estimation::EstimatorParams estimation;
   simplified::StepAdjustmentParams step_adjustment;  ///< online step adjustment, standing recovery steps
   wholebody::FootCopParams foot_cop;
+  TipHoldParams tip_hold;  ///< standing: the desired CoM held while a foot is unloaded (tip_hold.hpp)
   double dt = 0.01;               ///< control period [s]
   bool feedforward_only = false;  ///< ablation: layer 2 bypassed, the IK tracks the planned CoM
   TickPeriodParams timing;        ///< the integrators' time step after a late tick (section "controller")
@@ -151,6 +153,8 @@ class WalkingController {
   /// Number of step adjustments (swings retargeted) and standing recovery steps since reset().
   int stepAdjustments() const { return adjustments_; }
   int recoverySteps() const { return recoveries_; }
+  /// Number of tip holds (tip_hold.hpp) since reset().
+  int tipHolds() const { return tip_.count(); }
   const planner::WalkingPlan& plan() const { return plan_; }
   const ControllerParams& params() const { return p_; }
   const model::RobotModel& model() const { return *m_; }
@@ -197,6 +201,7 @@ class WalkingController {
   simplified::StepAdapter adapter_;
   simplified::StepAdapterIn adapter_in_;
   int adjustments_ = 0, recoveries_ = 0;
+  TipHold tip_;
 
   ComHeightTransition com_height_;  ///< standing: from the start height to planner.com_height
   planner::WalkingPlan plan_;
