@@ -109,7 +109,7 @@ def test_bad_input_is_refused_with_exit_status_2_naming_the_option(tmp_path, ext
 # to the right goes out over its outer edge, a push to the left towards the swing foot.
 LATERAL = [(a, d) for a in pushes.ARCHS for d in ("left", "right")]
 DEFAULT_SS = [("mpc+velocity", "left")]  # (architecture, side) of the 6 N s single-support push in the default run
-DEFAULT_STANDING = []  # (architecture, side) of the 12 N s standing push in the default run
+DEFAULT_STANDING = [("mpc+position", "left")]  # (architecture, side) of the 12 N s standing push in the default run
 SS_CASES = LATERAL if LONG else DEFAULT_SS
 STANDING_CASES = LATERAL if LONG else DEFAULT_STANDING
 
@@ -133,3 +133,10 @@ if STANDING_CASES:
     @pytest.mark.parametrize("arch, side", STANDING_CASES)
     def test_standing_survives_a_12_Ns_lateral_push(arch, side, tmp_path):
         assert _falls(arch, "standing", side, 12.0, tmp_path) == []
+
+
+if LONG:
+    @pytest.mark.parametrize("arch, side", LATERAL)
+    def test_standing_survives_a_15_Ns_lateral_push(arch, side, tmp_path):
+        """Issue 11's standing goal (15 N s sideways); the tip hold (controller/tip_hold.hpp) is what takes it."""
+        assert _falls(arch, "standing", side, 15.0, tmp_path) == []

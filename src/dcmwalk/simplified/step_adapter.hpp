@@ -37,13 +37,14 @@ namespace dcmwalk::simplified {
 
 /// Config section "step_adjustment".
 struct StepAdjustmentParams {
-  // Off by default (on in the mpc+velocity architecture preset): measured (iCub, nominal, 0.2 s chest pushes,
-  // off/on back to back on one build; README "Step adjustment") it saves 5 of 84 walking pushes in single support
-  // (seeds 0-1) and loses none, but only mpc+velocity gains a push for every seed (6 N s left); the plain 10 m walks
-  // are unchanged where they do not fall; standing it saves none of 64: the falls come from the feet tipping over
-  // an edge, which the flat-foot leg odometry does not see in the DCM until late; `dcmwalk pushes` (seeds 0-1):
-  // mpc+velocity left in single support 4 -> 6 N s, nothing else changes walking, standing the position
-  // architectures lose 1 N s forward and backward (a recovery step fires on a push the ankles would take).
+  // Off by default, on in the mpc+velocity and mpc+position architecture presets. Measured (iCub, nominal, 0.2 s
+  // chest pushes, `dcmwalk pushes --seeds 2 --tol 5`, off/on on one build): mpc+velocity left in single support
+  // 4 -> 6 N s (session 3); mpc+position single support left / right 2 -> 4 / 2 -> 3 N s, double support right
+  // 8 -> 7, standing unchanged (16 N s sideways with the tip hold, controller/tip_hold.hpp); the instantaneous
+  // architectures gain nothing in single support (instantaneous+velocity left 3 -> 2). What limits it: the feet
+  // tip over an edge (4-13 deg of roll or pitch) before the adjusted step lands. Standing, its recovery steps change
+  // no mpc+position result (11 / 11 / 16 / 16 N s forward / backward / left / right, on and off): a lateral push
+  // tips the robot onto the foot that would have to step.
   bool enabled = false;             ///< adjust the swing in progress (walking) and take recovery steps (standing)
   double zmp_margin = 0.01;         ///< [m] the ZMP counted on stays this far inside the stance foot
   double forward_max = 0.25;        ///< [m] swing sole x in S, at most

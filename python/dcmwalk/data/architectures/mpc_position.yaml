@@ -17,3 +17,11 @@ wholebody:
 # keep 0. Swing heights of 0.07 m and more still fall in every architecture.
 planner:
   swing_pitch_ratio: 0.5
+# Step adjustment on (step_adjustment.enabled, simplified/step_adapter.hpp). Measured off/on on one build (iCub,
+# nominal, `dcmwalk pushes --arch mpc+position --seeds 2 --tol 5`, largest impulse survived [N s], forward /
+# backward / left / right): single support 3/8/2/2 -> 3/8/4/3; double support 6/9/5/8 -> 6/9/5/7; standing
+# 11/11/16/16 either way (the tip hold takes the lateral pushes, controller/tip_hold.hpp). The other
+# architectures do not gain from it in single support (instantaneous+position 2/8/2/2 either way,
+# instantaneous+velocity left 3 -> 2), so they keep it off; mpc+velocity has it in its own preset.
+step_adjustment:
+  enabled: true
