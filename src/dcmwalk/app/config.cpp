@@ -80,8 +80,13 @@ std::vector<Layer> layersOf(const std::vector<std::string>& files, const std::ve
   ConfigTree probe_tree;
   probe_tree.merge(cmd_defaults.tree);
   for (const auto& l : user) probe_tree.merge(l.tree);
+  // Only the three fields that choose the lower layers, without the sections' cross-field checks: those need the
+  // robot file's values (checked on the built-in defaults, `--robot talos --set planner.step_duration_min=0.85`
+  // was refused against the default step_duration_max of 0.75 s, Talos's being 1.0 s). readLayers checks it all.
   Config probe;
-  readParams(probe, probe_tree, "");
+  ParamReader(probe_tree, "").text("robot", probe.robot, "");
+  ParamReader(probe_tree.child("dcm_controller"), "dcm_controller").text("type", probe.dcm_controller.type, "");
+  ParamReader(probe_tree.child("wholebody"), "wholebody").text("mode", probe.wholebody.mode, "");
   std::vector<Layer> layers{cmd_defaults};
   // The robot file's config sections (its CoM height, gait limits, push body, ...) go below the presets, its
   // per-architecture sections above the architecture's preset (RobotConfig::load checks the required ones).

@@ -28,6 +28,17 @@ void PlannerParams::check() const {
     throw ConfigError(p + "com_height: expected in [planner.com_height_min, planner.com_height_max] = [" +
                       num(com_height_min) + ", " + num(com_height_max) + "] m, the CoM heights the robot walks " +
                       "at (its robot file says why), got " + num(com_height));
+  if (swing_height > swing_height_max)
+    throw ConfigError(p + "swing_height: expected <= planner.swing_height_max = " + num(swing_height_max) +
+                      " m, the highest swing the robot walks with (its robot file says why), got " + num(swing_height));
+  if (double_support_ratio > double_support_ratio_max)
+    throw ConfigError(p + "double_support_ratio: expected <= planner.double_support_ratio_max = " +
+                      num(double_support_ratio_max) + ", the longest double support the robot walks with (its " +
+                      "robot file says why), got " + num(double_support_ratio));
+  if (step_duration_min < step_duration_shortest)
+    throw ConfigError(p + "step_duration_min: expected >= planner.step_duration_shortest = " +
+                      num(step_duration_shortest) + " s, the shortest step the robot walks with (its robot file " +
+                      "says why), got " + num(step_duration_min));
   if (step_duration_min > step_duration_max)
     throw ConfigError(p + "step_duration_min, " + p + "step_duration_max: expected step_duration_min <= " +
                       "step_duration_max, got " + num(step_duration_min) + " > " + num(step_duration_max));

@@ -29,6 +29,12 @@ struct PlannerParams {
   /// [m] the CoM heights the robot walks at (its robot file; by default no bound): com_height outside is refused
   double com_height_min = 0.05;
   double com_height_max = 3.0;
+  /// the gait limits the robot walks with (its robot file, which says what was measured; by default none): a
+  /// swing_height above swing_height_max, a double_support_ratio above double_support_ratio_max and a
+  /// step_duration_min below step_duration_shortest are refused
+  double swing_height_max = 0.5;          ///< [m]
+  double double_support_ratio_max = 1.0;  ///< [-]
+  double step_duration_shortest = 0.1;    ///< [s]
   /// [m/s] peak vertical CoM speed of the controller's minimum-jerk move from the height the robot stands at to
   /// com_height, before the first step (controller/com_height_transition.hpp); 0: the reference jumps.
   double com_height_speed = 0.05;
@@ -76,6 +82,14 @@ struct PlannerParams {
           "a lower com_height is refused");
     v.num("com_height_max", com_height_max, "m", leftOpen(0.0, 3.0),
           "Highest CoM height the robot walks at (set by its robot file); a higher com_height is refused");
+    v.num("swing_height_max", swing_height_max, "m", closed(0.0, 0.5),
+          "Highest swing apex the robot walks with (set by its robot file, as measured by `dcmwalk robustness`); "
+          "a higher swing_height is refused");
+    v.num("double_support_ratio_max", double_support_ratio_max, "", leftOpen(0.0, 1.0),
+          "Highest double-support fraction the robot walks with (set by its robot file); a higher "
+          "double_support_ratio is refused");
+    v.num("step_duration_shortest", step_duration_shortest, "s", closed(0.1, 10.0),
+          "Shortest step the robot walks with (set by its robot file); a lower step_duration_min is refused");
     v.num("gravity", gravity, "m/s^2", open(0.0, 100.0), "Gravity g; omega = sqrt(g / z0)");
     v.num("unicycle_ref_distance", unicycle_ref_distance, "m", open(0.0, 2.0),
           "Distance D ahead of the unicycle of the point that follows the reference (person following)");
