@@ -1,19 +1,23 @@
 """`dcmwalk robustness`: the parameters users change, one at a time over their useful range.
 
-For each parameter of GRID (CoM height, swing height, step duration, double-support ratio, step width, speed,
+For each parameter of PARAMS (CoM height, swing height, step duration, double-support ratio, step width, speed,
 yaw rate) and each of its values, every other field at its default, every architecture and seed walks the scenario
 of the README's examples: 2 m at 0.2 m/s under `nominal` realism (a speed of 0 steps in place and the yaw-rate
 points turn at 0.2 m/s, both for the 10 s of that walk). Where a value lowers the gait's speed limit below 0.2 m/s
 (a long step or a wide one), the walk goes at 95 % of that limit for the same 10 s (the table gives the speed).
+The grid of each parameter is placed by the robot file's own gait (grid(): its CoM height and bounds, swing
+height, step durations, width, step length and yaw limits), so `--robot NAME` sweeps another robot as is.
 
-Each value is either inside the documented range (the schema's range and the robot's gait limits), where every walk
-must walk, or outside it, where the config check must refuse it naming the field (`expect: refused`): the table
-marks a walk that falls inside the range, and a value outside it that is accepted, as failures of the defaults.
+Each value is either inside the documented range (the schema's range, the robot file's bounds and the planner's
+cross-field checks, written out again in expected_refusal()), where every walk must walk, or outside it, where the
+config check must refuse it naming the field (`expect: refused`): the table marks a walk that falls inside the
+range, and a value outside it that is accepted, as failures of the defaults.
 
 Walks run in-process (`_core.walk_json`, as `dcmwalk walk` does) in `--jobs` worker processes, each in its own
 folder DIR/runs/<param>-<value>-<architecture>-s<seed> (the default point: DIR/runs/default-<architecture>-s<seed>,
-one walk for every parameter's row). `--set KEY=VALUE` adds an override to every walk (e.g. an off switch). Writes DIR/robustness.csv (one row per walk) and
-DIR/robustness.md (walked / fell per value and architecture, with the fall distance), and a progress line.
+one walk for every parameter's row). `--set KEY=VALUE` adds an override to every walk (e.g. an off switch),
+`--robot` picks the robot. Writes DIR/robustness.csv (one row per walk) and DIR/robustness.md (walked / fell per
+value and architecture, with the fall distance), and a progress line.
 """
 import concurrent.futures as cf
 import csv
@@ -28,15 +32,40 @@ ARCHS = ["mpc+position", "mpc+velocity", "instantaneous+position", "instantaneou
 SPEED = 0.2       # m/s, the README's walk
 DISTANCE = 2.0    # m
 DURATION = DISTANCE / SPEED  # s, the walks that do not cover 2 m at 0.2 m/s last as long
-# iCub's gait limits (robot file): the speed limit is sqrt(step_length_max^2 - width^2) / step_duration_min.
-STEP_LENGTH_MAX = 0.20
-WIDTH = 0.16
-YAW_MAX_DEG = 15.0
+# The planner fields the grid and its expectations are computed from (the robot file's values over the schema's).
+GAIT_FIELDS = ("com_height", "com_height_min", "com_height_max", "swing_height", "swing_height_max",
+               "step_duration_nominal", "step_duration_min", "step_duration_max", "step_duration_shortest",
+               "double_support_ratio", "double_support_ratio_max", "step_width_nominal", "step_width_min",
+               "step_length_max", "step_length_backward_max", "backward_speed_max", "step_yaw_max_deg",
+               "unicycle_dt", "nominal_speed", "nominal_yaw_rate")
 
 
-def _limit(width=WIDTH, t_min=0.55):
-    l2 = STEP_LENGTH_MAX ** 2 - width ** 2
-    return math.sqrt(l2) / t_min if l2 > 0 else 0.0
+def gait(robot=None):
+    """The robot's gait: each field of GAIT_FIELDS from its robot file's `planner` section, else the schema
+    default (a field the core does not know is left out). robot: a bundled name or a robot file (None: the
+    schema's default robot)."""
+    import yaml
+    from . import _core
+    from .robots import robots_dir
+    fields = {e["key"]: e["default"] for e in json.loads(_core.config_fields_json())}
+    robot = robot or fields.get("robot", "icub_v2_5")
+    path = robot if os.sep in robot or robot.endswith(".yaml") else os.path.join(robots_dir(), robot + ".yaml")
+    with open(path) as f:
+        planner = (yaml.safe_load(f) or {}).get("planner") or {}
+    g = {}
+    for k in GAIT_FIELDS:
+        if k in planner:
+            g[k] = float(planner[k])
+        elif f"planner.{k}" in fields:
+            g[k] = float(fields[f"planner.{k}"])
+    return g
+
+
+def _limit(g, **changed):
+    """The gait's straight-walking speed limit sqrt(step_length_max^2 - width^2) / step_duration_min [m/s]."""
+    g = dict(g, **changed)
+    l2 = g["step_length_max"] ** 2 - g["step_width_nominal"] ** 2
+    return math.sqrt(l2) / g["step_duration_min"] if l2 > 0 else 0.0
 
 
 def _at_speed(v, extra=()):
@@ -50,65 +79,130 @@ def _capped(limit, extra):
     return _at_speed(SPEED if limit >= SPEED else round(0.95 * limit, 4), extra)
 
 
-def _step_duration(t):
-    """A step of t s: nominal t, admissible [t - 0.1, t + 0.1] (the robot file's 0.65 in [0.55, 0.75])."""
-    lo = round(t - 0.1, 3)
-    return _capped(_limit(t_min=lo), [f"planner.step_duration_nominal={t}", f"planner.step_duration_min={lo}",
-                                      f"planner.step_duration_max={round(t + 0.1, 3)}"])
+def _r(x, q=0.001):
+    return round(round(x / q) * q, 6)
 
 
-def _step_width(w):
-    return _capped(_limit(width=w), [f"planner.step_width_nominal={w}", f"planner.step_width_min={min(w, 0.14)}"])
+def expected_refusal(g):
+    """Why the documented ranges refuse the gait g (the planner fields of one walk), or None: the robot file's
+    bounds and the cross-field rules of the planner's config check, written out again here so that the sweep
+    checks the check (planner_params.cpp)."""
+    if "com_height_min" in g and not g["com_height_min"] - 1e-9 <= g["com_height"] <= g["com_height_max"] + 1e-9:
+        return "planner.com_height"
+    if g["swing_height"] > g.get("swing_height_max", math.inf) + 1e-9:
+        return "planner.swing_height"
+    if g["double_support_ratio"] > g.get("double_support_ratio_max", math.inf) + 1e-9:
+        return "planner.double_support_ratio"
+    if g["step_duration_min"] < g.get("step_duration_shortest", 0.0) - 1e-9:
+        return "planner.step_duration_min"
+    w = g["step_width_nominal"]
+    if g["step_length_max"] <= w or g["step_length_backward_max"] <= w:
+        return "planner.step_length_backward_max"
+    if g["backward_speed_max"] > math.sqrt(g["step_length_backward_max"] ** 2 - w ** 2) / g["step_duration_min"] + 1e-9:
+        return "planner.backward_speed_max"
+    if g["unicycle_dt"] > 0.25 * g["step_duration_min"] + 1e-12:
+        return "planner.unicycle_dt"
+    if g["nominal_speed"] > _limit(g) + 1e-9:  # goal mode's speed and yaw rate within the gait's limits
+        return "planner.nominal_speed"
+    if g["nominal_yaw_rate"] * g["step_duration_min"] > math.radians(g["step_yaw_max_deg"]) + 1e-9:
+        return "planner.nominal_yaw_rate"
+    return None
 
 
-# name -> (what, unit, values, overrides(value), values outside the documented range: the check must refuse them)
-GRID = {
-    "planner.com_height": ("CoM height of the LIP (home posture 0.530 m)", "m",
-                           [0.50, 0.52, 0.53, 0.54, 0.56, 0.57],
-                           lambda v: _at_speed(SPEED, [f"planner.com_height={v}"]),
-                           # outside the robot file's planner.com_height_min/max (0.52, 0.56 m)
-                           (0.50, 0.57)),
-    "planner.swing_height": ("swing apex height", "m", [0.01, 0.02, 0.03, 0.05, 0.07, 0.10],
-                             lambda v: _at_speed(SPEED, [f"planner.swing_height={v}"]), ()),
-    "planner.step_duration_nominal": ("step duration (min/max = nominal -/+ 0.1 s)", "s",
-                                      [0.45, 0.55, 0.65, 0.75, 0.9, 1.1], _step_duration,
-                                      # 1.1 s: a 1.0 s shortest step is slower than planner.backward_speed_max
-                                      (1.1,)),
-    "planner.double_support_ratio": ("double-support fraction of a step", "-", [0.1, 0.2, 0.3, 0.4, 0.5, 0.6],
-                                     lambda v: _at_speed(SPEED, [f"planner.double_support_ratio={v}"]), ()),
-    "planner.step_width_nominal": ("step width (step_width_min = min(width, 0.14))", "m",
-                                   [0.10, 0.12, 0.14, 0.16, 0.18, 0.19], _step_width,
-                                   # >= planner.step_length_backward_max (0.18 m): no backward step has room
-                                   (0.18, 0.19)),
-    "scenario.speed": ("forward speed, 0 to the gait limit 0.218 m/s", "m/s", [0.0, 0.05, 0.1, 0.15, 0.2, 0.215],
-                       lambda v: _at_speed(v), ()),
-    "scenario.yaw_rate_deg": ("yaw rate at 0.2 m/s, up to the limit 27.3 deg/s", "deg/s", [0, 5, 10, 15, 20, 27],
-                              lambda v: [f"scenario.speed={SPEED}", "scenario.distance=0",
-                                         f"scenario.duration={DURATION}", f"scenario.yaw_rate_deg={v}"], ()),
-}
+def grid(g):
+    """name -> (what, unit, values, overrides(value)) for the gait g of a robot (gait()): every range is placed by
+    the robot file's own values, so that another robot needs no --values. CoM height: the robot file's
+    [com_height_min, com_height_max], the middle of the home height and the top, and 2 % of the home height beyond
+    each end, to the cm (no bounds: +-6 % of the home height); swing height 0.5-5 x the robot's; step duration the
+    robot's -2 .. +4.5 half-widths of its [step_duration_min, step_duration_max] (min and max move with it);
+    double-support fraction 0.1-0.6; step width the robot's -6 .. +3 cm; speed 0 to 99 % of the gait limit (to
+    5 mm/s); yaw rate to step_yaw_max_deg / step_duration_min."""
+    h0, hs, t0, w0 = g["com_height"], g["swing_height"], g["step_duration_nominal"], g["step_width_nominal"]
+    bounded = g.get("com_height_min", 0.0) > 0.05 + 1e-9 or g.get("com_height_max", 3.0) < 3.0 - 1e-9
+    lo, hi = (g["com_height_min"], g["com_height_max"]) if bounded else (0.94 * h0, 1.06 * h0)
+    heights = sorted({_r(x, 0.01) for x in (lo - 0.02 * h0, 0.5 * (h0 + hi), hi + 0.02 * h0)} | {lo, h0, hi})
+    dt_lo, dt_hi = t0 - g["step_duration_min"], g["step_duration_max"] - t0
+    half = 0.5 * (dt_lo + dt_hi)
+
+    def duration(t):
+        lo_t, hi_t = _r(t - dt_lo), _r(t + dt_hi)
+        return _capped(_limit(g, step_duration_min=lo_t), [f"planner.step_duration_nominal={t}",
+                                                            f"planner.step_duration_min={lo_t}",
+                                                            f"planner.step_duration_max={hi_t}"])
+
+    def width(w):
+        return _capped(_limit(g, step_width_nominal=w), [f"planner.step_width_nominal={w}",
+                                                          f"planner.step_width_min={min(w, g['step_width_min'])}"])
+
+    v_max = _limit(g)
+    yaw_max = g["step_yaw_max_deg"] / g["step_duration_min"]
+    plain = lambda key: (lambda v: _at_speed(SPEED, [f"planner.{key}={v}"]))  # noqa: E731
+    return {
+        "planner.com_height": (f"CoM height of the LIP (robot file {h0:g} m, walkable {lo:g}-{hi:g} m)" if bounded
+                               else f"CoM height of the LIP (robot file {h0:g} m, no bounds)", "m", heights,
+                               plain("com_height")),
+        "planner.swing_height": ("swing apex height", "m", [_r(k * hs) for k in (0.5, 1, 1.5, 2.5, 3.5, 5)],
+                                 plain("swing_height")),
+        "planner.step_duration_nominal": (f"step duration (min/max = nominal -{dt_lo:g}/+{dt_hi:g} s)", "s",
+                                          [_r(t0 + k * half) for k in (-2, -1, 0, 1, 2.5, 4.5)], duration),
+        "planner.double_support_ratio": ("double-support fraction of a step", "-", [0.1, 0.2, 0.3, 0.4, 0.5, 0.6],
+                                         plain("double_support_ratio")),
+        "planner.step_width_nominal": (f"step width (step_width_min = min(width, {g['step_width_min']:g}))", "m",
+                                       [_r(w0 + d) for d in (-0.06, -0.04, -0.02, 0, 0.02, 0.03)], width),
+        "scenario.speed": (f"forward speed, 0 to the gait limit {v_max:.3f} m/s", "m/s",
+                           sorted({v for v in (0.0, 0.05, 0.1, 0.15, 0.2) if v < v_max} |
+                                  {_r(math.floor(0.99 * v_max / 0.005) * 0.005)}), lambda v: _at_speed(_r(v, 1e-4))),
+        "scenario.yaw_rate_deg": (f"yaw rate at 0.2 m/s, up to the limit {yaw_max:.1f} deg/s", "deg/s",
+                                  sorted({y for y in (0, 5, 10, 15, 20) if y < yaw_max} | {math.floor(yaw_max)}),
+                                  lambda v: [f"scenario.speed={SPEED}", "scenario.distance=0",
+                                             f"scenario.duration={DURATION}", f"scenario.yaw_rate_deg={v}"]),
+    }
 
 
-DEFAULTS = {"planner.com_height": 0.53, "planner.swing_height": 0.02, "planner.step_duration_nominal": 0.65,
-            "planner.double_support_ratio": 0.3, "planner.step_width_nominal": 0.16, "scenario.speed": 0.2,
-            "scenario.yaw_rate_deg": 0}  # iCub's (robot file) and the schema's: these points share one walk
-
-
-def points(params=None, values=None):
-    """(param, value, expect) of the sweep; `values` (with one param) replaces that parameter's grid."""
-    out = []
-    for name, (_, _, grid, _, refused) in GRID.items():
-        if params and name not in params:
-            continue
-        for v in (values if values is not None and params and len(params) == 1 else grid):
-            out.append((name, v, "refused" if v in refused else "walks"))
+def _planner_of(g, overrides):
+    """The gait g with a walk's planner overrides applied."""
+    out = dict(g)
+    for o in overrides:
+        k, _, v = o.partition("=")
+        if k.startswith("planner.") and k[8:] in GAIT_FIELDS:
+            out[k[8:]] = float(v)
     return out
 
 
-def _walk_overrides(name, v, arch, seed, extra=()):
+def defaults(g):
+    """The default point of each parameter (one walk for every parameter's row)."""
+    return {"planner.com_height": g["com_height"], "planner.swing_height": g["swing_height"],
+            "planner.step_duration_nominal": g["step_duration_nominal"],
+            "planner.double_support_ratio": g["double_support_ratio"],
+            "planner.step_width_nominal": g["step_width_nominal"], "scenario.speed": SPEED,
+            "scenario.yaw_rate_deg": 0.0}
+
+
+# Names of the swept parameters (the --param choices), in the order of the table.
+PARAMS = ["planner.com_height", "planner.swing_height", "planner.step_duration_nominal",
+          "planner.double_support_ratio", "planner.step_width_nominal", "scenario.speed", "scenario.yaw_rate_deg"]
+
+
+def points(g, params=None, values=None, extra=()):
+    """(param, value, expect, overrides) of the sweep for the gait g; `values` (with one param) replaces that
+    parameter's grid. expect: `refused` where expected_refusal() names a field for the walk's planner values
+    (its overrides and `extra` applied to g), else `walks`."""
+    out, gr, dflt = [], grid(g), defaults(g)
+    for name in PARAMS:
+        if params and name not in params:
+            continue
+        for v in (values if values is not None and params and len(params) == 1 else gr[name][2]):
+            o = _at_speed(SPEED) if v == dflt[name] else gr[name][3](v)
+            why = expected_refusal(_planner_of(g, list(o) + list(extra)))
+            out.append((name, v, "refused" if why else "walks", o))
+    return out
+
+
+def _walk_overrides(base, arch, seed, robot=None, extra=()):
     dcm, wb = arch.split("+")
-    base = _at_speed(SPEED) if v == DEFAULTS[name] else GRID[name][3](v)
-    return base + [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "sim.profile=nominal",
-                   f"scenario.seed={seed}", "scenario.log_joints=false"] + list(extra)
+    return list(base) + ([f"robot={robot}"] if robot else []) + [
+        f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "sim.profile=nominal", f"scenario.seed={seed}",
+        "scenario.log_joints=false"] + list(extra)
 
 
 def _speed_of(overrides):
@@ -215,16 +309,20 @@ def write_tables(rows, out, archs, seeds, wall_s, header="", n_walks=None):
 
 
 # ------------------------------------------------------------------------------------------------ command
-def run(out, params=None, values=None, archs=None, seeds=(0, 1), jobs=2, quiet=False, header="", extra=()):
-    """Runs the sweep; returns (rows, number of walks not as expected)."""
+def run(out, params=None, values=None, archs=None, seeds=(0, 1), jobs=2, quiet=False, header="", extra=(),
+        robot=None):
+    """Runs the sweep for a robot (a bundled name or a robot file; None: the default robot); returns (rows,
+    number of walks not as expected)."""
     archs = archs or ARCHS
     os.makedirs(os.path.join(out, "runs"), exist_ok=True)
+    g = gait(robot)
+    dflt = defaults(g)
     tasks = []
-    for name, v, expect in points(params, values):
+    for name, v, expect, base in points(g, params, values, extra):
         for a in archs:
             for seed in seeds:
-                o = _walk_overrides(name, v, a, seed, extra)
-                what = "default" if v == DEFAULTS[name] else f"{name.split('.')[-1]}-{v:g}"
+                o = _walk_overrides(base, a, seed, robot, extra)
+                what = "default" if v == dflt[name] else f"{name.split('.')[-1]}-{v:g}"
                 tasks.append((name, v, expect, a, seed, o, os.path.join(out, "runs", f"{what}-{a}-s{seed}")))
     walks = {}  # run folder -> the task indices it answers (the default point is one walk for every parameter)
     for i, t in enumerate(tasks):
@@ -249,18 +347,21 @@ def run(out, params=None, values=None, archs=None, seeds=(0, 1), jobs=2, quiet=F
                        f"{el / k * (len(walks) - k):.0f} s; last: {os.path.basename(d)} {rec['status']}")
                 print(("\r" + msg + " " * 4) if tty else msg, end="" if tty and k < len(walks) else "\n",
                       file=sys.stderr, flush=True)
+    robot_note = f"Robot: {robot or 'the default robot'} (the grid from its robot file's gait)."
+    header = " ".join(x for x in (header, robot_note) if x)
     n_bad = write_tables(rows, out, archs, list(seeds), time.time() - t0, header, len(walks))
     return rows, n_bad
 
 
 def add_parser(sub):
+    from .robots import add_robot_arg
     r = sub.add_parser("robustness", help="walk each architecture with one parameter at a time changed over its "
                                           "useful range (CoM height, swing height, step duration, double support, "
                                           "step width, speed, yaw rate); walked / fell table",
                        description=__doc__.split("\n\n")[1], formatter_class=__import__("argparse").
                        ArgumentDefaultsHelpFormatter)
     r.add_argument("--out", required=True, metavar="DIR", help="output folder (robustness.md, robustness.csv, runs/)")
-    r.add_argument("--param", action="append", choices=list(GRID), help="only these parameters (repeatable)")
+    r.add_argument("--param", action="append", choices=PARAMS, help="only these parameters (repeatable)")
     r.add_argument("--values", type=float, nargs="+", metavar="V",
                    help="with one --param: these values instead of its grid")
     r.add_argument("--arch", action="append", choices=ARCHS, help="only these architectures (repeatable)")
@@ -268,9 +369,17 @@ def add_parser(sub):
     r.add_argument("--jobs", type=int, default=2, help="walks run at once (worker processes)")
     r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override one field in every walk (repeatable), e.g. an off switch to compare against")
+    add_robot_arg(r)
     r.add_argument("--note", default="", help="a sentence for the head of robustness.md (e.g. the commit)")
     r.add_argument("--quiet", action="store_true", help="no progress line")
     r.set_defaults(func=cmd_robustness)
+
+
+def _robot_of(robot):
+    """--robot as the config's `robot` value (a robot file path made absolute), or None."""
+    from .robots import robot_override
+    o = robot_override(robot)
+    return o[0].split("=", 1)[1] if o else None
 
 
 def cmd_robustness(args):
@@ -284,6 +393,6 @@ def cmd_robustness(args):
     out = _out_dir(args.out)
     note = " ".join([args.note] + ([f"Every walk with --set {' '.join(args.set)}."] if args.set else []))
     rows, n_bad = run(out, args.param, args.values, args.arch, list(range(args.seeds)), args.jobs, args.quiet,
-                      note.strip(), args.set)
+                      note.strip(), args.set, _robot_of(args.robot))
     print(f"{len(rows)} results, {n_bad} not as expected; wrote {out}/robustness.md, {out}/robustness.csv")
     return 0 if n_bad == 0 else 1

@@ -1,7 +1,9 @@
 """`dcmwalk robustness`: one parameter at a time over its useful range, every architecture, walked / fell table.
 
-Default run: one walk (mpc+position, one seed; about 10 s) with a step width narrower than the feet stand, and a
-CoM height below the robot file's range (refused by the config check). DCMWALK_LONG_TESTS=1: the full
+Default run: one walk (mpc+position, one seed; about 10 s) with a step width narrower than the feet stand, a
+CoM height below the robot file's bounds (refused by the config check); the grid of every
+bundled robot placed by its robot file, and the sweep's own statement of the documented ranges (expected_refusal)
+checked against the config check on every grid point (no walks). DCMWALK_LONG_TESTS=1: the full
 sweep (7 parameters x 6 values x 4 architectures x 2 seeds, 2 jobs), which must find every value inside the
 documented ranges walked by every architecture and seed, and every value outside them refused by the config
 check (exit status 0, no cell marked `!`)."""
@@ -46,6 +48,40 @@ def test_a_narrower_step_walks_and_the_table_says_so(tmp_path):
     (r,) = _rows(tmp_path / "refused")
     assert (r["expect"], r["status"], r["ok"]) == ("refused", "refused", "True")
     assert r["error"].startswith("planner.com_height: expected in [planner.com_height_min, planner.com_height_max]")
+
+
+def _robots():
+    from dcmwalk import _core
+    return list(_core.bundled_robots())
+
+
+@pytest.mark.parametrize("robot", _robots())
+def test_the_grid_is_placed_by_the_robot_file_and_states_the_ranges_the_config_check_enforces(robot):
+    # Two ways to the same answer on every grid point of the robot: the sweep's expected_refusal() (the robot
+    # file's bounds and the planner's cross-field rules written out in Python) and the core's config check.
+    import yaml
+    from dcmwalk import _core, robustness
+    from dcmwalk.robots import robots_dir
+    with open(os.path.join(robots_dir(), robot + ".yaml")) as f:
+        planner = yaml.safe_load(f)["planner"]
+    g = robustness.gait(robot)
+    pts = robustness.points(g)
+    assert len(pts) == 7 * 6 and {p[0] for p in pts} == set(robustness.PARAMS)
+    grid = {name: [v for n, v, _, _ in pts if n == name] for name in robustness.PARAMS}
+    for key in ("com_height", "swing_height", "step_duration_nominal", "step_width_nominal"):
+        assert planner[key] in grid[f"planner.{key}"], (key, grid)  # the robot's own value is a grid point
+    assert max(grid["scenario.speed"]) <= robustness._limit(g)  # the gait's speed limit, from the robot file
+    assert max(grid["scenario.yaw_rate_deg"]) <= planner["step_yaw_max_deg"] / planner["step_duration_min"]
+    for name, v, expect, overrides in pts:
+        try:
+            _core.resolve_config([], [f"robot={robot}"] + list(overrides))
+            refused = ""
+        except _core.ConfigError as e:
+            refused = str(e)
+        assert (expect == "refused") == bool(refused), (name, v, expect, refused)
+        if refused:  # the refusal names the field that expected_refusal() names
+            why = robustness.expected_refusal(robustness._planner_of(g, overrides))
+            assert why in refused.split(":")[0], (name, v, why, refused)
 
 
 def test_values_without_their_parameter_are_refused_naming_the_option(tmp_path):
