@@ -109,6 +109,87 @@ Stats run(const model::RobotModel& m, const std::string& backend, int repeats,
   s.prepare_median_us = prep[prep.size() / 2];
   return s;
 }
+/// Where the time of one IK tick (backend ours) goes, per stage, each timed on the tick's own data (medians over
+/// the ticks of the reference walk): the kinematics pass (model::update at the evaluation state), the same from
+/// a pass at the identity base moved to the base (model::updateFromIdentityBase, what the velocity-mode IK does
+/// with the estimator's pass), the task poses and Jacobians (three frames and the CoM), the QP set-up (prepare()
+/// minus the pass and the Jacobians), the solve (BoxEqQp on the tick's QP, warm-started along the walk as in
+/// the IK), and the rest of advance() (fallback checks, integration). Velocity mode: the robot is the kinematic
+/// model integrated with the IK's nu; the identity-base pass is made (untimed) as the estimator makes it.
+struct Breakdown {
+  double tick = 0, tick_p99 = 0, prepare = 0, pass = 0, moved = 0, jac = 0, solve = 0;
+  int ticks = 0, shared = 0;
+};
+Breakdown breakdown(const model::RobotModel& m, const std::string& mode, bool share, int repeats) {
+  const auto st = wholebody::walkref::standingAtHome(m);
+  const wholebody::walkref::WalkReference ref(st);
+  using C = std::chrono::steady_clock;
+  const auto us = [](C::time_point a, C::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); };
+  std::vector<double> tick, prep, pass, moved, jac, solve;
+  model::RobotData d_id(m), d2(m), d3(m);
+  Eigen::MatrixXd J(6, m.nv()), Jc(3, m.nv());
+  Breakdown b;
+  for (int r = 0; r < repeats; ++r) {
+    wholebody::WholeBodyParams p;
+    p.mode = mode;
+    p.share_kinematics = share;
+    wholebody::WholeBodyIk ik;
+    ik.initialize(p, m);
+    wholebody::BoxEqQp box;
+    box.setup(m.nv(), 15, m.nJoints());
+    wholebody::WholeBodyIn in;
+    in.W_H_B = st.W_H_B;
+    in.s = st.s;
+    in.s_dot = Eigen::VectorXd::Zero(m.nJoints());
+    for (double t = 0.0; t < ref.duration(); t += p.dt) {
+      ref.fill(t, in);
+      model::update(m, d_id, model::Pose::identity(), in.s);
+      in.B_kinematics = &d_id;
+      ik.setInput(in);
+      const auto t0 = C::now();
+      ik.prepare();
+      const auto t1 = C::now();
+      model::update(m, d2, ik.evalBasePose(), ik.evalJoints());
+      const auto t2 = C::now();
+      model::updateFromIdentityBase(m, d3, d_id, ik.evalBasePose(), ik.evalJoints());
+      const auto t3 = C::now();
+      for (int f : {m.leftSoleFrame(), m.rightSoleFrame(), ik.params().torso_frame.empty() ? m.torsoFrame()
+                                                                                           : m.frameIndex(ik.params().torso_frame)}) {
+        volatile double sink = model::framePose(m, d2, f).p.x();
+        (void)sink;
+        model::frameJacobian(m, d2, f, J);
+      }
+      model::comJacobian(m, d2, Jc);
+      const auto t4 = C::now();
+      const qp::QpProblem& q = ik.qpProblem();
+      if (!box.solve(q.H, q.g, q.A, q.b, q.l, q.u)) box.resetActiveSet();
+      const auto t5 = C::now();
+      ik.advance();
+      const auto t6 = C::now();
+      prep.push_back(us(t0, t1)), pass.push_back(us(t1, t2)), moved.push_back(us(t2, t3)), jac.push_back(us(t3, t4));
+      solve.push_back(us(t4, t5)), tick.push_back(us(t5, t6));
+      b.shared += ik.output().kinematics_shared;
+      if (mode == "position") {
+        in.W_H_B = ik.output().W_H_B_des;
+        in.s = ik.output().s_des;
+      } else {
+        model::integrate(in.W_H_B, in.s, ik.output().nu, p.dt);
+      }
+      in.s_dot = ik.output().s_dot_cmd;
+      in.W_v_B = ik.output().nu.head<6>();
+    }
+  }
+  auto med = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  b.ticks = static_cast<int>(tick.size());
+  b.tick = med(tick), b.prepare = med(prep), b.pass = med(pass), b.moved = med(moved), b.jac = med(jac);
+  b.solve = med(solve);
+  std::sort(tick.begin(), tick.end());
+  b.tick_p99 = tick[std::min(tick.size() - 1, static_cast<size_t>(0.99 * tick.size()))];
+  return b;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,6 +219,15 @@ int main(int argc, char** argv) {
     }
   }
   if (!export_file.empty() && !recorded.empty()) exportQps(recorded, export_file);
+  struct Case {
+    const char* mode;
+    bool share;
+    Breakdown b;
+  } cases[] = {{"position", false, {}}, {"velocity", false, {}}, {"velocity", true, {}}};
+  for (auto& c : cases) {
+    std::fprintf(stderr, "ik: breakdown, %s mode, share_kinematics %d\n", c.mode, c.share);
+    c.b = breakdown(m, c.mode, c.share, repeats);
+  }
   std::printf("| backend | ticks | median [us] | p99 [us] | prepare median [us] | mean QP iterations | ticks not ok | "
               "ours: fallbacks to ProxQP | ours: ticks with active bounds |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
@@ -145,7 +235,23 @@ int main(int argc, char** argv) {
     std::printf("| %s | %d | %.1f | %.1f | %.1f | %.1f | %d | %d | %d |\n", backends[i].c_str(), res[i].ticks,
                 res[i].median_us, res[i].p99_us, res[i].prepare_median_us, res[i].mean_iter, res[i].not_ok,
                 res[i].fallbacks, res[i].ticks_with_active_bounds);
+  std::printf("\nWhere the tick of backend ours goes (medians per tick [us]; QP set-up = prepare - pass - Jacobians, "
+              "rest = tick - prepare - solve)\n\n| mode | kinematics | ticks | tick median / p99 | prepare | pass "
+              "(model::update) | moved identity pass | task poses + Jacobians | QP set-up | solve (ours) | rest |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& c : cases) {
+    const Breakdown& b = c.b;
+    const double own = c.share && b.shared > 0 ? b.moved : b.pass;
+    std::printf("| %s | %s | %d | %.1f / %.1f | %.1f | %.2f | %.2f | %.2f | %.1f | %.1f | %.1f |\n", c.mode,
+                c.share ? "shared (estimator's pass moved)" : "own pass", b.ticks, b.tick, b.tick_p99, b.prepare,
+                b.pass, b.moved, b.jac, b.prepare - own - b.jac, b.solve, b.tick - b.prepare - b.solve);
+  }
   std::printf("{\"bench\": \"ik\", \"robot\": \"%s\", \"n\": %d", args.str("robot").c_str(), m.nJoints());
+  for (const auto& c : cases)
+    std::printf(", \"breakdown_%s%s\": {\"tick_median_us\": %.2f, \"prepare_us\": %.2f, \"pass_us\": %.2f, "
+                "\"moved_pass_us\": %.2f, \"jacobians_us\": %.2f, \"solve_us\": %.2f, \"shared_ticks\": %d}",
+                c.mode, c.share ? "_shared" : "", c.b.tick, c.b.prepare, c.b.pass, c.b.moved, c.b.jac, c.b.solve,
+                c.b.shared);
   for (size_t i = 0; i < backends.size(); ++i)
     std::printf(", \"%s\": {\"median_us\": %.2f, \"p99_us\": %.2f, \"prepare_median_us\": %.2f, \"ticks\": %d, "
                 "\"not_ok\": %d, \"fallbacks\": %d}",

@@ -62,14 +62,17 @@ struct Result {
   long nivcsw = 0;
   int ticks = 0, ticks_over_100us = 0, ticks_over_100us_cpu = 0;
   bool fell = false;
+  sim::Plant::PhysicsProfile prof;  // with --profile 1
 };
 
 /// The loop of app::runWalk (its order: sensors, setInput, command, advance, metrics, log, plant step).
-Result timedLoop(const app::Config& c, const std::string& dir) {
+Result timedLoop(const app::Config& c, const std::string& dir, bool profile) {
   Result r;
   const model::RobotModel model(c.robot_config);
   sim::Plant plant(c.robot_config, c.sim, static_cast<std::uint64_t>(c.scenario.seed));
   plant.reset();
+  sim::Plant::enableStageTimers(profile);
+  plant.setProfiling(profile);
   controller::WalkingController ctrl;
   ctrl.initialize(app::controllerParams(c), model);
   ctrl.reset(plant.leftSolePose());
@@ -132,10 +135,33 @@ Result timedLoop(const app::Config& c, const std::string& dir) {
   r.nivcsw = involuntarySwitches() - sw0;
   r.sim_s = plant.time();
   r.fell = plant.fell();
+  if (profile) r.prof = plant.physicsProfile();
+  sim::Plant::enableStageTimers(false);
   r.ticks = static_cast<int>(cw.size());
   r.ctrl_wall = stat(cw), r.ctrl_cpu = stat(cc), r.plant_wall = stat(pw), r.plant_cpu = stat(pc);
   r.log_cpu = stat(lc), r.metrics_cpu = stat(mc);
   return r;
+}
+/// With --profile 1: per architecture, MuJoCo's stage timers per physics step and the contact statistics.
+void printProfiles(const std::vector<Result>& res) {
+  for (const auto& r : res) {
+    const auto& p = r.prof;
+    const double n = std::max(1L, p.steps);
+    std::printf("\n%s: %ld physics steps; per step (mean): %.2f contacts (max %d), %.1f constraint rows (max %d), "
+                "%.2f solver iterations (max %d); %d geoms can collide\n\n| MuJoCo stage | us / physics step | "
+                "share of step [%%] |\n|---|---|---|\n",
+                r.arch.c_str(), p.steps, p.contacts / n, p.max_contacts, p.efc_rows / n, p.max_efc_rows,
+                p.solver_iterations / n, p.max_solver_iterations, p.n_collision_geoms);
+    double step_sum = 0;  // the plant splits mj_step into mj_step1 + mj_step2: no "step" timer, sum the parts
+    for (const auto& [name, us] : p.timer_us)
+      if (name == "position" || name == "velocity" || name == "actuation" || name == "constraint" || name == "advance")
+        step_sum += us;
+    for (const auto& [name, us] : p.timer_us)
+      if (us > 0) std::printf("| %s | %.2f | %.1f |\n", name.c_str(), us / n, 100 * us / std::max(1e-9, step_sum));
+    std::printf("| (position + velocity + actuation + constraint + advance) | %.2f | 100 |\n\n| geom pair in contact "
+                "| steps in contact |\n|---|---|\n", step_sum / n);
+    for (const auto& [pair, steps] : p.pairs_in_contact) std::printf("| %s | %ld |\n", pair.c_str(), steps);
+  }
 }
 }  // namespace
 
@@ -149,7 +175,11 @@ int main(int argc, char** argv) {
   args.opt("archs", "mpc_position,mpc_velocity,instantaneous_position,instantaneous_velocity",
            "comma-separated architectures <dcm_controller>_<wholebody>");
   args.opt("set", "", "extra config overrides KEY=VALUE, separated by ';'");
+  args.opt("profile", "0",
+           "1: also where the physics time goes (MuJoCo's stage timers per physics step, contacts, constraint rows, "
+           "solver iterations, the geom pairs in contact); the timers' clock reads add to the plant's time");
   args.parse(argc, argv);
+  const bool profile = args.integer("profile", 0) > 0;
   std::vector<std::string> archs;
   for (std::string s = args.str("archs") + ","; !s.empty();) {
     const size_t i = s.find(',');
@@ -173,7 +203,7 @@ int main(int argc, char** argv) {
     const app::Config c = app::loadConfig({}, ov, {"sim.profile=nominal"});
     std::fprintf(stderr, "loop: %s\n", a.c_str());
     const std::string dir = (std::filesystem::temp_directory_path() / ("dcmwalk-bench-loop-" + a)).string();
-    Result r = timedLoop(c, dir);
+    Result r = timedLoop(c, dir, profile);
     std::filesystem::remove_all(dir);
     r.arch = a;
     res.push_back(r);
@@ -213,5 +243,6 @@ int main(int argc, char** argv) {
                 r.fell ? "true" : "false");
   }
   std::printf("]}\n");
+  if (profile) printProfiles(res);
   return 0;
 }

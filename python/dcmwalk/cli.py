@@ -221,7 +221,6 @@ def _file_stamp(path):
 
 
 def cmd_walk(args):
-    from . import report
     out = _out_dir(args.out)
     t0 = time.time()
     overrides = _walk_overrides(args)
@@ -236,6 +235,7 @@ def cmd_walk(args):
                 _file_stamp(os.path.join(out, "summary.json")) not in (None, before):
             figs = []
             if not args.no_figures:
+                from . import report  # matplotlib: imported only when drawing (about 0.6 s of CPU, issue 13)
                 geom = tuple(json.load(open(os.path.join(out, "summary.json")))["foot_geometry"])  # robot file
                 figs = report.walk_figures(out, geom)
             video = None
@@ -281,6 +281,7 @@ BENCHES = {"planner": "time to plan a 20-step walk", "mpc": "DCM MPC solve time 
            "ik": "whole-body IK tick per backend", "plant": "real-time factor of the MuJoCo plant alone",
            "tick": "full controller tick per architecture",
            "loop": "where a closed-loop walk's time goes: plant, controller (wall and CPU time), logging",
+           "replay": "controller ticks of a recorded walk replayed in isolation: which ticks are slow, code or machine",
            "export": "write the DCM MPC and whole-body IK QPs of the bench walks as .npz files for qpsolvers (--out DIR)",
            "qp": "generic QP solvers on the files of `bench export` (DIR), each on its best formulation"}
 

@@ -8,7 +8,7 @@ import pytest
 
 from dcmwalk.cli import BENCHES, _bin
 
-EXECUTABLES = ["planner", "mpc", "ik", "plant"]
+EXECUTABLES = ["planner", "mpc", "ik", "plant", "replay"]
 
 
 def test_bench_planner_runs_from_the_installed_package():

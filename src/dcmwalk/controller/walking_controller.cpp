@@ -470,6 +470,7 @@ void WalkingController::runWholeBody() {
   wb_in_.W_v_B = es.nu.head<6>();
   wb_in_.s = es.s;
   wb_in_.s_dot = es.s_dot;
+  wb_in_.B_kinematics = &est_.kinematics();  // at (identity base, es.s): the velocity-mode IK reuses it
   wb_in_.W_H_L_ref = poseOf(ps.feet[0]);
   wb_in_.W_H_R_ref = poseOf(ps.feet[1]);
   wb_in_.W_v_L_ref << ps.feet[0].W_v, ps.feet[0].W_omega;

@@ -137,6 +137,9 @@ class StateEstimator {
   /// Runs one estimate. No heap allocation.
   void advance();
   const EstimatedState& output() const { return out_; }
+  /// The tick's kinematics pass, at the identity base and the measured joint positions output().s (for the
+  /// velocity-mode IK, which works at the same configuration: model::updateFromIdentityBase).
+  const model::RobotData& kinematics() const { return *d_; }
   double omega() const { return omega_; }
   /// The IMU tilt correction (its angle, whether it ran this tick).
   const TiltCorrection& tiltCorrection() const { return tilt_; }

@@ -230,6 +230,40 @@ void update(const RobotModel& m, RobotData& d, const Pose& W_H_B, const Eigen::R
   D.nu.tail(m.nJoints()) = s_dot;
 }
 
+bool updateFromIdentityBase(const RobotModel& m, RobotData& d, const RobotData& at_identity, const Pose& W_H_B,
+                            const Eigen::Ref<const Eigen::VectorXd>& s) {
+  const auto& M = m.impl();
+  const auto& S = at_identity.impl();
+  auto& D = d.impl();
+  DCMWALK_DEBUG_ASSERT(s.size() == m.nJoints());
+  // The source pass: identity base (position 0, quaternion (0, 0, 0, 1) in Pinocchio's x, y, z, w order) at s.
+  if (!S.q.head<6>().isZero(0.0) || S.q[6] != 1.0) return false;
+  for (int i = 0; i < m.nJoints(); ++i)
+    if (S.q[M.idx_q[i]] != s[i]) return false;
+  D.q = S.q;
+  D.q.head<3>() = W_H_B.p;
+  Eigen::Quaterniond quat(W_H_B.R);
+  quat.normalize();
+  D.q.segment<4>(3) = quat.coeffs();
+  D.W_R_B = quat.toRotationMatrix();
+  const pinocchio::SE3 X(D.W_R_B, W_H_B.p);
+  auto& dd = D.data;
+  const auto& sd = S.data;
+  dd.oMi[0] = sd.oMi[0];
+  for (size_t i = 1; i < sd.oMi.size(); ++i) dd.oMi[i] = X * sd.oMi[i];
+  // Spatial motion columns (linear; angular) at the world origin: (R v + p x R w; R w).
+  const Eigen::Matrix3d& R = D.W_R_B;
+  for (Eigen::Index j = 0; j < sd.J.cols(); ++j) {
+    const Eigen::Vector3d w = R * sd.J.col(j).tail<3>();
+    dd.J.col(j).head<3>() = R * sd.J.col(j).head<3>() + W_H_B.p.cross(w);
+    dd.J.col(j).tail<3>() = w;
+  }
+  dd.com[0] = R * sd.com[0] + W_H_B.p;
+  dd.Jcom.noalias() = R * sd.Jcom;
+  D.nu.setZero();
+  return true;
+}
+
 Pose framePose(const RobotModel& m, const RobotData& d, int frame) {
   const pinocchio::Frame& f = m.impl().model.frames[static_cast<size_t>(frame)];
   const pinocchio::SE3 oMf = d.impl().data.oMi[f.parentJoint] * f.placement;

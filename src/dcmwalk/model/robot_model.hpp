@@ -95,6 +95,16 @@ void update(const RobotModel& m, RobotData& d, const Pose& W_H_B, const Eigen::R
 void update(const RobotModel& m, RobotData& d, const Pose& W_H_B, const Eigen::Ref<const Eigen::VectorXd>& s,
             const Vector6d& W_v_B, const Eigen::Ref<const Eigen::VectorXd>& s_dot);
 
+/// The kinematics of update(m, d, W_H_B, s) without a forward pass, from `at_identity`, a RobotData last updated
+/// at (identity base, s): the same configuration moved rigidly by W_H_B. Joint placements oMi -> W_H_B oMi (the
+/// universe stays), joint Jacobian columns (spatial motions in world, at its origin) -> the adjoint of W_H_B times
+/// them, W_p_com -> W_R_B p + W_p_B, J_com -> W_R_B J_com (the base columns act on the base-local twist, which
+/// a rigid move of the world does not change). Everything the kinematics queries below read then agrees with a
+/// full update to rounding (tested to 1e-12). Stores nu = 0. No allocation. Returns false (d untouched) when
+/// `at_identity` is not at the identity base with these joint positions s (then call update()).
+bool updateFromIdentityBase(const RobotModel& m, RobotData& d, const RobotData& at_identity, const Pose& W_H_B,
+                            const Eigen::Ref<const Eigen::VectorXd>& s);
+
 /// W_H_F of frame `frame` at the last update.
 Pose framePose(const RobotModel& m, const RobotData& d, int frame);
 /// J_F (6 x 6+n), world-aligned: v_F = (W_pdot_F, W_omega_F) = J_F nu. Writes into J (must be 6 x nv).

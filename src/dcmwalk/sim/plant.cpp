@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -87,6 +88,8 @@ struct Plant::Impl {
   int box_l = -1, box_r = -1, floor_geom = -1;
   int gyro_adr = -1, acc_adr = -1;
   std::vector<char> fall_geom;  // per geom: a non-foot link geom whose floor contact means a fall
+  std::vector<int> fall_geoms;  // their ids (body_contact_check = distance: tested by bodyGeomOnFloor)
+  bool fall_by_distance = true;
   std::vector<double> mass0, inertia0;
   double friction = 1.0;
 
@@ -119,6 +122,12 @@ struct Plant::Impl {
   Vector6d mean_l = Vector6d::Zero(), mean_r = Vector6d::Zero();  // tick averages of the true wrenches
   Eigen::Vector3d acc_raw = Eigen::Vector3d::Zero();
 
+  // physics profile (setProfiling): sums per physics step, and the geom pairs in contact (steps)
+  bool profiling = false;
+  Plant::PhysicsProfile prof;
+  std::map<std::pair<int, int>, long> prof_pairs;
+  void recordProfile();
+
   std::normal_distribution<double> normal{0.0, 1.0};
   double gauss(double sigma) { return sigma > 0 ? sigma * normal(rng) : 0.0; }
   std::normal_distribution<double> normal_imu{0.0, 1.0};
@@ -149,7 +158,13 @@ struct Plant::Impl {
   void setGains();
   void placeHome();
   void resetEpisode();
-  void physicsStep();
+  void physicsStep(bool last);
+  int bodyGeomOnFloor();
+  int bodyGeomContact() const;
+  void sensorsOn(bool on) {
+    if (on) m->opt.disableflags &= ~mjDSBL_SENSOR;
+    else m->opt.disableflags |= mjDSBL_SENSOR;
+  }
   void sampleForces();
   void sampleState();
   void checkFall();
@@ -465,6 +480,8 @@ void Plant::Impl::indexFramesAndGeoms() {
   gyro_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "dcm_gyro")];
   acc_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "dcm_acc")];
   fall_geom.assign(m->ngeom, 0);
+  fall_geoms.clear();
+  fall_by_distance = prm.body_contact_check == "distance";
   for (int gi = 0; gi < m->ngeom; ++gi) {
     if (m->geom_contype[gi] != 2) continue;
     const int b = m->geom_bodyid[gi];
@@ -472,6 +489,8 @@ void Plant::Impl::indexFramesAndGeoms() {
       m->geom_contype[gi] = 0;
     } else {
       fall_geom[gi] = 1;
+      fall_geoms.push_back(gi);
+      if (fall_by_distance) m->geom_contype[gi] = 0;  // out of MuJoCo's collision: tested by bodyGeomOnFloor
     }
   }
   mass0.assign(m->body_mass, m->body_mass + m->nbody);
@@ -608,8 +627,13 @@ void Plant::Impl::resetEpisode() {
   sampleState();
 }
 
-void Plant::Impl::physicsStep() {
-  if (!step1_fresh) mj_step1(m, d);
+void Plant::Impl::physicsStep(bool last) {
+  // Sensors only where sampled (sim.sensors_every_step = false): the accelerometer at the tick's last mj_step2,
+  // the gyro at the end-of-tick mj_step1 (Plant::step); they do not act on the dynamics.
+  if (!step1_fresh) {
+    sensorsOn(prm.sensors_every_step);
+    mj_step1(m, d);
+  }
   step1_fresh = false;
   // Pushes.
   for (int b : push_body) mju_zero(d->xfrc_applied + 6 * b, 6);
@@ -646,25 +670,64 @@ void Plant::Impl::physicsStep() {
     d->qfrc_applied[dadr[i]] = std::clamp(tau, -tau_max[i] + damp, tau_max[i] + damp);
   }
   const int bad_before = d->warning[mjWARN_BADQACC].number;
+  sensorsOn(prm.sensors_every_step || last);
   mj_step2(m, d);
+  sensorsOn(true);
+  if (profiling) recordProfile();
   if (d->warning[mjWARN_BADQACC].number != bad_before && !fallen) {
     fallen = true;
     fall_reason = "numerical instability";
     fall_time = d->time;
   }
   if (!fallen && prm.fall_on_body_contact) {
-    for (int c = 0; c < d->ncon; ++c) {
-      const mjContact& con = d->contact[c];
-      const int g0 = con.geom[0], g1 = con.geom[1];
-      if (g0 < 0 || g1 < 0) continue;
-      if ((g0 == floor_geom && fall_geom[g1]) || (g1 == floor_geom && fall_geom[g0])) {
-        fallen = true;
-        fall_reason = std::string("link '") + mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g0 == floor_geom ? g1 : g0]) +
-                      "' touched the floor";
-        fall_time = d->time;
-        break;
-      }
+    const int g = fall_by_distance ? bodyGeomOnFloor() : bodyGeomContact();
+    if (g >= 0) {
+      fallen = true;
+      fall_reason = std::string("link '") + mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]) + "' touched the floor";
+      fall_time = d->time;
     }
+  }
+}
+
+// A description collision geom in contact with the floor among MuJoCo's contacts of this step (-1: none).
+int Plant::Impl::bodyGeomContact() const {
+  for (int c = 0; c < d->ncon; ++c) {
+    const int g0 = d->contact[c].geom[0], g1 = d->contact[c].geom[1];
+    if (g0 < 0 || g1 < 0) continue;
+    if (g0 == floor_geom && fall_geom[g1]) return g1;
+    if (g1 == floor_geom && fall_geom[g0]) return g0;
+  }
+  return -1;
+}
+
+// The same test without MuJoCo's collision pipeline, at the positions of this step's contacts (the geom poses of
+// mj_step1's kinematics; mj_step2 does not recompute them): MuJoCo's bounding-sphere filter against the floor
+// plane, then the signed distance of the geom to the floor (mj_geomDistance, MuJoCo's own narrow phase); a touch
+// is a distance below the pair's margin, as for a contact.
+int Plant::Impl::bodyGeomOnFloor() {
+  const mjtNum* p0 = d->geom_xpos + 3 * floor_geom;
+  const mjtNum* R = d->geom_xmat + 9 * floor_geom;  // row-major: the plane's normal is the third column
+  for (int g : fall_geoms) {
+    const mjtNum margin = std::max(m->geom_margin[g], m->geom_margin[floor_geom]);
+    const mjtNum* c = d->geom_xpos + 3 * g;
+    const mjtNum h = R[2] * (c[0] - p0[0]) + R[5] * (c[1] - p0[1]) + R[8] * (c[2] - p0[2]);
+    if (h - m->geom_rbound[g] > margin) continue;
+    if (mj_geomDistance(m, d, g, floor_geom, margin, nullptr) < margin) return g;
+  }
+  return -1;
+}
+
+void Plant::Impl::recordProfile() {
+  ++prof.steps;
+  int iters = 0;
+  for (int k = 0; k < std::max(1, static_cast<int>(d->nisland)) && k < mjNISLAND; ++k) iters += d->solver_niter[k];
+  prof.contacts += d->ncon, prof.efc_rows += d->nefc, prof.solver_iterations += iters;
+  prof.max_contacts = std::max(prof.max_contacts, static_cast<int>(d->ncon));
+  prof.max_efc_rows = std::max(prof.max_efc_rows, static_cast<int>(d->nefc));
+  prof.max_solver_iterations = std::max(prof.max_solver_iterations, iters);
+  for (int c = 0; c < d->ncon; ++c) {
+    const int g0 = d->contact[c].geom[0], g1 = d->contact[c].geom[1];
+    ++prof_pairs[{std::min(g0, g1), std::max(g0, g1)}];
   }
 }
 
@@ -816,7 +879,7 @@ bool Plant::step(const JointCommand& cmd) {
   if (I.active.mode != JointCommand::Mode::Position) I.s_ref_from = I.active.s_des;
   for (int k = 0; k < substeps && !I.fallen; ++k) {
     I.ramp = static_cast<double>(k + 1) / substeps;
-    I.physicsStep();
+    I.physicsStep(k + 1 == substeps);
     I.sampleForces();
     sum_l += I.true_l;
     sum_r += I.true_r;
@@ -939,6 +1002,39 @@ void Plant::saveModel(const std::string& path) const {
   f.close();
   if (!f) throw std::runtime_error("saveModel: cannot write " + path);
 }
+namespace {
+mjtNum steadyClockUs() {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+std::string geomLabel(const mjModel* m, int g) {
+  if (g < 0) return "(none)";
+  const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
+  const char* geom = mj_id2name(m, mjOBJ_GEOM, g);
+  return std::string(body ? body : "world") + "/" + (geom ? geom : "geom" + std::to_string(g));
+}
+}  // namespace
+
+void Plant::enableStageTimers(bool on) { mjcb_time = on ? steadyClockUs : nullptr; }
+
+void Plant::setProfiling(bool on) {
+  Impl& I = *impl_;
+  I.profiling = on;
+  if (!on) return;
+  I.prof = PhysicsProfile{};
+  I.prof_pairs.clear();
+  for (int k = 0; k < mjNTIMER; ++k) I.d->timer[k].duration = 0, I.d->timer[k].number = 0;
+}
+
+Plant::PhysicsProfile Plant::physicsProfile() const {
+  const Impl& I = *impl_;
+  PhysicsProfile p = I.prof;
+  for (int k = 0; k < mjNTIMER; ++k) p.timer_us.emplace_back(mjTIMERSTRING[k], I.d->timer[k].duration);
+  for (const auto& [pair, steps] : I.prof_pairs)
+    p.pairs_in_contact.emplace_back(geomLabel(I.m, pair.first) + " | " + geomLabel(I.m, pair.second), steps);
+  for (int g = 0; g < I.m->ngeom; ++g) p.n_collision_geoms += I.m->geom_contype[g] != 0 || I.m->geom_conaffinity[g] != 0;
+  return p;
+}
+
 Plant::ModelInfo Plant::modelInfo() const {
   const mjModel* m = impl_->m;
   return {static_cast<int>(m->nmesh), static_cast<int>(m->nbody), static_cast<int>(m->ngeom), static_cast<int>(m->nv)};

@@ -31,6 +31,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dcmwalk/model/robot_config.hpp"
@@ -131,6 +132,23 @@ class Plant {
     int n_meshes = 0, n_bodies = 0, n_geoms = 0, nv = 0;
   };
   ModelInfo modelInfo() const;
+
+  /// Where the physics time goes (diagnostics for `dcmwalk bench physics`, issue 13), accumulated over the
+  /// physics steps since setProfiling(true): MuJoCo's own stage timers (mjData.timer, [us] of the steady clock;
+  /// they run only while enableStageTimers(true), which sets MuJoCo's process-wide mjcb_time), and per step the
+  /// contacts, constraint rows, solver iterations and every geom pair that was in contact (named after the
+  /// bodies of the two geoms, how many steps). Off by default: no cost.
+  struct PhysicsProfile {
+    long steps = 0;
+    std::vector<std::pair<std::string, double>> timer_us;  ///< (stage, total [us]) in MuJoCo's mjtTimer order
+    long contacts = 0, efc_rows = 0, solver_iterations = 0;
+    int max_contacts = 0, max_efc_rows = 0, max_solver_iterations = 0;
+    std::vector<std::pair<std::string, long>> pairs_in_contact;  ///< ("body_a/geom_a | body_b/geom_b", steps)
+    int n_collision_geoms = 0;  ///< geoms that can collide (contype or conaffinity set)
+  };
+  void setProfiling(bool on);  ///< starts (and clears) or stops the accumulation
+  PhysicsProfile physicsProfile() const;
+  static void enableStageTimers(bool on);
 
   struct Impl;
 

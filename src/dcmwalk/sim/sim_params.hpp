@@ -64,6 +64,19 @@ struct SimParams {
   /// Position servo reference ramped linearly over the tick from the previous s_des to the new one (the
   /// reference interpolation of the joint boards) instead of a step every control tick.
   bool position_interpolation = true;
+  /// How a non-foot link touching the floor is detected (fall_on_body_contact). "distance": the description's
+  /// collision geoms are left out of MuJoCo's collision detection (the broadphase then has the two foot boxes
+  /// and the floor) and each physics step tests them against the floor at the same positions MuJoCo's contacts
+  /// come from: a geom whose bounding sphere reaches the floor is measured by mj_geomDistance, a distance below
+  /// the pair's margin is a touch. "contacts": they stay in MuJoCo's collision and a touch is a MuJoCo contact
+  /// (which also pushes back for the one step before the episode ends). Measured (issue 13, `dcmwalk bench loop
+  /// --profile 1`): these geoms were never in contact in the 10 m walks of the four architectures, seeds 0-1.
+  std::string body_contact_check = "distance";
+  /// MuJoCo's sensors (the IMU's gyro and accelerometer) computed at every physics step; else only where they
+  /// are sampled: the accelerometer at the tick's last step, the gyro at the end of the tick. Sensors do not
+  /// act on the dynamics, so both give the same physics (bit-identical log.csv); off saves the accelerometer's
+  /// extra dynamics pass (mj_rnePostConstraint) on the other steps.
+  bool sensors_every_step = false;
 
   template <class V>
   void visit(V& v) {
@@ -93,6 +106,11 @@ struct SimParams {
     v.flag("ft_tick_average", ft_tick_average, "F/T wrenches averaged over the control tick (else last physics step)");
     v.flag("position_interpolation", position_interpolation,
            "Position reference ramped over the tick from the previous one (else held)");
+    v.choice("body_contact_check", body_contact_check, {"distance", "contacts"},
+             "Body-on-floor fall test: own distance test of the description's collision geoms (distance) or "
+             "MuJoCo contacts (contacts)");
+    v.flag("sensors_every_step", sensors_every_step,
+           "MuJoCo's IMU sensors computed every physics step (else only at the steps they are sampled)");
   }
 
   /// Number of physics steps per control tick (valid after check()).

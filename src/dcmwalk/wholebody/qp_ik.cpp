@@ -133,6 +133,7 @@ void WholeBodyIk::setInput(const WholeBodyIn& in) {
   in_.W_p_com_ref = in.W_p_com_ref;
   in_.W_v_com_ref = in.W_v_com_ref;
   in_.W_R_T_ref = in.W_R_T_ref;
+  in_.B_kinematics = in.B_kinematics;
   input_ok_ = in.W_H_B.p.allFinite() && in.W_H_B.R.allFinite() && in.W_v_B.allFinite() && in.s.allFinite() &&
               in.s_dot.allFinite() && in.W_H_L_ref.p.allFinite() && in.W_H_L_ref.R.allFinite() &&
               in.W_H_R_ref.p.allFinite() && in.W_H_R_ref.R.allFinite() && in.W_v_L_ref.allFinite() &&
@@ -149,7 +150,9 @@ void WholeBodyIk::prepare() {
     s_eval_ = in_.s;
     have_state_ = true;
   }
-  model::update(m, d, W_H_B_eval_, s_eval_);
+  out_.kinematics_shared = velocity_mode_ && params_.share_kinematics && in_.B_kinematics &&
+                           model::updateFromIdentityBase(m, d, *in_.B_kinematics, W_H_B_eval_, s_eval_);
+  if (!out_.kinematics_shared) model::update(m, d, W_H_B_eval_, s_eval_);
 
   // Feet tasks (14).
   auto footTask = [&](int frame, const Pose& ref, const model::Vector6d& v_ref, Eigen::Vector3d& integral,

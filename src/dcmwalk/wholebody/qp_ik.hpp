@@ -80,6 +80,10 @@ struct WholeBodyParams {
   double angular_momentum_gain = 0.0;   ///< K_k on the integral of k [1/s] (0: k* = 0)
   int max_iter = 1000;                  ///< QP iteration cap
   double eps_abs = 1e-9;                ///< QP absolute tolerance
+  /// Velocity mode: the kinematics at the measured configuration are taken from the estimator's pass at the
+  /// identity base (WholeBodyIn::B_kinematics, moved rigidly to the measured base: model::updateFromIdentityBase)
+  /// instead of a forward pass of their own; the same values to rounding (tested to 1e-12).
+  bool share_kinematics = true;
 
   template <class V>
   void visit(V& v) {
@@ -112,6 +116,8 @@ struct WholeBodyParams {
           "Gain on the integrated angular momentum: k* = -K int k dt (0: k* = 0)");
     v.num("max_iter", max_iter, "-", ge(1.0), "QP iteration cap");
     v.num("eps_abs", eps_abs, "-", gt(0.0), "QP absolute tolerance");
+    v.flag("share_kinematics", share_kinematics,
+           "Velocity mode: reuse the estimator's kinematics pass (moved to the measured base) instead of a new one");
   }
   void check() const;
   /// Checks that need the robot: posture sizes, torso frame. Throws ConfigError naming "wholebody.<field>".
@@ -131,6 +137,9 @@ struct WholeBodyIn {
   Eigen::Vector3d W_p_com_ref = Eigen::Vector3d::Zero();  ///< x* (incl. the CoM height) [m]
   Eigen::Vector3d W_v_com_ref = Eigen::Vector3d::Zero();  ///< xdot* from layer 2 [m/s]
   Eigen::Matrix3d W_R_T_ref = Eigen::Matrix3d::Identity(); ///< torso orientation reference
+  /// Optional (velocity mode, share_kinematics): a kinematics pass at the identity base and joint positions s,
+  /// valid until advance() returns (the estimator's, StateEstimator::kinematics()); null: the IK makes its own.
+  const model::RobotData* B_kinematics = nullptr;
 };
 
 enum class IkStatus { ok, relaxed, held, not_initialized, least_squares };
@@ -148,6 +157,7 @@ struct WholeBodyOut {
   bool least_squares = false; ///< no QP solved; the least-squares fallback did (ik_fallback.hpp)
   int qp_iterations = 0;
   int active_bounds = 0;      ///< joint velocity bounds active in the solution (backend ours; else -1)
+  bool kinematics_shared = false;  ///< this tick's kinematics came from WholeBodyIn::B_kinematics
   bool qp_fallback = false;   ///< backend ours could not solve this tick; ProxQP did
   qp::QpStatus qp_status = qp::QpStatus::not_setup;
   Eigen::Vector3d W_k_com = Eigen::Vector3d::Zero();  ///< A_k nu of the solution [kg m^2/s] (task on only)
