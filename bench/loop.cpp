@@ -159,7 +159,7 @@ void printProfiles(const std::vector<Result>& res) {
     for (const auto& [name, us] : p.timer_us)
       if (us > 0) std::printf("| %s | %.2f | %.1f |\n", name.c_str(), us / n, 100 * us / std::max(1e-9, step_sum));
     std::printf("| (position + velocity + actuation + constraint + advance) | %.2f | 100 |\n\n| geom pair in contact "
-                "| steps in contact |\n|---|---|\n", step_sum / n);
+                "| contact points, summed over the steps |\n|---|---|\n", step_sum / n);
     for (const auto& [pair, steps] : p.pairs_in_contact) std::printf("| %s | %ld |\n", pair.c_str(), steps);
   }
 }

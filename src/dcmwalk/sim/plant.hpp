@@ -137,13 +137,13 @@ class Plant {
   /// physics steps since setProfiling(true): MuJoCo's own stage timers (mjData.timer, [us] of the steady clock;
   /// they run only while enableStageTimers(true), which sets MuJoCo's process-wide mjcb_time), and per step the
   /// contacts, constraint rows, solver iterations and every geom pair that was in contact (named after the
-  /// bodies of the two geoms, how many steps). Off by default: no cost.
+  /// bodies of the two geoms, with its contact points summed over the steps). Off by default: no cost.
   struct PhysicsProfile {
     long steps = 0;
     std::vector<std::pair<std::string, double>> timer_us;  ///< (stage, total [us]) in MuJoCo's mjtTimer order
     long contacts = 0, efc_rows = 0, solver_iterations = 0;
     int max_contacts = 0, max_efc_rows = 0, max_solver_iterations = 0;
-    std::vector<std::pair<std::string, long>> pairs_in_contact;  ///< ("body_a/geom_a | body_b/geom_b", steps)
+    std::vector<std::pair<std::string, long>> pairs_in_contact;  ///< ("body_a/geom_a | body_b/geom_b", points)
     int n_collision_geoms = 0;  ///< geoms that can collide (contype or conaffinity set)
   };
   void setProfiling(bool on);  ///< starts (and clears) or stops the accumulation
