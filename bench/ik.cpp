@@ -202,11 +202,16 @@ int main(int argc, char** argv) {
   args.opt("robot", "icub_v2_5", "robot name (python/dcmwalk/data/robots/) or robot YAML path");
   args.opt("export", "", "write the QPs of the first ours run with ours' answers and solve times to this binary "
                          "file (layout: exportQps in bench/ik.cpp), for `dcmwalk bench export`");
+  args.opt("joint-velocity-limit-deg", "0",
+           "> 0: the robot's joint velocity limit [deg/s] (robot.joint_velocity_limit_deg) for this run, low enough "
+           "for the bounds (18) to become active on the reference walk (constrained IK instances)");
   args.parse(argc, argv);
   const int repeats = args.integer("repeats", 1);
   const std::string export_file = args.str("export");
   std::vector<RecordedQp> recorded;
-  const model::RobotModel m(model::RobotConfig::load(args.str("robot")));
+  model::RobotConfig robot_cfg = model::RobotConfig::load(args.str("robot"));
+  if (const double v = args.number("joint-velocity-limit-deg", 0.0); v > 0) robot_cfg.joint_velocity_limit_deg = v;
+  const model::RobotModel m(robot_cfg);
   std::vector<std::string> backends = {"ours", "proxqp", "qpoases"};
   std::vector<Stats> res;
   for (const auto& b : backends) {

@@ -190,7 +190,7 @@ def run_cpp_bench(args_list, exe=None):
     return json.loads([x for x in p.stdout.splitlines() if x.startswith('{"bench": "mpc"')][-1])
 
 
-def export(out, ticks=200, every=1, exe=None, ik_exe=None):
+def export(out, ticks=200, every=1, exe=None, ik_exe=None, ik_joint_velocity_limit_deg=0.0):
     os.makedirs(out, exist_ok=True)
     summary = {}
     for mode, flag in (("first_step", "0"), ("horizon", "1")):
@@ -220,7 +220,7 @@ def export(out, ticks=200, every=1, exe=None, ik_exe=None):
                             N=N, S=prm["S"], omega=prm["omega"])
         summary[mode] = {"files": 2 * len(kept), "ticks": len(kept), "active": int(sum(inst[k]["active"] for k in kept))}
     from . import bench_qp_ik  # the whole-body IK QPs (eq. 19) in DIR/ik/
-    summary["ik"] = bench_qp_ik.export(out, ik_exe, every)
+    summary["ik"] = bench_qp_ik.export(out, ik_exe, every, ik_joint_velocity_limit_deg)
     with open(os.path.join(out, "README.md"), "w") as f:
         f.write(__doc__ + "\n" + bench_qp_ik.__doc__)
     print(json.dumps({"bench": "export", "out": out, **summary}))
@@ -597,6 +597,9 @@ def main(argv=()):
     e.add_argument("--every", type=int, default=1, help="keep every K-th tick (MPC and IK; default 1)")
     e.add_argument("--bench-exe", help="the dcmwalk-bench-mpc to run (default: the installed one)")
     e.add_argument("--ik-bench-exe", help="the dcmwalk-bench-ik to run (default: the installed one)")
+    e.add_argument("--ik-joint-velocity-limit-deg", type=float, default=0.0,
+                   help="> 0: the IK walk with this joint velocity limit [deg/s], so that bounds become active "
+                        "(60: active on about 150 of the 1401 QPs; default 0: the robot's, none active)")
     c = sub.add_parser("compare", help="solve the exported files with each generic solver")
     c.add_argument("dir", metavar="DIR", help="a folder written by export")
     c.add_argument("--eps", type=float, default=1e-8, help="absolute tolerance for every solver (default 1e-8)")
@@ -611,7 +614,7 @@ def main(argv=()):
                    "on the ticks it reached (default 60)")
     a = ap.parse_args(list(argv))
     if a.cmd == "export":
-        export(a.out, a.ticks, a.every, a.bench_exe, a.ik_bench_exe)
+        export(a.out, a.ticks, a.every, a.bench_exe, a.ik_bench_exe, a.ik_joint_velocity_limit_deg)
         return 0
     only = set(a.solvers.split(",")) if a.solvers else None
     if only and only - set(SOLVERS):

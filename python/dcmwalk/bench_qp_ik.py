@@ -52,7 +52,7 @@ def read_export(path):
     return {"n": n, "m": m, "nb": nb}, out
 
 
-def export(out, exe=None, every=1):
+def export(out, exe=None, every=1, joint_velocity_limit_deg=0.0):
     from .bench_qp import save_problem
     from .cli import _bin
     exe = exe or _bin("ik")
@@ -63,7 +63,8 @@ def export(out, exe=None, every=1):
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "ik.bin")
         print("export: ik: running dcmwalk-bench-ik --repeats 1 --export", file=sys.stderr)
-        p = subprocess.run([exe, "--repeats", "1", "--export", path], capture_output=True, text=True)
+        extra = ["--joint-velocity-limit-deg", str(joint_velocity_limit_deg)] if joint_velocity_limit_deg > 0 else []
+        p = subprocess.run([exe, "--repeats", "1", "--export", path] + extra, capture_output=True, text=True)
         if p.returncode != 0:
             raise SystemExit(f"dcmwalk-bench-ik failed:\n{p.stderr}")
         dims, qps = read_export(path)
