@@ -94,17 +94,7 @@ class TipHold {
     if (!standing) return updateWalking(tilt_rad, dt);
     const double total = std::max(fz_left, 0.0) + std::max(fz_right, 0.0);
     const double share = total > 0.0 ? std::min(std::max(fz_left, 0.0), std::max(fz_right, 0.0)) / total : 0.0;
-    if (!held_) {
-      if (total > 0.0 && share < p_.trigger_share) {
-        held_ = true;
-        calm_ = 0.0;
-        ++count_;
-      }
-      return held_;
-    }
-    calm_ = share >= p_.release_share ? calm_ + dt : 0.0;
-    if (calm_ + 1e-9 >= p_.release_time) held_ = false;  // 1e-9: a sum of ticks reaches the time exactly
-    return held_;
+    return step(total > 0.0 && share < p_.trigger_share, share >= p_.release_share, p_.release_time, dt);
   }
   bool held() const { return held_; }
   /// Number of holds since reset().
@@ -114,16 +104,20 @@ class TipHold {
   bool updateWalking(double tilt_rad, double dt) {
     const double on = p_.walking_tilt_deg * 3.14159265358979323846 / 180.0;
     if (!(on > 0.0)) return false;
+    return step(tilt_rad > on, tilt_rad < 0.5 * on, p_.walking_release_time, dt);
+  }
+  /// Not held: held from a tick that triggers. Held: released once `calm` has held for release_time [s].
+  bool step(bool trigger, bool calm, double release_time, double dt) {
     if (!held_) {
-      if (tilt_rad > on) {
+      if (trigger) {
         held_ = true;
         calm_ = 0.0;
         ++count_;
       }
       return held_;
     }
-    calm_ = tilt_rad < 0.5 * on ? calm_ + dt : 0.0;
-    if (calm_ + 1e-9 >= p_.walking_release_time) held_ = false;
+    calm_ = calm ? calm_ + dt : 0.0;
+    if (calm_ + 1e-9 >= release_time) held_ = false;  // 1e-9: a sum of ticks reaches the time exactly
     return held_;
   }
 
