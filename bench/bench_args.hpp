@@ -44,6 +44,16 @@ class Args {
     }
   }
   const std::string& str(const std::string& name) const { return findc(name)->value; }
+  /// The option's value split at `sep`, empty items dropped.
+  std::vector<std::string> list(const std::string& name, char sep = ',') const {
+    std::vector<std::string> out;
+    for (std::string s = str(name) + sep; !s.empty();) {
+      const size_t i = s.find(sep);
+      if (i > 0) out.push_back(s.substr(0, i));
+      s = s.substr(i + 1);
+    }
+    return out;
+  }
   int integer(const std::string& name, int min) const {
     const std::string& s = str(name);
     char* end = nullptr;

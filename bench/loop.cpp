@@ -7,9 +7,6 @@
 // time was preempted: on a loaded machine that, not the code, sets the wall-clock p99. The CPU real-time factor
 // (simulated time / CPU time of the loop) is what the walk runs at on a core of its own; the wall one is what it
 // ran at here. Prints a markdown table and one JSON line; progress on stderr.
-#include <sys/resource.h>
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -20,26 +17,19 @@
 #include <vector>
 
 #include "bench_args.hpp"
+#include "bench_clock.hpp"
 #include "dcmwalk/app/config.hpp"
 #include "dcmwalk/app/walk_log.hpp"
 #include "dcmwalk/app/walk_metrics.hpp"
 #include "dcmwalk/app/walk_runner.hpp"
 
 using namespace dcmwalk;
+using bench::involuntarySwitches;
+using bench::threadCpuUs;
 
 namespace {
 using Clock = std::chrono::steady_clock;
 double us(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
-double threadCpuUs() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
-}
-long involuntarySwitches() {
-  rusage ru;
-  getrusage(RUSAGE_THREAD, &ru);
-  return ru.ru_nivcsw;
-}
 
 struct Stat {
   double med = 0, p99 = 0, max = 0, sum = 0;
@@ -180,18 +170,7 @@ int main(int argc, char** argv) {
            "solver iterations, the geom pairs in contact); the timers' clock reads add to the plant's time");
   args.parse(argc, argv);
   const bool profile = args.integer("profile", 0) > 0;
-  std::vector<std::string> archs;
-  for (std::string s = args.str("archs") + ","; !s.empty();) {
-    const size_t i = s.find(',');
-    if (i > 0) archs.push_back(s.substr(0, i));
-    s = s.substr(i + 1);
-  }
-  std::vector<std::string> extra;
-  for (std::string s = args.str("set") + ";"; !s.empty();) {
-    const size_t i = s.find(';');
-    if (i > 0) extra.push_back(s.substr(0, i));
-    s = s.substr(i + 1);
-  }
+  const std::vector<std::string> archs = args.list("archs"), extra = args.list("set", ';');
   std::vector<Result> res;
   for (const auto& a : archs) {
     const size_t u = a.find('_');

@@ -9,9 +9,6 @@
 // minimum over the repetitions, and the slowest ticks by that minimum with what happened in them (plan phase,
 // support switch, replan, re-anchoring, the blocks' own times, TickTimes). Markdown tables and one JSON line on
 // stdout; progress on stderr.
-#include <sys/resource.h>
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -20,23 +17,16 @@
 #include <vector>
 
 #include "bench_args.hpp"
+#include "bench_clock.hpp"
 #include "dcmwalk/app/config.hpp"
 #include "dcmwalk/app/walk_runner.hpp"
 
 using namespace dcmwalk;
+using bench::involuntarySwitches;
+using bench::threadCpuUs;
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double threadCpuUs() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
-}
-long involuntarySwitches() {
-  rusage ru;
-  getrusage(RUSAGE_THREAD, &ru);
-  return ru.ru_nivcsw;
-}
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -181,17 +171,7 @@ int main(int argc, char** argv) {
   std::vector<double> cold_buf;
   if (args.integer("cold", 0) > 0) cold_buf.assign(2u << 20, 0.0);
   const int reps = args.integer("reps", 1), slowest = args.integer("slowest", 0);
-  std::vector<std::string> archs, extra;
-  for (std::string s = args.str("archs") + ","; !s.empty();) {
-    const size_t i = s.find(',');
-    if (i > 0) archs.push_back(s.substr(0, i));
-    s = s.substr(i + 1);
-  }
-  for (std::string s = args.str("set") + ";"; !s.empty();) {
-    const size_t i = s.find(';');
-    if (i > 0) extra.push_back(s.substr(0, i));
-    s = s.substr(i + 1);
-  }
+  const std::vector<std::string> archs = args.list("archs"), extra = args.list("set", ';');
   std::vector<ArchResult> results;
   std::string slow_tables;
   for (const auto& a : archs) {
