@@ -114,12 +114,11 @@ SS_CASES = LATERAL if LONG else DEFAULT_SS
 STANDING_CASES = LATERAL if LONG else DEFAULT_STANDING
 
 
-def _falls(arch, phase, direction, impulse_ns, tmp_path):
-    """The falls of seeds 0 and 1 under a push of impulse_ns in `direction` (heading frame): [] when both
-    survived."""
-    cell, = pushes.make_cells([arch], [phase], [direction], scratch=str(tmp_path / "plan"))
+def _falls(arch, phase, direction, impulse_ns, tmp_path, overrides=(), seeds=(0, 1)):
+    """The falls of `seeds` under a push of impulse_ns in `direction` (heading frame): [] when all survived."""
+    cell, = pushes.make_cells([arch], [phase], [direction], overrides=list(overrides), scratch=str(tmp_path / "plan"))
     force = impulse_ns / pushes.PUSH_DURATION_S
-    rows = [pushes.run_once(cell, force, seed, str(tmp_path / "run")) for seed in (0, 1)]
+    rows = [pushes.run_once(cell, force, seed, str(tmp_path / "run")) for seed in seeds]
     return [(r["seed"], r["fall_time_s"], r["fall_reason"]) for r in rows if not r["survived"]]
 
 
@@ -133,6 +132,13 @@ if STANDING_CASES:
     @pytest.mark.parametrize("arch, side", STANDING_CASES)
     def test_standing_survives_a_12_Ns_lateral_push(arch, side, tmp_path):
         assert _falls(arch, "standing", side, 12.0, tmp_path) == []
+
+
+def test_the_12_Ns_standing_lateral_push_falls_with_the_tip_hold_off(tmp_path):
+    """The same push as the default standing case, the switch alone (controller/tip_hold.hpp): without the hold
+    the robot rocks on its feet's outer edges until it falls."""
+    falls = _falls("mpc+position", "standing", "left", 12.0, tmp_path, ["tip_hold.enabled=false"], seeds=(0,))
+    assert len(falls) == 1, falls
 
 
 if LONG:
