@@ -119,7 +119,7 @@ def grid(g):
     5 mm/s); yaw rate to step_yaw_max_deg / step_duration_min."""
     h0, hs, t0, w0 = g["com_height"], g["swing_height"], g["step_duration_nominal"], g["step_width_nominal"]
     bounded = g.get("com_height_min", 0.0) > 0.05 + 1e-9 or g.get("com_height_max", 3.0) < 3.0 - 1e-9
-    lo, hi = (g["com_height_min"], g["com_height_max"]) if bounded else (0.94 * h0, 1.06 * h0)
+    lo, hi = (g["com_height_min"], g["com_height_max"]) if bounded else (_r(0.94 * h0, 0.01), _r(1.06 * h0, 0.01))
     heights = sorted({_r(x, 0.01) for x in (lo - 0.02 * h0, 0.5 * (h0 + hi), hi + 0.02 * h0)} | {lo, h0, hi})
     dt_lo, dt_hi = t0 - g["step_duration_min"], g["step_duration_max"] - t0
     half = 0.5 * (dt_lo + dt_hi)
