@@ -9,6 +9,7 @@
 
 #include "dcmwalk/app/faults.hpp"
 #include "dcmwalk/common/params.hpp"
+#include "dcmwalk/controller/swing_zmp.hpp"
 #include "dcmwalk/controller/tick_period.hpp"
 #include "dcmwalk/controller/tip_hold.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
@@ -90,6 +91,7 @@ struct Config {
   simplified::StepAdjustmentParams step_adjustment;
   wholebody::FootCopParams foot_cop;
   controller::TipHoldParams tip_hold;  ///< standing: the desired CoM held while a foot is unloaded
+  controller::SwingZmpParams swing_zmp;     ///< swing-leg ZMP compensation (controller/swing_zmp.hpp)
   controller::TickPeriodParams controller;  ///< section "controller": the integrators' step after a late tick
   sim::SimParams sim;
   ScenarioParams scenario;
@@ -106,6 +108,7 @@ struct Config {
     v.section("step_adjustment", step_adjustment);
     v.section("foot_cop", foot_cop);
     v.section("tip_hold", tip_hold);
+    v.section("swing_zmp", swing_zmp);
     v.section("controller", controller);
     v.section("sim", sim);
     v.section("scenario", scenario);

@@ -166,6 +166,7 @@ controller::ControllerParams controllerParams(const Config& c) {
   p.estimation = c.estimation;
   p.step_adjustment = c.step_adjustment;
   p.foot_cop = c.foot_cop;
+  p.swing_zmp = c.swing_zmp;
   p.tip_hold = c.tip_hold;
   p.dt = c.sim.control_dt;
   p.feedforward_only = c.scenario.feedforward_only;

@@ -94,6 +94,8 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   p_.wholebody.dt = p_.dt;
   ik_.initialize(p_.wholebody, model);
   fcop_.initialize(p_.foot_cop, footGeometryOf(model.config()), p_.dt);
+  validateParams(p_.swing_zmp, "swing_zmp");
+  swing_zmp_.initialize(p_.swing_zmp, p_.dt);
   torso_frame_ = p_.wholebody.torso_frame.empty()
                      ? model.torsoFrame()
                      : model.frameIndex(p_.wholebody.torso_frame, "wholebody.torso_frame");
@@ -395,6 +397,7 @@ void WalkingController::reanchorPlan(estimation::Anchor a) {
 
 void WalkingController::sampleReferences() {
   out_.walking = !resting_ && t_ - t_plan0_ < plan_.duration();
+  swing_zmp_.update(plan_, out_.plan_time, out_.ref);  // zero when off (swing_zmp.hpp)
   if (!use_mpc_) return;
   const double tp = out_.plan_time, T = p_.dcm_controller.mpc.T;
   const int N = p_.dcm_controller.mpc.horizon;
@@ -420,6 +423,7 @@ void WalkingController::runDcmController() {
   if (use_mpc_) {
     mpc_in_.W_xi = es.W_xi;
     mpc_in_.W_r_prev = zmp_des_prev_;
+    swing_zmp_.shrink(mpc_in_.support[0]);  // r + Delta in the polygon too (a no-op when off)
     mpc_.setInput(mpc_in_);
     out_.dcm_status = mpc_.advance();
     out_.W_zmp_des = mpc_.output().W_r_zmp;
@@ -428,6 +432,7 @@ void WalkingController::runDcmController() {
     inst_in_.W_xi_ref = ps.W_xi;
     inst_in_.W_xi_ref_dot = ps.W_xi_dot;
     inst_in_.support = ps.support.halfPlanes();
+    swing_zmp_.shrink(inst_in_.support);
     inst_.setInput(inst_in_);
     out_.dcm_status = inst_.advance();
     out_.W_zmp_des = inst_.output().W_r_zmp;
@@ -442,7 +447,7 @@ void WalkingController::runZmpCom() {
   zc_in_.W_x = es.W_p_com.head<2>();
   zc_in_.W_x_ref = ps.W_p_com.head<2>();
   zc_in_.W_x_dot_ref = ps.W_v_com.head<2>();
-  zc_in_.W_r_ref = out_.W_zmp_des;
+  zc_in_.W_r_ref = out_.W_zmp_des + swing_zmp_.delta();  // the CoP expected with the swing leg (swing_zmp.hpp)
   zc_in_.W_r = es.W_zmp_raw;  // unfiltered: the block's own low-pass is part of its loop design
   zc_in_.r_valid = es.zmp_valid;
   zc_in_.W_x_dot = es.W_v_com.head<2>();

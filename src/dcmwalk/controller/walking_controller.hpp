@@ -28,6 +28,7 @@
 
 #include "dcmwalk/controller/tick_period.hpp"
 #include "dcmwalk/controller/com_height_transition.hpp"
+#include "dcmwalk/controller/swing_zmp.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
 #include "dcmwalk/planner/walking_plan.hpp"
 #include "dcmwalk/simplified/dcm_instantaneous.hpp"
@@ -61,6 +62,7 @@ struct ControllerParams {
   double dt = 0.01;               ///< control period [s]
   bool feedforward_only = false;  ///< ablation: layer 2 bypassed, the IK tracks the planned CoM
   TickPeriodParams timing;        ///< the integrators' time step after a late tick (section "controller")
+  SwingZmpParams swing_zmp;       ///< swing-leg ZMP compensation (swing_zmp.hpp), off by default
 };
 
 /// Wall-clock time of each part of the last tick [us].
@@ -221,6 +223,7 @@ class WalkingController {
   enum class AnchorMode { planned, odometry, reanchor } anchor_mode_ = AnchorMode::reanchor;  ///< estimation.anchor
   Eigen::Matrix3d F_R_T_ = Eigen::Matrix3d::Identity();  ///< torso orientation in the feet heading frame
   Eigen::Vector2d zmp_des_prev_ = Eigen::Vector2d::Zero();
+  SwingZmp swing_zmp_;       ///< the swing leg's expected CoP offset (swing_zmp.hpp)
   Eigen::VectorXd s_safe_;   ///< (n) last finite joint position command [rad]
   ControllerOutput out_;
 };

@@ -4,14 +4,13 @@
 #include <sstream>
 
 #include "dcmwalk/common/so3.hpp"
+#include "dcmwalk/planner/speed_ramp.hpp"
 
 namespace dcmwalk::planner {
 
 namespace {
 
-struct RefSegment {
-  double v, w, T;
-};
+using RefSegment = SpeedLevel;  // speed_ramp.hpp
 
 struct RefState {
   double x, y, th, v, w;
@@ -28,10 +27,10 @@ void requireFiniteField(double x, const char* field, const char* unit) {
 }
 
 std::vector<RefSegment> referenceSegments(const PlannerParams& p, double x0, double y0, double th0,
-                                          const WalkCommand& c) {
+                                          const WalkCommand& c, bool from_rest) {
   std::vector<RefSegment> segs;
   if (c.mode == WalkCommand::Mode::Velocity) {
-    if (c.duration > 0.0) segs.push_back({c.v, c.yaw_rate, c.duration});
+    if (c.duration > 0.0) speedRampSegments(p.speed_ramp_time, c.v, c.yaw_rate, c.duration, from_rest, segs);
     return segs;
   }
   const double dx = c.goal_x - x0, dy = c.goal_y - y0, dist = std::hypot(dx, dy);
@@ -114,8 +113,8 @@ void checkCommand(const PlannerParams& p, const WalkCommand& c) {
 }
 
 void integrateUnicycle(const PlannerParams& p, double x0, double y0, double th0, const WalkCommand& c,
-                       std::vector<UnicycleSample>& out) {
-  const std::vector<RefSegment> segs = referenceSegments(p, x0, y0, th0, c);
+                       std::vector<UnicycleSample>& out, bool from_rest) {
+  const std::vector<RefSegment> segs = referenceSegments(p, x0, y0, th0, c, from_rest);
   double T = 0.0;
   for (const auto& g : segs) T += g.T;
   if (T > 3600.0) throw PlanError(expectedGot("command", "a walk shorter than 3600 s", str(T) + " s"));
@@ -161,7 +160,7 @@ void integrateUnicycle(const PlannerParams& p, double x0, double y0, double th0,
 }
 
 std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left, const FootPose& right,
-                                    const WalkCommand& c, int first_swing) {
+                                    const WalkCommand& c, int first_swing, bool from_rest) {
   checkCommand(p, c);
   requireFinite(left.W_p, "left.W_p");
   requireFinite(right.W_p, "right.W_p");
@@ -171,7 +170,7 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
   const Eigen::Vector3d mid = 0.5 * (left.W_p + right.W_p);
   const double th0 = midYaw(left.yaw, right.yaw);  // unwrapped near the feet yaws (the path continues them)
   std::vector<UnicycleSample> U;
-  integrateUnicycle(p, mid.x(), mid.y(), th0, c, U);
+  integrateUnicycle(p, mid.x(), mid.y(), th0, c, U, from_rest);
   const int last = static_cast<int>(U.size()) - 1;
   const double dt = p.unicycle_dt, z = mid.z(), w = p.step_width_nominal;
   const int tmin = static_cast<int>(std::ceil(p.step_duration_min / dt - 1e-9));

@@ -49,13 +49,14 @@ void checkCommand(const PlannerParams& p, const WalkCommand& c);
 
 /// Integrates the unicycle under the person-following controller from (x0, y0, theta0). One sample per
 /// unicycle_dt, the last one at the end of the reference motion. Output size >= 1.
+/// from_rest: a walk that starts from rest (the speed ramp's rise, planner.speed_ramp_time, speed_ramp.hpp).
 void integrateUnicycle(const PlannerParams& p, double x0, double y0, double theta0, const WalkCommand& c,
-                       std::vector<UnicycleSample>& out);
+                       std::vector<UnicycleSample>& out, bool from_rest = false);
 
 /// Plans the footsteps from the feet `left`, `right` (both on the ground). `first_swing`: which foot moves
 /// first (Left/Right), or -1 to choose it from the command (the foot on the turning side, else the right one).
 /// The result ends with both feet side by side at the final unicycle pose (possibly empty when already there).
 std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left, const FootPose& right,
-                                    const WalkCommand& c, int first_swing = -1);
+                                    const WalkCommand& c, int first_swing = -1, bool from_rest = false);
 
 }  // namespace dcmwalk::planner

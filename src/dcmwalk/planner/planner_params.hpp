@@ -44,6 +44,7 @@ struct PlannerParams {
   double unicycle_dt = 0.01;            ///< [s] integration step = resolution of the impact times
   double nominal_speed = 0.15;          ///< [m/s] forward speed used in goal mode
   double nominal_yaw_rate = 0.3;        ///< [rad/s] yaw rate used in goal mode
+  double speed_ramp_time = 0.0;  ///< [s] rise and fall of a velocity command's reference (speed_ramp.hpp); 0: off
   // Footstep constraints
   double step_length_max = 0.20;     ///< [m] max distance between the feet at touchdown
   // Backward steps of a slow walk: 0.18 m between the feet = 8.2 cm behind the stance foot at the nominal width.
@@ -97,6 +98,10 @@ struct PlannerParams {
     v.num("unicycle_dt", unicycle_dt, "s", closed(1e-4, 0.05), "Unicycle integration step = impact-time grid");
     v.num("nominal_speed", nominal_speed, "m/s", open(0.0, 2.0), "Forward speed of the unicycle in goal mode");
     v.num("nominal_yaw_rate", nominal_yaw_rate, "rad/s", open(0.0, 3.0), "Yaw rate of the unicycle in goal mode");
+    v.num("speed_ramp_time", speed_ramp_time, "s", closed(0.0, 20.0),
+          "Velocity commands: the reference speed and yaw rate rise linearly from rest over this time (a walk "
+          "from rest) and fall to rest over it at the command's end, keeping its distance and turn "
+          "(planner/speed_ramp.hpp); 0: the command's speed at once");
     v.num("step_length_max", step_length_max, "m", open(0.0, 1.0), "Max distance between the feet at touchdown");
     v.num("step_length_backward_max", step_length_backward_max, "m", open(0.0, 1.0),
           "Max distance between the feet at the touchdown of a backward step (swing foot behind the stance foot)");

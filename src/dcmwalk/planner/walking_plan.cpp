@@ -132,7 +132,7 @@ WalkingPlan WalkingPlan::build(const PlannerParams& p, const FootGeometry& g, co
     feet[static_cast<int>(start.swing.foot)] = start.swing.pose;
     next = static_cast<int>(other(start.swing.foot));
   }
-  return buildFromSteps(p, g, start, planFootsteps(p, feet[0], feet[1], c, next));
+  return buildFromSteps(p, g, start, planFootsteps(p, feet[0], feet[1], c, next, start.from_rest));
 }
 
 WalkingPlan WalkingPlan::buildFromSteps(const PlannerParams& p, const FootGeometry& g, const PlanStart& start_in,
@@ -473,6 +473,7 @@ WalkingPlan planWalk(const PlannerParams& p, const FootGeometry& g, const FootPo
   st.W_xi_dot.setZero();
   st.W_p_com << mid, 0.5 * (W_left.W_p.z() + W_right.W_p.z()) + p.com_height;
   st.first_ds_duration = p.initial_double_support_duration;
+  st.from_rest = true;
   return WalkingPlan::build(p, g, st, c);
 }
 

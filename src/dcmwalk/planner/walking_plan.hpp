@@ -85,6 +85,7 @@ struct PlanStart {
   Footstep swing;
   int next_swing = -1;          ///< the foot of the first new step (-1: chosen from the command)
   double first_ds_duration = 1.0;  ///< [s] double support before the first new lift-off (with a kept swing: min of it)
+  bool from_rest = false;       ///< planWalk: a walk from rest (a velocity command's speed ramp rises, speed_ramp.hpp)
   /// Step adjustment (adjustStep): the ZMP of the kept swing's single support [m] (NaN: the stance rectangle
   /// centre), and the swing foot retargeted in flight from its pose and velocity at plan time 0.
   Eigen::Vector2d W_zmp_swing = Eigen::Vector2d::Constant(NAN);

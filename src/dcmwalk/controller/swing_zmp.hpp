@@ -1,0 +1,92 @@
+// Swing-leg ZMP compensation (not in the paper; config section "swing_zmp", off by default: gain = 0).
+//
+// Layer 2 treats the robot as a LIP: the ZMP r it commands is that of a point mass at the CoM. The swing leg is
+// not a point mass at the CoM: when it accelerates, the whole-body QP keeps the total CoM on its reference, so the
+// trunk accelerates against the leg, and the two horizontal accelerations at different heights are a moment about
+// the CoM (a rate of centroidal angular momentum k_dot). The contact CoP is then r + Delta with
+// Delta = (-k_dot_y, k_dot_x) / (m g). This block models Delta by the planned swing-foot acceleration
+//   Delta = gain * a_sw,   a_sw = d^2/dt^2 W_p_swing (horizontal, from the plan, central difference over +-dt),
+// zero in double support, |Delta| bounded by max_offset [m], and uses it in two places of the tick:
+//   - the ZMP-CoM controller's ZMP reference (eq. 13) becomes r_des + Delta, the CoP the feet should measure for
+//     the LIP's r_des; without it, eq. 13 reads Delta as a ZMP error and moves the CoM against it. Delta does
+//     not depend on the loop's state (a feedforward of the plan), so the loop's characteristic polynomial and
+//     its gain margin (zmp_com.hpp) are unchanged;
+//   - the DCM controller's support polygon of the current tick (the MPC's first step, or the instantaneous
+//     law's clamp) becomes P intersected with (P - Delta): the LIP's ZMP must leave both r and r + Delta in
+//     the foot (each half-plane a' r <= b becomes a' r <= min(b, b - a' Delta); a polygon of parallel
+//     half-planes stays non-empty while |Delta| is below its half-size, which max_offset keeps).
+// Measured gain (iCub, dcmwalk walk --dcm-controller mpc --wholebody position --speed 0.38 --distance 10
+// --preset fast_gait, nominal, seed 0, t = 5-20 s, single-support ticks): the true contact CoP (zmp_*_true,
+// simulator contact forces) minus the desired ZMP, in the stance sole frame, against the planned swing-foot
+// acceleration along the sole: least squares 0.0075 s^2 (correlation 0.82; +7.3 cm at lift-off, -6.1 cm before
+// touchdown, +-7 m/s^2); mpc+velocity at 0.32 m/s: 0.0077 s^2 (correlation 0.70). With the angular momentum task
+// of the fast_gait preset the offset shrinks (late in the swing it is gone) and the fit no longer holds.
+// Measured effect, none so far, so it stays off: Table I (`dcmwalk benchmark --workers 2`, 10 m, nominal, seed 0,
+// fast_gait) mpc+velocity / mpc+position / instantaneous+velocity / instantaneous+position 0.475 / 0.459 / 0.412 /
+// 0.475 m/s off, 0.459 / 0.459 / 0.428 / 0.459 with gain 0.004 (one bisection step either way); single walks with
+// the task at weight 100: gain 0.0075 made mpc+position fall at 0.41 m/s (18.0 s; it walks without), gain 0.003
+// left its fall at 0.45 m/s unchanged (4.8 s against 4.6 s).
+//
+// Inputs: the plan, the plan time t [s] and its sample at t, dt [s]. Output: Delta (2) [m] in W. No allocation.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+
+#include "dcmwalk/common/params.hpp"
+#include "dcmwalk/planner/walking_plan.hpp"
+
+namespace dcmwalk::controller {
+
+struct SwingZmpParams {
+  double gain = 0.0;         ///< [s^2] ZMP offset per unit swing-foot acceleration (0: off)
+  double max_offset = 0.03;  ///< [m] bound of |Delta|
+  bool shrink_support = true;  ///< also shrink the DCM controller's support polygon (else only eq. 13's reference)
+  template <class V>
+  void visit(V& v) {
+    v.num("gain", gain, "s^2", closed(0.0, 0.05),
+          "Swing-leg ZMP compensation: expected CoP offset per unit planned swing-foot acceleration, fed to the "
+          "ZMP-CoM reference and the DCM controller's polygon (controller/swing_zmp.hpp); 0: off");
+    v.num("max_offset", max_offset, "m", closed(0.0, 0.1), "Bound of the CoP offset's norm");
+    v.flag("shrink_support", shrink_support,
+           "Also keep the LIP ZMP plus the offset inside the DCM controller's support polygon");
+  }
+};
+
+class SwingZmp {
+ public:
+  void initialize(const SwingZmpParams& p, double dt) {
+    p_ = p;
+    dt_ = dt;
+    delta_.setZero();
+  }
+  bool enabled() const { return p_.gain > 0.0; }
+  /// Delta at plan time t from the plan (ps: its sample at t). No allocation.
+  const Eigen::Vector2d& update(const planner::WalkingPlan& plan, double t, const planner::PlanSample& ps) {
+    delta_.setZero();
+    if (!enabled() || ps.phase == planner::Phase::DoubleSupport) return delta_;
+    const int sw = ps.phase == planner::Phase::LeftStance ? 1 : 0;
+    plan.sample(t - dt_, a_);
+    plan.sample(t + dt_, b_);
+    if (a_.phase != ps.phase || b_.phase != ps.phase) return delta_;  // at a phase boundary: no difference across it
+    const Eigen::Vector2d acc = (b_.feet[sw].W_v.head<2>() - a_.feet[sw].W_v.head<2>()) / (2.0 * dt_);
+    delta_ = p_.gain * acc;
+    const double n = delta_.norm();
+    if (n > p_.max_offset) delta_ *= p_.max_offset / n;
+    return delta_;
+  }
+  const Eigen::Vector2d& delta() const { return delta_; }
+  /// P intersected with (P - Delta), in place (shrink_support; a no-op when off or Delta = 0).
+  void shrink(planner::HalfPlanes& P) const {
+    if (!enabled() || !p_.shrink_support) return;
+    for (int i = 0; i < P.n; ++i) P.b(i) = std::min(P.b(i), P.b(i) - P.A.row(i).dot(delta_));
+  }
+
+ private:
+  SwingZmpParams p_;
+  double dt_ = 0.01;
+  Eigen::Vector2d delta_ = Eigen::Vector2d::Zero();
+  planner::PlanSample a_, b_;
+};
+
+}  // namespace dcmwalk::controller
