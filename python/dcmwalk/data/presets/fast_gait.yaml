@@ -1,17 +1,56 @@
-# Planner limits that admit straight walking up to sqrt(0.34^2 - 0.16^2) / 0.5 = 0.60 m/s (the benchmark's range):
-# longer (0.34 m between the feet) and quicker (0.5 s) steps than iCub's defaults (0.20 m, 0.55 s, which cap the
-# speed near 0.22 m/s, as the paper notes for its own planner defaults).
+# Planner limits and whole-body settings for fast walking, used by `dcmwalk benchmark` (Table I): straight walking
+# up to sqrt(0.34^2 - 0.16^2) / 0.45 = 0.67 m/s is admitted (the benchmark searches 0.1-0.6 m/s), while iCub's
+# defaults (0.20 m between the feet, 0.55 s steps) cap the speed near 0.22 m/s, as the paper notes for its own
+# planner defaults. Measured, Table I (`dcmwalk benchmark --workers 2`, 10 m, nominal, seed 0, 15 Dec 2026) for
+# mpc+velocity / mpc+position / instantaneous+velocity / instantaneous+position [m/s]:
+#   the former file (the planner block below with 0.6 s nominal, 0.5 s shortest steps, nothing else):
+#   0.303 / 0.366 / 0.241 / 0.241; + the angular momentum task and no step adjustment: 0.397 / 0.412 / 0.381 /
+#   0.366; with 0.55 s nominal steps: 0.428 / 0.412 / 0.397 / 0.366; 0.5 s nominal, 0.45 s shortest: 0.444 /
+#   0.428 / 0.381 / 0.397; + foot CoP control: 0.444 / 0.459 / 0.381 / 0.475; the angular momentum weight 50
+#   instead of 100 (this file): 0.475 / 0.459 / 0.412 / 0.475 (70: 0.459 / 0.459 / 0.162 / 0.475).
 planner:
   step_length_max: 0.34
-  step_duration_min: 0.5
-  step_duration_nominal: 0.6
+  # Quick steps: the swing foot's acceleration grows as v / T, but the step length (v T) and with it the CoM's
+  # swing over the foot, the trailing ankle's dorsiflexion and the stance CoP's travel shrink; 0.5 s walks
+  # faster than 0.55 s and 0.6 s in three architectures (the Table I rows above).
+  step_duration_min: 0.45
+  step_duration_nominal: 0.5
   step_duration_max: 0.75
-  # Step timing by the time cost alone at low speeds (0.6 s steps, as with the defaults), longer then quicker
-  # steps only when the speed needs them.
+  # Step timing by the time cost alone at low speeds, longer steps only when the speed needs them.
   cost_weight_position: 0.05
   # Short double supports and a swing whose horizontal motion spans the whole swing: the swing leg then moves
   # with lower accelerations, so its momentum (which the LIP ignores) pushes the stance CoP less. Measured with
   # mpc+position, 10 m, nominal: at 0.25 m/s DS 30 % falls at 13.5 s, DS 20 % walks; at 0.40 m/s DS 5 % with the
-  # full-swing horizontal motion walks (DCM error max 5.0 cm), DS 10 % falls at 4.9 s.
+  # full-swing horizontal motion walks (DCM error max 5.0 cm), DS 10 % falls at 4.9 s. Re-measured with the stable
+  # ZMP-CoM filter (0.41 m/s, seed 0, angular momentum task at weight 30): DS 10 % and 20 % fall earlier than 5 %
+  # (mpc+position at 7.8 / 4.9 s against 16.2 s; instantaneous+position at 6.6 / 3.7 s against 10.5 s).
   double_support_ratio: 0.05
   swing_horizontal_ratio: 1.0
+  # Not here: the toe-down swing pitch (planner.swing_pitch_ratio 0.5, as in the position architectures' presets).
+  # With long steps the trailing ankle of the velocity architectures reaches its -35 deg pitch limit at lift-off,
+  # and instantaneous+velocity walks 0.397 / 0.4125 m/s with 0.5 (falls with 0, 0.55 s steps), but with 0.5 it
+  # falls at 0.1 and 0.2 m/s (6.7 s, 5.3 s; a lateral rocking) and with 0.25 it falls at 0.4125 m/s.
+# The centroidal angular momentum task of the whole-body QP on the pitch axis (wholebody/qp_ik.hpp): the trunk and
+# the arms take up the pitch momentum of the swing leg, which otherwise drives the stance CoP to the toe at
+# lift-off and to the heel before touchdown (log of mpc+position at 0.38 m/s without it: true contact CoP minus
+# desired ZMP, stance sole frame, +7.3 cm at lift-off, -6.1 cm before touchdown, 0.0075 s^2 times the planned
+# swing-foot acceleration). Measured (dcmwalk walk --speed V --distance 10 --preset fast_gait with the former
+# file, seed 0): without the task all four architectures fall at 0.41 m/s within 9 s, and both instantaneous ones
+# at 0.30 m/s; weight 30 walks the instantaneous ones at 0.30 m/s, none at 0.41 m/s; weight 100 walks 0.41 m/s
+# with mpc+position and both instantaneous architectures; weight 300 falls again (mpc+position at 22.4 s,
+# instantaneous+position at 22.3 s). With the quick steps and foot CoP control below, 50 is best (the Table I
+# rows above: 100 and 70 cost instantaneous+velocity; 70 made it fall at 0.162 m/s).
+wholebody:
+  angular_momentum_weight: 50
+  angular_momentum_axes: [0, 1, 0]
+# No online step adjustment (the mpc+velocity architecture preset turns it on for pushes at 0.2 m/s): at speed its
+# capture test fires on the plain walk and its steps cross the feet. Measured, mpc+velocity at 0.41 m/s with the
+# task above: falls at 3.9 s with it (an adjusted step lands 0.19 m to the side), walks 10 m without.
+step_adjustment:
+  enabled: false
+# Foot CoP control (wholebody/foot_cop.hpp, off by default): at speed the instantaneous+position architecture fell
+# by a growing lateral rocking, its stance CoP on the sole's side edges (64-94 % of the ticks of its last second)
+# and the foot rolling 1.6 -> 4 -> 13 deg. Measured (seed 0, 0.55 s steps): instantaneous+position walks 0.381 and
+# 0.41 m/s with it (falls at 0.381 without), mpc+position 0.43 m/s; Table I rows above.
+foot_cop:
+  enabled: true
