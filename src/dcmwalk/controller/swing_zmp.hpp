@@ -13,8 +13,9 @@
 //     its gain margin (zmp_com.hpp) are unchanged;
 //   - the DCM controller's support polygon of the current tick (the MPC's first step, or the instantaneous
 //     law's clamp) becomes P intersected with (P - Delta): the LIP's ZMP must leave both r and r + Delta in
-//     the foot (each half-plane a' r <= b becomes a' r <= min(b, b - a' Delta); a polygon of parallel
-//     half-planes stays non-empty while |Delta| is below its half-size, which max_offset keeps).
+//     the foot (each half-plane a' r <= b becomes a' r <= min(b, b - a' Delta)). So that it never empties, Delta
+//     is scaled down until the polygon's vertex centroid c keeps half its distance to every edge in P - Delta
+//     (a_i' Delta <= (b_i - a_i' c) / 2): c then lies in the shrunk polygon.
 // Measured gain (iCub, dcmwalk walk --dcm-controller mpc --wholebody position --speed 0.38 --distance 10
 // --preset fast_gait, nominal, seed 0, t = 5-20 s, single-support ticks): the true contact CoP (zmp_*_true,
 // simulator contact forces) minus the desired ZMP, in the stance sole frame, against the planned swing-foot
@@ -25,7 +26,8 @@
 // fast_gait) mpc+velocity / mpc+position / instantaneous+velocity / instantaneous+position 0.475 / 0.459 / 0.412 /
 // 0.475 m/s off, 0.459 / 0.459 / 0.428 / 0.459 with gain 0.004 (one bisection step either way); single walks with
 // the task at weight 100: gain 0.0075 made mpc+position fall at 0.41 m/s (18.0 s; it walks without), gain 0.003
-// left its fall at 0.45 m/s unchanged (4.8 s against 4.6 s).
+// left its fall at 0.45 m/s unchanged (4.8 s against 4.6 s). (Measured before the centroid scaling above was added;
+// at gain 0.004 the offset, below 0.004 * 8 m/s^2 = 3.2 cm along the sole, stays within the 4 cm it allows there.)
 //
 // Inputs: the plan, the plan time t [s] and its sample at t, dt [s]. Output: Delta (2) [m] in W. No allocation.
 #pragma once
@@ -73,6 +75,16 @@ class SwingZmp {
     delta_ = p_.gain * acc;
     const double n = delta_.norm();
     if (n > p_.max_offset) delta_ *= p_.max_offset / n;
+    const planner::HalfPlanes P = ps.support.halfPlanes();
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (int i = 0; i < ps.support.n; ++i) c += ps.support.W_v[i];
+    if (ps.support.n > 0) c /= ps.support.n;
+    double scale = 1.0;
+    for (int i = 0; i < P.n; ++i) {
+      const double push = P.A.row(i).dot(delta_), room = 0.5 * (P.b(i) - P.A.row(i).dot(c));
+      if (push > room) scale = std::min(scale, std::max(0.0, room) / push);
+    }
+    delta_ *= scale;
     return delta_;
   }
   const Eigen::Vector2d& delta() const { return delta_; }

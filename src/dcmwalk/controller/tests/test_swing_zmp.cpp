@@ -1,6 +1,7 @@
 // Swing-leg ZMP compensation (controller/swing_zmp.hpp): the offset is gain times the swing foot's acceleration
 // (checked against a second difference of the planned swing-foot position), zero in double support and when off,
-// bounded by max_offset; the shrunk polygon holds exactly the points r with r and r + Delta in the polygon.
+// bounded by max_offset and scaled down only so that the shrunk polygon keeps the foot's centroid; the shrunk
+// polygon holds exactly the points r with r and r + Delta in the polygon.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -34,7 +35,7 @@ TEST(SwingZmp, OffsetIsGainTimesTheSwingFootAccelerationAndZeroInDoubleSupportOr
   sz.initialize(sp, 0.01);
   off.initialize(SwingZmpParams{}, 0.01);
   planner::PlanSample ps, a, b;
-  int n_ss = 0;
+  int n_ss = 0, n_exact = 0;
   double peak = 0.0;
   const double h = 0.01;
   for (double t = 1.0; t < plan.duration() - 1.0; t += 0.013) {
@@ -52,11 +53,18 @@ TEST(SwingZmp, OffsetIsGainTimesTheSwingFootAccelerationAndZeroInDoubleSupportOr
     // Second difference of the position (the block differences the velocity): O(h^2) apart on a smooth swing.
     const Eigen::Vector2d acc =
         (b.feet[sw].W_p.head<2>() - 2.0 * ps.feet[sw].W_p.head<2>() + a.feet[sw].W_p.head<2>()) / (h * h);
-    EXPECT_NEAR((d - sp.gain * acc).norm(), 0.0, 2e-4) << "t = " << t;
+    // Delta = s gain a_sw with s in [0, 1]: s < 1 only where it would empty the polygon (checked below).
+    const Eigen::Vector2d e = sp.gain * acc;
+    const double s = e.squaredNorm() > 0.0 ? d.dot(e) / e.squaredNorm() : 0.0;
+    EXPECT_NEAR((d - s * e).norm(), 0.0, 2e-4) << "t = " << t;
+    EXPECT_GE(s, -1e-9) << "t = " << t;
+    EXPECT_LE(s, 1.0 + 2e-4 / std::max(e.norm(), 1e-3)) << "t = " << t;
+    if ((d - e).norm() < 2e-4) ++n_exact;
     peak = std::max(peak, d.norm());
     ++n_ss;
   }
   EXPECT_GT(n_ss, 100);
+  EXPECT_GT(n_exact, n_ss / 2);  // most single-support ticks: the offset itself
   EXPECT_GT(peak, 0.02);  // 0.4 m/s, 0.5 s steps: several m/s^2 of swing acceleration
   sp.max_offset = 0.01;
   sz.initialize(sp, 0.01);
@@ -93,4 +101,29 @@ TEST(SwingZmp, ShrunkPolygonHoldsExactlyThePointsWithRAndRPlusDeltaInside) {
     }
   }
   EXPECT_GT(checked, 1000);
+}
+
+TEST(SwingZmp, ShrunkPolygonKeepsTheFootCentroidForAnyGain) {
+  const planner::WalkingPlan plan = plan04();
+  SwingZmpParams sp;
+  sp.gain = 0.05;  // the largest gain and offset the schema admits: Delta alone would empty the sole's polygon
+  sp.max_offset = 0.1;
+  SwingZmp sz;
+  sz.initialize(sp, 0.01);
+  planner::PlanSample ps;
+  int scaled = 0;
+  for (double t = 1.0; t < plan.duration() - 1.0; t += 0.011) {
+    plan.sample(t, ps);
+    const Eigen::Vector2d d = sz.update(plan, t, ps);
+    if (ps.phase == planner::Phase::DoubleSupport) continue;
+    planner::HalfPlanes S = ps.support.halfPlanes();
+    sz.shrink(S);
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (int i = 0; i < ps.support.n; ++i) c += ps.support.W_v[i];
+    c /= ps.support.n;
+    EXPECT_TRUE(S.contains(c, 1e-12)) << "t = " << t;
+    EXPECT_TRUE(ps.support.halfPlanes().contains(c + 2.0 * d, 1e-9)) << "t = " << t;  // half the room at most
+    if (d.norm() > 0.01 && d.norm() < 0.1 - 1e-9) ++scaled;
+  }
+  EXPECT_GT(scaled, 10);
 }
