@@ -1,6 +1,7 @@
 // MuJoCo plant (see plant.hpp). The only translation unit (with stand_episode.cpp not needing it) that includes
 // MuJoCo headers.
 #include "dcmwalk/sim/plant.hpp"
+#include "dcmwalk/sim/model_cache.hpp"
 
 #include "dcmwalk/estimation/state_estimator.hpp"
 
@@ -153,6 +154,7 @@ struct Plant::Impl {
   void addFootBox(mjsBody* b, double sign, const char* name);
   void addFloorAndImu(mjSpec* s);
   void setOptions(mjSpec* s);
+  std::string cacheInputs() const;
   void indexJoints();
   void indexFramesAndGeoms();
   void setGains();
@@ -513,6 +515,19 @@ void Plant::Impl::setGains() {
   for (int i = 0; i < n; ++i) home[i] = cfg.home_posture_deg[i] * M_PI / 180.0;
 }
 
+// What made the spec, for the model cache (sim/model_cache.hpp): this file's build (its code edits the spec), the
+// description's path and text, every field of the robot file (its schema and its frames) and of the sim parameters.
+std::string Plant::Impl::cacheInputs() const {
+  std::ifstream in(desc_path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf() << "\n" << dumpParams(cfg) << "\n" << dumpParams(prm) << "\n";
+  text.precision(17);
+  for (const auto& f : cfg.frames)
+    text << f.name << " " << f.parent << " " << f.xyz.transpose() << " " << f.rpy_deg.transpose() << "\n";
+  return std::string("dcmwalk " DCMWALK_VERSION ", plant.cpp built " __DATE__ " " __TIME__ "\n") + desc_path +
+         "\n" + text.str();
+}
+
 void Plant::Impl::build() {
   desc_path = cfg.descriptionPath();
   SpecGuard g;
@@ -530,7 +545,7 @@ void Plant::Impl::build() {
   addFootBox(rb, -1.0, "dcm_r_foot_box");
   addFloorAndImu(s);
   setOptions(s);
-  m = mj_compile(s, nullptr);
+  m = compileCached(s, prm.model_cache ? modelCacheDir() : std::string(), cacheInputs());
   if (!m)
     throw ConfigError("robot.description: expected a model MuJoCo can compile, got '" + desc_path + "' (" +
                       mjs_getError(s) + ")");

@@ -77,6 +77,9 @@ struct SimParams {
   /// act on the dynamics, so both give the same physics (bit-identical log.csv); off saves the accelerometer's
   /// extra dynamics pass (mj_rnePostConstraint) on the other steps.
   bool sensors_every_step = false;
+  /// The compiled model read from the model cache (sim/model_cache.hpp: the same model, bit-identical physics;
+  /// measured for iCub: 0.6 s -> 0.1 s of CPU to build the plant) instead of compiled from the description.
+  bool model_cache = true;
 
   template <class V>
   void visit(V& v) {
@@ -111,6 +114,9 @@ struct SimParams {
              "MuJoCo contacts (contacts)");
     v.flag("sensors_every_step", sensors_every_step,
            "MuJoCo's IMU sensors computed every physics step (else only at the steps they are sampled)");
+    v.flag("model_cache", model_cache,
+           "Compiled model read from the cache directory (DCMWALK_MODEL_CACHE, default ~/.cache/dcmwalk/mujoco) "
+           "when the description, parameters and assets are unchanged");
   }
 
   /// Number of physics steps per control tick (valid after check()).
