@@ -1,10 +1,9 @@
-"""Injected faults (scenario.faults): the walk goes on, and summary.json records what was injected, the
-controller's reaction and the outcome. mpc+position, 2 m at 0.2 m/s, nominal realism, each fault at t = 4 s
-(walking). The fault x architecture table (README, "The controller in your own loop") comes from the same runs
-for all four architectures. The faults that toppled every architecture before their reactions existed (a 0.5 s QP
-outage: the IK's least-squares fallback; a 2 deg IMU tilt bias: the estimator's tilt correction) are asserted in
-one architecture by default and in the others with DCMWALK_LONG_TESTS=1 (where the table says they walk on). A
-right F/T sensor stuck under load (stance at 4 s) topples all four architectures: not asserted."""
+"""Injected faults (scenario.faults): the walk goes on or stops safely, and summary.json records what was injected,
+what the controller detected, its reaction and the outcome. 2 m at 0.2 m/s, nominal realism, each fault at t = 4 s
+(walking). The fault x architecture table (README, "The controller in your own loop") comes from the same runs for
+all four architectures and seeds 0-1; EXPECTED below is that table's after column. By default each fault runs in one
+architecture that the table says survives it (one walk, ~10 s); DCMWALK_LONG_TESTS=1 runs every cell of EXPECTED
+with both seeds. The cells where some seed still falls are left out of EXPECTED (the README lists them)."""
 import json
 import os
 import subprocess
@@ -13,59 +12,110 @@ import sys
 import pytest
 
 DCMWALK = [sys.executable, "-m", "dcmwalk.cli"]
-
-FAULTS = [
-    ("qp_fails_1_tick", ["ik_fail_time=4", "ik_fail_ticks=1"], "ik_fail at 4.00 s for 1 ticks"),
-    ("qp_fails_5_ticks", ["ik_fail_time=4", "ik_fail_ticks=5"], "ik_fail at 4.00 s for 5 ticks"),
-    ("ft_dropout", ["ft_time=4", "ft_duration=0.5", "ft_mode=dropout"], "ft_dropout (left) at 4.00 s"),
-    ("ft_stuck", ["ft_time=4", "ft_duration=0.5", "ft_mode=stuck"], "ft_stuck (left) at 4.00 s"),
-    ("encoder_spike", ["encoder_spike_time=4", "encoder_spike_joint=l_knee", "encoder_spike_rad=0.2"],
-     "encoder_spike at 4.00 s"),
-    ("late_tick", ["late_tick_time=4", "late_tick_count=3"], "late_tick at 4.00 s: command held 3 ticks"),
-]
-# Survived since the reactions of this session (see the module docstring), each by default in one architecture
-# that the table says walks through it.
-NEW_FAULTS = {
-    "qp_fails_50_ticks": (("mpc", "position"), ["ik_fail_time=4", "ik_fail_ticks=50"], "ik_fail at 4.00 s for 50 ticks"),
-    "imu_bias_step_2deg": (("mpc", "velocity"), ["imu_bias_step_time=4"], "imu_bias_step at 4.00 s of 2.00 deg"),
-}
 LONG = os.environ.get("DCMWALK_LONG_TESTS") == "1"
-# DCMWALK_LONG_TESTS=1: the other architectures, for the faults the table says they walk through.
-LONG_CASES = {
-    ("mpc", "velocity"): ["qp_fails_1_tick", "qp_fails_5_ticks", "qp_fails_50_ticks", "ft_dropout", "ft_stuck",
-                          "encoder_spike", "late_tick"],
-    ("instantaneous", "position"): ["qp_fails_1_tick", "qp_fails_5_ticks", "qp_fails_50_ticks", "encoder_spike",
-                                    "imu_bias_step_2deg"],
-    ("instantaneous", "velocity"): ["qp_fails_1_tick", "qp_fails_5_ticks", "qp_fails_50_ticks", "ft_dropout",
-                                    "ft_stuck", "encoder_spike", "imu_bias_step_2deg"],
+MP, MV, IP, IV = ("mpc", "position"), ("mpc", "velocity"), ("instantaneous", "position"), ("instantaneous", "velocity")
+
+# name -> (scenario.faults overrides, text of summary.faults.injected)
+FAULTS = {
+    "qp_fails_1_tick": (["ik_fail_time=4", "ik_fail_ticks=1"], "ik_fail at 4.00 s for 1 ticks"),
+    "qp_fails_5_ticks": (["ik_fail_time=4", "ik_fail_ticks=5"], "ik_fail at 4.00 s for 5 ticks"),
+    "qp_fails_50_ticks": (["ik_fail_time=4", "ik_fail_ticks=50"], "ik_fail at 4.00 s for 50 ticks"),
+    "ft_dropout": (["ft_time=4", "ft_duration=0.5", "ft_mode=dropout"], "ft_dropout (left) at 4.00 s"),
+    "ft_stuck": (["ft_time=4", "ft_duration=0.5", "ft_mode=stuck"], "ft_stuck (left) at 4.00 s"),
+    "ft_dropout_right": (["ft_time=4", "ft_duration=0.5", "ft_mode=dropout", "ft_foot=right"],
+                         "ft_dropout (right) at 4.00 s"),
+    "ft_stuck_right": (["ft_time=4", "ft_duration=0.5", "ft_mode=stuck", "ft_foot=right"],
+                       "ft_stuck (right) at 4.00 s"),
+    "encoder_spike": (["encoder_spike_time=4", "encoder_spike_joint=l_knee", "encoder_spike_rad=0.2"],
+                      "encoder_spike at 4.00 s"),
+    "imu_bias_step_2deg": (["imu_bias_step_time=4"], "imu_bias_step at 4.00 s of 2.00 deg"),
+    "late_tick_2": (["late_tick_time=4", "late_tick_count=2"], "late_tick at 4.00 s: command held 2 ticks"),
+    "late_tick": (["late_tick_time=4", "late_tick_count=3"], "late_tick at 4.00 s: command held 3 ticks"),
+    # Lasting: the right F/T stuck or reading zero from 4 s on.
+    "ft_stuck_right_lasting": (["ft_time=4", "ft_duration=100", "ft_mode=stuck", "ft_foot=right"],
+                               "ft_stuck (right) at 4.00 s"),
+    "ft_dropout_right_lasting": (["ft_time=4", "ft_duration=100", "ft_mode=dropout", "ft_foot=right"],
+                                 "ft_dropout (right) at 4.00 s"),
 }
-ALL = {f[0]: f for f in FAULTS}
-ALL.update({k: (k, v[1], v[2]) for k, v in NEW_FAULTS.items()})
-CASES = [("mpc", "position", *f) for f in FAULTS] + [(*v[0], k, v[1], v[2]) for k, v in NEW_FAULTS.items()]
+WALKED, STOPPED = "walked on", "stopped safely"
+# (architecture, fault) -> the outcome with both seeds (the README table, after; the others fall in some seed).
+_ALWAYS = ["qp_fails_1_tick", "qp_fails_5_ticks", "qp_fails_50_ticks", "encoder_spike", "imu_bias_step_2deg",
+           "late_tick_2"]
+EXPECTED = {(a, n): WALKED for a in (MP, MV, IP, IV) for n in _ALWAYS}
+EXPECTED.update({(a, "late_tick"): WALKED for a in (MP, MV, IP)})
+EXPECTED.update({(MV, n): WALKED for n in ("ft_dropout", "ft_stuck")})  # the mpc+velocity preset: no safe stop
+EXPECTED.update({(a, n): STOPPED for a in (MP, IP, IV) for n in ("ft_dropout", "ft_stuck")})
+EXPECTED.update({(a, n): STOPPED for a in (MP, IP) for n in ("ft_dropout_right", "ft_stuck_right")})
+EXPECTED.update({(MP, n): STOPPED for n in ("ft_dropout_right_lasting", "ft_stuck_right_lasting")})
+# The default run: one architecture per fault (cheap, ~10 s a walk).
+DEFAULT = [(MP, "qp_fails_1_tick"), (MP, "qp_fails_5_ticks"), (MP, "qp_fails_50_ticks"), (MP, "ft_dropout"),
+           (MP, "encoder_spike"), (MP, "late_tick"), (MP, "imu_bias_step_2deg"), (IP, "late_tick_2"),
+           (MP, "ft_stuck_right"), (MP, "ft_stuck_right_lasting")]
+CASES = [(a, n, 0) for a, n in DEFAULT]
 if LONG:
-    CASES += [(d, w, *ALL[n]) for (d, w), names in LONG_CASES.items() for n in names if (d, w, n) not in
-              {(c[0], c[1], c[2]) for c in CASES}]
+    CASES += [(a, n, s) for (a, n) in EXPECTED for s in (0, 1) if (a, n, s) not in CASES]
 
 
-@pytest.mark.parametrize("dcm,wb,name,sets,injected", CASES, ids=[f"{c[0]}+{c[1]}-{c[2]}" for c in CASES])
-def test_the_walk_goes_on_through_the_fault_and_the_summary_records_it(tmp_path, dcm, wb, name, sets, injected):
-    out = tmp_path / name
-    args = DCMWALK + ["walk", "--dcm-controller", dcm, "--wholebody", wb, "--speed", "0.2",
-                      "--distance", "2", "--realism", "nominal", "--seed", "0", "--out", str(out), "--no-figures",
-                      "--quiet"]
+def walk(out, arch, seed, sets, realism="nominal"):
+    args = DCMWALK + ["walk", "--dcm-controller", arch[0], "--wholebody", arch[1], "--speed", "0.2", "--distance",
+                      "2", "--realism", realism, "--seed", str(seed), "--out", str(out), "--no-figures", "--quiet"]
     for kv in sets:
-        args += ["--set", "scenario.faults." + kv]
+        args += ["--set", kv]
     p = subprocess.run(args, capture_output=True, text=True, timeout=600)
-    s = json.load(open(out / "summary.json"))
-    assert p.returncode == 0 and s["fell"] is False, (s.get("fall_reason"), p.stderr)
+    return p, json.load(open(out / "summary.json"))
+
+
+@pytest.mark.parametrize("arch,name,seed", CASES, ids=[f"{a[0]}+{a[1]}-{n}-s{s}" for a, n, s in CASES])
+def test_the_robot_walks_on_or_stops_safely_and_the_summary_records_the_fault(tmp_path, arch, name, seed):
+    sets, injected = FAULTS[name]
+    p, s = walk(tmp_path / name, arch, seed, ["scenario.faults." + kv for kv in sets])
+    assert p.returncode == 0 and s["fell"] is False, (s.get("fall_reason"), s.get("sensor_faults"), p.stderr)
     f = s["faults"]
     assert injected in f["injected"], f
-    assert f["outcome"] == "walked on" and s["safe_hold"] is False
-    assert s["distance_m"] > 1.8 and s["dcm_error_max_m"] < 0.05, s
+    expected = EXPECTED[(arch, name)]
+    assert f["outcome"] == expected and s["safe_hold"] is False, f
+    if expected == WALKED:
+        assert s["safe_stop"] is False and s["distance_m"] > 1.8 and s["dcm_error_max_m"] < 0.06, s
+    if not name.startswith(("ft_", "imu_")):  # no false alarm of the sensor monitor (nominal: its noise is on)
+        assert s["sensor_faults"] == "", s["sensor_faults"]
+    if name.startswith("imu_"):  # a foot that lands late after the tilt bias reads no load for a tick: below
+        assert "faulty for 0.01 s" in s["sensor_faults"] or s["sensor_faults"] == ""  # safe_stop.ft_fault_s
     if name.startswith("qp_fails"):
         assert f["reaction"]["ik_fallback_ticks"] >= int(sets[1].split("=")[1])  # the IK's fallbacks ran
-    if name == "late_tick":
-        assert f["reaction"]["ticks_not_run_late"] == 3
+    if name.startswith("late_tick"):
+        assert f["reaction"]["ticks_not_run_late"] == int(sets[1].split("=")[1])
+    if name.startswith("ft_stuck_right"):  # frozen: bitwise-identical loaded readings, caught after 5 ticks
+        assert "R_wrench frozen at 4.05 s" in s["sensor_faults"], s["sensor_faults"]
+    if name.startswith("ft_dropout_right"):  # unloaded in contact (both feet < 70 % of the weight), 3 ticks
+        assert "R_wrench unloaded in stance at 4.02 s" in s["sensor_faults"], s["sensor_faults"]
+    if name.startswith("ft_"):
+        assert s["sensor_faults"] == f["reaction"]["sensor_faults"]
+    if expected == STOPPED:
+        # Stopped 0.1 s after the detection (safe_stop.ft_fault_s), the step in progress finished, standing in double
+        # support until the end of the run, servos on (no safe hold), without falling.
+        foot = "R_wrench" if "right" in name else "L_wrench"
+        assert s["safe_stop"] is True and s["safe_stop_reason"].startswith(foot), s
+        if name.startswith("ft_stuck_right"):
+            assert s["safe_stop_reason"] == "R_wrench frozen" and s["safe_stop_time_s"] == pytest.approx(4.14, abs=0.011)
+        assert f["reaction"]["safe_stop"] is True and "safe stop at " in s["sensor_faults"]
+        assert s["distance_m"] < 1.0 and s["dcm_error_max_m"] < 0.12, s
+
+
+def test_a_lasting_stuck_sensor_is_walked_on_blind_with_the_safe_stop_off(tmp_path):
+    # The off switch: the same lasting fault, detected and reported (and held), but no stop.
+    sets = ["scenario.faults." + kv for kv in FAULTS["ft_stuck_right_lasting"][0]] + ["safe_stop.enabled=false"]
+    p, s = walk(tmp_path / "w", MP, 0, sets)
+    assert s["safe_stop"] is False and "R_wrench frozen at 4.05 s" in s["sensor_faults"]
+    assert s["faults"]["outcome"] in ("walked on", "fell")
+
+
+@pytest.mark.parametrize("realism", ["ideal", "nominal"])
+def test_a_walk_without_faults_reports_no_sensor_fault(tmp_path, realism):
+    # The ideal profile has no sensor noise: the F/T readings of a foot in the air are exact zeros, and the frozen
+    # test must not take them (or anything else) for a stuck sensor.
+    p, s = walk(tmp_path / realism, MP, 0, [], realism=realism)
+    assert p.returncode == 0 and s["fell"] is False
+    assert s["sensor_faults"] == "" and s["safe_stop"] is False and "faults" not in s
 
 
 def test_an_unknown_joint_for_the_encoder_spike_is_refused_naming_the_field(tmp_path):

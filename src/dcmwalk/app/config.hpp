@@ -93,6 +93,7 @@ struct Config {
   controller::TipHoldParams tip_hold;  ///< standing: the desired CoM held while a foot is unloaded
   controller::SwingZmpParams swing_zmp;     ///< swing-leg ZMP compensation (controller/swing_zmp.hpp)
   controller::TickPeriodParams controller;  ///< section "controller": the integrators' step after a late tick
+  controller::SafeStopParams safe_stop;     ///< section "safe_stop": stopping after a fault (safe_stop.hpp)
   sim::SimParams sim;
   ScenarioParams scenario;
   model::RobotConfig robot_config;  ///< loaded from `robot` (not a YAML section of its own)
@@ -110,6 +111,7 @@ struct Config {
     v.section("tip_hold", tip_hold);
     v.section("swing_zmp", swing_zmp);
     v.section("controller", controller);
+    v.section("safe_stop", safe_stop);
     v.section("sim", sim);
     v.section("scenario", scenario);
   }

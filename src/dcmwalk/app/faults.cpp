@@ -74,6 +74,27 @@ bool FaultInjector::beforeTick(double t, estimation::SensorInput& in, controller
 }
 
 void FaultInjector::afterTick(const controller::ControllerOutput& o, bool ran) {
+  static const char* const names[2] = {"L_wrench", "R_wrench"};
+  for (int f = 0; f < 2; ++f) {  // the sensor monitor's verdicts as they change (estimation/sensor_monitor.hpp)
+    const estimation::FtFault now = o.estimate.ft_fault[f];
+    if (now == ft_state_[f]) continue;
+    if (now != estimation::FtFault::none) {
+      ft_since_[f] = o.t;
+      sensor_events_.push_back(fmt((std::string(names[f]) + " " + estimation::ftFaultName(now) +
+                                    " at %.2f s").c_str(), o.t));
+    } else {
+      sensor_events_.push_back(fmt((std::string(names[f]) + " trusted again at %.2f s (faulty for %.2f s)").c_str(),
+                                   o.t, o.t - ft_since_[f]));
+    }
+    ft_state_[f] = now;
+  }
+  if (o.safe_stop.active && !safe_stop_) {
+    safe_stop_ = true;
+    safe_stop_t_ = o.safe_stop.t;
+    sensor_events_.push_back(fmt((std::string("safe stop at %.2f s: ") + o.safe_stop.signal + " " + o.safe_stop.reason +
+                                  " too long; the step in progress lands, then standing in double support").c_str(),
+                                 o.safe_stop.t));
+  }
   if (!ran) ++rejected_ticks_;
   if (ran && o.ik_warning) ++ik_warning_ticks_;
   if (o.fault.active && !safe_hold_) {
@@ -93,9 +114,20 @@ Json FaultInjector::json(bool fell) const {
       .num("ticks_refused_by_the_controller", rejected_ticks_)
       .flag("safe_hold", safe_hold_)
       .str("safe_hold_signal", safe_hold_what_)
-      .num("safe_hold_time_s", safe_hold_t_);
-  j.str("injected", ev).obj("reaction", reaction).str("outcome", fell ? "fell" : safe_hold_ ? "stopped safely" : "walked on");
+      .num("safe_hold_time_s", safe_hold_t_)
+      .str("sensor_faults", sensorFaults())
+      .flag("safe_stop", safe_stop_)
+      .num("safe_stop_time_s", safe_stop_t_);
+  j.str("injected", ev)
+      .obj("reaction", reaction)
+      .str("outcome", fell ? "fell" : safe_hold_ || safe_stop_ ? "stopped safely" : "walked on");
   return j;
+}
+
+std::string FaultInjector::sensorFaults() const {
+  std::string s;
+  for (size_t i = 0; i < sensor_events_.size(); ++i) s += (i ? "; " : "") + sensor_events_[i];
+  return s;
 }
 
 }  // namespace dcmwalk::app

@@ -68,10 +68,14 @@ class FaultInjector {
   /// Before the controller's tick at time t: sensor faults on `in`, the QP failure through `ctrl`.
   /// Returns false when the controller must not run this tick (a late tick: the plant keeps its command).
   bool beforeTick(double t, estimation::SensorInput& in, controller::WalkingController& ctrl);
-  /// After the tick: counts the controller's reactions (IK fallbacks, held ticks, a safe hold).
+  /// After the tick: counts the controller's reactions (IK fallbacks, held ticks, a safe hold, the F/T faults its
+  /// sensor monitor caught and when it trusted them again, a safe stop). Called whether faults are injected or not.
   void afterTick(const controller::ControllerOutput& o, bool ran);
   /// The "faults" object of summary.json: what was injected (and when), the reaction, the outcome.
   Json json(bool fell) const;
+  /// The F/T faults the controller detected and its reactions, "; "-separated ("" when none): summary.json's
+  /// "sensor_faults", with or without injected faults (a detection without an injected fault is a false alarm).
+  std::string sensorFaults() const;
 
  private:
   FaultParams p_;
@@ -87,6 +91,11 @@ class FaultInjector {
   bool safe_hold_ = false;
   std::string safe_hold_what_;
   double safe_hold_t_ = NAN;
+  estimation::FtFault ft_state_[2] = {estimation::FtFault::none, estimation::FtFault::none};
+  double ft_since_[2] = {NAN, NAN};
+  std::vector<std::string> sensor_events_;
+  bool safe_stop_ = false;
+  double safe_stop_t_ = NAN;
 };
 
 }  // namespace dcmwalk::app

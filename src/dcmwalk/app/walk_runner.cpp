@@ -171,6 +171,7 @@ controller::ControllerParams controllerParams(const Config& c) {
   p.dt = c.sim.control_dt;
   p.feedforward_only = c.scenario.feedforward_only;
   p.timing = c.controller;
+  p.safe_stop = c.safe_stop;
   return p;
 }
 
@@ -355,6 +356,11 @@ std::string summaryJson(const Walk& w, const WalkMetrics& metrics, const FaultIn
   j.flag("safe_hold", fault.active)
       .str("safe_hold_signal", fault.active ? std::string(fault.block) + ": " + fault.signal : "")
       .num("safe_hold_time_s", fault.active ? fault.t : NAN);
+  const auto& stop = w.ctrl.output().safe_stop;
+  j.flag("safe_stop", stop.active)
+      .str("safe_stop_reason", stop.active ? std::string(stop.signal) + " " + stop.reason : "")
+      .num("safe_stop_time_s", stop.active ? stop.t : NAN)
+      .str("sensor_faults", faults.sensorFaults());
   if (faults.any()) j.obj("faults", faults.json(plant.fell()));
   j.nums("foot_geometry", {c.robot_config.foot_length, c.robot_config.foot_width, c.robot_config.foot_offset_x,
                               c.robot_config.foot_offset_y});

@@ -130,6 +130,8 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   footsteps_.clear();
   out_.walking = false;
   out_.fault = ControllerFault();
+  out_.safe_stop = SafeStopStatus();
+  ft_faulty_s_[0] = ft_faulty_s_[1] = 0.0;
   if (m_) s_safe_ = m_->homePosture();
   ik_.reset();
   fcop_.reset();
@@ -198,6 +200,10 @@ void WalkingController::start() {
 
 void WalkingController::setCommand(const planner::WalkCommand& command) {
   planner::checkCommand(p_.planner, command);
+  if (out_.safe_stop.active)
+    throw PlanError(std::string("safe_stop: the walk was stopped at ") + std::to_string(out_.safe_stop.t) +
+                    " s after a fault of " + out_.safe_stop.signal + " (" + out_.safe_stop.reason +
+                    "); reset() before a new command");
   if (!started_) {
     pending_.push_back(command);
     return;
@@ -270,12 +276,14 @@ bool WalkingController::advance() {
   const auto& ps = out_.ref;
   const auto t0 = Clock::now();
   inst_in_.dt = zc_in_.dt = tickPeriod(p_.timing, p_.dt, t_, t_last_);  // a late tick: the elapsed time
+  pausePlan(lateTickPause(p_.timing, p_.dt, t_, t_last_));               // or the plan waits (pause)
   ik_.setPeriod(zc_in_.dt);
   estimate();
   if (!guard(es.W_xi.allFinite() && es.W_p_com.allFinite() && es.nu.allFinite() && es.W_H_B.p.allFinite() &&
                  es.W_H_B.R.allFinite() && es.W_zmp.allFinite(),
              "estimation", "estimate (W_xi, W_p_com, nu, W_H_B, W_zmp)"))
     return false;
+  checkSafeStop();
   const auto t1 = Clock::now();
   adjustSteps();
   sampleReferences();
@@ -311,6 +319,38 @@ bool WalkingController::guard(bool finite, const char* block, const char* signal
   return false;
 }
 
+// Safe stop (safe_stop.hpp): a F/T sensor faulty too long (or both at once) while walking stops the walk. stop()
+// replans once (the planner allocates, on that tick only, as a step adjustment does).
+void WalkingController::checkSafeStop() {
+  const auto& es = out_.estimate;
+  for (int f = 0; f < 2; ++f) ft_faulty_s_[f] = es.ft_fault[f] != estimation::FtFault::none ? ft_faulty_s_[f] + p_.dt : 0.0;
+  const bool walking = !resting_ && t_ - t_plan0_ < plan_.duration();
+  if (out_.safe_stop.active || out_.safe_stop.refused || !walking || !safeStopDue(p_.safe_stop, ft_faulty_s_))
+    return;
+  const int f = ft_faulty_s_[0] >= ft_faulty_s_[1] ? 0 : 1;
+  try {
+    stop();
+  } catch (const std::exception&) {  // PlanError: no stop from this state (e.g. the robot already falling)
+    out_.safe_stop.refused = true;
+    return;
+  }
+  out_.safe_stop = {true, f == 0 ? "L_wrench" : "R_wrench", estimation::ftFaultName(es.ft_fault[f]), t_};
+  out_.plan_time = 0.0;
+  plan_.sample(0.0, out_.ref);
+  com_height_.apply(t_, out_.ref.W_p_com.z(), out_.ref.W_v_com.z());
+}
+
+// controller.integration = pause (tick_period.hpp): after a late tick the plan's clock is delayed by the lost
+// periods, so the references resume where the held robot stopped; the footsteps not yet landed move with it.
+void WalkingController::pausePlan(double lost) {
+  if (!(lost > 0.0) || resting_) return;
+  t_plan0_ += lost;
+  for (auto it = footsteps_.rbegin(); it != footsteps_.rend() && it->t_touchdown > t_last_; ++it) {
+    it->t_liftoff += lost;
+    it->t_touchdown += lost;
+  }
+}
+
 void WalkingController::holdSafePosture() {
   out_.s_dot_des.setZero();
   if (out_.position_mode) out_.s_des = s_safe_;
@@ -343,6 +383,7 @@ void WalkingController::estimate() {
     if (anchor_mode_ == AnchorMode::planned) est_.setAnchor(a, poseOf(ps.feet[a == estimation::Anchor::left ? 0 : 1]));
     else est_.setAnchor(a);
   }
+  est_.setPlannedSwing(!ps.feet[0].in_contact, !ps.feet[1].in_contact);
   est_.setInput(in_);
   est_.advance();
   out_.estimate = est_.output();
@@ -507,8 +548,8 @@ void WalkingController::runWholeBody() {
 void WalkingController::runFootCop() {
   if (!p_.foot_cop.enabled) return;
   const auto& es = out_.estimate;
-  fcop_in_.L_wrench = in_.L_wrench;
-  fcop_in_.R_wrench = in_.R_wrench;
+  fcop_in_.L_wrench = es.L_wrench;  // a faulty sensor's: zero (sensor_monitor.hpp)
+  fcop_in_.R_wrench = es.R_wrench;
   fcop_in_.W_H_L = es.W_H_L;
   fcop_in_.W_H_R = es.W_H_R;
   fcop_in_.W_zmp_des = out_.W_zmp_des;

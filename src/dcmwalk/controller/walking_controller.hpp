@@ -28,6 +28,7 @@
 
 #include "dcmwalk/controller/tick_period.hpp"
 #include "dcmwalk/controller/com_height_transition.hpp"
+#include "dcmwalk/controller/safe_stop.hpp"
 #include "dcmwalk/controller/swing_zmp.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
 #include "dcmwalk/planner/walking_plan.hpp"
@@ -62,6 +63,7 @@ struct ControllerParams {
   double dt = 0.01;               ///< control period [s]
   bool feedforward_only = false;  ///< ablation: layer 2 bypassed, the IK tracks the planned CoM
   TickPeriodParams timing;        ///< the integrators' time step after a late tick (section "controller")
+  SafeStopParams safe_stop;       ///< stopping after a fault that cannot be compensated (safe_stop.hpp)
   SwingZmpParams swing_zmp;       ///< swing-leg ZMP compensation (swing_zmp.hpp), off by default
 };
 
@@ -78,6 +80,15 @@ struct ControllerFault {
   const char* block = "";   ///< estimation | references | dcm_controller | zmp_com | wholebody
   const char* signal = "";  ///< e.g. "W_xi" (the estimated DCM), "s_des"
   double t = NAN;           ///< [s] the tick at which it was caught (the caller's clock)
+};
+
+/// A safe stop (safe_stop.hpp): the walk was stopped because of a fault; latched until reset().
+struct SafeStopStatus {
+  bool active = false;
+  const char* signal = "";  ///< static string: the sensor whose fault stopped the walk, e.g. "R_wrench"
+  const char* reason = "";  ///< static string: its fault (estimation::ftFaultName)
+  double t = NAN;           ///< [s] when the stop was commanded (the caller's clock)
+  bool refused = false;     ///< the planner could not plan the stop from that state: the walk went on (not retried)
 };
 
 /// The output of one tick: the joint command, and the references and estimates it was computed from.
@@ -99,6 +110,7 @@ struct ControllerOutput {
   bool ik_warning = false;  ///< the IK relaxed its hard tasks or held its previous solution
   wholebody::FootCopOut foot_cop;  ///< foot CoP control: per-foot orientation offsets, desired/measured CoP
   ControllerFault fault;    ///< latched: the first non-finite signal and the safe hold it started
+  SafeStopStatus safe_stop;  ///< latched: the walk stopped after a fault (the F/T faults: estimate.ft_fault)
   TickTimes times;
 };
 
@@ -178,6 +190,8 @@ class WalkingController {
   void runWholeBody();
   void runFootCop();
   bool guard(bool finite, const char* block, const char* signal);
+  void checkSafeStop();
+  void pausePlan(double lost);
   void holdSafePosture();
 
   ControllerParams p_;
@@ -225,6 +239,7 @@ class WalkingController {
   Eigen::Vector2d zmp_des_prev_ = Eigen::Vector2d::Zero();
   SwingZmp swing_zmp_;       ///< the swing leg's expected CoP offset (swing_zmp.hpp)
   Eigen::VectorXd s_safe_;   ///< (n) last finite joint position command [rad]
+  double ft_faulty_s_[2] = {0.0, 0.0};  ///< [s] how long each F/T sensor has been faulty without a break
   ControllerOutput out_;
 };
 

@@ -47,6 +47,7 @@ void StateEstimator::initialize(const EstimatorParams& p, const model::RobotMode
   s_dot_filt_ = Eigen::VectorXd::Zero(n);
   J_ = Eigen::MatrixXd::Zero(6, 6 + n);
   tilt_.initialize(p.tilt_correction_hz, p.tilt_correction_min_share, dt);
+  monitor_.initialize(p.sensor_monitor, p.min_normal_force, m.totalMass() * 9.81, n);
   Jcom_ = Eigen::MatrixXd::Zero(3, 6 + n);
 }
 
@@ -57,6 +58,8 @@ void StateEstimator::reset(Anchor anchor, const Pose& W_H_anchor) {
   zmp_filt_init_ = false;
   imu_filt_init_ = false;
   tilt_.reset();
+  monitor_.reset();
+  contact_.sole_height[0] = contact_.sole_height[1] = 0.0;  // on the ground until the first estimate
 }
 
 void StateEstimator::setAnchor(Anchor a) {
@@ -112,6 +115,22 @@ void StateEstimator::advance() {
   }
   filt_init_ = true;
 
+  // 0) The F/T readings checked (sensor_monitor.hpp; the soles' heights of the previous tick): a faulty sensor is
+  //    taken as absent, its wrench zero, by the tilt correction and the ZMP.
+  monitor_.advance(in.L_wrench, in.R_wrench, in.s, contact_);
+  for (int f = 0; f < 2; ++f) out_.ft_fault[f] = monitor_.fault(f);
+  // A faulty sensor: zero while its foot is in swing, its last good reading while the plan has it in contact.
+  const auto substitute = [&](int f, const model::Vector6d& w, model::Vector6d& used) {
+    if (!monitor_.faulty(f) || !monitor_.substitutes()) used = w;
+    else if (contact_.planned_swing[f]) used.setZero();
+    else used = monitor_.lastGood(f);
+  };
+  substitute(0, in.L_wrench, out_.L_wrench);
+  substitute(1, in.R_wrench, out_.R_wrench);
+  const bool hold = monitor_.substitutes();  // no tilt correction on a substitute
+  const double fz_tilt_L = hold && monitor_.faulty(0) ? 0.0 : out_.L_wrench[2];
+  const double fz_tilt_R = hold && monitor_.faulty(1) ? 0.0 : out_.R_wrench[2];
+
   // 1) The tick's one kinematics pass, at the identity base (B coordinates): B_R_imu and B_H_anchor.
   model::update(m, d, Pose::identity(), out_.s);
   const int anchor_frame = out_.anchor == Anchor::left ? m.leftSoleFrame() : m.rightSoleFrame();
@@ -123,7 +142,7 @@ void StateEstimator::advance() {
   Pose& B = out_.W_H_B;
   const Eigen::Matrix3d W_R_imu =
       tilt_.enabled() ? tilt_.apply(imuOrientation(in), B_H_imu.R, model::framePose(m, d, m.leftSoleFrame()).R,
-                                    model::framePose(m, d, m.rightSoleFrame()).R, in.L_wrench[2], in.R_wrench[2])
+                                    model::framePose(m, d, m.rightSoleFrame()).R, fz_tilt_L, fz_tilt_R)
                       : imuOrientation(in);
   B.R = W_R_imu * B_H_imu.R.transpose();
   B.p = W_H_anchor_.p - B.R * B_H_A.p;
@@ -157,10 +176,12 @@ void StateEstimator::advance() {
   };
   out_.W_H_L = atBase(model::framePose(m, d, m.leftSoleFrame()));
   out_.W_H_R = atBase(model::framePose(m, d, m.rightSoleFrame()));
+  contact_.sole_height[0] = out_.W_H_L.p.z();  // for the next tick's contact tests
+  contact_.sole_height[1] = out_.W_H_R.p.z();
 
   // 4) ZMP from the foot wrenches.
   Eigen::Vector2d z;
-  out_.zmp_valid = zmpFromWrenches(out_.W_H_L, in.L_wrench, out_.W_H_R, in.R_wrench, p_.min_normal_force,
+  out_.zmp_valid = zmpFromWrenches(out_.W_H_L, out_.L_wrench, out_.W_H_R, out_.R_wrench, p_.min_normal_force,
                                    p_.min_normal_force, z);
   if (out_.zmp_valid) {
     out_.W_zmp_raw = z;

@@ -12,12 +12,15 @@
 //   ZMP               from the two foot wrenches (force/torque at the sole frames, sole coordinates), with the
 //                     soles' estimated poses: the point of the ground plane z = 0 where the total moment of the
 //                     contact wrenches has no horizontal component.
+//   F/T faults        the sensor monitor (sensor_monitor.hpp) checks both readings first; a faulty sensor's wrench
+//                     is taken as zero (as a dropout) by the ZMP and the tilt correction.
 // The anchor switches when the caller says the other foot became the stance foot; its pose is then taken
 // from the current estimate, projected on the ground (z = 0, flat), so the estimate has no jump.
 #pragma once
 
 #include <Eigen/Core>
 
+#include "dcmwalk/estimation/sensor_monitor.hpp"
 #include "dcmwalk/estimation/tilt_correction.hpp"
 #include "dcmwalk/model/robot_model.hpp"
 
@@ -60,10 +63,13 @@ struct EstimatorParams {
   /// Tilt correction of the IMU orientation from leg kinematics in double support [Hz], 0 = off (tilt_correction.hpp).
   /// Measured (2 m at 0.2 m/s, nominal, seed 0, a 2 deg IMU roll bias step at 4 s): off, every architecture fell
   /// (6.6-7.0 s); 0.5 Hz: mpc+velocity and instantaneous+velocity walk on; 2 Hz: instantaneous+position too;
-  /// mpc+position falls at 6.5 s either way (its MPC saturates from 5 s on; not analysed). Without a fault the 2 m
-  /// walks of the four architectures give the same DCM max at 2 Hz as at 0.5 Hz (1.3-3.4 cm).
+  /// mpc+position fell at 6.5 s either way on that build; on 6c7d744 (after the ZMP-CoM loop's redesign) it walks
+  /// on with seeds 0-1 at 2 Hz, the estimated tilt within 0.1 deg of the true one by 5.6 s (README fault table).
+  /// Without a fault the 2 m walks of the four architectures give the same DCM max at 2 Hz as at 0.5 Hz (1.3-3.4
+  /// cm).
   double tilt_correction_hz = 2.0;
   double tilt_correction_min_share = 0.1;  ///< share of the total normal force each foot needs for it
+  SensorMonitorParams sensor_monitor;      ///< F/T fault detection (section estimation.sensor_monitor)
   template <class V>
   void visit(V& v) {
     v.num("min_normal_force", min_normal_force, "N", gt(0.0), "Normal force below which a foot is ignored");
@@ -83,6 +89,7 @@ struct EstimatorParams {
              "estimate with the remaining plan moved onto it");
     v.num("anchor_switch_lead", anchor_switch_lead, "s", ge(0.0),
           "anchor = reanchor: the foot that landed becomes the anchor this long before the other lifts off");
+    v.section("sensor_monitor", sensor_monitor);
   }
 };
 
@@ -120,6 +127,10 @@ struct EstimatedState {
   bool zmp_valid = false;
   model::Pose W_H_L, W_H_R;  ///< estimated sole poses
   Anchor anchor = Anchor::left;
+  /// The F/T faults of the left (0) and right (1) sensor this tick (sensor_monitor.hpp); none: trusted.
+  FtFault ft_fault[2] = {FtFault::none, FtFault::none};
+  /// The wrenches the estimate used (a faulty sensor's: zero), sole coordinates.
+  model::Vector6d L_wrench = model::Vector6d::Zero(), R_wrench = model::Vector6d::Zero();
 };
 
 class StateEstimator {
@@ -134,6 +145,11 @@ class StateEstimator {
   /// on the ground: the estimate then lives in the frame of the plan instead of accumulating odometry drift.
   void setAnchor(Anchor a, const model::Pose& W_H_anchor);
   void setInput(const SensorInput& in) { in_ = &in; }
+  /// The contact the plan says for this tick (a foot in swing), for the sensor monitor's contact tests.
+  void setPlannedSwing(bool left, bool right) {
+    contact_.planned_swing[0] = left;
+    contact_.planned_swing[1] = right;
+  }
   /// Runs one estimate. No heap allocation.
   void advance();
   const EstimatedState& output() const { return out_; }
@@ -162,6 +178,8 @@ class StateEstimator {
   bool imu_filt_init_ = false;
   Eigen::Matrix3d W_R_imu_filt_ = Eigen::Matrix3d::Identity();
   TiltCorrection tilt_;
+  SensorMonitor monitor_;
+  ContactExpectation contact_;
   Eigen::Matrix3d imuOrientation(const SensorInput& in);
 };
 

@@ -8,8 +8,13 @@
 #   with the defaults instead (--set estimation.joint_velocity_cutoff_hz=0 --set zmp_com.walking.k_zmp=[1,1]
 #   --set zmp_com.walking.k_com=[5,5]): seed 1 falls at 29.2 s (5.0 m); seeds 0/2 walk, DCM max 4.3/4.6 cm,
 #   CoM max 1.4/1.4 cm.
+# F/T faults (estimation/sensor_monitor.hpp): detected and reported, the readings used as they are. Measured
+# (2 m at 0.2 m/s, nominal, seeds 0-1, the right F/T stuck 0.5 s at 4 s, README fault table): the default
+# reaction (hold the last good reading) toppled 4 of the 4 velocity-architecture walks, reading it as it is 2.
 estimation:
   joint_velocity_cutoff_hz: 7
+  sensor_monitor:
+    reaction: report
 zmp_com:
   walking:
     k_zmp: [0.6, 0.6]

@@ -8,3 +8,14 @@
 # at 0.2 m/s (seeds 0 and 1) give the same summary to the last digit (no step is adjusted).
 step_adjustment:
   enabled: true
+# F/T faults (estimation/sensor_monitor.hpp): detected and reported, the readings used as they are. Measured
+# (2 m at 0.2 m/s, nominal, seeds 0-1, the right F/T stuck 0.5 s at 4 s, README fault table): the default
+# reaction (hold the last good reading) toppled 4 of the 4 velocity-architecture walks, reading it as it is 2.
+estimation:
+  sensor_monitor:
+    reaction: report
+# Safe stop off (controller/safe_stop.hpp): measured as above, with the F/T faults of 0.5 s and lasting ones
+# (right F/T from 4 s on), stopping toppled 7 of 12 walks of this architecture (the 4 left-F/T walks, which
+# walk on without it), walking on 6 (README fault table).
+safe_stop:
+  enabled: false

@@ -31,6 +31,9 @@ ControllerParams paramsFor(const std::string& dcm, const std::string& wb) {
   ControllerParams p;
   p.dcm_controller.type = dcm;
   p.wholebody.mode = wb;
+  // The kinematic robot's F/T readings are exact and constant under load while it moves: to the sensor monitor
+  // (estimation/sensor_monitor.hpp) a frozen sensor. Its frozen test is off here; the contact tests stay on.
+  p.estimation.sensor_monitor.frozen_ticks = 0;
   return p;
 }
 

@@ -1,0 +1,129 @@
+// Fault detection on the foot force/torque sensors (not in the paper; config section estimation.sensor_monitor).
+//
+// Each tick, for each foot F (left, right), its wrench reading w_F (f, tau in sole coordinates, f_z = w_F[2]) is
+// checked against itself, against the joint encoders and against the contact that the plan and the kinematics say:
+//   frozen              w_F is bitwise identical to the previous reading on frozen_ticks consecutive ticks while
+//                       the foot is loaded (f_z >= min_normal_force) and the encoders changed (s differs from the
+//                       previous tick's bitwise). A real sensor has noise, and a loaded foot of a robot that
+//                       moves has a changing load: a reading that repeats exactly is a sensor that stuck. A robot
+//                       that stands perfectly still (identical encoders, possible only without encoder noise) and a
+//                       foot in the air (f_z about 0, noise-free in the ideal profile) never count.
+//   loaded_in_swing     the plan says F is in swing, its sole is more than swing_height above the ground (the
+//                       estimate, kinematics) and f_z >= swing_force: a load no foot in the air can carry.
+//   unloaded_in_stance  the plan says F is in contact, its sole is on the ground (z < swing_height), it reads
+//                       f_z < min_normal_force and both feet together read less than weight_share of the robot's
+//                       weight, on unloaded_ticks consecutive ticks: the weight has to be somewhere (a dropout that
+//                       reads zero). In double support an unloaded foot is normal while the other carries the
+//                       weight; in single support the total is the stance foot's own reading.
+// A dropout (unloaded_in_stance) ends at the first loaded reading. A frozen or loaded-in-swing sensor stays faulty
+// until its reading has changed and been consistent (none of the three) on recover_ticks
+// loaded consecutive ticks (a loaded reading that changes from tick to tick and passes the tests; the ticks of a
+// foot in the air or unloaded count neither way, so a sensor that reads zero is not trusted again until it reads
+// a load). The estimator then treats a faulty foot's sensor as absent, as a dropout: its wrench is left out of
+// the tilt correction (tilt_correction.hpp) and of the ZMP, which is then the other foot's (none when that one is
+// unloaded); the contact comes from the plan, as the controller always takes it. Measured (2 m at 0.2 m/s,
+// nominal, seeds 0-1, four architectures, the right F/T stuck for 0.5 s at 4 s): no ZMP at all while the faulty
+// foot is planned in contact (its share of the load unknown) toppled 7 of 8 walks; the other foot's ZMP, biased
+// in double support, fewer (README, fault table).
+// Parameters: frozen_ticks in [0, 1000] (0: the frozen test off), swing_height >= 0 [m] (0: both contact tests
+// off), swing_force > 0 [N], weight_share in [0, 1], unloaded_ticks in [1, 1000], recover_ticks in [1, 10000].
+// No allocation after
+// initialize().
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "dcmwalk/common/params.hpp"
+#include "dcmwalk/model/robot_model.hpp"
+
+namespace dcmwalk::estimation {
+
+struct SensorMonitorParams {
+  bool enabled = true;  ///< false: no test runs, every reading is taken as it is (the behaviour before issue 12)
+  /// What the estimator does with a faulty sensor: "hold" (its last good reading while the plan has the foot in
+  /// contact, zero in swing; no tilt correction) or "report" (detected and reported only: the reading is used as
+  /// it is). The velocity-architecture presets choose report (README fault table: hold toppled 2 more walks of
+  /// theirs with the right F/T stuck 0.5 s, and saved none).
+  std::string reaction = "hold";
+  /// Consecutive bitwise-identical loaded readings that make a sensor frozen. 5 ticks (0.05 s at 100 Hz): with the
+  /// nominal profile's F/T noise (0.5 N, 0.02 N m per sample) one repeat already has probability ~0.
+  int frozen_ticks = 5;
+  double swing_height = 0.02;   ///< [m] sole height above which a foot in swing cannot be loaded
+  double swing_force = 30.0;    ///< [N] normal force that a foot in swing cannot read (iCub weighs ~320 N)
+  /// Share of the weight below which both feet's readings together make an unloaded foot in contact a dropout:
+  /// walking, the two readings add up to the weight give or take the CoM's vertical acceleration; a foot that
+  /// carried half of it in double support and drops out leaves 0.5.
+  double weight_share = 0.7;
+  int unloaded_ticks = 3;       ///< consecutive unloaded ticks of a foot in contact that make a dropout
+  /// Consecutive good loaded ticks after which a frozen (or loaded in swing) sensor is trusted again. Measured (2 m
+  /// at 0.2 m/s, nominal, mpc+position, seed 0, the left F/T reading zero 0.5 s): when a dropout also waited
+  /// these 10 ticks after the sensor came back, the walk diverged from then on and fell at 7.5 s (it walks when
+  /// the load is trusted at once, as a dropout now is).
+  int recover_ticks = 10;
+  template <class V>
+  void visit(V& v) {
+    v.flag("enabled", enabled, "Check the foot F/T readings (frozen, loaded in swing, unloaded in stance)");
+    v.choice("reaction", reaction, {"hold", "report"},
+             "A faulty F/T sensor: its last good reading in contact and zero in swing (hold), or only reported");
+    v.num("frozen_ticks", frozen_ticks, "ticks", closed(0, 1000),
+          "Consecutive bitwise-identical loaded readings that make a F/T sensor frozen (0 = that test off)");
+    v.num("swing_height", swing_height, "m", ge(0.0),
+          "Sole height above which a foot in swing cannot be loaded (0 = the contact tests off)");
+    v.num("swing_force", swing_force, "N", gt(0.0), "Normal force a foot in swing cannot read");
+    v.num("weight_share", weight_share, "-", closed(0.0, 1.0),
+          "A foot in contact reading no load is a dropout when both feet read less than this share of the weight");
+    v.num("unloaded_ticks", unloaded_ticks, "ticks", closed(1, 1000),
+          "Consecutive ticks a foot in contact may read no load (both feet below weight_share) before its sensor "
+          "counts as dropped out");
+    v.num("recover_ticks", recover_ticks, "ticks", closed(1, 10000),
+          "Consecutive good loaded readings after which a frozen (or loaded in swing) F/T sensor is trusted again "
+          "(a dropout: at its first loaded reading)");
+  }
+};
+
+enum class FtFault : std::uint8_t { none, frozen, loaded_in_swing, unloaded_in_stance };
+/// "none", "frozen", "loaded in swing", "unloaded in stance" (static strings).
+const char* ftFaultName(FtFault f);
+
+/// What the contact should be, from the plan and the kinematics, for the tests above.
+struct ContactExpectation {
+  bool planned_swing[2] = {false, false};  ///< the plan has foot 0 (left) / 1 (right) in swing
+  double sole_height[2] = {0.0, 0.0};      ///< [m] estimated sole heights above the ground plane
+};
+
+class SensorMonitor {
+ public:
+  /// min_normal_force [N]: the estimator's (a foot below it carries no weight); weight [N] the robot's. Throws
+  /// ConfigError.
+  void initialize(const SensorMonitorParams& p, double min_normal_force, double weight, int n_joints);
+  /// Forgets the history (every sensor trusted).
+  void reset();
+  /// One tick with this tick's readings. No allocation.
+  void advance(const model::Vector6d& L_wrench, const model::Vector6d& R_wrench, const Eigen::VectorXd& s,
+               const ContactExpectation& contact);
+  /// The fault of foot f (0 left, 1 right); none when trusted.
+  FtFault fault(int f) const { return st_[f].fault; }
+  bool faulty(int f) const { return st_[f].fault != FtFault::none; }
+  /// Whether the estimator replaces a faulty sensor's reading (reaction = hold).
+  bool substitutes() const { return p_.enabled && p_.reaction == "hold"; }
+  /// The last loaded reading of foot f taken while it was trusted (zero before any).
+  const model::Vector6d& lastGood(int f) const { return st_[f].last_good; }
+
+ private:
+  struct Foot {
+    model::Vector6d prev = model::Vector6d::Zero();
+    model::Vector6d last_good = model::Vector6d::Zero();
+    bool has_prev = false;
+    int repeats = 0, unloaded = 0, good = 0;
+    FtFault fault = FtFault::none;
+  };
+  void check(int f, const model::Vector6d& w, bool moved, const ContactExpectation& c, bool light);
+  SensorMonitorParams p_;
+  double min_force_ = 5.0, weight_ = 0.0;
+  Foot st_[2];
+  Eigen::VectorXd s_prev_;
+  bool has_s_ = false;
+};
+
+}  // namespace dcmwalk::estimation

@@ -1,0 +1,140 @@
+// SensorMonitor (sensor_monitor.hpp) on hand-made readings: a noisy loaded sensor that sticks is caught after
+// frozen_ticks, the same repeats of a noise-free robot that stands still or of an unloaded foot are not, the
+// contact tests catch a loaded foot in the air and an unloaded only stance foot, and a sensor is trusted again
+// after recover_ticks good readings.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "dcmwalk/common/error.hpp"
+#include "dcmwalk/estimation/sensor_monitor.hpp"
+
+using namespace dcmwalk;
+using namespace dcmwalk::estimation;
+
+namespace {
+
+struct Bench {
+  SensorMonitor mon;
+  SensorMonitorParams p;
+  std::mt19937 rng{1};
+  std::normal_distribution<double> noise{0.0, 0.5};
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(4);
+  ContactExpectation c;  // double support, both soles on the ground
+  model::Vector6d L = model::Vector6d::Zero(), R = model::Vector6d::Zero();
+  Bench() { mon.initialize(p, 5.0, 320.0, 4); }
+  /// One tick; `noisy` adds sensor and encoder noise (the nominal profile), else the readings are exact.
+  void tick(double fz_L, double fz_R, bool noisy = true) {
+    make(fz_L, fz_R, noisy);
+    mon.advance(L, R, s, c);
+  }
+  void make(double fz_L, double fz_R, bool noisy) {
+    L.setZero();
+    R.setZero();
+    L[2] = fz_L;
+    R[2] = fz_R;
+    if (noisy) {
+      for (int k = 0; k < 6; ++k) L[k] += noise(rng), R[k] += noise(rng);
+      s[0] += 1e-4 * noise(rng);
+    }
+  }
+};
+
+}  // namespace
+
+TEST(SensorMonitor, ANoisyLoadedSensorThatSticksIsFrozenAfterFrozenTicksAndTrustedAgainWhenItMovesAgain) {
+  Bench b;
+  for (int k = 0; k < 50; ++k) b.tick(160.0, 160.0);
+  EXPECT_FALSE(b.mon.faulty(0) || b.mon.faulty(1));
+  const model::Vector6d stuck = b.R;
+  for (int k = 0; k < b.p.frozen_ticks; ++k) {
+    EXPECT_FALSE(b.mon.faulty(1)) << "tick " << k;
+    b.make(160.0, 160.0, true);
+    b.R = stuck;  // the right sensor keeps its last reading
+    b.mon.advance(b.L, b.R, b.s, b.c);
+  }
+  EXPECT_EQ(b.mon.fault(1), FtFault::frozen);
+  EXPECT_FALSE(b.mon.faulty(0));
+  for (int k = 0; k < b.p.recover_ticks - 1; ++k) b.tick(160.0, 160.0);
+  EXPECT_TRUE(b.mon.faulty(1));
+  b.tick(160.0, 160.0);
+  EXPECT_FALSE(b.mon.faulty(1));
+}
+
+TEST(SensorMonitor, ExactRepeatsOfAStillRobotOrOfAnUnloadedFootAreNotAFault) {
+  Bench b;
+  // The ideal profile: no noise. Standing perfectly still (the encoders repeat too): not frozen.
+  for (int k = 0; k < 200; ++k) b.tick(160.0, 160.0, false);
+  EXPECT_FALSE(b.mon.faulty(0) || b.mon.faulty(1));
+  // Walking (the encoders change), the right foot in the air reading an exact zero, the left one loaded.
+  b.c.planned_swing[1] = true;
+  b.c.sole_height[1] = 0.05;
+  for (int k = 0; k < 200; ++k) {
+    b.s[0] += 1e-3;
+    b.tick(320.0 + 0.01 * k, 0.0, false);
+  }
+  EXPECT_FALSE(b.mon.faulty(0) || b.mon.faulty(1));
+}
+
+TEST(SensorMonitor, ALoadedFootInTheAirAndAnUnloadedOnlyStanceFootAreInconsistentWithThePlan) {
+  Bench b;
+  b.c.planned_swing[0] = true;  // left swing, right the only stance foot
+  b.c.sole_height[0] = 0.01;    // not yet above swing_height: a load is still possible (lift-off)
+  b.tick(200.0, 120.0);
+  EXPECT_FALSE(b.mon.faulty(0));
+  b.c.sole_height[0] = 0.03;
+  b.tick(200.0, 120.0);
+  EXPECT_EQ(b.mon.fault(0), FtFault::loaded_in_swing);
+
+  Bench d;
+  d.c.planned_swing[0] = true;
+  d.c.sole_height[0] = 0.03;
+  for (int k = 0; k < d.p.unloaded_ticks - 1; ++k) d.tick(0.0, 0.0);
+  EXPECT_FALSE(d.mon.faulty(1));
+  d.tick(0.0, 0.0);
+  EXPECT_EQ(d.mon.fault(1), FtFault::unloaded_in_stance);
+  // In double support an unloaded foot is possible (the weight on the other one): not a fault; a loaded foot
+  // that drops out (both read less than weight_share of the weight) is.
+  Bench e;
+  for (int k = 0; k < 20; ++k) e.tick(320.0, 0.0);
+  EXPECT_FALSE(e.mon.faulty(1));
+  for (int k = 0; k < 20; ++k) e.tick(160.0, 160.0);
+  for (int k = 0; k < e.p.unloaded_ticks; ++k) e.tick(0.0, 160.0);
+  EXPECT_EQ(e.mon.fault(0), FtFault::unloaded_in_stance);
+  EXPECT_FALSE(e.mon.faulty(1));
+  e.tick(150.0, 160.0);  // a dropout ends with the first loaded reading
+  EXPECT_FALSE(e.mon.faulty(0));
+}
+
+TEST(SensorMonitor, DisabledOrWithTheTestsOffNothingIsEverFaulty) {
+  for (int variant = 0; variant < 2; ++variant) {
+    SensorMonitor mon;
+    SensorMonitorParams p;
+    if (variant == 0) p.enabled = false;
+    else p.frozen_ticks = 0, p.swing_height = 0.0;
+    mon.initialize(p, 5.0, 320.0, 2);
+    model::Vector6d w = model::Vector6d::Zero();
+    w[2] = 300.0;
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(2);
+    ContactExpectation c;
+    c.planned_swing[0] = true;
+    c.sole_height[0] = 0.1;
+    for (int k = 0; k < 100; ++k) {
+      s[1] += 1e-3;
+      mon.advance(w, model::Vector6d::Zero(), s, c);
+    }
+    EXPECT_FALSE(mon.faulty(0) || mon.faulty(1)) << variant;
+  }
+}
+
+TEST(SensorMonitorParams, ANegativeSwingHeightIsRejectedNamingTheField) {
+  SensorMonitor mon;
+  SensorMonitorParams p;
+  p.swing_height = -0.01;
+  try {
+    mon.initialize(p, 5.0, 320.0, 2);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("estimation.sensor_monitor.swing_height"), std::string::npos) << e.what();
+  }
+}
