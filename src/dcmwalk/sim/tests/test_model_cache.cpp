@@ -10,6 +10,7 @@
 
 #include "dcmwalk/sim/model_cache.hpp"
 #include "dcmwalk/sim/plant.hpp"
+#include "biped_fixture.hpp"
 
 using namespace dcmwalk;
 using namespace dcmwalk::sim;
@@ -101,38 +102,9 @@ TEST(ModelCache, AChangedMeshFileIsANewEntry) {
   };
   writeMesh(0.1);
   const std::string file = base + "/biped.xml";
-  std::ofstream(file) << R"(<mujoco model="biped">
-  <asset><mesh name="shell" file="shell.obj"/></asset>
-  <worldbody>
-    <body name="pelvis" pos="0 0 1">
-      <inertial pos="0 0 0" mass="10" diaginertia="0.1 0.1 0.1"/>
-      <geom type="mesh" mesh="shell" contype="0" conaffinity="0" mass="0"/>
-      <body name="l_leg" pos="0 0.1 0">
-        <joint name="l_hip" type="hinge" axis="0 1 0" range="-1 1"/>
-        <inertial pos="0 0 -0.25" mass="2" diaginertia="0.05 0.05 0.01"/>
-        <site name="l_foot_sole" pos="0 0 -0.5"/>
-      </body>
-      <body name="r_leg" pos="0 -0.1 0">
-        <joint name="r_hip" type="hinge" axis="0 1 0" range="-1 1"/>
-        <inertial pos="0 0 -0.25" mass="2" diaginertia="0.05 0.05 0.01"/>
-        <site name="r_foot_sole" pos="0 0 -0.5"/>
-      </body>
-    </body>
-  </worldbody>
-</mujoco>)";
-  model::RobotConfig c;
-  c.description = file;
-  c.base_frame = "pelvis";
-  c.left_sole_frame = "l_foot_sole";
-  c.right_sole_frame = "r_foot_sole";
-  c.torso_frame = "pelvis";
-  c.imu_frame = "pelvis";
-  c.foot_length = 0.2;
-  c.foot_width = 0.1;
-  c.foot_offset_x = 0.0;
-  c.controlled_joints = {"l_hip", "r_hip"};
-  c.home_posture_deg = {0, 0};
-  c.torque_limits = {100, 100};
+  std::ofstream(file) << fixtures::bipedMjcf(R"(<mesh name="shell" file="shell.obj"/>)",
+                                            R"(<geom type="mesh" mesh="shell" contype="0" conaffinity="0" mass="0"/>)");
+  const model::RobotConfig c = fixtures::bipedConfig(file);
   { Plant p(c, nominal(true), 1); }
   { Plant p(c, nominal(true), 1); }
   EXPECT_EQ(dir.entries(), 1);

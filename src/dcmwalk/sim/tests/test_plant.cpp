@@ -14,6 +14,7 @@
 
 #include "dcmwalk/model/robot_model.hpp"
 #include "dcmwalk/sim/plant.hpp"
+#include "biped_fixture.hpp"
 #include "dcmwalk/sim/robot_check.hpp"
 
 using namespace dcmwalk;
@@ -264,36 +265,8 @@ TEST(Plant, FloorFrictionIsDrawnFromTheProfileRangeBySeed) {
 
 TEST(Plant, BuildsFromAnMjcfDescriptionWithSoleSites) {
   const std::string file = tmpDir("mjcf") + ".xml";
-  std::ofstream(file) << R"(<mujoco model="biped">
-  <worldbody>
-    <body name="pelvis" pos="0 0 1">
-      <inertial pos="0 0 0" mass="10" diaginertia="0.1 0.1 0.1"/>
-      <body name="l_leg" pos="0 0.1 0">
-        <joint name="l_hip" type="hinge" axis="0 1 0" range="-1 1"/>
-        <inertial pos="0 0 -0.25" mass="2" diaginertia="0.05 0.05 0.01"/>
-        <site name="l_foot_sole" pos="0 0 -0.5" euler="0 0 0"/>
-      </body>
-      <body name="r_leg" pos="0 -0.1 0">
-        <joint name="r_hip" type="hinge" axis="0 1 0" range="-1 1"/>
-        <inertial pos="0 0 -0.25" mass="2" diaginertia="0.05 0.05 0.01"/>
-        <site name="r_foot_sole" pos="0 0 -0.5"/>
-      </body>
-    </body>
-  </worldbody>
-</mujoco>)";
-  model::RobotConfig c;
-  c.description = file;
-  c.base_frame = "pelvis";
-  c.left_sole_frame = "l_foot_sole";
-  c.right_sole_frame = "r_foot_sole";
-  c.torso_frame = "pelvis";
-  c.imu_frame = "pelvis";
-  c.foot_length = 0.2;
-  c.foot_width = 0.1;
-  c.foot_offset_x = 0.0;
-  c.controlled_joints = {"l_hip", "r_hip"};
-  c.home_posture_deg = {0, 0};
-  c.torque_limits = {100, 100};
+  std::ofstream(file) << fixtures::bipedMjcf();
+  const model::RobotConfig c = fixtures::bipedConfig(file);
   Plant p(c, SimParams{}, 1);
   EXPECT_NEAR(p.leftSolePose().p.z(), 0.0, 1e-9);
   EXPECT_NEAR(p.basePose().p.z(), 0.5, 1e-9);
