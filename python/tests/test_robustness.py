@@ -1,7 +1,7 @@
 """`dcmwalk robustness`: one parameter at a time over its useful range, every architecture, walked / fell table.
 
 Default run: one walk (mpc+position, one seed; about 10 s) with a step width narrower than the feet stand, a
-CoM height below the robot file's bounds (refused by the config check); the grid of every
+CoM height below and a swing apex above the robot file's bounds (refused by the config check); the grid of every
 bundled robot placed by its robot file, and the sweep's own statement of the documented ranges (expected_refusal)
 checked against the config check on every grid point (no walks). DCMWALK_LONG_TESTS=1: the full
 sweep (7 parameters x 6 values x 4 architectures x 2 seeds, 2 jobs), which must find every value inside the
@@ -48,6 +48,16 @@ def test_a_narrower_step_walks_and_the_table_says_so(tmp_path):
     (r,) = _rows(tmp_path / "refused")
     assert (r["expect"], r["status"], r["ok"]) == ("refused", "refused", "True")
     assert r["error"].startswith("planner.com_height: expected in [planner.com_height_min, planner.com_height_max]")
+
+
+def test_a_swing_above_the_robot_files_bound_is_refused_naming_the_field(tmp_path):
+    # iCub's robot file: planner.swing_height_max = 0.03 m (5 cm fell in every architecture, the robot file says
+    # how); the refusal is what the sweep expects there, so the command succeeds.
+    p = _run(tmp_path, "--param", "planner.swing_height", "--values", "0.05", "--arch", "mpc+velocity", "--seeds", "1")
+    assert p.returncode == 0, p.stdout + p.stderr
+    (r,) = _rows(tmp_path)
+    assert (r["expect"], r["status"], r["ok"]) == ("refused", "refused", "True")
+    assert r["error"].startswith("planner.swing_height: expected <= planner.swing_height_max = 0.03 m"), r["error"]
 
 
 def _robots():

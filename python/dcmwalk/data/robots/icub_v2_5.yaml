@@ -51,11 +51,29 @@ planner:
   com_height: 0.53
   # The CoM heights iCub walks at with this gait (a lower or higher planner.com_height is refused). Measured with
   # `dcmwalk robustness --param planner.com_height` (2 m at 0.2 m/s, nominal, seeds 0/1, mpc+position and
-  # instantaneous+position, with the CoM height transition): 0.52-0.56 m walk; 0.51 m falls at 0.72-0.77 m and
-  # 0.57 m at 0.65-0.88 m. Below, the trailing leg's ankle pitch reaches its -35 deg limit (URDF; -23 deg at home,
-  # 0.530 m) before the foot lifts and the base tilts (log of --set planner.com_height=0.50).
+  # instantaneous+position, with the CoM height transition): 0.52-0.56 m walked; 0.51 m falls at 0.72-0.77 m and
+  # 0.57 m at 0.65-0.88 m (0.56 m no longer walks: see below). Below, the trailing leg's ankle pitch reaches its
+  # -35 deg limit (URDF; -23 deg at home, 0.530 m) before the foot lifts and the base tilts (log of --set
+  # planner.com_height=0.50).
   com_height_min: 0.52
-  com_height_max: 0.56
+  com_height_max: 0.55
+  # The gait limits iCub walks with (a value beyond is refused), measured with `dcmwalk robustness` (2 m at 0.2 m/s,
+  # nominal, seeds 0/1, the four architectures; runs/robustness_before2) on the builds of 18:55 and 19:17, 15 Dec 2026
+  # (the same outcome in every walk of the sweep). CoM height 0.56 m fell in every architecture (0.32-2.11 m), 0.55 m
+  # walks in all but instantaneous+velocity seed 0. A swing apex of 5 cm and more fell in every architecture (but
+  # instantaneous+velocity seed 0 at 5 cm): the velocity-controlled ones reach the trailing ankle's -35 deg pitch
+  # limit at lift-off (mpc+velocity, 5 cm: -36.3 deg commanded at the first lift-off, 2.66 s), the position-controlled
+  # ones tip the stance foot onto its toe (pitch 3 -> 10 deg in single support from the 4th step, the DCM 5 cm ahead
+  # of its plan; log of mpc+position, 5 cm); 4 cm walks in all but mpc+velocity. A double support of 0.4 fell in all
+  # but instantaneous+position, 0.5 and more in all: the robot rocks sideways on both feet (feet rolling together
+  # +-2.5 deg, contacts alternating) until it falls (mpc+position, 0.4: at 6.2 s); 0.35 walks in all but
+  # instantaneous+velocity. Steps with step_duration_min 0.35 s (0.45 s nominal) fell in every architecture; 0.45 s
+  # (0.55 s nominal) walks in all but instantaneous+velocity, 0.40 s in the position-controlled ones only. With
+  # foot_cop.enabled (off by default) mpc+position and instantaneous+position walked 5 cm, a double support of 0.4,
+  # 0.45 s steps and 0.56 m (seeds 0 and 1; 7 cm and 0.5 still fell).
+  swing_height_max: 0.03
+  double_support_ratio_max: 0.35
+  step_duration_shortest: 0.45
   step_length_max: 0.20
   step_length_backward_max: 0.18
   step_width_min: 0.14
