@@ -5,7 +5,7 @@
 // the meshes against 0.1 s with sim.load_meshes=false, while a walk of 2 m at 0.2 m/s costs about 0.5 s of CPU in
 // its loop. With the cache (a hit; 5 runs, idle machine): `sim --stand 0.01` 0.60 -> 0.15-0.17 s CPU; the demo walk
 // (`dcmwalk walk --no-figures`, 17.4 s simulated, 3 runs each) 1.11-1.13 -> 0.65-0.66 s CPU, 1.13 -> 0.67-0.68 s
-// wall: 15x -> 26x real time for the whole command.
+// wall: 15x -> 26x real time for the whole command (5 more runs later: 0.68-0.74 s wall, median of all 8 24.9x).
 //
 // What. compileCached(spec) returns mj_compile(spec) the first time and, after that, the model saved then
 // (mj_saveModel), read back: an MJB file holds every array of mjModel, so the two are the same model and the physics
