@@ -497,7 +497,7 @@ void WalkingController::runZmpCom() {
   // ZMP replaced by their references), so the desired CoM moves with the reference velocity only (standing: it
   // stays); continuous at both ends. Off (tip_hold.enabled = false): eq. 13 on the measurements every tick.
   const double tilt = std::acos(std::clamp(es.W_H_B.R(2, 2), -1.0, 1.0));
-  if (!first_tick_ && tip_.update(!out_.walking, in_.L_wrench(2), in_.R_wrench(2), tilt, zc_in_.dt)) {
+  if (!first_tick_ && tip_.update(!out_.walking, es.L_wrench(2), es.R_wrench(2), tilt, zc_in_.dt)) {
     zc_in_.W_x = zc_in_.W_x_ref;
     zc_in_.W_r = zc_in_.W_r_ref;
     zc_in_.r_valid = true;
