@@ -180,7 +180,9 @@ namespace {
 /// The plant at rest in its home posture, with the scenario's push, after one tick holding the posture (so that
 /// every sensor has been sampled once).
 std::unique_ptr<sim::Plant> makePlant(const Config& c) {
-  auto plant = std::make_unique<sim::Plant>(c.robot_config, c.sim, static_cast<std::uint64_t>(c.scenario.seed));
+  sim::SimParams sp = c.sim;
+  if (sp.mesh_shapes == "auto") sp.mesh_shapes = c.scenario.save_replay ? "full" : "hulls";  // the replay's visuals
+  auto plant = std::make_unique<sim::Plant>(c.robot_config, sp, static_cast<std::uint64_t>(c.scenario.seed));
   if (c.scenario.push_time >= 0) {
     sim::Push p;
     p.body = c.scenario.push_body;

@@ -131,17 +131,34 @@ std::string modelCacheDir() {
   return "";
 }
 
-mjModel* compileCached(mjSpec* s, const std::string& dir, const std::string& inputs) {
-  if (dir.empty()) return mj_compile(s, nullptr);
+namespace {
+
+mjModel* compileRefined(mjSpec* s, const SpecRefinement& refine) {
+  mjModel* m = mj_compile(s, nullptr);
+  if (!m || !refine.edit) return m;
+  refine.edit(s, m);
+  mjModel* edited = mj_compile(s, nullptr);
+  if (edited && (!refine.keeps || refine.keeps(m, edited))) {
+    mj_deleteModel(m);
+    return edited;
+  }
+  if (edited) mj_deleteModel(edited);
+  return m;
+}
+
+}  // namespace
+
+mjModel* compileCached(mjSpec* s, const std::string& dir, const std::string& inputs, const SpecRefinement& refine) {
+  if (dir.empty()) return compileRefined(s, refine);
   const std::string key = keyOf(s, inputs);
-  if (key.empty()) return mj_compile(s, nullptr);
+  if (key.empty()) return compileRefined(s, refine);
   const fs::path p = fs::path(dir) / (key + ".mjb");
   if (mjModel* m = readEntry(p)) {
     std::error_code ec;
     fs::last_write_time(p, fs::file_time_type::clock::now(), ec);  // most recently used
     return m;
   }
-  mjModel* m = mj_compile(s, nullptr);
+  mjModel* m = compileRefined(s, refine);
   if (m) writeEntry(m, dir, p);
   return m;
 }

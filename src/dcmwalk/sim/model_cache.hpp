@@ -24,6 +24,7 @@
 // or "off". Default directory $XDG_CACHE_HOME/dcmwalk/mujoco, else $HOME/.cache/dcmwalk/mujoco (no HOME: off).
 #pragma once
 
+#include <functional>
 #include <string>
 
 struct mjSpec_;
@@ -36,8 +37,19 @@ inline constexpr int kMaxEntries = 8;
 /// The cache directory in force ("" when the cache is off): DCMWALK_MODEL_CACHE, else the XDG default above.
 std::string modelCacheDir();
 
+/// An edit of a spec made from the model it compiled to (for example, meshes replaced by their compiled convex
+/// hulls), and what the edit must keep: `keeps(before, after)` false means the edited model is dropped and the
+/// model before the edit is used.
+struct SpecRefinement {
+  std::function<void(mjSpec_*, const mjModel_*)> edit;
+  std::function<bool(const mjModel_*, const mjModel_*)> keeps;
+};
+
 /// mj_compile(spec) through the cache in `dir` ("" = no cache); `inputs` as above. Returns nullptr when the spec
 /// does not compile (the caller reads mjs_getError), as mj_compile does. The caller owns the model (mj_deleteModel).
-mjModel_* compileCached(mjSpec_* spec, const std::string& dir, const std::string& inputs);
+/// With a `refine` (its `edit` set), the model is that of the spec compiled, edited from that model and compiled
+/// again (on a hit, neither compile runs); `inputs` must then tell the refinement apart.
+mjModel_* compileCached(mjSpec_* spec, const std::string& dir, const std::string& inputs,
+                        const SpecRefinement& refine = {});
 
 }  // namespace dcmwalk::sim

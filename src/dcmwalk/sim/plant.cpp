@@ -1,6 +1,7 @@
 // MuJoCo plant (see plant.hpp). The only translation unit (with stand_episode.cpp not needing it) that includes
 // MuJoCo headers.
 #include "dcmwalk/sim/plant.hpp"
+#include "dcmwalk/sim/mesh_hulls.hpp"
 #include "dcmwalk/sim/model_cache.hpp"
 
 #include "dcmwalk/estimation/state_estimator.hpp"
@@ -517,6 +518,15 @@ void Plant::Impl::setGains() {
 
 // What made the spec, for the model cache (sim/model_cache.hpp): this file's build (its code edits the spec), the
 // description's path and text, every field of the robot file (its schema and its frames) and of the sim parameters.
+// Hull meshes are kept only if no body's mass, centre of mass or inertia moved (a description whose geoms give
+// the inertia keeps its meshes as decoded).
+static bool sameInertias(const mjModel* a, const mjModel* b) {
+  if (a->nbody != b->nbody) return false;
+  auto same = [](const mjtNum* x, const mjtNum* y, int n) { return std::equal(x, x + n, y); };
+  return same(a->body_mass, b->body_mass, a->nbody) && same(a->body_inertia, b->body_inertia, 3 * a->nbody) &&
+         same(a->body_ipos, b->body_ipos, 3 * a->nbody) && same(a->body_iquat, b->body_iquat, 4 * a->nbody);
+}
+
 std::string Plant::Impl::cacheInputs() const {
   std::ifstream in(desc_path, std::ios::binary);
   std::stringstream text;
@@ -524,8 +534,8 @@ std::string Plant::Impl::cacheInputs() const {
   text.precision(17);
   for (const auto& f : cfg.frames)
     text << f.name << " " << f.parent << " " << f.xyz.transpose() << " " << f.rpy_deg.transpose() << "\n";
-  return std::string("dcmwalk " DCMWALK_VERSION ", plant.cpp built " __DATE__ " " __TIME__ "\n") + desc_path +
-         "\n" + text.str();
+  return std::string("dcmwalk " DCMWALK_VERSION ", plant.cpp built " __DATE__ " " __TIME__ ", ") + meshHullsBuild() +
+         "\n" + desc_path + "\n" + text.str();
 }
 
 void Plant::Impl::build() {
@@ -545,7 +555,10 @@ void Plant::Impl::build() {
   addFootBox(rb, -1.0, "dcm_r_foot_box");
   addFloorAndImu(s);
   setOptions(s);
-  m = compileCached(s, prm.model_cache ? modelCacheDir() : std::string(), cacheInputs());
+  SpecRefinement hulls;
+  if (prm.mesh_shapes != "full")
+    hulls = {[](mjSpec* spec, const mjModel* full) { replaceMeshesByHulls(spec, full); }, sameInertias};
+  m = compileCached(s, prm.model_cache ? modelCacheDir() : std::string(), cacheInputs(), hulls);
   if (!m)
     throw ConfigError("robot.description: expected a model MuJoCo can compile, got '" + desc_path + "' (" +
                       mjs_getError(s) + ")");

@@ -47,6 +47,12 @@ struct SimParams {
   double fall_tilt_deg = 45.0;     ///< [deg] base tilt (z axis from vertical) that counts as a fall
   bool fall_on_body_contact = true;  ///< a link other than the feet touching the floor counts as a fall
   bool load_meshes = true;           ///< load the description's meshes (visual only) when they can be found
+  /// What each loaded mesh becomes in the plant: "full" (as decoded: for a video or a viewer), "hulls" (its convex
+  /// hull: the same fall detection, which only ever uses the hull (MuJoCo collides meshes as convex hulls), and the
+  /// same physics, since the meshes carry no mass and are out of the contacts, tested bit for bit: test_mesh_hulls;
+  /// a compiled model of 12 MB instead of 51 MB for iCub), or "auto" (hulls, unless the run saves a replay:
+  /// scenario.save_replay, whose model.mjb a video or a viewer draws).
+  std::string mesh_shapes = "auto";
   std::string contact_cone = "elliptic";  ///< friction cone of MuJoCo's contacts: elliptic | pyramidal
   double contact_impratio = 10.0;   ///< [-] ratio of frictional to normal constraint impedance (> 1: less slip)
   int noslip_iterations = 0;        ///< MuJoCo no-slip solver iterations (0: off)
@@ -99,6 +105,8 @@ struct SimParams {
     v.num("fall_tilt_deg", fall_tilt_deg, "deg", open(0.0, 180.0), "Base tilt that counts as a fall");
     v.flag("fall_on_body_contact", fall_on_body_contact, "Non-foot link touching the floor counts as a fall");
     v.flag("load_meshes", load_meshes, "Load the description's meshes (visual only) when found");
+    v.choice("mesh_shapes", mesh_shapes, {"auto", "full", "hulls"},
+             "Meshes as decoded (full) or as their convex hulls (hulls; auto: hulls unless a replay is saved)");
     v.choice("contact_cone", contact_cone, {"elliptic", "pyramidal"}, "Friction cone of the contacts");
     v.num("contact_impratio", contact_impratio, "-", closed(1.0, 1000.0),
           "Frictional/normal impedance ratio of the contacts (higher: feet slip less)");
