@@ -246,6 +246,10 @@ def test_video_without_figures_is_honoured(tmp_path):
     p = run("walk", "--goal", "0", "0", "0", "--set", "scenario.stand_before=0.3", "--video", "--no-figures",
             "--out", str(out), check=0)
     assert (out / "model.mjb").exists() and (out / "qpos.csv").exists()
+    import mujoco
+    # The video draws the meshes as decoded (sim.mesh_shapes auto -> full with a replay), not their convex hulls,
+    # which a walk without a replay steps with (iCub: 135k mesh vertices, 26k in the hulls).
+    assert mujoco.MjModel.from_binary_path(str(out / "model.mjb")).nmeshvert > 100_000
     assert not (out / "report.md").exists()
     assert (out / "video.mp4").exists() or "no video" in p.stderr
     if (out / "video.mp4").exists():
