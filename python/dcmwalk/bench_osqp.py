@@ -1,7 +1,9 @@
 """OSQP column of `dcmwalk bench mpc`: the DCM MPC QP (paper eqs. 9-12) solved with the `osqp` wheel.
 
-OSQP exists here only as a Python package, so it is timed with its own counter (`info.solve_time`, the time
-of `osqp_solve` inside the C library, no Python overhead), not with Python wall time.
+OSQP exists here only as a Python package, so it is timed with its own counters (`info.update_time +
+info.solve_time`: the time of the per-tick `osqp_update_*` calls and of `osqp_solve` inside the C library, no
+Python overhead), not with Python wall time: update + solve, as every other row of the comparison is timed
+(issue 13). The solve alone is printed on the line below the row.
 
 The instances come from the C++ bench (`dcmwalk-bench-mpc <ticks> <file>` exports them: measured DCM, previous
 ZMP, support polygon and DCM references of each tick, plus ours' r_0). The QP is built here again from the
@@ -157,11 +159,11 @@ def run(instances, ours=None, eps=1e-6, out=sys.stdout):
         iters.append(info.iter)
         if it["r0"] is not None and ok:
             dr.append(float(np.abs(r0 - it["r0"]).max()))
-    med, p99 = _pct(solve_us, 0.5), _pct(solve_us, 0.99)
+    med, p99 = _pct(upd_us, 0.5), _pct(upd_us, 0.99)
     ratio = f"{med / ours['median_us']:.1f}" if ours and ours.get("median_us") else "n/a"
-    print(f"| osqp (Python wheel, info.solve_time, eps {eps:g}) | {len(inst)} | {med:.1f} | {p99:.1f} | {ratio} "
-          f"| - | {fails} failed |", file=out)
-    print(f"osqp: update + solve median {_pct(upd_us, 0.5):.1f} us, p99 {_pct(upd_us, 0.99):.1f} us; "
+    print(f"| osqp (Python wheel, info.update_time + solve_time, eps {eps:g}) | {len(inst)} | {med:.1f} | "
+          f"{p99:.1f} | {ratio} | - | {fails} failed |", file=out)
+    print(f"osqp: solve alone median {_pct(solve_us, 0.5):.1f} us, p99 {_pct(solve_us, 0.99):.1f} us; "
           f"iterations median {_pct(iters, 0.5)}, max {max(iters)}", file=out)
     if dr:
         print(f"osqp vs ours: max |r_0 difference| {max(dr):.2e} m over {len(dr)} ticks "
