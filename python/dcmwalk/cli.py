@@ -283,7 +283,8 @@ BENCHES = {"planner": "time to plan a 20-step walk", "mpc": "DCM MPC solve time 
            "loop": "where a closed-loop walk's time goes: plant, controller (wall and CPU time), logging",
            "replay": "controller ticks of a recorded walk replayed in isolation: which ticks are slow, code or machine",
            "export": "write the DCM MPC and whole-body IK QPs of the bench walks as .npz files for qpsolvers (--out DIR)",
-           "qp": "generic QP solvers on the files of `bench export` (DIR), each on its best formulation"}
+           "qp": "generic QP solvers on the files of `bench export` (DIR), each on its best formulation",
+           "command": "real-time factor of the whole `dcmwalk walk --no-figures` command beside a baseline"}
 
 
 def bench_tick(args):
@@ -313,6 +314,9 @@ def bench_tick(args):
 
 
 def cmd_bench(args):
+    if args.name == "command":
+        from . import bench_command
+        return bench_command.main(args.extra)
     if args.name in ("export", "qp"):
         from . import bench_qp
         return bench_qp.main(["export" if args.name == "export" else "compare"] + args.extra)

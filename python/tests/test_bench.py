@@ -99,3 +99,18 @@ def test_exported_mpc_qps_load_in_qpsolvers_and_solve_to_ours_plan(tmp_path):
         sol = qpsolvers.solve_problem(pr, solver="proxqp", eps_abs=1e-10, eps_rel=0)
         assert sol.found, k
         assert np.abs(sol.x - ours["x"][i]).max() < 1e-6, k
+
+
+def test_bench_command_times_the_walk_command_beside_its_baseline_and_refuses_bad_reps():
+    p = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "bench", "command", "--reps", "1", "--distance", "0.2"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    s = json.loads([x for x in p.stdout.splitlines() if x.startswith('{"bench": "command"')][-1])
+    assert len(s["variants"]) == 2
+    for v in s["variants"].values():
+        # the real-time factor is the simulated time over the process's own wall and CPU time
+        assert v["simulated_s"] > 0 and len(v["wall_s"]) == 1 and v["cpu_s"][0] > 0
+        assert abs(v["rtf_wall_median"] - v["simulated_s"] / v["wall_s"][0]) < 1e-9
+    b = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "bench", "command", "--reps", "0"],
+                       capture_output=True, text=True, timeout=60)
+    assert b.returncode == 2 and "--reps" in b.stderr, b.stderr
