@@ -146,6 +146,11 @@ def run(args):
             "foot_error_rms_m": s.get("foot_error_rms_m", float("nan")),
             "dcm_error_true_max_m": s.get("dcm_error_true_max_m", float("nan")),
             "com_error_true_max_m": s.get("com_error_true_max_m", float("nan")),
+            # the true error split: tracking in the true stance sole's frame, and the whole robot's drift from the
+            # plan (the stance feet's slip, which the odometry cannot see)
+            "dcm_error_stance_true_rms_m": s.get("dcm_error_stance_true_rms_m", float("nan")),
+            "dcm_error_stance_true_max_m": s.get("dcm_error_stance_true_max_m", float("nan")),
+            "drift_true_m": s.get("drift_true_m", float("nan")),
             "cycle_median_us": ct.get("median", float("nan")),
             "cycle_p99_us": ct.get("p99", float("nan")),
         })
@@ -159,16 +164,21 @@ def run(args):
         f"config {', '.join(os.path.basename(c) for c in args.config)}, seeds {args.seed}..{args.seed + max(1, getattr(args, 'seeds', 1)) - 1} (all must walk); "
         f"tracking errors and cycle times at the highest speed walked: errors in the estimator frame (the "
         f"controller's estimate against its plan, as in the paper) and, marked true, against the simulator's ground "
-        f"truth. Paper: Romualdi et al., Humanoids 2018, Table I (real iCub).", "",
+        f"truth: world frame, and split into the tracking error in the true stance sole's frame (stance) and the drift of "
+        f"the true feet from the plan over the walk (the stance feet's slip, which the leg odometry cannot see). "
+        f"Paper: Romualdi et al., Humanoids 2018, Table I (real iCub).", "",
         "| DCM controller | whole-body | max speed [m/s] | paper [m/s] | DCM err RMS / max [cm] | CoM err RMS [cm] | "
-        "ZMP err RMS [cm] | foot err RMS [cm] | true DCM / CoM err max [cm] | cycle median / p99 [us] |",
-        "|---|---|---|---|---|---|---|---|---|---|"]
+        "ZMP err RMS [cm] | foot err RMS [cm] | true DCM / CoM err max [cm] | true stance DCM err RMS / max [cm] | "
+        "true drift [cm] | cycle median / p99 [us] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(
             f"| {r['dcm_controller']} | {r['wholebody']} | {r['max_speed_mps']:.3f} | {r['paper_max_speed_mps']:.2f} | "
             f"{100 * r['dcm_error_rms_m']:.2f} / {100 * r['dcm_error_max_m']:.2f} | {100 * r['com_error_rms_m']:.2f} | "
             f"{100 * r['zmp_error_rms_m']:.2f} | {100 * r['foot_error_rms_m']:.2f} | "
             f"{100 * r['dcm_error_true_max_m']:.2f} / {100 * r['com_error_true_max_m']:.2f} | "
+            f"{100 * r['dcm_error_stance_true_rms_m']:.2f} / {100 * r['dcm_error_stance_true_max_m']:.2f} | "
+            f"{100 * r['drift_true_m']:.1f} | "
             f"{r['cycle_median_us']:.0f} / {r['cycle_p99_us']:.0f} |")
     lines += ["", f"Total wall time: {time.time() - t0:.0f} s on {n_workers} Dask workers."]
     with open(os.path.join(out, "table1.md"), "w") as f:

@@ -64,6 +64,13 @@ struct PlannerParams {
   double swing_apex_ratio = 0.5;   ///< apex time as a fraction of the swing duration
   double landing_velocity = 0.0;   ///< [m/s] downward sole speed at touchdown (>= 0)
   double swing_horizontal_ratio = 0.8;  ///< fraction of the swing over which x, y, yaw move (then straight down)
+  /// time law of the swing foot's horizontal motion (x, y, yaw) over its swing_horizontal_ratio of the swing:
+  /// "cubic" h(u) = 3u^2 - 2u^3 (zero velocity at both ends; the acceleration jumps to 6 d / Th^2 at lift-off and
+  /// from -6 d / Th^2 to zero at touchdown), "quintic" h(u) = 10u^3 - 15u^4 + 6u^5 (zero velocity and acceleration
+  /// at both ends, peak 5.77 d / Th^2 at u = 0.21 and 0.79). The swing leg's inertial force on the stance foot
+  /// then rises from zero after lift-off instead of stepping to its peak while the new stance foot takes weight.
+  /// A retargeted swing (step adjustment) keeps its own cubic law (evalRetargeted).
+  std::string swing_profile = "cubic";
   /// toe-down pitch of the rising swing foot: the toe stays (1 - ratio) of the sole's height above the ground
   /// (walking_plan.cpp swingPitch; relieves the trailing ankle's dorsiflexion at lift-off); 0: flat swing foot
   /// (the default; the position-controlled architecture presets set 0.5)
@@ -124,6 +131,9 @@ struct PlannerParams {
     v.num("landing_velocity", landing_velocity, "m/s", closed(0.0, 2.0), "Downward sole speed at touchdown");
     v.num("swing_horizontal_ratio", swing_horizontal_ratio, "", leftOpen(0.1, 1.0),
           "Fraction of the swing over which the foot moves horizontally; it then comes straight down");
+    v.choice("swing_profile", swing_profile, {"cubic", "quintic"},
+             "Time law of the swing foot's horizontal motion: cubic (acceleration steps at lift-off and touchdown) "
+             "or quintic (zero acceleration at both ends)");
     v.num("swing_pitch_ratio", swing_pitch_ratio, "", closed(0.0, 0.9),
           "Toe-down pitch of the swing foot while it rises: the toe keeps (1 - ratio) of the sole's height above "
           "the ground, flat again halfway down (relieves the trailing ankle at lift-off); 0: a flat swing foot");

@@ -145,6 +145,7 @@ WalkingPlan WalkingPlan::buildFromSteps(const PlannerParams& p, const FootGeomet
   requireFinite(start.W_p_com, "start.W_p_com");
   WalkingPlan plan;
   plan.params_ = p;
+  plan.quintic_swing_ = p.swing_profile == "quintic";
   plan.geom_ = g;
   plan.omega_ = p.omega();
   const double om = plan.omega_;
@@ -401,7 +402,14 @@ void WalkingPlan::evalFoot(int f, double t, FootSample& out) const {
       // x, y and yaw move during the first swing_horizontal_ratio of the swing, so that the foot comes down
       // vertically (a foot that touches the ground early does not scuff it).
       const double Th = params_.swing_horizontal_ratio * T, u = std::min(1.0, tau / Th);
-      const double hs = u * u * (3.0 - 2.0 * u), hd = tau < Th ? 6.0 * u * (1.0 - u) / Th : 0.0;
+      double hs, hd;  // h(u) and dh/dt of planner.swing_profile
+      if (quintic_swing_) {
+        hs = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+        hd = tau < Th ? 30.0 * u * u * (1.0 - u) * (1.0 - u) / Th : 0.0;
+      } else {
+        hs = u * u * (3.0 - 2.0 * u);
+        hd = tau < Th ? 6.0 * u * (1.0 - u) / Th : 0.0;
+      }
       const Eigen::Vector3d d = s.to.W_p - s.from.W_p;
       const double dyaw = wrapAngle(s.to.yaw - s.from.yaw);
       const double yaw = s.from.yaw + dyaw * hs;

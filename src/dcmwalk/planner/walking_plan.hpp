@@ -162,6 +162,7 @@ class WalkingPlan {
   PlannerParams params_;
   FootGeometry geom_;
   double omega_ = 1.0, t_end_ = 0.0, z_com_ = 0.0;
+  bool quintic_swing_ = false;  ///< params_.swing_profile == "quintic" (evalFoot)
   std::vector<Segment> segs_;
   std::vector<Footstep> steps_;
   FootPose initial_[2];

@@ -127,3 +127,51 @@ TEST(SwingZmp, ShrunkPolygonKeepsTheFootCentroidForAnyGain) {
   }
   EXPECT_GT(scaled, 10);
 }
+
+// polygon_margin: every edge of the polygon moves inward by the same margin (the distance of a point to each
+// edge drops by exactly m), capped at half the room the centroid keeps to the nearest edge (so the centroid stays
+// inside), with or without the offset; 0 leaves the polygon as it was.
+TEST(SwingZmp, PolygonMarginMovesEveryEdgeInwardByTheSameCappedMargin) {
+  const planner::WalkingPlan plan = plan04();
+  for (double gain : {0.0, 0.0075}) {
+    SwingZmpParams sp;
+    sp.gain = gain;
+    sp.polygon_margin = 0.01;
+    SwingZmp sz, big, off;
+    sz.initialize(sp, 0.01);
+    sp.polygon_margin = 0.05;  // the schema's largest: above half the sole's half-width, so it is capped
+    big.initialize(sp, 0.01);
+    sp.polygon_margin = 0.0;
+    off.initialize(sp, 0.01);
+    planner::PlanSample ps;
+    int capped = 0, n = 0;
+    for (double t = 1.0; t < plan.duration() - 1.0; t += 0.017) {
+      plan.sample(t, ps);
+      sz.update(plan, t, ps);
+      big.update(plan, t, ps);
+      off.update(plan, t, ps);
+      planner::HalfPlanes A = ps.support.halfPlanes(), S = A, B = A;
+      off.shrink(A);  // the offset's shrink only
+      sz.shrink(S);
+      big.shrink(B);
+      EXPECT_EQ(off.margin(), 0.0);
+      for (int i = 0; i < A.n; ++i) {
+        EXPECT_NEAR(A.b(i) - S.b(i), sz.margin(), 1e-12);
+        EXPECT_NEAR(A.b(i) - B.b(i), big.margin(), 1e-12);
+      }
+      Eigen::Vector2d c = Eigen::Vector2d::Zero();
+      for (int i = 0; i < ps.support.n; ++i) c += ps.support.W_v[i];
+      c /= ps.support.n;
+      EXPECT_TRUE(B.contains(c, 1e-12)) << "t = " << t;
+      // The cap: half of the smallest room the centroid has in the offset-shrunk polygon.
+      double room = 1e9;
+      for (int i = 0; i < A.n; ++i) room = std::min(room, A.b(i) - A.A.row(i).dot(c));
+      EXPECT_NEAR(big.margin(), std::min(0.05, 0.5 * room), 1e-12) << "t = " << t;
+      EXPECT_NEAR(sz.margin(), std::min(0.01, 0.5 * room), 1e-12) << "t = " << t;
+      if (big.margin() < 0.05 - 1e-9) ++capped;
+      ++n;
+    }
+    EXPECT_EQ(capped, n) << "gain " << gain;
+    EXPECT_GT(n, 100);
+  }
+}
