@@ -146,3 +146,27 @@ if LONG:
     def test_standing_survives_a_15_Ns_lateral_push(arch, side, tmp_path):
         """Issue 11's standing goal (15 N s sideways); the tip hold (controller/tip_hold.hpp) is what takes it."""
         assert _falls(arch, "standing", side, 15.0, tmp_path) == []
+
+
+def _standing_summary(arch, direction, impulse_ns, seed, tmp_path, overrides=()):
+    """summary.json of one standing run of the `dcmwalk pushes` protocol."""
+    import json
+    from dcmwalk import _core
+    cell, = pushes.make_cells([arch], ["standing"], [direction], overrides=list(overrides),
+                              scratch=str(tmp_path / "plan"))
+    run = tmp_path / "run"
+    run.mkdir(exist_ok=True)
+    o = pushes.run_overrides(cell, impulse_ns / pushes.PUSH_DURATION_S, seed)
+    return json.loads(_core.walk_json(cell["files"], o, str(run), None, cell["defaults"]))
+
+
+def test_no_recovery_step_lifts_the_foot_the_robot_has_tipped_onto(tmp_path):
+    """Standing, 17.5 N s to the left (beyond the tip hold, mpc+position, seed 0): the robot tips onto its left foot
+    with the right one in the air, and the DCM leaves the polygon on the left. The recovery step would lift the left
+    foot (docs/pushes.md, session 5); with step_adjustment.recovery_keeps_loaded_foot (the default) none fires,
+    with the guard off one does. The robot falls either way: this checks the guard, not a survival."""
+    on = _standing_summary("mpc+position", "left", 17.5, 0, tmp_path)
+    off = _standing_summary("mpc+position", "left", 17.5, 0, tmp_path,
+                            ["step_adjustment.recovery_keeps_loaded_foot=false"])
+    assert on["recovery_steps"] == 0, on
+    assert off["recovery_steps"] >= 1, off

@@ -632,6 +632,11 @@ void WalkingController::recoverStanding() {
   const Eigen::Vector2d mid = 0.5 * (ps.feet[0].W_p + ps.feet[1].W_p).head<2>();
   const planner::Foot swing = left.dot(xi - mid) >= 0.0 ? planner::Foot::Left : planner::Foot::Right;
   const int f = static_cast<int>(swing), st = 1 - f;
+  // Not the foot the robot has tipped onto (the other one unloaded, the tip hold's case, tip_hold.hpp): lifting
+  // it drops the robot. Measured (mpc+position, standing, 17.5 N s to the left, seed 0): the step fired 0.56 s after
+  // the push with the right foot in the air and the base tilted 11.8 deg, and the robot fell as it lifted the left.
+  const double fz[2] = {std::max(out_.estimate.L_wrench(2), 0.0), std::max(out_.estimate.R_wrench(2), 0.0)};
+  if (sa.recovery_keeps_loaded_foot && fz[st] < p_.tip_hold.trigger_share * (fz[0] + fz[1])) return;
   planner::FootPose stance_pose;
   stance_pose.W_p = ps.feet[st].W_p;
   stance_pose.yaw = ps.feet[st].yaw;

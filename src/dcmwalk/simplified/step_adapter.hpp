@@ -44,7 +44,8 @@ struct StepAdjustmentParams {
   // architectures gain nothing in single support (instantaneous+velocity left 3 -> 2). What limits it: the feet
   // tip over an edge (4-13 deg of roll or pitch) before the adjusted step lands. Standing, its recovery steps change
   // no mpc+position result (11 / 11 / 16 / 16 N s forward / backward / left / right, on and off): a lateral push
-  // tips the robot onto the foot that would have to step.
+  // tips the robot onto the foot that would have to step. Session 5 (docs/pushes.md, one build, seeds 0-1): on in
+  // the instantaneous architectures it loses 0.5-2 N s in 7 of their 16 walking cells and gains none.
   bool enabled = false;             ///< adjust the swing in progress (walking) and take recovery steps (standing)
   double zmp_margin = 0.01;         ///< [m] the ZMP counted on stays this far inside the stance foot
   double forward_max = 0.25;        ///< [m] swing sole x in S, at most
@@ -65,6 +66,7 @@ struct StepAdjustmentParams {
   double standing_margin = 0.03;    ///< [m] recovery step when the DCM is this far outside the (shrunk) polygon
   double recovery_double_support = 0.10;  ///< [s] double support before a recovery step
   double recovery_swing = 0.40;           ///< [s] swing duration of a recovery step
+  bool recovery_keeps_loaded_foot = true;  ///< no recovery step lifts the foot the robot has tipped onto
   template <class V>
   void visit(V& v) {
     v.flag("enabled", enabled,
@@ -92,6 +94,9 @@ struct StepAdjustmentParams {
     v.num("recovery_double_support", recovery_double_support, "s", closed(0.02, 1.0),
           "Double support before a recovery step");
     v.num("recovery_swing", recovery_swing, "s", closed(0.1, 2.0), "Swing duration of a recovery step");
+    v.flag("recovery_keeps_loaded_foot", recovery_keeps_loaded_foot,
+           "No recovery step when the other foot carries less than tip_hold.trigger_share of the normal force "
+           "(the robot tipped onto the foot that would step)");
   }
   /// Cross-field conditions: width_min <= width_max. Throws ConfigError naming the fields.
   void check() const;
