@@ -83,10 +83,43 @@ def _r(x, q=0.001):
     return round(round(x / q) * q, 6)
 
 
+def turn_admissible(g, v, w_deg):
+    """Whether the planner can place the steps of a steady turn at v m/s and w_deg deg/s with the gait g: the step
+    of the foot on the outside of the turn (unicycle circle of radius |v| / |w|, feet w_n / 2 to its side) at the
+    shortest step the planner tries turns at most step_yaw_max_deg, lands at least step_width_min to the side and at
+    most step_length_max (step_length_backward_max behind) away. Written out again from PlannerParams::turnAdmissible
+    (planner_params.hpp), which the config check applies to the scenario's command."""
+    T = math.ceil(g["step_duration_min"] / g["unicycle_dt"] - 1e-9) * g["unicycle_dt"]
+    w, h, tol = math.radians(abs(w_deg)), 0.5 * g["step_width_nominal"], 1e-12
+    a = w * T
+    if a > math.radians(g["step_yaw_max_deg"]) + tol:
+        return False
+    rs = abs(v) * T if a < 1e-9 else abs(v) * math.sin(a) / w
+    rc = 0.0 if a < 1e-9 else abs(v) * (1 - math.cos(a)) / w
+    side = h * (1 + math.cos(a)) - rc
+    if side < g["step_width_min"] - tol:
+        return False
+    length, sgn = math.hypot(rs + h * math.sin(a), side), -1.0 if v < 0 else 1.0
+    return all(length <= (g["step_length_backward_max"] if sgn * ahead < 0 else g["step_length_max"]) + tol
+               for ahead in (rs + h * math.sin(a), rs - h * math.sin(a)))
+
+
+def yaw_limit_deg(g, v):
+    """The largest yaw rate [deg/s] turn_admissible() admits at v m/s (bisection), at most the step yaw limit."""
+    lo, hi = 0.0, g["step_yaw_max_deg"] / g["step_duration_min"]
+    if turn_admissible(g, v, hi):
+        return hi
+    while hi - lo > 1e-6:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if turn_admissible(g, v, mid) else (lo, mid)
+    return lo
+
+
 def expected_refusal(g):
-    """Why the documented ranges refuse the gait g (the planner fields of one walk), or None: the robot file's
-    bounds and the cross-field rules of the planner's config check, written out again here so that the sweep
-    checks the check (planner_params.cpp)."""
+    """Why the documented ranges refuse the gait g (the planner fields of one walk, and its `speed` and
+    `yaw_rate_deg` when given), or None: the robot file's bounds and the cross-field rules of the planner's config
+    check, and the scenario's turn (turn_admissible()), written out again here so that the sweep checks the check
+    (planner_params.cpp, app/config.cpp)."""
     if "com_height_min" in g and not g["com_height_min"] - 1e-9 <= g["com_height"] <= g["com_height_max"] + 1e-9:
         return "planner.com_height"
     if g["swing_height"] > g.get("swing_height_max", math.inf) + 1e-9:
@@ -106,6 +139,8 @@ def expected_refusal(g):
         return "planner.nominal_speed"
     if g["nominal_yaw_rate"] * g["step_duration_min"] > math.radians(g["step_yaw_max_deg"]) + 1e-9:
         return "planner.nominal_yaw_rate"
+    if "yaw_rate_deg" in g and not turn_admissible(g, g.get("speed", SPEED), g["yaw_rate_deg"]):
+        return "scenario.yaw_rate_deg"
     return None
 
 
@@ -116,7 +151,8 @@ def grid(g):
     each end, to the cm (no bounds: +-6 % of the home height); swing height 0.5-5 x the robot's; step duration the
     robot's -2 .. +4.5 half-widths of its [step_duration_min, step_duration_max] (min and max move with it);
     double-support fraction 0.1-0.6; step width the robot's -6 .. +3 cm; speed 0 to 99 % of the gait limit (to
-    5 mm/s); yaw rate to step_yaw_max_deg / step_duration_min."""
+    5 mm/s); yaw rate to step_yaw_max_deg / step_duration_min (at 0.2 m/s a robot's turn may end before it,
+    yaw_limit_deg(): the points above are then expected refused)."""
     h0, hs, t0, w0 = g["com_height"], g["swing_height"], g["step_duration_nominal"], g["step_width_nominal"]
     bounded = g.get("com_height_min", 0.0) > 0.05 + 1e-9 or g.get("com_height_max", 3.0) < 3.0 - 1e-9
     lo, hi = (g["com_height_min"], g["com_height_max"]) if bounded else (_r(0.94 * h0, 0.01), _r(1.06 * h0, 0.01))
@@ -152,7 +188,8 @@ def grid(g):
         "scenario.speed": (f"forward speed, 0 to the gait limit {v_max:.3f} m/s", "m/s",
                            sorted({v for v in (0.0, 0.05, 0.1, 0.15, 0.2) if v < v_max} |
                                   {_r(math.floor(0.99 * v_max / 0.005) * 0.005)}), lambda v: _at_speed(_r(v, 1e-4))),
-        "scenario.yaw_rate_deg": (f"yaw rate at 0.2 m/s, up to the limit {yaw_max:.1f} deg/s", "deg/s",
+        "scenario.yaw_rate_deg": (f"yaw rate at 0.2 m/s, up to the step yaw limit {yaw_max:.1f} deg/s (the turn's "
+                                  f"limit at 0.2 m/s: {yaw_limit_deg(g, SPEED):.1f} deg/s)", "deg/s",
                                   sorted({y for y in (0, 5, 10, 15, 20) if y < yaw_max} | {math.floor(yaw_max)}),
                                   lambda v: [f"scenario.speed={SPEED}", "scenario.distance=0",
                                              f"scenario.duration={DURATION}", f"scenario.yaw_rate_deg={v}"]),
@@ -160,12 +197,15 @@ def grid(g):
 
 
 def _planner_of(g, overrides):
-    """The gait g with a walk's planner overrides applied."""
+    """The gait g with a walk's planner overrides applied (and its scenario speed and yaw rate, as `speed` and
+    `yaw_rate_deg`)."""
     out = dict(g)
     for o in overrides:
         k, _, v = o.partition("=")
         if k.startswith("planner.") and k[8:] in GAIT_FIELDS:
             out[k[8:]] = float(v)
+        elif k in ("scenario.speed", "scenario.yaw_rate_deg"):
+            out[k[9:]] = float(v)
     return out
 
 

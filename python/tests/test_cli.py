@@ -110,11 +110,18 @@ CASES = [
     # Messages use the unit of the option typed.
     ("yaw_rate_in_deg", ["walk", "--speed", "0.1", "--yaw-rate", "40", "--out", "{tmp}/w"], 2,
      ["scenario.yaw_rate_deg (--yaw-rate): expected |yaw rate| <= ", " deg/s, got 40"]),
-    # A footstep the planner cannot place names the options and fields to change, not its internal command fields.
-    ("planner_refusal_names_options", ["plan", "--speed", "0.2", "--yaw-rate", "27", "--duration", "5",
+    # A footstep the planner cannot place names the options and fields to change, not its internal command fields
+    # (a goal: a velocity command's steady turn is refused by the config check first, as below).
+    ("planner_refusal_names_options", ["plan", "--goal", "1", "0.5", "90",
                                        "--set", "planner.step_width_min=0.159", "--out", "{tmp}/p"], 2,
      ["no admissible impact time", "planner.step_width_min", "lower the speed (--speed, scenario.speed)",
       "(--yaw-rate, scenario.yaw_rate_deg)"]),
+    # A turn the planner cannot step at that speed is refused by the config check with its limit
+    # (planner_params.hpp turnAdmissible: the outer foot would land closer than step_width_min sideways).
+    ("turn_refused_with_its_limit", ["plan", "--speed", "0.2", "--yaw-rate", "27", "--duration", "5",
+                                     "--set", "planner.step_width_min=0.159", "--out", "{tmp}/p"], 2,
+     ["scenario.yaw_rate_deg (--yaw-rate): expected |yaw rate| <= 1.86", "deg/s at scenario.speed = 0.2 m/s",
+      "planner.step_width_min", "got 27"]),
     # A speed above the gait limits names the preset that admits it.
     ("speed_names_preset", ["walk", "--speed", "0.41", "--distance", "2", "--out", "{tmp}/w"], 2,
      ["scenario.speed (--speed): expected <= 0.218", "a preset admits it: --preset fast_gait (up to 0.6",

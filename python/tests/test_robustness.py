@@ -86,12 +86,30 @@ def test_the_grid_is_placed_by_the_robot_file_and_states_the_ranges_the_config_c
         try:
             _core.resolve_config([], [f"robot={robot}"] + list(overrides))
             refused = ""
-        except _core.ConfigError as e:
+        except (_core.ConfigError, _core.PlanError) as e:  # the scenario's command: PlanError (app/config.cpp)
             refused = str(e)
         assert (expect == "refused") == bool(refused), (name, v, expect, refused)
         if refused:  # the refusal names the field that expected_refusal() names
             why = robustness.expected_refusal(robustness._planner_of(g, overrides))
             assert why in refused.split(":")[0], (name, v, why, refused)
+
+
+def test_a_turn_the_planner_cannot_step_is_refused_by_the_config_check_with_its_limit():
+    # Talos at 0.2 m/s: 21 deg/s is below step_yaw_max_deg / step_duration_min = 21.4 deg/s, but the outer foot's
+    # step on the circle would land closer than step_width_min = 0.15 m sideways (the limit is 20.4 deg/s); the
+    # planner refused it at walk time ("no admissible impact time", runs/robustness_talos), now the check does, and
+    # the sweep's own statement of the limit agrees. Turning in place at 21 deg/s is still admitted.
+    from dcmwalk import _core, robustness
+    turn = ["robot=talos", "scenario.distance=0", "scenario.duration=10"]
+    with pytest.raises(_core.PlanError, match=r"^scenario.yaw_rate_deg \(--yaw-rate\): expected \|yaw rate\| <= 20.4"):
+        _core.resolve_config([], turn + ["scenario.speed=0.2", "scenario.yaw_rate_deg=21"])
+    _core.resolve_config([], turn + ["scenario.speed=0", "scenario.yaw_rate_deg=21"])
+    _core.resolve_config([], turn + ["scenario.speed=0.2", "scenario.yaw_rate_deg=20"])
+    g = robustness.gait("talos")
+    assert 20.4 < robustness.yaw_limit_deg(g, 0.2) < 20.5
+    assert not robustness.turn_admissible(g, 0.2, 21) and robustness.turn_admissible(g, 0.0, 21)
+    icub = robustness.gait("icub_v2_5")
+    assert robustness.yaw_limit_deg(icub, 0.2) == pytest.approx(15 / 0.55)  # iCub's limit is the step yaw's
 
 
 def test_values_without_their_parameter_are_refused_naming_the_option(tmp_path):

@@ -1,5 +1,6 @@
 #include "dcmwalk/planner/planner_params.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace dcmwalk::planner {
@@ -20,6 +21,34 @@ double PlannerParams::maxSpeed() const {
 double PlannerParams::maxBackwardStepSpeed() const {
   const double l2 = step_length_backward_max * step_length_backward_max - step_width_nominal * step_width_nominal;
   return l2 > 0.0 ? std::sqrt(l2) / step_duration_min : 0.0;
+}
+
+bool PlannerParams::turnAdmissible(double v, double w) const {
+  const double T = std::ceil(step_duration_min / unicycle_dt - 1e-9) * unicycle_dt;  // the planner's first tick
+  const double a = std::abs(w) * T, h = 0.5 * step_width_nominal, tol = 1e-12;
+  if (a > stepYawMax() + tol) return false;
+  // R sin a and R (1 - cos a), R = |v| / |w| (their limits |v| T and 0 as w -> 0).
+  const double Rs = a < 1e-9 ? std::abs(v) * T : std::abs(v) * std::sin(a) / std::abs(w);
+  const double Rc = a < 1e-9 ? 0.0 : std::abs(v) * (1.0 - std::cos(a)) / std::abs(w);
+  const double side_out = h * (1.0 + std::cos(a)) - Rc;
+  if (side_out < step_width_min - tol) return false;
+  const double ahead_out = Rs + h * std::sin(a), ahead_in = Rs - h * std::sin(a);  // walking forward
+  const double L = std::hypot(ahead_out, side_out);
+  const double sgn = v < 0.0 ? -1.0 : 1.0;  // walking backward the feet land behind (mirror image)
+  for (const double ahead : {sgn * ahead_out, sgn * ahead_in})
+    if (L > (ahead < 0.0 ? step_length_backward_max : step_length_max) + tol) return false;
+  return true;
+}
+
+double PlannerParams::maxYawRate(double v) const {
+  double lo = 0.0, hi = stepYawMax() / step_duration_min;
+  if (!turnAdmissible(v, lo)) return 0.0;
+  if (turnAdmissible(v, hi)) return hi;
+  while (hi - lo > 1e-6) {
+    const double mid = 0.5 * (lo + hi);
+    (turnAdmissible(v, mid) ? lo : hi) = mid;
+  }
+  return lo;
 }
 
 void PlannerParams::check() const {

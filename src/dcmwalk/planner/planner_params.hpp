@@ -151,6 +151,24 @@ struct PlannerParams {
   double maxSpeed() const;
   /// Same for backward steps: sqrt(L_back_max^2 - w^2) / T_min [m/s] (an upper bound for backward_speed_max).
   double maxBackwardStepSpeed() const;
+  /// Whether the footstep planner can place the steps of a velocity command (forward speed v [m/s], yaw rate
+  /// w [rad/s]) once it turns steadily. The unicycle then runs on a circle of radius R = |v| / |w| and every
+  /// foot sits w_n / 2 (w_n = step_width_nominal) to its side; a step of duration T turns by a = |w| T. In the
+  /// stance sole's frame the swing foot lands (R +- w_n / 2) sin a ahead and
+  ///   (w_n / 2)(1 + cos a) -+ R (1 - cos a)
+  /// to the side (upper signs: the foot on the outside of the turn, whose side distance shrinks), both at the
+  /// distance L^2 = (R + w_n / 2)^2 sin^2 a + ((w_n / 2)(1 + cos a) - R (1 - cos a))^2 (the two are equal). The
+  /// planner's limits (a <= step_yaw_max, side >= step_width_min, L <= step_length_max, or
+  /// step_length_backward_max for a foot landing behind) get harder as T grows (the turn grows, the side distance
+  /// shrinks, and the length grows but when turning almost in place, where it stays below 2 (w_n / 2) = w_n), so
+  /// the steps can be placed iff they hold at the shortest step the planner tries, T = step_duration_min rounded
+  /// up to unicycle_dt (test_turn_limit.cpp checks it against the planner on iCub's and Talos's gaits). For
+  /// w -> 0 the conditions become maxSpeed()'s. Not checked: the start from rest (the first step from the
+  /// standing feet), which the planner itself checks.
+  bool turnAdmissible(double v, double w) const;
+  /// The largest |yaw rate| [rad/s] turnAdmissible() admits at forward speed v [m/s] (bisection to 1e-6 rad/s,
+  /// at most step_yaw_max / step_duration_min; 0 if even walking straight at v is not admissible).
+  double maxYawRate(double v) const;
 };
 
 /// Foot rectangle in the sole frame (same convention as model::RobotConfig): length along x, width along y,
