@@ -7,7 +7,12 @@
 #   0.303 / 0.366 / 0.241 / 0.241; + the angular momentum task and no step adjustment: 0.397 / 0.412 / 0.381 /
 #   0.366; with 0.55 s nominal steps: 0.428 / 0.412 / 0.397 / 0.366; 0.5 s nominal, 0.45 s shortest: 0.444 /
 #   0.428 / 0.381 / 0.397; + foot CoP control: 0.444 / 0.459 / 0.381 / 0.475; the angular momentum weight 50
-#   instead of 100 (this file): 0.475 / 0.459 / 0.412 / 0.475 (70: 0.459 / 0.459 / 0.162 / 0.475).
+#   instead of 100: 0.475 / 0.459 / 0.412 / 0.475 (70: 0.459 / 0.459 / 0.162 / 0.475).
+# Session 5, seeds 0 and 1 (`--seeds 2`), one build (runs/table1_s5_before, runs/table1_s5_after): the file
+# without the quintic swing 0.444 / 0.459 / 0.412 / 0.475; with it (this file) 0.522 / 0.459 / 0.412 / 0.459. On an
+# earlier build: with the quintic swing and weight 70 0.506 / 0.475 / 0.412 / 0.459 (worse tracking: mpc+position
+# true stance-frame DCM max 6.1 cm against 4.6, mpc+velocity estimated DCM max 10.8 against 5.6); with
+# swing_zmp.polygon_margin 0.02 (quintic, weight 50) 0.522 / 0.459 / 0.412 / 0.459, no change.
 planner:
   step_length_max: 0.34
   # Quick steps: the swing foot's acceleration grows as v / T, but the step length (v T) and with it the CoM's
@@ -26,6 +31,17 @@ planner:
   # (mpc+position at 7.8 / 4.9 s against 16.2 s; instantaneous+position at 6.6 / 3.7 s against 10.5 s).
   double_support_ratio: 0.05
   swing_horizontal_ratio: 1.0
+  # The swing foot's horizontal motion by the quintic time law (zero acceleration at lift-off and touchdown; the
+  # cubic's acceleration steps to 6 d / T^2 there, just when the new stance foot takes the weight). Measured, the
+  # stance feet slip (ground truth, log.csv: the anchor foot's true motion while the odometry holds it; 70 % of it
+  # in the first 0.1 s after the trailing foot lifts; 7.5 mm/step at 0.459 m/s, 6.6 with 2x friction, 7.5 with
+  # MuJoCo's no-slip solver; at 0.41 m/s 5.0, and 4.1 with layer 2 bypassed): mpc+position at 0.459 m/s, seed 0,
+  # 7.5 -> 4.9 mm per step, the drift from the plan over 10 m 33 -> 24 cm, the tracking error in the true stance
+  # frame unchanged (DCM max 4.6 -> 4.5 cm).
+  # Table I (`dcmwalk benchmark --workers 2 --seeds 2`, 10 m, nominal, one build): mpc+velocity 0.444 -> 0.522,
+  # instantaneous+position 0.475 -> 0.459, the others unchanged; drift over 10 m at the top speeds 52/32/14/35 ->
+  # 31/23/19/22 cm.
+  swing_profile: quintic
   # Not here: the toe-down swing pitch (planner.swing_pitch_ratio 0.5, as in the position architectures' presets).
   # With long steps the trailing ankle of the velocity architectures reaches its -35 deg pitch limit at lift-off,
   # and instantaneous+velocity walks 0.397 / 0.4125 m/s with 0.5 (falls with 0, 0.55 s steps), but with 0.5 it
