@@ -23,7 +23,8 @@ std::string cloudVertices() {
   std::normal_distribution<double> n;
   std::ostringstream os;
   os.precision(9);
-  for (int k = 0; k < 60; ++k) os << 0.3 + 0.1 * n(rng) << " " << -0.2 + 0.05 * n(rng) << " " << 0.1 + 0.02 * n(rng) << " ";
+  for (int k = 0; k < 60; ++k)
+    os << 0.3 + 0.1 * n(rng) << " " << -0.2 + 0.05 * n(rng) << " " << 0.1 + 0.02 * n(rng) << " ";
   return os.str();
 }
 
