@@ -161,11 +161,13 @@ def run(args):
     lines = [
         f"# Table I: maximum straight walking speed ({args.distance:g} m, nominal realism)", "",
         f"Bisection over the commanded speed in [{args.v_min}, {args.v_max}] m/s, resolution {args.tol} m/s, "
-        f"config {', '.join(os.path.basename(c) for c in args.config)}, seeds {args.seed}..{args.seed + max(1, getattr(args, 'seeds', 1)) - 1} (all must walk); "
+        f"config {', '.join(os.path.basename(c) for c in args.config)}, "
+        f"seeds {args.seed}..{args.seed + max(1, getattr(args, 'seeds', 1)) - 1} (all must walk); "
         f"tracking errors and cycle times at the highest speed walked: errors in the estimator frame (the "
         f"controller's estimate against its plan, as in the paper) and, marked true, against the simulator's ground "
-        f"truth: world frame, and split into the tracking error in the true stance sole's frame (stance) and the drift of "
-        f"the true feet from the plan over the walk (the stance feet's slip, which the leg odometry cannot see). "
+        f"truth: world frame, and split into the tracking error in the true stance sole's frame (stance) and the "
+        f"drift of the true feet from the plan over the walk (the stance feet's slip, which the leg odometry cannot "
+        f"see). "
         f"Paper: Romualdi et al., Humanoids 2018, Table I (real iCub).", "",
         "| DCM controller | whole-body | max speed [m/s] | paper [m/s] | DCM err RMS / max [cm] | CoM err RMS [cm] | "
         "ZMP err RMS [cm] | foot err RMS [cm] | true DCM / CoM err max [cm] | true stance DCM err RMS / max [cm] | "
