@@ -51,13 +51,13 @@ def test_a_narrower_step_walks_and_the_table_says_so(tmp_path):
 
 
 def test_a_swing_above_the_robot_files_bound_is_refused_naming_the_field(tmp_path):
-    # iCub's robot file: planner.swing_height_max = 0.03 m (5 cm fell in every architecture, the robot file says
+    # iCub's robot file: planner.swing_height_max = 0.04 m (5 cm fell in instantaneous+velocity, the robot file says
     # how); the refusal is what the sweep expects there, so the command succeeds.
     p = _run(tmp_path, "--param", "planner.swing_height", "--values", "0.05", "--arch", "mpc+velocity", "--seeds", "1")
     assert p.returncode == 0, p.stdout + p.stderr
     (r,) = _rows(tmp_path)
     assert (r["expect"], r["status"], r["ok"]) == ("refused", "refused", "True")
-    assert r["error"].startswith("planner.swing_height: expected <= planner.swing_height_max = 0.03 m"), r["error"]
+    assert r["error"].startswith("planner.swing_height: expected <= planner.swing_height_max = 0.04 m"), r["error"]
 
 
 def _robots():

@@ -25,3 +25,21 @@ planner:
 # instantaneous+velocity left 3 -> 2), so they keep it off; mpc+velocity has it in its own preset.
 step_adjustment:
   enabled: true
+# Foot CoP control on (wholebody/foot_cop.hpp; the off switch: foot_cop.enabled=false): the stance ankles comply so
+# that each foot's CoP follows its share of the desired ZMP instead of the foot pivoting on an edge. Measured on one
+# build (build/hrobustwt, HEAD effd96b + 9eb4d66, iCub, nominal), off -> on:
+#   dcmwalk robustness --jobs 2 (seeds 0-1; runs/robustness_s5_before, runs/robustness_s5_after): results not as
+#   expected mpc+position 0 -> 0, instantaneous+position 1 -> 0 (27 deg/s, seed 0, fell at 0.46 m); with it both
+#   walk the gait bounds iCub's robot file now admits, which fell off: a double support of 0.4 (mpc+position fell
+#   at 1.99 / 1.52 m) and 0.45 s steps with step_duration_min 0.35 s (fell at 1.09 / 0.90 and 0.60 / 0.72 m);
+#   plain walks (dcmwalk walk --speed 0.2 --distance 10, seeds 0 / 1): DCM error max in the estimator frame
+#   mpc+position 1.39 / 1.39 -> 1.38 / 1.38 cm, instantaneous+position 1.42 / 1.40 -> 1.46 / 1.50 cm (0.04 / 0.10
+#   cm worse); ground truth 9.21 / 9.29 -> 9.25 / 9.33 cm (0.04 cm worse) and 9.93 / 9.96 -> 9.76 / 9.84 cm; in
+#   ground truth against the stance foot 1.45 / 1.46 -> 1.43 / 1.45 and 1.52 / 1.59 -> 1.49 / 1.57 cm; ZMP error
+#   RMS 3.22 / 3.22 -> 3.06 / 3.08 and 3.68 / 3.71 -> 3.24 / 3.30 cm;
+#   pushes in single support (dcmwalk pushes --phase single_support --seeds 2, largest impulse survived [N s],
+#   forward / backward / left / right; runs/pushes_s5_presets_before, _after): mpc+position 3.0 / 8.0 / 4.0 / 3.0
+#   -> 3.5 / 8.0 / 4.5 / 2.5 (to the right one bisection step worse), instantaneous+position 2.0 / 8.0 / 2.5 / 2.0
+#   -> 3.0 / 8.0 / 2.5 / 2.0. Standing and double-support pushes were not measured with it.
+foot_cop:
+  enabled: true

@@ -71,9 +71,17 @@ planner:
   # (0.55 s nominal) walks in all but instantaneous+velocity, 0.40 s in the position-controlled ones only. With
   # foot_cop.enabled (off by default) mpc+position and instantaneous+position walked 5 cm, a double support of 0.4,
   # 0.45 s steps and 0.56 m (seeds 0 and 1; 7 cm and 0.5 still fell).
-  swing_height_max: 0.03
-  double_support_ratio_max: 0.35
-  step_duration_shortest: 0.45
+  # Relaxed in session 5 (15 Dec 2026) by the architecture presets' angular momentum task (velocity-controlled
+  # architectures) and foot CoP control (position-controlled ones), measured with `dcmwalk robustness` (2 m at
+  # 0.2 m/s, nominal, seeds 0/1, the four architectures, build/hrobustwt; runs/robustness_s5_after): a double
+  # support of 0.4 and 0.45 s steps with step_duration_min 0.35 s walk in every architecture, and a 4 cm swing
+  # (`--param planner.swing_height --values 0.04 0.05`; 5 cm in all but instantaneous+velocity, which fell at
+  # 0.95 / 0.62 m). With the bounds lifted (runs/robustness_s5_nobounds, before mpc+velocity's toe-down) a double
+  # support of 0.5 fell in every architecture, and the CoM bounds stay: 0.51 m fell in every architecture, 0.56 m
+  # in instantaneous+velocity seed 0 (0.92 m).
+  swing_height_max: 0.04
+  double_support_ratio_max: 0.4
+  step_duration_shortest: 0.35
   step_length_max: 0.20
   step_length_backward_max: 0.18
   step_width_min: 0.14

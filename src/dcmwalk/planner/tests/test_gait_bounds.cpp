@@ -13,7 +13,7 @@ namespace dcmwalk::planner {
 namespace {
 
 PlannerParams boundedGait() {
-  PlannerParams p;  // iCub's bounds (python/dcmwalk/data/robots/icub_v2_5.yaml)
+  PlannerParams p;  // the bounds of iCub's robot file of session 4 (8d67611)
   p.com_height_min = 0.52;
   p.com_height_max = 0.55;
   p.swing_height_max = 0.03;
