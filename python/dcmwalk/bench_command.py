@@ -45,7 +45,8 @@ def _one(out, sets, distance):
     if p.returncode != 0:
         raise RuntimeError(f"walk exited with {p.returncode}: {p.stderr.strip()[-400:]}")
     cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
-    sim = json.load(open(os.path.join(out, "summary.json")))["duration_s"]
+    with open(os.path.join(out, "summary.json")) as f:
+        sim = json.load(f)["duration_s"]
     return wall, cpu, sim
 
 

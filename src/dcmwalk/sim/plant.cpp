@@ -1065,7 +1065,13 @@ Plant::PhysicsProfile Plant::physicsProfile() const {
 
 Plant::ModelInfo Plant::modelInfo() const {
   const mjModel* m = impl_->m;
-  return {static_cast<int>(m->nmesh), static_cast<int>(m->nbody), static_cast<int>(m->ngeom), static_cast<int>(m->nv)};
+  ModelInfo info;
+  info.n_meshes = static_cast<int>(m->nmesh);
+  info.n_bodies = static_cast<int>(m->nbody);
+  info.n_geoms = static_cast<int>(m->ngeom);
+  info.nv = static_cast<int>(m->nv);
+  info.n_mesh_vertices = static_cast<int>(m->nmeshvert);
+  return info;
 }
 
 }  // namespace dcmwalk::sim

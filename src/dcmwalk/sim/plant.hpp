@@ -130,6 +130,7 @@ class Plant {
   /// Sizes of the compiled MuJoCo model (diagnostics): meshes loaded, bodies after fixed-joint fusion, dofs.
   struct ModelInfo {
     int n_meshes = 0, n_bodies = 0, n_geoms = 0, nv = 0;
+    int n_mesh_vertices = 0;  ///< over all meshes: as decoded, or only their hulls' (sim.mesh_shapes)
   };
   ModelInfo modelInfo() const;
 

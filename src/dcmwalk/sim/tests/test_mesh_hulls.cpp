@@ -107,6 +107,7 @@ TEST(MeshHulls, IcubWithHullMeshesStepsBitForBitAsWithItsMeshesAndFallsAtTheSame
   std::vector<Eigen::VectorXd> qpos[2];
   double t_fall[2] = {0, 0};
   std::string reason[2];
+  int vertices[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
     SimParams sp;
     sp.profile = "nominal";
@@ -114,6 +115,7 @@ TEST(MeshHulls, IcubWithHullMeshesStepsBitForBitAsWithItsMeshesAndFallsAtTheSame
     sp.fall_tilt_deg = 179;  // only the body-contact check (on the meshes) ends the episode
     sp.fall_height_drop = 10;
     Plant p(cfg, sp, 11);
+    vertices[k] = p.modelInfo().n_mesh_vertices;
     p.addPush({cfg.torso_frame, Eigen::Vector3d(400, 0, 0), 1.0, 0.2});
     JointCommand c;
     c.s_des = p.homePosture();
@@ -123,6 +125,8 @@ TEST(MeshHulls, IcubWithHullMeshesStepsBitForBitAsWithItsMeshesAndFallsAtTheSame
     t_fall[k] = p.fallTime();
     reason[k] = p.fallReason();
   }
+  // The hulls are in force (a refused refinement would keep the decoded meshes): iCub 135k vertices, 26k in hulls.
+  EXPECT_LT(vertices[1], vertices[0] / 3) << vertices[0] << " vs " << vertices[1];
   ASSERT_EQ(qpos[0].size(), qpos[1].size());
   for (std::size_t i = 0; i < qpos[0].size(); ++i) ASSERT_EQ(qpos[0][i], qpos[1][i]) << "tick " << i;
   EXPECT_NE(reason[0].find("touched the floor"), std::string::npos) << reason[0];
