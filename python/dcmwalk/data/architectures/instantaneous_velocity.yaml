@@ -19,29 +19,3 @@ zmp_com:
   walking:
     k_zmp: [0.6, 0.6]
     k_com: [4.6, 4.6]
-# Centroidal angular momentum task on the pitch axis (wholebody/qp_ik.hpp, as in presets/fast_gait.yaml; the off
-# switch: wholebody.angular_momentum_weight=0). Why: this IK is evaluated at the measured state, and the swing leg's
-# momentum, which the LIP ignores, pitched the base by up to 3.4 deg every step of the plain walk (0.4-0.6 deg in
-# the position-controlled architectures). A step a little longer, faster, turning or at another CoM height made
-# that a pitching of the whole robot at the step frequency which grew until it fell. Log of
-# instantaneous+velocity at 0.215 m/s, seed 0 (ground truth): base pitch +4.4, -4.5, +6.0, -21 deg on consecutive
-# steps, the true CoP 15-24 cm behind the desired ZMP in double support, the landing foot 5-8 mm short of the floor;
-# the trailing ankle stayed above its -35 deg limit (-32.7 deg) until the fall. With the task the arms and the trunk
-# take the swing leg's momentum: on that walk the base pitches at most 0.8 deg, and it walks.
-# Measured on one build (build/hrobustwt, HEAD effd96b + 9eb4d66, iCub, nominal), HEAD's presets -> this file:
-#   dcmwalk robustness --jobs 2 (seeds 0-1; runs/robustness_s5_before, runs/robustness_s5_after): this
-#   architecture's results not as expected 17 -> 0 (CoM 0.52-0.55 m, 3 cm swing, 0.55 s steps, 0.215 m/s,
-#   10-27 deg/s walk);
-#   plain walks (dcmwalk walk --speed 0.2 --distance 10, seeds 0 / 1): DCM error max in the estimator frame
-#   3.54 / 3.88 -> 2.99 / 3.00 cm, in ground truth against the stance foot (dcm_error_stance_true_max_m)
-#   2.50 / 2.68 -> 1.06 / 1.01 cm; ZMP error RMS 5.95 / 6.44 -> 4.35 / 4.32 cm. The ground-truth DCM error max, which
-#   the odometry drift dominates, rose 5.35 / 7.59 -> 7.80 / 7.85 cm (drift_true_m 4.02 / 6.31 -> 7.10 / 7.12 cm);
-#   pushes in single support (dcmwalk pushes --phase single_support --seeds 2, largest impulse survived [N s],
-#   forward / backward / left / right; runs/pushes_s5_presets_before, _after): 1.5 / 7.0 / 3.5 / 1.5 -> 8.5 / 9.0 /
-#   2.5 / 2.5 (to the left 1 N s worse).
-# No toe-down swing pitch here (planner.swing_pitch_ratio stays 0): with 0.5, 0.35 or 0.25 on top of the task a
-# 5 cm swing walks, but 27 deg/s falls (seed 0, at 0.86 / 0.48 / 0.62 m); without it 4 cm walks and 5 cm falls
-# (0.95 / 0.62 m), hence iCub's planner.swing_height_max = 0.04 m.
-wholebody:
-  angular_momentum_weight: 50
-  angular_momentum_axes: [0, 1, 0]
