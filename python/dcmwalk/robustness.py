@@ -139,7 +139,8 @@ def expected_refusal(g):
         return "planner.nominal_speed"
     if g["nominal_yaw_rate"] * g["step_duration_min"] > math.radians(g["step_yaw_max_deg"]) + 1e-9:
         return "planner.nominal_yaw_rate"
-    if "yaw_rate_deg" in g and not turn_admissible(g, g.get("speed", SPEED), g["yaw_rate_deg"]):
+    v, w = g.get("speed", SPEED), g.get("yaw_rate_deg", 0.0)
+    if w != 0.0 and turn_admissible(g, v, 0.0) and not turn_admissible(g, v, w):  # a straight speed: speed's checks
         return "scenario.yaw_rate_deg"
     return None
 

@@ -151,8 +151,9 @@ void checkCommandLimits(const Config& c, double speed, double yaw_rate_deg, cons
     what << "|yaw rate| <= planner.step_yaw_max_deg / planner.step_duration_min = " << wmax_deg << " deg/s";
     throw PlanError(expectedGot(field_prefix + "yaw_rate_deg (--yaw-rate)", what.str(), yaw_rate_deg));
   }
-  // Turning while walking: the outer foot's step on the unicycle's circle (planner_params.hpp turnAdmissible).
-  if (!p.turnAdmissible(speed, yaw_rate_deg * M_PI / 180.0)) {
+  // Turning while walking: the outer foot's step on the unicycle's circle (planner_params.hpp turnAdmissible); a
+  // speed the gait cannot walk straight is the speed checks' to refuse (here, or the planner's backward limit).
+  if (yaw_rate_deg != 0.0 && p.turnAdmissible(speed, 0.0) && !p.turnAdmissible(speed, yaw_rate_deg * M_PI / 180.0)) {
     std::ostringstream what;
     what << "|yaw rate| <= " << p.maxYawRate(speed) * 180.0 / M_PI << " deg/s at " << field_prefix << "speed = "
          << speed << " m/s (turning at " << std::abs(yaw_rate_deg) << " deg/s, the step of the foot on the outside "
