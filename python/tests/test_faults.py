@@ -4,6 +4,9 @@ what the controller detected, its reaction and the outcome. 2 m at 0.2 m/s, nomi
 all four architectures and seeds 0-1; EXPECTED below is that table's after column. By default each fault runs in one
 architecture that the table says survives it (one walk, ~10 s); DCMWALK_LONG_TESTS=1 runs every cell of EXPECTED
 with both seeds. The cells where some seed still falls are left out of EXPECTED (the README lists them)."""
+# The table's before column (the previous session's reaction and stop) is reproduced with --set
+# estimation.sensor_monitor.reaction=hold (report in the velocity architectures) --set safe_stop.gait=velocity
+# --set safe_stop.ft_fault_s=0.1 (and safe_stop.enabled=false for mpc+velocity).
 import json
 import os
 import subprocess
@@ -36,21 +39,25 @@ FAULTS = {
                                "ft_stuck (right) at 4.00 s"),
     "ft_dropout_right_lasting": (["ft_time=4", "ft_duration=100", "ft_mode=dropout", "ft_foot=right"],
                                  "ft_dropout (right) at 4.00 s"),
+    # Lasting on the left foot, which is in swing at 4 s (the stuck one keeps its in-the-air reading: a dropout).
+    "ft_stuck_lasting": (["ft_time=4", "ft_duration=100", "ft_mode=stuck"], "ft_stuck (left) at 4.00 s"),
+    "ft_dropout_lasting": (["ft_time=4", "ft_duration=100", "ft_mode=dropout"], "ft_dropout (left) at 4.00 s"),
 }
 WALKED, STOPPED = "walked on", "stopped safely"
+FT = [n for n in FAULTS if n.startswith("ft_")]
 # (architecture, fault) -> the outcome with both seeds (the README table, after; the others fall in some seed).
 _ALWAYS = ["qp_fails_1_tick", "qp_fails_5_ticks", "qp_fails_50_ticks", "encoder_spike", "imu_bias_step_2deg",
            "late_tick_2"]
 EXPECTED = {(a, n): WALKED for a in (MP, MV, IP, IV) for n in _ALWAYS}
-EXPECTED.update({(a, "late_tick"): WALKED for a in (MP, MV, IP)})
-EXPECTED.update({(MV, n): WALKED for n in ("ft_dropout", "ft_stuck")})  # the mpc+velocity preset: no safe stop
-EXPECTED.update({(a, n): STOPPED for a in (MP, IP, IV) for n in ("ft_dropout", "ft_stuck")})
-EXPECTED.update({(a, n): STOPPED for a in (MP, IP) for n in ("ft_dropout_right", "ft_stuck_right")})
-EXPECTED.update({(MP, n): STOPPED for n in ("ft_dropout_right_lasting", "ft_stuck_right_lasting")})
+EXPECTED.update({(a, "late_tick"): WALKED for a in (MP, MV, IP)})  # instantaneous+velocity seed 1 falls
+# Every F/T fault stops safely (the estimate of the faulty foot's wrench, the LIP's ZMP on it alone, the "beside"
+# stop) except the lasting right dropout of instantaneous+velocity, seed 1 (README).
+EXPECTED.update({(a, n): STOPPED for a in (MP, MV, IP, IV) for n in FT if (a, n) != (IV, "ft_dropout_right_lasting")})
 # The default run: one architecture per fault (cheap, ~10 s a walk).
 DEFAULT = [(MP, "qp_fails_1_tick"), (MP, "qp_fails_5_ticks"), (MP, "qp_fails_50_ticks"), (MP, "ft_dropout"),
            (MP, "encoder_spike"), (MP, "late_tick"), (MP, "imu_bias_step_2deg"), (IP, "late_tick_2"),
-           (MP, "ft_stuck_right"), (MP, "ft_stuck_right_lasting")]
+           (MP, "ft_stuck_right"), (MP, "ft_stuck_right_lasting"), (IP, "ft_dropout_lasting"),
+           (MV, "ft_dropout_right")]
 CASES = [(a, n, 0) for a, n in DEFAULT]
 if LONG:
     CASES += [(a, n, s) for (a, n) in EXPECTED for s in (0, 1) if (a, n, s) not in CASES]
@@ -95,10 +102,15 @@ def test_the_robot_walks_on_or_stops_safely_and_the_summary_records_the_fault(tm
         # support until the end of the run, servos on (no safe hold), without falling.
         foot = "R_wrench" if "right" in name else "L_wrench"
         assert s["safe_stop"] is True and s["safe_stop_reason"].startswith(foot), s
-        if name.startswith("ft_stuck_right"):
-            assert s["safe_stop_reason"] == "R_wrench frozen" and s["safe_stop_time_s"] == pytest.approx(4.14, abs=0.011)
+        if name.startswith("ft_stuck_right"):  # safe_stop.ft_fault_s: 0.05 s (position), 0.1 s (velocity presets)
+            t_stop = 4.09 if arch[1] == "position" else 4.14
+            assert s["safe_stop_reason"] == "R_wrench frozen" and s["safe_stop_time_s"] == pytest.approx(t_stop, abs=0.011)
         assert f["reaction"]["safe_stop"] is True and "safe stop at " in s["sensor_faults"]
         assert s["distance_m"] < 1.0 and s["dcm_error_max_m"] < 0.12, s
+        # safe_stop.gait = beside: the feet end side by side (ground truth; the walk is along x).
+        last = open(tmp_path / name / "log.csv").read().splitlines()
+        row = dict(zip(last[0].split(","), last[-1].split(",")))
+        assert abs(float(row["lfoot_x_true"]) - float(row["rfoot_x_true"])) < 0.01, row
 
 
 def test_a_lasting_stuck_sensor_is_walked_on_blind_with_the_safe_stop_off(tmp_path):

@@ -329,7 +329,19 @@ void WalkingController::checkSafeStop() {
     return;
   const int f = ft_faulty_s_[0] >= ft_faulty_s_[1] ? 0 : 1;
   try {
-    stop();
+    if (p_.safe_stop.gait == "beside") {  // the back foot steps up beside the front one (safe_stop.hpp)
+      const auto& ps = out_.ref;
+      planner::FootPose ft[2] = {{ps.feet[0].W_p, ps.feet[0].yaw}, {ps.feet[1].W_p, ps.feet[1].yaw}};
+      if (ps.phase != planner::Phase::DoubleSupport) {  // the swing in progress lands where it was planned
+        const auto& sw = plan_.footsteps()[ps.step_index];
+        ft[static_cast<int>(sw.foot)] = sw.pose;
+      }
+      const Eigen::Vector3d g =
+          besideGoal(ft[0].W_p.head<2>(), ft[0].yaw, ft[1].W_p.head<2>(), ft[1].yaw, ps.heading);
+      setCommand(planner::WalkCommand::goal(g.x(), g.y(), g.z()));
+    } else {
+      stop();
+    }
   } catch (const std::exception&) {  // PlanError: no stop from this state (e.g. the robot already falling)
     out_.safe_stop.refused = true;
     return;

@@ -1,5 +1,7 @@
 #include "dcmwalk/estimation/sensor_monitor.hpp"
 
+#include <algorithm>
+
 #include "dcmwalk/common/error.hpp"
 
 namespace dcmwalk::estimation {
@@ -33,9 +35,21 @@ void SensorMonitor::advance(const model::Vector6d& L, const model::Vector6d& R, 
   const bool moved = has_s_ && (s.array() != s_prev_.array()).any();
   s_prev_ = s;
   has_s_ = true;
-  const bool light = L[2] + R[2] < p_.weight_share * weight_;  // both feet read less than the weight share
-  check(0, L, moved, c, light);
-  check(1, R, moved, c, light);
+  bool light[2];  // both feet read less than the weight share (estimate: unknown while the other one is faulty)
+  for (int f = 0; f < 2; ++f)
+    light[f] = L[2] + R[2] < p_.weight_share * weight_ && !(p_.reaction == "estimate" && faulty(1 - f));
+  check(0, L, moved, c, light[0]);
+  check(1, R, moved, c, light[1]);
+}
+
+model::Vector6d SensorMonitor::estimate(int f, const model::Vector6d& other) const {
+  const model::Vector6d& w = st_[f].last_good;
+  if (p_.reaction != "estimate" || faulty(1 - f)) return w;
+  const double fz = std::max(0.0, weight_ - other[2]);
+  if (w[2] >= min_force_) return w * (fz / w[2]);
+  model::Vector6d n = model::Vector6d::Zero();
+  n[2] = fz;
+  return n;
 }
 
 void SensorMonitor::check(int f, const model::Vector6d& w, bool moved, const ContactExpectation& c,

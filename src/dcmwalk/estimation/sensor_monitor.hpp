@@ -14,17 +14,17 @@
 //                       f_z < min_normal_force and both feet together read less than weight_share of the robot's
 //                       weight, on unloaded_ticks consecutive ticks: the weight has to be somewhere (a dropout that
 //                       reads zero). In double support an unloaded foot is normal while the other carries the
-//                       weight; in single support the total is the stance foot's own reading.
+//                       weight; in single support the total is the stance foot's own reading. With reaction =
+//                       estimate the test is not made while the other foot's sensor is faulty (the total is then
+//                       unknown: a foot that lands late next to a dropped-out one is not a second fault).
 // A dropout (unloaded_in_stance) ends at the first loaded reading. A frozen or loaded-in-swing sensor stays faulty
 // until its reading has changed and been consistent (none of the three) on recover_ticks
 // loaded consecutive ticks (a loaded reading that changes from tick to tick and passes the tests; the ticks of a
 // foot in the air or unloaded count neither way, so a sensor that reads zero is not trusted again until it reads
-// a load). The estimator then treats a faulty foot's sensor as absent, as a dropout: its wrench is left out of
-// the tilt correction (tilt_correction.hpp) and of the ZMP, which is then the other foot's (none when that one is
-// unloaded); the contact comes from the plan, as the controller always takes it. Measured (2 m at 0.2 m/s,
-// nominal, seeds 0-1, four architectures, the right F/T stuck for 0.5 s at 4 s): no ZMP at all while the faulty
-// foot is planned in contact (its share of the load unknown) toppled 7 of 8 walks; the other foot's ZMP, biased
-// in double support, fewer (README, fault table).
+// a load). What the estimator does with a faulty sensor is `reaction` (below: estimate, hold or report); the contact
+// comes from the plan, as the controller always takes it. Measured (2 m at 0.2 m/s, nominal, seeds 0-1, four
+// architectures, README fault table): with the previous session's settings (hold) 18 of the 64 F/T walks fell,
+// with the estimate and the LIP's ZMP none.
 // Parameters: frozen_ticks in [0, 1000] (0: the frozen test off), swing_height >= 0 [m] (0: both contact tests
 // off), swing_force > 0 [N], weight_share in [0, 1], unloaded_ticks in [1, 1000], recover_ticks in [1, 10000].
 // No allocation after
@@ -42,12 +42,25 @@ namespace dcmwalk::estimation {
 struct SensorMonitorParams {
   bool enabled = true;  ///< false: no test runs, every reading is taken as it is (the behaviour before issue 12)
   /// What the estimator does with a faulty sensor: "hold" (its last good reading while the plan has the foot in
-  /// contact, zero in swing; no tilt correction) or "report" (detected and reported only: the reading is used as
-  /// it is). The velocity-architecture presets choose report (README fault table: hold toppled 2 more walks of
-  /// theirs with the right F/T stuck 0.5 s, and saved none).
-  std::string reaction = "hold";
+  /// contact, zero in swing; no tilt correction), "estimate" (in contact: its last good reading scaled to the
+  /// normal force the other foot's reading leaves of the weight, see estimate() below; zero in swing; no tilt
+  /// correction) or "report" (detected and reported only: the reading is used as it is). Measured (README fault
+  /// table, 2 m at 0.2 m/s, nominal, seeds 0-1, the eight F/T faults at 4 s, four architectures, one build of
+  /// aaa8ab9 + this change): estimate with single_support_zmp = lip and safe_stop (beside, 0.05 s; 0.1 s in the
+  /// velocity presets) stops all 64 F/T walks safely; hold (report in the velocity presets, mpc+velocity without
+  /// the stop) with the previous session's stop (velocity, 0.1 s) fell in 18.
+  std::string reaction = "estimate";
   /// Consecutive bitwise-identical loaded readings that make a sensor frozen. 5 ticks (0.05 s at 100 Hz): with the
   /// nominal profile's F/T noise (0.5 N, 0.02 N m per sample) one repeat already has probability ~0.
+  /// reaction = estimate, the faulty foot alone carrying the weight (the other foot unloaded): "cop" (the ZMP at
+  /// the estimate's centre of pressure, i.e. its last good reading's), "none" (no measured ZMP: eq. 13 runs
+  /// without ZMP feedback, zmp_com.hpp) or "lip" (the LIP's ZMP of the estimated CoM, paper eq. 2:
+  /// r = x - x_ddot / omega^2, x_ddot the estimated CoM velocity's difference low-passed at lip_cutoff_hz).
+  /// Measured as above (the 64 F/T walks): cop 2 falls (mpc+position, the lasting left faults, seed 0), none 0,
+  /// lip 0; on an earlier tree (the stop then after 0.1 s with the velocity gait) none fell in 27 of the 64 and lip
+  /// in 20, which is why lip is the default.
+  std::string single_support_zmp = "lip";
+  double lip_cutoff_hz = 5.0;  ///< [Hz] low-pass of the estimated CoM acceleration (single_support_zmp = lip)
   int frozen_ticks = 5;
   double swing_height = 0.02;   ///< [m] sole height above which a foot in swing cannot be loaded
   double swing_force = 30.0;    ///< [N] normal force that a foot in swing cannot read (iCub weighs ~320 N)
@@ -64,8 +77,14 @@ struct SensorMonitorParams {
   template <class V>
   void visit(V& v) {
     v.flag("enabled", enabled, "Check the foot F/T readings (frozen, loaded in swing, unloaded in stance)");
-    v.choice("reaction", reaction, {"hold", "report"},
-             "A faulty F/T sensor: its last good reading in contact and zero in swing (hold), or only reported");
+    v.choice("reaction", reaction, {"hold", "estimate", "report"},
+             "A faulty F/T sensor: its last good reading in contact and zero in swing (hold), that reading scaled to "
+             "the weight minus the other foot's load (estimate), or only reported");
+    v.choice("single_support_zmp", single_support_zmp, {"cop", "none", "lip"},
+             "reaction = estimate, only the faulty foot loaded: the ZMP at its last good centre of pressure (cop), "
+             "no measured ZMP (none) or the LIP's ZMP of the estimated CoM (lip)");
+    v.num("lip_cutoff_hz", lip_cutoff_hz, "Hz", gt(0.0),
+          "single_support_zmp = lip: low-pass cutoff of the estimated CoM acceleration");
     v.num("frozen_ticks", frozen_ticks, "ticks", closed(0, 1000),
           "Consecutive bitwise-identical loaded readings that make a F/T sensor frozen (0 = that test off)");
     v.num("swing_height", swing_height, "m", ge(0.0),
@@ -105,8 +124,25 @@ class SensorMonitor {
   /// The fault of foot f (0 left, 1 right); none when trusted.
   FtFault fault(int f) const { return st_[f].fault; }
   bool faulty(int f) const { return st_[f].fault != FtFault::none; }
-  /// Whether the estimator replaces a faulty sensor's reading (reaction = hold).
-  bool substitutes() const { return p_.enabled && p_.reaction == "hold"; }
+  /// Whether the estimator replaces a faulty sensor's reading (reaction = hold or estimate).
+  /// single_support_zmp = lip.
+  bool lipZmp() const { return p_.single_support_zmp == "lip"; }
+  double lipCutoffHz() const { return p_.lip_cutoff_hz; }
+  bool substitutes() const { return p_.enabled && p_.reaction != "report"; }
+  /// The wrench of foot f, faulty, in contact (reaction = estimate; otherwise lastGood(f)): walking, the two feet
+  /// carry the weight m g give or take m c_ddot_z, so f carries f_z = max(0, m g - f_z,other) of the other foot's
+  /// reading (which is trusted), at the centre of pressure of f's last good reading (its force and moments scaled
+  /// by f_z over that reading's; a pure normal force at the sole origin when there is none). Both sensors faulty:
+  /// lastGood(f). Measured against the held reading (README fault table): the held load of a foot that the robot
+  /// rocks on and off standing after a safe stop (ground truth: the ZMP at either foot's outer edge) put the
+  /// measured ZMP near the centre and the rocking grew until the robot fell.
+  model::Vector6d estimate(int f, const model::Vector6d& other) const;
+  /// Whether the measured ZMP is unknown: reaction = estimate, single_support_zmp = none or lip, a faulty foot in
+  /// contact and the other one unloaded (other_fz below the minimum normal force) or faulty too.
+  bool zmpUnknown(int f, bool in_contact, double other_fz) const {
+    return p_.enabled && p_.reaction == "estimate" && p_.single_support_zmp != "cop" && faulty(f) && in_contact &&
+           (other_fz < min_force_ || faulty(1 - f));
+  }
   /// The last loaded reading of foot f taken while it was trusted (zero before any).
   const model::Vector6d& lastGood(int f) const { return st_[f].last_good; }
 

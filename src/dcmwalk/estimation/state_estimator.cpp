@@ -56,6 +56,8 @@ void StateEstimator::reset(Anchor anchor, const Pose& W_H_anchor) {
   W_H_anchor_ = W_H_anchor;
   filt_init_ = false;
   zmp_filt_init_ = false;
+  a_com_init_ = false;
+  a_com_filt_.setZero();
   imu_filt_init_ = false;
   tilt_.reset();
   monitor_.reset();
@@ -119,14 +121,15 @@ void StateEstimator::advance() {
   //    taken as absent, its wrench zero, by the tilt correction and the ZMP.
   monitor_.advance(in.L_wrench, in.R_wrench, in.s, contact_);
   for (int f = 0; f < 2; ++f) out_.ft_fault[f] = monitor_.fault(f);
-  // A faulty sensor: zero while its foot is in swing, its last good reading while the plan has it in contact.
-  const auto substitute = [&](int f, const model::Vector6d& w, model::Vector6d& used) {
+  // A faulty sensor: zero while its foot is in swing, its last good reading (hold) or that reading scaled to the
+  // load the other foot leaves (estimate) while the plan has it in contact.
+  const auto substitute = [&](int f, const model::Vector6d& w, const model::Vector6d& other, model::Vector6d& used) {
     if (!monitor_.faulty(f) || !monitor_.substitutes()) used = w;
     else if (contact_.planned_swing[f]) used.setZero();
-    else used = monitor_.lastGood(f);
+    else used = monitor_.estimate(f, other);
   };
-  substitute(0, in.L_wrench, out_.L_wrench);
-  substitute(1, in.R_wrench, out_.R_wrench);
+  substitute(0, in.L_wrench, in.R_wrench, out_.L_wrench);
+  substitute(1, in.R_wrench, in.L_wrench, out_.R_wrench);
   const bool hold = monitor_.substitutes();  // no tilt correction on a substitute
   const double fz_tilt_L = hold && monitor_.faulty(0) ? 0.0 : out_.L_wrench[2];
   const double fz_tilt_R = hold && monitor_.faulty(1) ? 0.0 : out_.R_wrench[2];
@@ -179,10 +182,23 @@ void StateEstimator::advance() {
   contact_.sole_height[0] = out_.W_H_L.p.z();  // for the next tick's contact tests
   contact_.sole_height[1] = out_.W_H_R.p.z();
 
+  // The CoM acceleration, for the LIP's ZMP when a faulty F/T leaves the ZMP unknown (sensor_monitor.hpp).
+  if (monitor_.lipZmp()) {
+    const Eigen::Vector2d v = out_.W_v_com.head<2>();
+    if (a_com_init_) a_com_filt_ += lowPassAlpha(monitor_.lipCutoffHz(), dt_) * ((v - v_com_prev_) / dt_ - a_com_filt_);
+    a_com_init_ = true;
+    v_com_prev_ = v;
+  }
+
   // 4) ZMP from the foot wrenches.
   Eigen::Vector2d z;
   out_.zmp_valid = zmpFromWrenches(out_.W_H_L, out_.L_wrench, out_.W_H_R, out_.R_wrench, p_.min_normal_force,
                                    p_.min_normal_force, z);
+  if (monitor_.zmpUnknown(0, !contact_.planned_swing[0], in.R_wrench[2]) ||
+      monitor_.zmpUnknown(1, !contact_.planned_swing[1], in.L_wrench[2])) {
+    out_.zmp_valid = monitor_.lipZmp() && a_com_init_;  // the LIP's ZMP (paper eq. 2) or none
+    z = out_.W_p_com.head<2>() - a_com_filt_ / (omega_ * omega_);
+  }
   if (out_.zmp_valid) {
     out_.W_zmp_raw = z;
     if (p_.zmp_cutoff_hz > 0) {

@@ -13,7 +13,10 @@
 //                     soles' estimated poses: the point of the ground plane z = 0 where the total moment of the
 //                     contact wrenches has no horizontal component.
 //   F/T faults        the sensor monitor (sensor_monitor.hpp) checks both readings first; a faulty sensor's wrench
-//                     is taken as zero (as a dropout) by the ZMP and the tilt correction.
+//                     is replaced (reaction: estimate, hold; zero in swing), left out of the tilt correction, and
+//                     when that foot carries the robot alone the ZMP is the LIP's of the CoM estimate
+//                     (single_support_zmp = lip: W_p_com,xy - a_com / omega^2, a_com the CoM velocity's
+//                     difference low-passed at lip_cutoff_hz) or none.
 // The anchor switches when the caller says the other foot became the stance foot; its pose is then taken
 // from the current estimate, projected on the ground (z = 0, flat), so the estimate has no jump.
 #pragma once
@@ -174,6 +177,8 @@ class StateEstimator {
   double omega_ = 4.3, dt_ = 0.01;
   bool filt_init_ = false;
   bool zmp_filt_init_ = false;
+  bool a_com_init_ = false;  // the CoM acceleration's low-pass (sensor_monitor.single_support_zmp = lip)
+  Eigen::Vector2d v_com_prev_ = Eigen::Vector2d::Zero(), a_com_filt_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d zmp_filt_ = Eigen::Vector2d::Zero();
   bool imu_filt_init_ = false;
   Eigen::Matrix3d W_R_imu_filt_ = Eigen::Matrix3d::Identity();

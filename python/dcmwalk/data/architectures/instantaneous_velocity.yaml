@@ -8,13 +8,15 @@
 #   with the defaults instead (--set estimation.joint_velocity_cutoff_hz=0 --set zmp_com.walking.k_zmp=[1,1]
 #   --set zmp_com.walking.k_com=[5,5]): seed 1 falls at 29.2 s (5.0 m); seeds 0/2 walk, DCM max 4.3/4.6 cm,
 #   CoM max 1.4/1.4 cm.
-# F/T faults (estimation/sensor_monitor.hpp): detected and reported, the readings used as they are. Measured
-# (2 m at 0.2 m/s, nominal, seeds 0-1, the right F/T stuck 0.5 s at 4 s, README fault table): the default
-# reaction (hold the last good reading) toppled 4 of the 4 velocity-architecture walks, reading it as it is 2.
+# Safe stop after 0.1 s of a F/T fault (controller/safe_stop.hpp; the default 0.05 s is for the position
+# architectures). Measured on one build (15 Dec 2026, 2 m at 0.2 m/s, nominal, seeds 0-1, each F/T fault at 4 s:
+# left/right, zero/stuck, 0.5 s and lasting, 16 walks; README fault table): with 0.1 s all 16 stop safely; the
+# previous setting of this file (reaction report) fell in 4 (the lasting left faults). With 0.05 s the two lasting
+# left faults of seed 0 fell on an earlier tree while standing after the stop (8.2 s); none fall on the last one.
 estimation:
   joint_velocity_cutoff_hz: 7
-  sensor_monitor:
-    reaction: report
+safe_stop:
+  ft_fault_s: 0.1
 zmp_com:
   walking:
     k_zmp: [0.6, 0.6]

@@ -8,14 +8,10 @@
 # at 0.2 m/s (seeds 0 and 1) give the same summary to the last digit (no step is adjusted).
 step_adjustment:
   enabled: true
-# F/T faults (estimation/sensor_monitor.hpp): detected and reported, the readings used as they are. Measured
-# (2 m at 0.2 m/s, nominal, seeds 0-1, the right F/T stuck 0.5 s at 4 s, README fault table): the default
-# reaction (hold the last good reading) toppled 4 of the 4 velocity-architecture walks, reading it as it is 2.
-estimation:
-  sensor_monitor:
-    reaction: report
-# Safe stop off (controller/safe_stop.hpp): measured as above, with the F/T faults of 0.5 s and lasting ones
-# (right F/T from 4 s on), stopping toppled 7 of 12 walks of this architecture (the 4 left-F/T walks, which
-# walk on without it), walking on 6 (README fault table).
+# Safe stop (controller/safe_stop.hpp) on, as in every architecture, after 0.1 s of a F/T fault (the default 0.05 s
+# is for the position architectures). Measured on one build (15 Dec 2026, 2 m at 0.2 m/s, nominal, seeds 0-1, each
+# F/T fault at 4 s: left/right, zero/stuck, 0.5 s and lasting, 16 walks; README fault table): the reaction
+# estimate, the LIP's ZMP and the "beside" stop after 0.1 s stop all 16 safely; the previous setting of this file
+# (reaction report, no safe stop) fell in 7 of them (every lasting fault but one) and walked on in the other 9.
 safe_stop:
-  enabled: false
+  ft_fault_s: 0.1

@@ -138,3 +138,49 @@ TEST(SensorMonitorParams, ANegativeSwingHeightIsRejectedNamingTheField) {
     EXPECT_NE(std::string(e.what()).find("estimation.sensor_monitor.swing_height"), std::string::npos) << e.what();
   }
 }
+
+// reaction = estimate: a dropped-out foot in contact carries what the other foot's reading leaves of the weight,
+// at the centre of pressure of its last good reading; the two then add up to the weight (checked against the
+// sum), and the CoP (-tau_y / f_z, tau_x / f_z) is that of the last good reading (checked from its components).
+TEST(SensorMonitor, TheEstimateOfAFaultyFootCarriesTheWeightTheOtherLeavesAtItsLastGoodCentreOfPressure) {
+  Bench b;
+  b.p.reaction = "estimate";
+  b.mon.initialize(b.p, 5.0, 320.0, 4);
+  for (int k = 0; k < 20; ++k) b.tick(160.0, 160.0);
+  const model::Vector6d good = b.L;  // the last loaded reading that changed
+  for (int k = 0; k < b.p.unloaded_ticks; ++k) b.tick(0.0, 150.0);
+  ASSERT_EQ(b.mon.fault(0), FtFault::unloaded_in_stance);
+  model::Vector6d other = model::Vector6d::Zero();
+  for (double fz_other : {0.0, 100.0, 250.0, 400.0}) {
+    other[2] = fz_other;
+    const model::Vector6d e = b.mon.estimate(0, other);
+    EXPECT_NEAR(e[2], std::max(0.0, 320.0 - fz_other), 1e-9) << fz_other;
+    if (e[2] > 0.0) {
+      EXPECT_NEAR(-e[4] / e[2], -good[4] / good[2], 1e-12);
+      EXPECT_NEAR(e[3] / e[2], good[3] / good[2], 1e-12);
+    }
+  }
+  // hold: the last good reading as it was.
+  Bench h;
+  h.p.reaction = "hold";
+  h.mon.initialize(h.p, 5.0, 320.0, 4);
+  for (int k = 0; k < 20; ++k) h.tick(160.0, 160.0);
+  const model::Vector6d held = h.L;
+  for (int k = 0; k < h.p.unloaded_ticks; ++k) h.tick(0.0, 150.0);
+  EXPECT_TRUE(h.mon.estimate(0, other).isApprox(held));
+}
+
+// reaction = estimate: while one foot's sensor is faulty the weight's total is unknown, so the other foot reading
+// no load in contact (landing late) is not a second fault; with hold it is (the total of the raw readings).
+TEST(SensorMonitor, WithTheEstimateAnUnloadedFootNextToAFaultyOneIsNotASecondFault) {
+  for (const char* reaction : {"estimate", "hold"}) {
+    Bench b;
+    b.p.reaction = reaction;
+    b.mon.initialize(b.p, 5.0, 320.0, 4);
+    for (int k = 0; k < 20; ++k) b.tick(160.0, 160.0);
+    for (int k = 0; k < b.p.unloaded_ticks; ++k) b.tick(0.0, 160.0);
+    ASSERT_EQ(b.mon.fault(0), FtFault::unloaded_in_stance);
+    for (int k = 0; k < 10; ++k) b.tick(0.0, 0.0);  // the right foot reads nothing too
+    EXPECT_EQ(b.mon.faulty(1), std::string(reaction) == "hold") << reaction;
+  }
+}
