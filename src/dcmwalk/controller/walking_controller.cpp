@@ -131,6 +131,7 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   out_.walking = false;
   out_.fault = ControllerFault();
   out_.safe_stop = SafeStopStatus();
+  poison_ = 0;
   ft_faulty_s_[0] = ft_faulty_s_[1] = 0.0;
   if (m_) s_safe_ = m_->homePosture();
   ik_.reset();
@@ -287,19 +288,23 @@ bool WalkingController::advance() {
   const auto t1 = Clock::now();
   adjustSteps();
   sampleReferences();
+  if (poison_ == 1) out_.ref.W_xi.x() = NAN, poison_ = 0;  // injectNonFinite (tests)
   if (!guard(ps.W_xi.allFinite() && ps.W_p_com.allFinite() && ps.W_v_com.allFinite() &&
                  (!use_mpc_ || mpc_in_.W_xi_ref.allFinite()),
              "references", "plan sample (W_xi, W_p_com, W_v_com, MPC previews)"))
     return false;
   const auto t2 = Clock::now();
   runDcmController();
+  if (poison_ == 2) out_.W_zmp_des.x() = NAN, poison_ = 0;
   if (!guard(out_.W_zmp_des.allFinite(), "dcm_controller", "W_zmp_des")) return false;
   const auto t3 = Clock::now();
   runZmpCom();
+  if (poison_ == 3) out_.W_com_des.x() = NAN, poison_ = 0;
   if (!guard(out_.W_com_des.allFinite() && out_.W_com_dot_des.allFinite(), "zmp_com", "W_com_des, W_com_dot_des"))
     return false;
   const auto t4 = Clock::now();
   runWholeBody();
+  if (poison_ == 4) out_.s_dot_des[0] = NAN, poison_ = 0;
   if (!guard(out_.s_des.allFinite() && out_.s_dot_des.allFinite(), "wholebody", "s_des, s_dot_des")) return false;
   const auto t5 = Clock::now();
   first_tick_ = false;
@@ -307,6 +312,16 @@ bool WalkingController::advance() {
   s_safe_ = out_.s_des;
   out_.times = {us(t0, t1), us(t1, t2), us(t2, t3), us(t3, t4), us(t4, t5), us(t0, t5)};
   return true;
+}
+
+void WalkingController::injectNonFinite(const std::string& block) {
+  const char* names[] = {"references", "dcm_controller", "zmp_com", "wholebody"};
+  for (int k = 0; k < 4; ++k)
+    if (block == names[k]) {
+      poison_ = k + 1;
+      return;
+    }
+  throw ConfigError(expectedGot("injectNonFinite", "references, dcm_controller, zmp_com or wholebody", block));
 }
 
 bool WalkingController::guard(bool finite, const char* block, const char* signal) {

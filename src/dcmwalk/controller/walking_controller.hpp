@@ -150,6 +150,10 @@ class WalkingController {
   /// Fault injection for tests and scenarios: the whole-body QP fails on the next `ticks` ticks (its own
   /// fallbacks then run: relaxed hard tasks, then the previous solution held).
   void injectIkFailures(int ticks) { ik_.injectSolverFailures(ticks); }
+  /// Test hook for the guards: on the next tick that runs, the output of `block` ("references",
+  /// "dcm_controller", "zmp_com" or "wholebody") gets a NaN just before its guard checks it, as a block that passed
+  /// one on would. Any other name: ConfigError.
+  void injectNonFinite(const std::string& block);
   const ControllerOutput& output() const { return out_; }
 
   // Coordinator state.
@@ -230,6 +234,7 @@ class WalkingController {
   bool started_ = false;
   bool resting_ = true;      ///< at rest, no command executed yet (the plan is a placeholder at the stance)
   bool first_tick_ = true;   ///< layer-2/3 states are initialized from the first estimate
+  int poison_ = 0;  ///< injectNonFinite: 1 references, 2 dcm_controller, 3 zmp_com, 4 wholebody (0: none)
   bool input_ok_ = false;
   bool have_input_ = false;
   int replans_ = 0;

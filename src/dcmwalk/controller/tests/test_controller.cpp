@@ -242,6 +242,33 @@ TEST(WalkingController, AnEstimateThatIsNotFiniteLatchesASafeHoldNamingTheBlockA
   }
 }
 
+// The guards after the estimate (above) and after each later block: a NaN in the plan sample, the desired ZMP,
+// the desired CoM or the joint command latches the safe hold naming that block, at that tick, servos holding the
+// last finite command (position: the joint positions of the previous tick, zero velocities).
+TEST(WalkingController, ANonFiniteOutputOfAnyBlockLatchesASafeHoldNamingThatBlock) {
+  for (const char* wb : {"position", "velocity"})
+    for (const char* block : {"references", "dcm_controller", "zmp_com", "wholebody"}) {
+      WalkingController c;
+      c.initialize(paramsFor("mpc", wb), icub());
+      KinematicRobot robot(icub());
+      double t = 0.0;
+      run(c, robot, t, 20);
+      const Eigen::VectorXd s_last = c.output().s_des;
+      c.injectNonFinite(block);
+      c.setInput(robot.in, t);
+      EXPECT_FALSE(c.advance()) << wb << " " << block;
+      const auto& o = c.output();
+      ASSERT_TRUE(o.fault.active) << wb << " " << block;
+      EXPECT_STREQ(o.fault.block, block);
+      EXPECT_DOUBLE_EQ(o.fault.t, t);
+      EXPECT_TRUE(o.s_dot_des.isZero()) << wb << " " << block;
+      EXPECT_TRUE(o.s_des.allFinite());
+      if (std::string(wb) == "position") EXPECT_EQ(o.s_des, s_last) << block;
+    }
+  WalkingController c;
+  EXPECT_THROW(c.injectNonFinite("planner"), ConfigError);
+}
+
 TEST(WalkingController, AnInjectedQpFailureIsCaughtByTheIkFallbacksWithoutAFault) {
   WalkingController c;
   ControllerParams p = paramsFor("mpc", "position");
