@@ -12,7 +12,8 @@
 // 80 N (16 N s) laterally for both servo kinds; forward, where both feet tip together, the feedback is what
 // saves the robot (feedforward only falls at 12 N s forward, the closed loop survives 11 N s).
 //
-// Law (per tick, dt [s]): with s_L, s_R the shares of the total measured normal force of the soles (F/T, sole z),
+// Law (per tick, dt [s]): with s_L, s_R the shares of the total normal force of the soles (sole z) in the
+// estimator's wrenches (the F/T readings, or the sensor monitor's substitutes for a faulty sensor),
 //   standing at rest and min(s_L, s_R) < trigger_share                   -> held;
 //   held and min(s_L, s_R) >= release_share for release_time in a row     -> released (or no longer standing).
 // Walking (off by default, walking_tilt_deg = 0), with theta the estimated base tilt (IMU, angle of the base z

@@ -66,6 +66,8 @@ struct StepAdjustmentParams {
   double standing_margin = 0.03;    ///< [m] recovery step when the DCM is this far outside the (shrunk) polygon
   double recovery_double_support = 0.10;  ///< [s] double support before a recovery step
   double recovery_swing = 0.40;           ///< [s] swing duration of a recovery step
+  // On: at 17.5 N s sideways standing the step fired 0.56 s after the push and lifted the foot the robot was tipped
+  // onto; with the guard the pushes table is unchanged and plain walks byte-identical (docs/pushes.md, session 5).
   bool recovery_keeps_loaded_foot = true;  ///< no recovery step lifts the foot the robot has tipped onto
   template <class V>
   void visit(V& v) {
