@@ -66,8 +66,9 @@ struct PlannerParams {
   double swing_horizontal_ratio = 0.8;  ///< fraction of the swing over which x, y, yaw move (then straight down)
   /// time law of the swing foot's horizontal motion (x, y, yaw) over its swing_horizontal_ratio of the swing:
   /// "cubic" h(u) = 3u^2 - 2u^3 (zero velocity at both ends; the acceleration jumps to 6 d / Th^2 at lift-off and
-  /// from -6 d / Th^2 to zero where the horizontal motion ends, at touchdown only when swing_horizontal_ratio = 1), "quintic" h(u) = 10u^3 - 15u^4 + 6u^5 (zero velocity and acceleration
-  /// at both ends, peak 5.77 d / Th^2 at u = 0.21 and 0.79). The swing leg's inertial force on the stance foot
+  /// from -6 d / Th^2 to zero where the horizontal motion ends, at touchdown only when swing_horizontal_ratio = 1),
+  /// "quintic" h(u) = 10u^3 - 15u^4 + 6u^5 (zero velocity and acceleration at both ends, peak 5.77 d / Th^2 at
+  /// u = 0.21 and 0.79). The swing leg's inertial force on the stance foot
   /// then rises from zero after lift-off instead of stepping to its peak while the new stance foot takes weight.
   /// A retargeted swing (step adjustment) keeps its own cubic law (evalRetargeted).
   std::string swing_profile = "cubic";
