@@ -65,13 +65,15 @@ def test_broken_yaml_and_a_missing_file_are_bad_input(tmp_path):
     assert_clean(run("config", "--set", "planner.step_length_max=[0.3"), 2, "planner.step_length_max")
 
 
-def test_a_replay_file_that_cannot_be_written_fails_the_run_with_its_path(tmp_path):
-    # saveModel throws (std::runtime_error -> RunError -> status 1) when model.mjb cannot be written.
+@pytest.mark.parametrize("name", ["model.mjb", "qpos.csv"])
+def test_a_replay_file_that_cannot_be_written_fails_the_run_with_its_path(tmp_path, name):
+    # saveModel and the qpos.csv writer throw (std::runtime_error -> RunError -> status 1) when their file cannot be
+    # written (here a folder stands in its place).
     out = tmp_path / "run"
-    (out / "model.mjb").mkdir(parents=True)
+    (out / name).mkdir(parents=True)
     p = run("walk", "--goal", "0", "0", "0", "--set", "scenario.save_replay=true", "--no-figures", "--quiet",
             "--out", str(out))
-    assert_clean(p, 1, "cannot write", str(out / "model.mjb"))
+    assert_clean(p, 1, "cannot write", str(out / name))
 
 
 def test_a_config_error_in_a_reused_folder_does_not_redraw_the_previous_runs_figures(tmp_path):

@@ -226,7 +226,7 @@ class ReplayLog {
     if (!on) return;
     plant.saveModel(out_dir + "/model.mjb");
     f_ = std::fopen((out_dir + "/qpos.csv").c_str(), "w");
-    if (!f_) throw ConfigError("--out: cannot write " + out_dir + "/qpos.csv");
+    if (!f_) throw std::runtime_error("cannot write " + out_dir + "/qpos.csv");  // a failed run, as saveModel's
     std::fprintf(f_, "t");
     for (int i = 0; i < plant.nq(); ++i) std::fprintf(f_, ",q%d", i);
     std::fprintf(f_, "\n");
