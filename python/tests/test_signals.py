@@ -18,9 +18,16 @@ COMMANDS = {
 }
 
 
+def sigint_as_in_a_terminal():
+    """The child's SIGINT as in a terminal's foreground process. A test run started in the background by a
+    script (no job control: `cmd &`, `(cmd &)`) inherits SIGINT ignored, which Python and so dcmwalk respect
+    (Ctrl-C cannot reach such a process anyway); the test is about the foreground case."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _interrupt(cmd, sig, out):
     proc = subprocess.Popen(DCMWALK + COMMANDS[cmd] + ["--out", str(out)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=sigint_as_in_a_terminal)
     seen = []
     for line in proc.stderr:  # the first progress line is printed once the loop runs; EOF if it exits first
         seen.append(line)

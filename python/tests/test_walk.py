@@ -29,8 +29,10 @@ def test_ctrl_c_keeps_the_log_and_summary_and_exits_130(tmp_path):
     # closed loop runs), on a walk of 30 m at 0.1 m/s (300 s simulated, far more than the wall time it takes the
     # loop to notice the signal at its next tick), so the walk cannot finish first.
     out = tmp_path / "int"
+    from test_signals import sigint_as_in_a_terminal  # a background test run inherits SIGINT ignored
     proc = subprocess.Popen(DCMWALK + ["walk", "--speed", "0.1", "--distance", "30", "--out", str(out),
-                                       "--no-figures"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                       "--no-figures"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=sigint_as_in_a_terminal)
     seen = []
     for line in proc.stderr:  # blocks until the run prints; EOF if it exits first
         seen.append(line)
