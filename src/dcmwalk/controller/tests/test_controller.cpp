@@ -80,6 +80,20 @@ long run(WalkingController& c, KinematicRobot& robot, double& t, int ticks) {
   return allocs;
 }
 
+/// An mpc controller with the given whole-body mode, 20 ticks into standing on the kinematic robot, and the joint
+/// positions it commanded last (the guards' tests below start from it).
+struct TwentyTicksIn {
+  WalkingController c;
+  KinematicRobot robot{icub()};
+  double t = 0.0;
+  Eigen::VectorXd s_last;
+  explicit TwentyTicksIn(const char* wholebody_mode) {
+    c.initialize(paramsFor("mpc", wholebody_mode), icub());
+    run(c, robot, t, 20);
+    s_last = c.output().s_des;
+  }
+};
+
 }  // namespace
 
 TEST(WalkingController, AdvanceNeverAllocatesInAnyArchitecture) {
@@ -215,12 +229,8 @@ TEST(WalkingController, AGoalInTheStanceFrameIsTurnedIntoTheWorldByTheFeetHeadin
 
 TEST(WalkingController, AnEstimateThatIsNotFiniteLatchesASafeHoldNamingTheBlockAndTheTime) {
   for (const char* wb : {"position", "velocity"}) {
-    WalkingController c;
-    c.initialize(paramsFor("mpc", wb), icub());
-    KinematicRobot robot(icub());
-    double t = 0.0;
-    run(c, robot, t, 20);
-    const Eigen::VectorXd s_last = c.output().s_des;
+    TwentyTicksIn w(wb);
+    auto& [c, robot, t, s_last] = w;
     estimation::SensorInput bad = robot.in;
     bad.W_R_imu.setConstant(1.7e308);  // finite readings whose base velocity estimate overflows
     bad.imu_omega.setConstant(1.0);
@@ -248,12 +258,8 @@ TEST(WalkingController, AnEstimateThatIsNotFiniteLatchesASafeHoldNamingTheBlockA
 TEST(WalkingController, ANonFiniteOutputOfAnyBlockLatchesASafeHoldNamingThatBlock) {
   for (const char* wb : {"position", "velocity"})
     for (const char* block : {"references", "dcm_controller", "zmp_com", "wholebody"}) {
-      WalkingController c;
-      c.initialize(paramsFor("mpc", wb), icub());
-      KinematicRobot robot(icub());
-      double t = 0.0;
-      run(c, robot, t, 20);
-      const Eigen::VectorXd s_last = c.output().s_des;
+      TwentyTicksIn w(wb);
+      auto& [c, robot, t, s_last] = w;
       c.injectNonFinite(block);
       c.setInput(robot.in, t);
       EXPECT_FALSE(c.advance()) << wb << " " << block;
