@@ -83,7 +83,7 @@ mjModel* readEntry(const fs::path& p) {
   if (ec || n == 0) return nullptr;
   std::ifstream in(p, std::ios::binary);
   std::vector<char> buf(n);
-  if (!in.read(buf.data(), static_cast<std::streamsize>(n))) return nullptr;  // one read: 51 MB for iCub
+  if (!in.read(buf.data(), static_cast<std::streamsize>(n))) return nullptr;  // one read (iCub: 12 MB, hulls)
   return mj_loadModelBuffer(buf.data(), static_cast<mjtSize>(n));
 }
 

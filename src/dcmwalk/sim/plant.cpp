@@ -516,8 +516,6 @@ void Plant::Impl::setGains() {
   for (int i = 0; i < n; ++i) home[i] = cfg.home_posture_deg[i] * M_PI / 180.0;
 }
 
-// What made the spec, for the model cache (sim/model_cache.hpp): this file's build (its code edits the spec), the
-// description's path and text, every field of the robot file (its schema and its frames) and of the sim parameters.
 // Hull meshes are kept only if no body's mass, centre of mass or inertia moved (a description whose geoms give
 // the inertia keeps its meshes as decoded).
 static bool sameInertias(const mjModel* a, const mjModel* b) {
@@ -527,6 +525,9 @@ static bool sameInertias(const mjModel* a, const mjModel* b) {
          same(a->body_ipos, b->body_ipos, 3 * a->nbody) && same(a->body_iquat, b->body_iquat, 4 * a->nbody);
 }
 
+// What made the spec, for the model cache (sim/model_cache.hpp): this file's build and mesh_hulls.cpp's (their
+// code edits the spec), the description's path and text, every field of the robot file (its schema and its frames)
+// and of the sim parameters.
 std::string Plant::Impl::cacheInputs() const {
   std::ifstream in(desc_path, std::ios::binary);
   std::stringstream text;
@@ -555,8 +556,9 @@ void Plant::Impl::build() {
   addFootBox(rb, -1.0, "dcm_r_foot_box");
   addFloorAndImu(s);
   setOptions(s);
+  if (prm.mesh_shapes == "auto") prm.mesh_shapes = "hulls";  // one cache entry for both names of the same model
   SpecRefinement hulls;
-  if (prm.mesh_shapes != "full")
+  if (prm.mesh_shapes == "hulls")
     hulls = {[](mjSpec* spec, const mjModel* full) { replaceMeshesByHulls(spec, full); }, sameInertias};
   m = compileCached(s, prm.model_cache ? modelCacheDir() : std::string(), cacheInputs(), hulls);
   if (!m)
