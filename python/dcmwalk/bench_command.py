@@ -7,7 +7,7 @@ change of the machine's load hits both. Wall time is the parent's clock around t
 user + system time (getrusage). The real-time factor is the simulated time (`duration_s` of the run's summary)
 over the wall time. One run of each variant before the repetitions fills the compiled-model cache and is not
 counted. On a loaded machine the wall time says more about the load than about the code: read the CPU column, and
-measure the wall time when the machine is idle (`uptime` is printed before and after).
+measure the wall time when the machine is idle (the load average is printed before and after).
 
 Usage: dcmwalk bench command [--reps N] [--baseline "a=1;b=2"] [--set "a=1;b=2"] [--distance M]
 """
