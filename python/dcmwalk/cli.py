@@ -249,11 +249,12 @@ def cmd_walk(args):
                 report.write_report(out, figs, video)
             if getattr(args, "rerun", False):
                 _write_rerun(out)
+    # Why the run ends with status 1 is said also under --quiet, which silences progress and the summary only.
+    if summary.get("fell"):
+        print(f"[walk] fell at {summary.get('fall_time_s', 0):.2f} s: {summary.get('fall_reason')}", file=sys.stderr)
+    if summary.get("failed"):
+        print(f"[walk] run failed: {summary.get('failure')}", file=sys.stderr)
     if not args.quiet:
-        if summary.get("fell"):
-            print(f"[walk] fell at {summary.get('fall_time_s', 0):.2f} s: {summary.get('fall_reason')}", file=sys.stderr)
-        if summary.get("failed"):
-            print(f"[walk] run failed: {summary.get('failure')}", file=sys.stderr)
         keys = ("fell", "fall_reason", "distance_m", "mean_speed_mps",
                 "dcm_error_rms_m", "dcm_error_max_m", "com_error_rms_m", "com_error_max_m",  # estimator frame
                 "dcm_error_true_max_m", "com_error_true_max_m", "foot_placement_error_true_max_m",  # ground truth
@@ -420,7 +421,8 @@ def build_parser():
                                                         "--no-figures)")
     w.add_argument("--no-figures", action="store_true", help="skip figures and report (faster sweeps)")
     w.add_argument("--rerun", action="store_true", help="also write a Rerun recording run.rrd (as `dcmwalk view`)")
-    w.add_argument("--quiet", action="store_true", help="no progress, no summary printout")
+    w.add_argument("--quiet", action="store_true",
+                   help="no progress, no summary printout (a fall or a failed run is still reported)")
     _add_config_args(w)
     w.set_defaults(func=cmd_walk)
 

@@ -97,15 +97,16 @@ def test_the_exit_status_of_the_osqp_bench_is_not_ignored(monkeypatch):
         assert cli.main(["bench", "mpc"]) == status
 
 
-def test_a_replan_refused_mid_walk_fails_the_run_with_status_1_not_2(tmp_path):
+def test_a_replan_refused_mid_walk_fails_the_run_with_status_1_not_2_and_says_why_under_quiet(tmp_path):
     # Issue 12: a command the planner refuses during the walk is a failed run, not bad input. Here the right F/T
     # sensor drops out at 4 s, the safe stop stands the robot (4.06 s), and the scenario's speed change at walk
-    # time 5 s is refused by the stopped controller.
+    # time 5 s is refused by the stopped controller. --quiet silences the progress and the summary, not the reason.
     out = tmp_path / "run"
-    p = run("walk", "--no-figures", "--distance", "2", "--set", "scenario.faults.ft_time=4",
+    p = run("walk", "--quiet", "--no-figures", "--distance", "2", "--set", "scenario.faults.ft_time=4",
             "--set", "scenario.faults.ft_mode=dropout", "--set", "scenario.faults.ft_foot=right",
             "--set", "scenario.change_time=5", "--set", "scenario.change_speed=0.1", "--out", str(out))
     assert p.returncode == 1, p.stderr
     assert "Traceback" not in p.stderr and "run failed: replan failed: safe_stop" in p.stderr, p.stderr
+    assert "takes no new command until it is reset" in p.stderr and "s simulated" not in p.stderr, p.stderr
     s = json.load(open(out / "summary.json"))
     assert s["failed"] and not s["fell"] and s["safe_stop"]

@@ -204,7 +204,7 @@ void WalkingController::setCommand(const planner::WalkCommand& command) {
   if (out_.safe_stop.active)
     throw PlanError(std::string("safe_stop: the walk was stopped at ") + std::to_string(out_.safe_stop.t) +
                     " s after a fault of " + out_.safe_stop.signal + " (" + out_.safe_stop.reason +
-                    "); reset() before a new command");
+                    "); a stopped controller takes no new command until it is reset");
   if (!started_) {
     pending_.push_back(command);
     return;
