@@ -86,6 +86,20 @@ NB_MODULE(_core, m) {
       nb::arg("files"), nb::arg("overrides"), nb::arg("out_dir"), nb::arg("defaults") = std::vector<std::string>{},
       "Plans the scenario's walk; writes footsteps.csv and trajectory.csv; returns JSON info.");
   m.def(
+      "capture_bound_json",
+      [](const std::vector<std::string>& files, const std::vector<std::string>& overrides, const std::string& phase,
+         double t, double direction_rad, double push_duration, const std::vector<std::string>& defaults,
+         double cop_margin, double width_min) {
+        return app::runCaptureBound(app::loadConfig(files, overrides, defaults), phase, t, direction_rad,
+                                    push_duration, cop_margin, width_min);
+      },
+      nb::arg("files"), nb::arg("overrides"), nb::arg("phase"), nb::arg("t"), nb::arg("direction_rad"),
+      nb::arg("push_duration"), nb::arg("defaults") = std::vector<std::string>{}, nb::arg("cop_margin") = 0.0,
+      nb::arg("width_min") = NAN,
+      "LIP capture bound (simplified/capture_bound.hpp) of a push at plan time t of the scenario's plan, in the "
+      "heading frame direction direction_rad, with 0, 1, 2 steps and the plan's steps; cop_margin [m] and "
+      "width_min [m] (NaN: the config's; < 0: crossing) are what-ifs beyond the config; returns JSON.");
+  m.def(
       "stand_json",
       [](const std::vector<std::string>& files, const std::vector<std::string>& overrides, double duration,
          const std::string& servo, const std::string& out, nb::object cb, const std::vector<std::string>& defaults) {

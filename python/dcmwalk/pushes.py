@@ -19,6 +19,10 @@ The phase times come from the plan of the run's own config (`_core.plan_json`, t
 the closed-loop plan starts from the measured feet and its touchdowns differ by a few ms, hence the margin.
 Survival: the plant's fall detector did not fire and the run did not fail, up to the end of the run.
 
+Each cell also gets its LIP capture bound (simplified/capture_bound.hpp through `_core.capture_bound_json`): the
+largest impulse the linear inverted pendulum with the robot's feet and the step adapter's limits could capture at
+best with at most 0, 1 and 2 steps, from the state of the nominal plan at the push start, and what binds it.
+
 The runs are in-process calls of the C++ walk loop (`_core.walk_json`, as `dcmwalk walk` runs it) in --jobs worker
 processes, one cell per task; each worker reuses one scratch run folder.
 """
@@ -51,7 +55,10 @@ SET_BY_COMMAND = ["dcm_controller.type", "wholebody.mode"] + [
                               "stand_after", "seed", "push_time", "push_force", "push_duration", "change_time")]
 
 CSV_FIELDS = ["arch", "phase", "direction", "seed", "force_N", "impulse_Ns", "survived", "fall_time_s",
-              "push_time_s", "fall_reason", "wall_s", "cpu_s"]
+              "push_time_s", "fall_reason", "wall_s", "cpu_s",
+              "lip_bound_Ns", "lip_binding", "lip_strategy", "lip_bound_0_Ns", "lip_bound_1_Ns", "lip_bound_2_Ns",
+              "lip_planned_1_Ns", "lip_planned_2_Ns"]
+BOUND_STEPS = (0, 1, 2)
 
 
 # ------------------------------------------------------------------------------------------------ phase times
@@ -89,13 +96,49 @@ def _heading(footsteps_csv, t):
     return math.atan2(sum(math.sin(y) for y in yaw.values()), sum(math.cos(y) for y in yaw.values()))
 
 
+def _probe_overrides():
+    """The walk whose plan gives the phase times (and the LIP bound's state at the push)."""
+    return ["scenario.mode=velocity", f"scenario.speed={WALK_SPEED_MPS}", "scenario.distance=0",
+            f"scenario.duration={WALK_PUSH_AFTER_S + 4.0}"]
+
+
+def capture_bound(files, base_overrides, defaults, phase, sched, direction, cop_margin=0.0, width_min=float("nan")):
+    """The LIP capture bound of a cell (simplified/capture_bound.hpp): {n: {"J_max_Ns", "J_at_most_Ns", "binding",
+    ...}} for n in BOUND_STEPS, "planned": {n: ...} with the plan's own steps (walking), plus the model's numbers
+    (omega, mass_kg, kappa_m_per_Ns, xi0, step times). The state at the push start is the nominal plan's (the plan
+    of the phase times; standing: its initial double support, the DCM at rest over the middle of the feet).
+    cop_margin [m], width_min [m] (NaN: the config's; < 0: crossing steps): what-ifs beyond the config."""
+    from . import _core
+    t = sched.get("t_walk_s", 0.0)
+    b = json.loads(_core.capture_bound_json(files, list(base_overrides) + _probe_overrides(), phase, t,
+                                            math.radians(DIRECTIONS[direction]), PUSH_DURATION_S, defaults,
+                                            cop_margin, width_min))
+    for n in BOUND_STEPS:
+        b[n] = b.pop(f"steps_{n}")
+    b["planned"] = {n: b.pop(f"planned_{n}") for n in (1, 2) if f"planned_{n}" in b}
+    return b
+
+
+def headline_bound(b):
+    """(J [N s] or None, what binds, which strategies) of the bound that applies to the cell's config: at most two
+    adjusted steps where the config adjusts steps (standing: takes recovery steps), else the better of the ankle
+    alone and the plan's own steps (walking) or the ankle alone (standing)."""
+    adjusts = b["standing_recovery"] if not b["planned"] else b["step_adjustment_enabled"]
+    if adjusts:
+        return b[2]["J_at_most_Ns"], _binding_of(b, 2), "at most 2 adjusted steps"
+    cands = [(b[0]["J_max_Ns"], b[0]["binding"], "ankle alone")] + [
+        (b["planned"][n]["J_max_Ns"], b["planned"][n]["binding"], f"{n} planned step{'s' if n > 1 else ''}")
+        for n in sorted(b["planned"])]
+    cands = [c for c in cands if c[0] is not None]
+    return max(cands, key=lambda c: c[0]) if cands else (None, "no capturing strategy", "")
+
+
 def walking_schedule(files, base_overrides, defaults, scratch):
     """{phase: {push_time_s (run time), t_walk_s, duration_s (walk command), heading_rad, stance, ...}} of the two
     walking phases, from the plan of the run's config."""
     from . import _core
     phases = {}
-    probe = base_overrides + ["scenario.mode=velocity", f"scenario.speed={WALK_SPEED_MPS}", "scenario.distance=0",
-                              f"scenario.duration={WALK_PUSH_AFTER_S + 4.0}"]
+    probe = base_overrides + _probe_overrides()
     _core.plan_json(files, probe, scratch, defaults)
     swings = _swing_intervals(os.path.join(scratch, "trajectory.csv"))
     eps = 1e-6
@@ -210,7 +253,8 @@ def search_cell(cell, scratch=None):
     if lo == 0.0:  # nothing survived: does the robot survive the run without a push?
         unpushed_fell = not trial(0.0)
     out = {k: cell[k] for k in ("arch", "phase", "direction")}
-    out.update(lo_N=lo, hi_N=hi, unpushed_fell=unpushed_fell, runs=runs, schedule=cell["schedule"])
+    out.update(lo_N=lo, hi_N=hi, unpushed_fell=unpushed_fell, runs=runs, schedule=cell["schedule"],
+               bound=cell["bound"])
     return out
 
 
@@ -228,6 +272,23 @@ def cell_text(r):
     if r["lo_N"] == 0.0:
         return f"0 (falls at {r['hi_N']:.1f} N)"
     return f"{imp:.1f} ({r['lo_N']:.1f} N)"
+
+
+def _ns(j):
+    return "-" if j is None or j < 0 else f"{j:.1f}"
+
+
+def bound_text(b, n):
+    """A bound of at most n steps [N s] as a table entry ("-": no capturing strategy along the push)."""
+    return _ns(b[n]["J_at_most_Ns"])
+
+
+def _binding_of(b, n):
+    """What binds the bound of at most n steps: the binding of the step count that reaches it."""
+    best = b[n]["J_at_most_Ns"]
+    k = min((m for m in BOUND_STEPS if m <= n and b[m]["J_max_Ns"] is not None and
+             abs(b[m]["J_max_Ns"] - best) < 1e-9), default=n)
+    return b[k]["binding"] if k == n else f"{b[k]['binding']} (as with {k} step{'s' if k != 1 else ''})"
 
 
 def _phase_title(phase, sched):
@@ -249,7 +310,9 @@ def write_markdown(path, results, meta):
              f"direction in the robot's heading frame (the mean yaw of the planned feet at the push). Search over the "
              f"force: {FORCE_START_N:.0f} N, doubled while survived up to {meta['force_max']:g} N, then bisection to "
              f"{meta['tol']:g} N. Survived = no fall (the plant's fall detector) and no failed run until the end of "
-             f"the run. Cells: largest impulse survived [N s] (force [N]).", ""]
+             f"the run. Cells: largest impulse survived [N s] (force [N]) / the LIP capture bound with at most two "
+             f"steps [N s] (the linear inverted pendulum with the robot's feet and step limits, from the nominal plan "
+             f"at the push; `-`: none).", ""]
     if meta.get("set"):
         lines += ["Overrides: " + ", ".join(f"`{s}`" for s in meta["set"]), ""]
     for phase in meta["phases"]:
@@ -262,8 +325,27 @@ def write_markdown(path, results, meta):
         for arch in meta["archs"]:
             by_dir = {r["direction"]: r for r in rs if r["arch"] == arch}
             if by_dir:
-                lines.append(f"| {arch} | " + " | ".join(cell_text(by_dir[d]) if d in by_dir else ""
-                                                        for d in meta["directions"]) + " |")
+                lines.append(f"| {arch} | " + " | ".join(
+                    f"{cell_text(by_dir[d])} / {_ns(headline_bound(by_dir[d]['bound'])[0])}" if d in by_dir else ""
+                    for d in meta["directions"]) + " |")
+        lines += ["", "LIP capture bound [N s] (docs/pushes.md, \"LIP capture bound\"): with at most 0 / 1 / 2 "
+                  "adjusted steps, with the plan's 1 / 2 steps, the one the architecture's config applies (after "
+                  "the `/` above) and what binds it:", "",
+                  "| architecture | direction | 0 / 1 / 2 adjusted steps | 1 / 2 planned steps | applies | binding |",
+                  "|---|---|---|---|---|---|"]
+        rows = {}
+        for arch in meta["archs"]:
+            for d in meta["directions"]:
+                r = next((r for r in rs if r["arch"] == arch and r["direction"] == d), None)
+                if r is not None:
+                    b = r["bound"]
+                    j, binding, kind = headline_bound(b)
+                    planned = " / ".join(_ns(b["planned"][n]["J_max_Ns"]) for n in sorted(b["planned"])) or "-"
+                    rows.setdefault((d, " / ".join(bound_text(b, n) for n in BOUND_STEPS), planned,
+                                     f"{_ns(j)} ({kind})", binding), []).append(arch)
+        for key, archs in rows.items():
+            who = "every architecture" if len(archs) == len(meta["archs"]) and len(archs) > 1 else ", ".join(archs)
+            lines.append(f"| {who} | " + " | ".join(key) + " |")
         lines.append("")
     lines += [f"{meta['n_runs']} runs in {meta['wall_s']:.0f} s wall time on {meta['jobs']} worker processes "
               f"({meta['cpu_s']:.0f} CPU s in the runs; run wall times: median {meta['run_wall_median_s']:.2f} s; "
@@ -278,8 +360,18 @@ def write_csv(path, results):
         w = csv.DictWriter(f, fieldnames=CSV_FIELDS)
         w.writeheader()
         for r in results:
+            b = r.get("bound")
+            extra = {}
+            if b:
+                j, extra["lip_binding"], extra["lip_strategy"] = headline_bound(b)
+                extra["lip_bound_Ns"] = "" if j is None else round(j, 3)
+                for n in BOUND_STEPS:
+                    j = b[n]["J_at_most_Ns"]
+                    extra[f"lip_bound_{n}_Ns"] = "" if j is None else round(j, 3)
+                for n, pb in b["planned"].items():
+                    extra[f"lip_planned_{n}_Ns"] = "" if pb["J_max_Ns"] is None else round(pb["J_max_Ns"], 3)
             for row in r["runs"]:
-                w.writerow({k: row.get(k, "") for k in CSV_FIELDS})
+                w.writerow({k: row.get(k, extra.get(k, "")) for k in CSV_FIELDS})
 
 
 def write_figures(out, results, meta):
@@ -360,7 +452,8 @@ def make_cells(archs, phases, dirs, files=(), overrides=(), robot=None, seeds=(0
             for d in dirs:
                 cells.append({"arch": arch, "phase": phase, "direction": d, "files": files, "defaults": defaults,
                               "base_overrides": base, "schedule": sched[phase], "seeds": list(seeds),
-                              "tol": tol, "force_max": force_max, "config_yaml": cfg})
+                              "tol": tol, "force_max": force_max, "config_yaml": cfg,
+                              "bound": capture_bound(files, base, defaults, phase, sched[phase], d)})
     return cells
 
 

@@ -58,6 +58,10 @@ def test_one_cell_writes_its_files_and_the_bisection_brackets_the_evaluated_runs
     row = next(ln for ln in md.splitlines() if ln.startswith("| mpc+position |"))
     assert f"{lo * pushes.PUSH_DURATION_S:.1f} ({lo:.1f} N)" in row
     assert "nominal" in md and "seeds 0, 1" in md and "`chest`" in md  # realism, seeds, the robot's push body
+    # the LIP bound: after the measured value in the cell, in its own table, and in every CSV row
+    bound = float(rows[0]["lip_bound_Ns"])
+    assert f" / {bound:.1f} |" in row and "LIP capture bound" in md
+    assert all(r["lip_bound_Ns"] == rows[0]["lip_bound_Ns"] and r["lip_binding"] for r in rows)
 
 
 def test_walking_push_times_are_at_the_planned_liftoff_and_touchdown(tmp_path):
@@ -81,6 +85,29 @@ def test_walking_push_times_are_at_the_planned_liftoff_and_touchdown(tmp_path):
         assert sc["push_time_s"] == pytest.approx(sc["t_walk_s"] + pushes.STAND_BEFORE_S)
         assert sc["duration_s"] >= sc["t_walk_s"] + pushes.WALK_ON_AFTER_S
         assert sc["heading_rad"] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_lip_bound_of_a_standing_push_is_the_ankle_bound_computed_from_the_robot_geometry(tmp_path):
+    """The cell's LIP capture bound (simplified/capture_bound.hpp) against a hand computation from the robot file's
+    foot rectangle and eq. 2: standing, both feet side by side at home, the DCM over the middle of the rectangles;
+    a forward push is captured by the ankles alone while the DCM's push displacement kappa J stays within the
+    front edge, kappa = (1 - exp(-omega T_p)) / (m omega^2 T_p). And mirrored pushes (left / right) agree."""
+    import math
+    cells = pushes.make_cells(["mpc+position"], ["standing"], ["forward", "left", "right"], scratch=str(tmp_path))
+    fwd, left, right = (c["bound"] for c in cells)
+    w, m, tp = fwd["omega"], fwd["mass_kg"], pushes.PUSH_DURATION_S
+    assert w == pytest.approx(math.sqrt(9.81 / 0.53), rel=2e-3)  # iCub's planner.com_height
+    kappa = (1 - math.exp(-w * tp)) / (m * w * w * tp)
+    assert fwd["kappa_m_per_Ns"] == pytest.approx(kappa, rel=1e-6)
+    length, offset_x = 0.16, 0.0265  # icub_v2_5.yaml foot_length, foot_offset_x
+    front = offset_x + length / 2  # the front edge, ahead of the soles (both at x = 0 at home)
+    assert fwd[0]["J_max_Ns"] == pytest.approx((front - fwd["xi0"][0]) / kappa, abs=0.05)
+    assert fwd[0]["binding"].startswith("ankle")
+    assert fwd[2]["J_at_most_Ns"] >= fwd[1]["J_at_most_Ns"] >= fwd[0]["J_max_Ns"]  # more steps never lose
+    for n in pushes.BOUND_STEPS:
+        assert left[n]["J_at_most_Ns"] == pytest.approx(right[n]["J_at_most_Ns"], abs=0.05)
+    # mpc+position takes recovery steps standing: its bound is the two-step one
+    assert pushes.headline_bound(fwd)[0] == fwd[2]["J_at_most_Ns"]
 
 
 @pytest.mark.parametrize("extra, needle", [

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 
 #include "dcmwalk/app/faults.hpp"
@@ -16,6 +17,7 @@
 #include "dcmwalk/controller/walking_controller.hpp"
 #include "dcmwalk/model/robot_model.hpp"
 #include "dcmwalk/sim/plant.hpp"
+#include "dcmwalk/simplified/capture_bound.hpp"
 
 namespace dcmwalk::app {
 
@@ -95,9 +97,13 @@ planner::WalkCommand scenarioCommand(const Config& c) {
 }
 
 // ------------------------------------------------------------------------------------------------- plan
-std::string runPlan(const Config& c, const std::string& out_dir) {
+namespace {
+/// The plan of the scenario's walk from the robot's home stance (the mid-feet point at the origin, facing +x), as
+/// `dcmwalk plan` makes it; *mass the robot's total mass [kg] when not null.
+planner::WalkingPlan homeStancePlan(const Config& c, double* mass) {
   const auto cmd = scenarioCommand(c);
   model::RobotModel m(c.robot_config);
+  if (mass) *mass = m.totalMass();
   model::RobotData d(m);
   // Home stance with the base such that the mid-feet point is the world origin.
   model::update(m, d, model::Pose::identity(), m.homePosture());
@@ -112,8 +118,13 @@ std::string runPlan(const Config& c, const std::string& out_dir) {
     f->W_p.z() = 0.0;
     f->yaw = wrapAngle(f->yaw - heading);
   }
+  return planner::planWalk(c.planner, controller::footGeometryOf(c.robot_config), fl, fr, cmd);
+}
+}  // namespace
+
+std::string runPlan(const Config& c, const std::string& out_dir) {
   const auto t0 = Clock::now();
-  const auto plan = planner::planWalk(c.planner, controller::footGeometryOf(c.robot_config), fl, fr, cmd);
+  const auto plan = homeStancePlan(c, nullptr);
   const double t_plan = us(t0, Clock::now());
   ensureDir(out_dir);
   writeFootsteps(plan.footsteps(), out_dir + "/footsteps.csv");
@@ -136,6 +147,78 @@ std::string runPlan(const Config& c, const std::string& out_dir) {
       .num("plan_time_us", t_plan)
       .nums("foot_geometry", {c.robot_config.foot_length, c.robot_config.foot_width, c.robot_config.foot_offset_x,
                               c.robot_config.foot_offset_y});
+  return j.text();
+}
+
+// ------------------------------------------------------------------------------------------------ capture bound
+std::string runCaptureBound(const Config& c, const std::string& phase, double t, double direction_rad,
+                            double push_duration, double cop_margin, double width_min) {
+  if (phase != "standing" && phase != "single_support" && phase != "double_support")
+    throw ConfigError(expectedGot("capture bound: phase", "standing, single_support or double_support", phase));
+  double mass = 0.0;
+  const auto plan = homeStancePlan(c, &mass);
+  const bool standing = phase == "standing";
+  if (standing) t = 0.0;  // the plan's initial double support: both feet, the DCM at rest over their middle
+  planner::PlanSample ps;
+  plan.sample(t, ps);
+  const bool ss = ps.phase != planner::Phase::DoubleSupport;
+  if (!standing && ss != (phase == "single_support"))
+    throw PlanError(expectedGot("capture bound: t", "a time in " + phase, std::to_string(t) + " s"));
+  const double ang = ps.heading + direction_rad;
+  const Eigen::Vector2d dir(std::cos(ang), std::sin(ang));
+  Json j;
+  // What-if knobs beyond the config: a CoP margin inside the feet, a width_min below 0 (crossing steps).
+  auto problem = [&](planner::Foot first) {
+    simplified::CaptureProblem q =
+        simplified::captureProblemAt(plan, t, standing, first, dir, mass, push_duration, c.step_adjustment);
+    q.cop_margin = cop_margin;
+    if (std::isfinite(width_min)) q.width_min = width_min;
+    return q;
+  };
+  const auto p0 = problem(planner::Foot::Left);
+  j.num("omega", p0.omega).num("mass_kg", mass).num("push_duration_s", push_duration)
+      .num("kappa_m_per_Ns", simplified::pushDisplacementPerImpulse(p0.omega, mass, push_duration))
+      .nums("xi0", {p0.W_xi.x(), p0.W_xi.y()}).nums("direction", {dir.x(), dir.y()});
+  if (!standing)
+    j.str("swing1", planner::footName(p0.swing1)).num("t_liftoff_s", p0.t_liftoff).num("td1_min_s", p0.td1_min)
+        .num("td1_max_s", p0.td1_max).num("ds_s", p0.ds).num("swing2_min_s", p0.swing2_min)
+        .num("swing2_max_s", p0.swing2_max);
+  double best = -std::numeric_limits<double>::infinity();
+  for (int n = 0; n <= 2; ++n) {
+    // Standing, either foot may take the recovery step: the better one.
+    simplified::CaptureResult r = simplified::captureBound(p0, n);
+    std::string foot = planner::footName(p0.swing1);
+    if (standing && n > 0) {
+      const auto pr = problem(planner::Foot::Right);
+      const simplified::CaptureResult rr = simplified::captureBound(pr, n);
+      if (rr.J_max > r.J_max + 1e-9) {
+        r = rr;
+        foot = "right";
+      }
+    }
+    best = std::max(best, r.J_max);
+    Json b;
+    b.num("J_max_Ns", r.J_max).num("J_min_Ns", r.J_min).flag("unpushed_capturable", r.unpushed)
+        .num("J_at_most_Ns", best).str("binding", r.binding).str("first_foot", n > 0 ? foot : "")
+        .nums("normal", {r.W_normal.x(), r.W_normal.y()}).num("td1_s", r.td1).num("td2_s", r.td2)
+        .num("lambda1", r.lambda1).num("lambda2", r.lambda2).nums("u1", {r.W_u1.x(), r.W_u1.y()})
+        .nums("u2", {r.W_u2.x(), r.W_u2.y()});
+    j.obj("steps_" + std::to_string(n), b);
+  }
+  if (!standing) {  // the plan's own steps, where and when planned (no step adjustment)
+    simplified::CaptureProblem pp = p0;
+    pp.planned_steps = true;
+    for (int n = 1; n <= 2; ++n) {
+      const simplified::CaptureResult r = simplified::captureBound(pp, n);
+      Json b;
+      b.num("J_max_Ns", r.J_max).num("J_min_Ns", r.J_min).flag("unpushed_capturable", r.unpushed)
+          .str("binding", r.binding).nums("normal", {r.W_normal.x(), r.W_normal.y()});
+      j.obj("planned_" + std::to_string(n), b);
+    }
+  }
+  j.flag("step_adjustment_enabled", c.step_adjustment.enabled)
+      .flag("standing_recovery", c.step_adjustment.enabled && c.step_adjustment.standing_recovery)
+      .num("cop_margin_m", cop_margin).num("width_min_m", p0.width_min);
   return j.text();
 }
 

@@ -8,6 +8,7 @@
 // at the end.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -46,6 +47,16 @@ planner::WalkCommand scenarioCommand(const Config& c);
 /// `dcmwalk plan`: plans from the robot's home stance, writes footsteps.csv and trajectory.csv (100 Hz) in
 /// out_dir; returns a JSON text with n_steps, duration_s, plan_time_us, foot_geometry.
 std::string runPlan(const Config& c, const std::string& out_dir);
+
+/// `dcmwalk pushes`' LIP capture bound (simplified/capture_bound.hpp) of a push of push_duration [s] at walk (plan)
+/// time t [s] of the scenario's plan (phase "single_support" / "double_support"; "standing": the plan's initial
+/// double support at rest, recovery steps of either foot), direction_rad [rad] in the heading frame of the plan at
+/// t. Returns JSON: omega, mass_kg, kappa_m_per_Ns, the state and step times, and steps_0 / steps_1 / steps_2
+/// (J_max_Ns with exactly n steps, J_at_most_Ns the best up to n, binding, the strategy), planned_1 / planned_2
+/// (walking: the plan's own steps). What-ifs beyond the config: cop_margin [m] (the CoP that far inside the feet),
+/// width_min [m] (NaN: step_adjustment.width_min; below 0: crossing steps).
+std::string runCaptureBound(const Config& c, const std::string& phase, double t, double direction_rad,
+                            double push_duration, double cop_margin = 0.0, double width_min = NAN);
 
 /// `dcmwalk sim --stand T`: the plant alone in its home posture; returns the summary JSON text.
 std::string runStand(const Config& c, double duration_s, const std::string& servo, const std::string& out_dir,
