@@ -99,8 +99,8 @@ planner::WalkCommand scenarioCommand(const Config& c) {
 // ------------------------------------------------------------------------------------------------- plan
 namespace {
 /// The plan of the scenario's walk from the robot's home stance (the mid-feet point at the origin, facing +x), as
-/// `dcmwalk plan` makes it; *mass the robot's total mass [kg] when not null.
-planner::WalkingPlan homeStancePlan(const Config& c, double* mass) {
+/// `dcmwalk plan` makes it; *mass the robot's total mass [kg] and *plan_us the time planWalk took [us] when not null.
+planner::WalkingPlan homeStancePlan(const Config& c, double* mass, double* plan_us = nullptr) {
   const auto cmd = scenarioCommand(c);
   model::RobotModel m(c.robot_config);
   if (mass) *mass = m.totalMass();
@@ -118,14 +118,16 @@ planner::WalkingPlan homeStancePlan(const Config& c, double* mass) {
     f->W_p.z() = 0.0;
     f->yaw = wrapAngle(f->yaw - heading);
   }
-  return planner::planWalk(c.planner, controller::footGeometryOf(c.robot_config), fl, fr, cmd);
+  const auto t0 = Clock::now();
+  auto plan = planner::planWalk(c.planner, controller::footGeometryOf(c.robot_config), fl, fr, cmd);
+  if (plan_us) *plan_us = us(t0, Clock::now());
+  return plan;
 }
 }  // namespace
 
 std::string runPlan(const Config& c, const std::string& out_dir) {
-  const auto t0 = Clock::now();
-  const auto plan = homeStancePlan(c, nullptr);
-  const double t_plan = us(t0, Clock::now());
+  double t_plan = 0.0;
+  const auto plan = homeStancePlan(c, nullptr, &t_plan);
   ensureDir(out_dir);
   writeFootsteps(plan.footsteps(), out_dir + "/footsteps.csv");
   std::ofstream f(out_dir + "/trajectory.csv");
