@@ -310,9 +310,10 @@ def write_markdown(path, results, meta):
              f"direction in the robot's heading frame (the mean yaw of the planned feet at the push). Search over the "
              f"force: {FORCE_START_N:.0f} N, doubled while survived up to {meta['force_max']:g} N, then bisection to "
              f"{meta['tol']:g} N. Survived = no fall (the plant's fall detector) and no failed run until the end of "
-             f"the run. Cells: largest impulse survived [N s] (force [N]) / the LIP capture bound with at most two "
-             f"steps [N s] (the linear inverted pendulum with the robot's feet and step limits, from the nominal plan "
-             f"at the push; `-`: none).", ""]
+             f"the run. Cells: largest impulse survived [N s] (force [N]) / the LIP capture bound [N s] that applies "
+             f"to the architecture's config (the linear inverted pendulum with the robot's feet and step limits, from "
+             f"the nominal plan at the push: at most two adjusted steps where the config adjusts steps, else the ankle "
+             f"or the plan's own steps; `-`: none).", ""]
     if meta.get("set"):
         lines += ["Overrides: " + ", ".join(f"`{s}`" for s in meta["set"]), ""]
     for phase in meta["phases"]:
