@@ -34,3 +34,15 @@ def test_a_lateral_push_in_single_support_is_survived_with_step_adjustment_and_f
     off = _push_run(arch, force, seed, ["step_adjustment.enabled=false"])
     assert not on["fell"], on.get("fall_reason")
     assert off["fell"]
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_a_6_Ns_push_towards_the_swing_foot_is_survived_with_the_level_landing_and_falls_without(seed):
+    """step_adjustment.level_landing (controller/level_landing.hpp, on by default): mpc+position, 6 N s to the left
+    in single support. Without it the stance foot rolls on its edge, the next landing foot hovers above the floor
+    through the double support and the robot falls (docs/pushes.md, session 6); with it the foot lands."""
+    force = 6.0 / pushes.PUSH_DURATION_S
+    on = _push_run("mpc+position", force, seed, [])
+    off = _push_run("mpc+position", force, seed, ["step_adjustment.level_landing=false"])
+    assert not on["fell"], on.get("fall_reason")
+    assert off["fell"]

@@ -6,6 +6,7 @@
 
 #include "dcmwalk/common/error.hpp"
 #include "dcmwalk/common/so3.hpp"
+#include "dcmwalk/controller/level_landing.hpp"
 
 namespace dcmwalk::controller {
 
@@ -125,6 +126,8 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   reanchors_ = 0;
   adjustments_ = recoveries_ = 0;
   tip_.reset();
+  level_c_[0].setZero();
+  level_c_[1].setZero();
   t_last_ = NAN;
   pending_.clear();
   footsteps_.clear();
@@ -549,6 +552,7 @@ void WalkingController::runWholeBody() {
   wb_in_.W_v_L_ref << ps.feet[0].W_v, ps.feet[0].W_omega;
   wb_in_.W_v_R_ref << ps.feet[1].W_v, ps.feet[1].W_omega;
   runFootCop();
+  levelLanding();
   if (p_.feedforward_only) {
     wb_in_.W_p_com_ref = ps.W_p_com;
     wb_in_.W_v_com_ref = ps.W_v_com;
@@ -592,6 +596,48 @@ void WalkingController::runFootCop() {
   wb_in_.W_v_R_ref.tail<3>() = w_R;
 }
 
+// Level landing (step_adjustment.level_landing, position-controlled IK). The position-mode IK integrates its own
+// model, in which the stance foot is where its reference puts it (flat). When the real stance foot is rolled or
+// pitched on an edge by theta, the whole robot is turned by theta about it, and a foot that lands at the plan's
+// height in the model hovers above the floor in the world: measured (mpc+position, nominal, seed 0, 6 N s push to
+// the left in double support, foot CoP control on), the left stance foot rolled 2.8 deg on its outer edge and the
+// right foot, planned down at 6.00 s, hovered 9.9 mm (ground truth; the estimate 8.1 mm; 0.16 m x sin 2.8 deg =
+// 7.8 mm) and touched at 6.16 s, the end of the double support; the DCM overshot over it and the robot fell on the
+// next step. The correction: the reference of the foot not carrying the robot (the swing foot in single support,
+// the foot landed last in double support) is rotated about the stance sole's reference by the inverse of the
+// stance foot's estimated tilt (its estimated sole orientation, the estimator's IMU tilt times the kinematics,
+// against its reference: the yaw dropped) beyond a deadband, so that it meets the floor where the real stance foot
+// has turned it. Per foot, the correction's rotation vector moves towards its target at most `level_landing_rate`,
+// so the references stay continuous when the stance foot changes or the walk ends (target zero).
+void WalkingController::levelLanding() {
+  const auto& sa = p_.step_adjustment;
+  if (!sa.level_landing || !out_.position_mode) return;
+  const auto& ps = out_.ref;
+  const auto& es = out_.estimate;
+  Eigen::Vector3d target[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  int st = -1;
+  if (out_.walking && ps.phase != planner::Phase::DoubleSupport) {
+    st = ps.phase == planner::Phase::LeftStance ? 0 : 1;
+  } else if (out_.walking) {
+    const auto& steps = plan_.footsteps();
+    const int k = ps.step_index - 1;
+    if (k >= 0 && k < static_cast<int>(steps.size())) st = 1 - static_cast<int>(steps[k].foot);
+  }
+  if (st >= 0) {
+    const double deg = M_PI / 180.0;
+    target[1 - st] = landingTilt((st == 0 ? es.W_H_L : es.W_H_R).R, (st == 0 ? wb_in_.W_H_L_ref : wb_in_.W_H_R_ref).R,
+                                 sa.level_landing_deadband_deg * deg, sa.level_landing_max_deg * deg);
+  }
+  const double step = sa.level_landing_rate * zc_in_.dt;
+  for (int f = 0; f < 2; ++f) {
+    const Eigen::Vector3d d = target[f] - level_c_[f];
+    const double dn = d.norm();
+    level_c_[f] += dn > step ? Eigen::Vector3d(d * (step / dn)) : d;
+    untilt(level_c_[f], (f == 0 ? wb_in_.W_H_R_ref : wb_in_.W_H_L_ref).p, f == 0 ? wb_in_.W_H_L_ref : wb_in_.W_H_R_ref,
+           f == 0 ? wb_in_.W_v_L_ref : wb_in_.W_v_R_ref);
+  }
+}
+
 // ------------------------------------------------------------------------------------------ step adjustment
 // Online step adjustment (simplified/step_adapter.hpp). Walking, in single support: when the measured DCM has
 // left the capture region of the stance foot, the swing in progress retargets (planner::adjustStep: the plan
@@ -626,6 +672,10 @@ void WalkingController::adjustSwing() {
   adapter_in_.T_nom = T_nom;
   adapter_in_.T_min = std::min(T_nom, std::max(sa.remaining_min, sa.swing_min - (tp - step.t_liftoff)));
   adapter_in_.T_max = T_nom + sa.delay_max;
+  adapter_in_.W_p_swing = ps.feet[step.foot == planner::Foot::Left ? 0 : 1].W_p.head<2>();  // eq. (3)'s swing state
+  adapter_in_.W_v_swing = ps.feet[step.foot == planner::Foot::Left ? 0 : 1].W_v.head<2>();
+  adapter_in_.swing_elapsed = tp - step.t_liftoff;
+  adapter_in_.horizontal_ratio = plan_.params().swing_horizontal_ratio;
   const simplified::StepAdapterOut& o = adapter_.solve(adapter_in_);
   if (o.capturable) return;
   if ((o.W_u - adapter_in_.W_u_nom).norm() < sa.replan_distance && std::abs(o.T - T_nom) < sa.replan_time) return;

@@ -193,6 +193,7 @@ class WalkingController {
   void runZmpCom();
   void runWholeBody();
   void runFootCop();
+  void levelLanding();
   bool guard(bool finite, const char* block, const char* signal);
   void checkSafeStop();
   void pausePlan(double lost);
@@ -222,6 +223,7 @@ class WalkingController {
   simplified::StepAdapterIn adapter_in_;
   int adjustments_ = 0, recoveries_ = 0;
   TipHold tip_;
+  Eigen::Vector3d level_c_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< levelLanding's tilt per foot [rad]
 
   ComHeightTransition com_height_;  ///< standing: from the start height to planner.com_height
   planner::WalkingPlan plan_;

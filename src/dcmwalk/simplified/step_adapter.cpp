@@ -56,6 +56,23 @@ bool minimizeOverBox3(const Eigen::Matrix3d& H, const Eigen::Vector3d& g, const 
   return found;
 }
 
+Eigen::Vector2d swingLegShift(double omega, double k, double D, const Eigen::Vector2d& p0, const Eigen::Vector2d& v0,
+                              const Eigen::Vector2d& u) {
+  if (!(k > 0.0)) return Eigen::Vector2d::Zero();
+  double alpha, beta;
+  const double wD = omega * D;
+  if (wD < 1e-3) {  // the limits D -> 0 (series of E0, E1): alpha = omega (1 - omega D / 2), beta = -1
+    alpha = omega * (1.0 - 0.5 * wD);
+    beta = -1.0;
+  } else {
+    const double e = std::exp(-wD);
+    const double E0 = (1.0 - e) / omega, E1 = (1.0 - e * (1.0 + wD)) / (omega * omega);
+    alpha = 6.0 * E0 / (D * D) - 12.0 * E1 / (D * D * D);
+    beta = -4.0 * E0 / D + 6.0 * E1 / (D * D);
+  }
+  return omega * k * (alpha * (u - p0) + beta * v0);
+}
+
 void StepAdapter::initialize(const StepAdjustmentParams& p, double omega) {
   validateParams(p, "step_adjustment");
   if (!(omega > 0) || !std::isfinite(omega)) throw ConfigError(expectedGot("omega", "> 0 1/s", omega));
@@ -81,6 +98,7 @@ const StepAdapterOut& StepAdapter::solve(const StepAdapterIn& in) {
     o.T = in.T_nom;
     o.tau = tau_nom;
     o.cost = 0.0;
+    o.W_S.setZero();
     return o;
   }
   if (!planner::minimizeOverPolygon(Eigen::Vector2d::Ones(), o.W_r_req, shrunk, o.W_r))
@@ -93,28 +111,59 @@ const StepAdapterOut& StepAdapter::solve(const StepAdapterIn& in) {
   const Eigen::Vector2d r = W_R_S.transpose() * (o.W_r - in.W_p_stance);
   const Eigen::Vector2d xi = W_R_S.transpose() * (in.W_xi - in.W_p_stance);
   const Eigen::Vector2d b_nom = W_R_S.transpose() * (in.W_xi_td_nom - in.W_u_nom);
-  // Residual b - b_nom = c + a tau - u with a = xi - r, c = r - b_nom.
-  const Eigen::Vector2d a = xi - r, c = r - b_nom;
+  const Eigen::Vector2d c = r - b_nom;
   const double wu = p_.weight_position, wb = p_.weight_offset, wt = p_.weight_time;
-  Eigen::Matrix3d H;
-  H.topLeftCorner<2, 2>() = 2.0 * (wu + wb) * Eigen::Matrix2d::Identity();
-  H.topRightCorner<2, 1>() = -2.0 * wb * a;
-  H.bottomLeftCorner<1, 2>() = -2.0 * wb * a.transpose();
-  H(2, 2) = 2.0 * (wt + wb * a.squaredNorm());
-  Eigen::Vector3d g;
-  g.head<2>() = -2.0 * (wu * u_nom + wb * c);
-  g[2] = 2.0 * (-wt * tau_nom + wb * a.dot(c));
   const double side = in.swing_left ? 1.0 : -1.0;
   Eigen::Vector3d lo(-p_.backward_max, side > 0 ? p_.width_min : -p_.width_max, std::exp(omega_ * in.T_min));
   Eigen::Vector3d hi(p_.forward_max, side > 0 ? p_.width_max : -p_.width_min, std::exp(omega_ * in.T_max));
   Eigen::Vector3d z(u_nom.x(), u_nom.y(), tau_nom);
-  const bool ok = minimizeOverBox3(H, g, lo, hi, z);
-  DCMWALK_CHECK(ok, "StepAdapter: empty box");
+  // Eq. (3): the swing leg's term, in S, at the previous solution (the nominal step first); none with k = 0. Only
+  // its component across the edges r is held on counts (Pa): along a direction where the CoP has room, the DCM
+  // controller absorbs the leg's moment in the CoP (as in every plain step, controller/swing_zmp.hpp).
+  const bool leg = p_.swing_leg_gain > 0.0;
+  Eigen::Matrix2d Pa = Eigen::Matrix2d::Zero();
+  if (leg) {
+    int na = 0;
+    Eigen::Vector2d n = Eigen::Vector2d::Zero();
+    for (int i = 0; i < shrunk.n; ++i)
+      if (shrunk.A.row(i).dot(o.W_r) - shrunk.b[i] > -1e-9) {
+        n = shrunk.A.row(i).transpose();
+        ++na;
+      }
+    if (na >= 2) Pa.setIdentity();
+    else if (na == 1) Pa = (W_R_S.transpose() * n) * (W_R_S.transpose() * n).transpose();
+  }
+  const Eigen::Vector2d p0 = W_R_S.transpose() * (in.W_p_swing - in.W_p_stance), v0 = W_R_S.transpose() * in.W_v_swing;
+  const double hr = in.horizontal_ratio, el = std::max(in.swing_elapsed, 0.0);
+  auto shift = [&](const Eigen::Vector3d& zz) -> Eigen::Vector2d {
+    const double T = std::log(zz[2]) / omega_;
+    const double D = std::min(T, std::max(hr * (el + T) - el, hr * T));
+    return Eigen::Vector2d(Pa * swingLegShift(omega_, p_.swing_leg_gain, D, p0, v0, zz.head<2>()));
+  };
+  Eigen::Vector2d S = Eigen::Vector2d::Zero();
+  for (int it = 0; it < (leg ? 3 : 1); ++it) {
+    if (leg) S = shift(z);
+    // Residual b - b_nom = c + a tau - u with a = xi - r + S, c = r - b_nom.
+    const Eigen::Vector2d a = xi - r + S;
+    Eigen::Matrix3d H;
+    H.topLeftCorner<2, 2>() = 2.0 * (wu + wb) * Eigen::Matrix2d::Identity();
+    H.topRightCorner<2, 1>() = -2.0 * wb * a;
+    H.bottomLeftCorner<1, 2>() = -2.0 * wb * a.transpose();
+    H(2, 2) = 2.0 * (wt + wb * a.squaredNorm());
+    Eigen::Vector3d g;
+    g.head<2>() = -2.0 * (wu * u_nom + wb * c);
+    g[2] = 2.0 * (-wt * tau_nom + wb * a.dot(c));
+    const bool ok = minimizeOverBox3(H, g, lo, hi, z);
+    DCMWALK_CHECK(ok, "StepAdapter: empty box");
+  }
+  if (leg) S = shift(z);  // at the solution: W_b below is eq. (3)'s offset for the step returned
+  const Eigen::Vector2d a = xi - r + S;
   const Eigen::Vector2d u = z.head<2>();
   o.tau = z[2];
   o.T = std::log(o.tau) / omega_;
   o.W_u = in.W_p_stance + W_R_S * u;
   o.W_b = W_R_S * (r + a * o.tau - u);
+  o.W_S = W_R_S * S;
   const Eigen::Vector2d res = c + a * o.tau - u;
   o.cost = wu * (u - u_nom).squaredNorm() + wt * (o.tau - tau_nom) * (o.tau - tau_nom) + wb * res.squaredNorm();
   return o;

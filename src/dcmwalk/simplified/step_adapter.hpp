@@ -22,6 +22,24 @@
 //    feasible candidate of least cost is the optimum. Fixed-size, no heap allocation.
 //  - For the ideal LIP (the ZMP at r until the touchdown at T), the DCM at touchdown is u + b; when no bound is
 //    active, w_b large makes b -> b_nom: the DCM offset of the plan is restored at the new foot.
+//  - Swing leg (swing_leg_gain k [s^2], 0: off, the pure LIP above). The swing leg is not a point mass at the CoM:
+//    its horizontal acceleration a_sw is a rate of centroidal angular momentum, and with the CoP held at r the CoM
+//    accelerates by omega^2 (c - r) + omega^2 k a_sw (the centroidal moment pivot is r - k a_sw), so
+//        xi_dot = omega (xi - r) + omega k a_sw,   xi_td = r + tau (xi - r + S),
+//        S = omega k int_0^T exp(-omega s) a_sw(s) ds                                             (3)
+//    with a_sw the acceleration of the retargeted swing (WalkingPlan: x, y a cubic from the swing's planned
+//    position p0 and velocity v0 now to u with zero velocity at D = the end of its horizontal motion, then at
+//    rest), in closed form S = omega k (alpha(D) (u - p0) + beta(D) v0), alpha = 6 E0 / D^2 - 12 E1 / D^3,
+//    beta = -4 E0 / D + 6 E1 / D^2, E0 = int_0^D exp(-omega s) ds, E1 = int_0^D s exp(-omega s) ds. S depends on
+//    u and T (through D): the QP above is solved with xi replaced by xi + S, S evaluated at the previous
+//    solution, three times from (u_nom, T_nom) (dS/du = omega k alpha, about 0.1 for iCub: a contraction). The
+//    capture test (2) stays the plan's LIP, so a walk that never adjusts is unchanged by k. Braking a foot that
+//    flies outward (v0 towards u) slows the DCM (beta < 0); the displacement still ahead pushes it (alpha > 0).
+//    Measured (iCub, mpc+position, nominal, seed 0, 6 N s push to the left 20 ms after the left lift-off, ground
+//    truth from log.csv): over the 0.15 s from the last adjustment to the touchdown, the true CoM acceleration
+//    minus omega^2 (c - true CoP) against the true swing sole's lateral acceleration: least squares k = 0.0045
+//    s^2, correlation 0.98; the LIP on the true CoP predicts a DCM at touchdown of 0.100 m, the truth is 0.088 m,
+//    the LIP plus that term 0.089 m.
 //
 // Units SI; points [m] in the world frame W (ground plane), the stance sole frame S (origin the stance sole,
 // x along its yaw). Times [s].
@@ -69,6 +87,22 @@ struct StepAdjustmentParams {
   // On: at 17.5 N s sideways standing the step fired 0.56 s after the push and lifted the foot the robot was tipped
   // onto; with the guard the pushes table is unchanged and plain walks byte-identical (docs/pushes.md, session 5).
   bool recovery_keeps_loaded_foot = true;  ///< no recovery step lifts the foot the robot has tipped onto
+  double swing_leg_gain = 0.0;  ///< [s^2] k of eq. (3): the swing leg's acceleration in the prediction (0: off)
+  // Level landing (WalkingController::levelLanding, controller/level_landing.hpp; position-controlled IK only,
+  // whether or not `enabled`). Measured on one build (iCub, nominal, `dcmwalk pushes --arch mpc+position --arch
+  // instantaneous+position --phase single_support --phase double_support --seeds 2`, off -> on with deadband 0.3
+  // deg, N s forward / backward / left / right; runs in docs/pushes.md, session 6): single support mpc+position
+  // 3.5 / 8.0 / 4.5 / 2.5 -> 4.0 / 9.0 / 6.0 / 3.5, instantaneous+position 3.0 / 8.0 / 2.5 / 2.0 -> 3.5 / 8.5 /
+  // 3.5 / 2.0; double support mpc+position 7.0 / 9.5 / 5.0 / 7.5 -> 7.0 / 9.0 / 5.5 / 9.0, instantaneous+position
+  // 6.0 / 8.5 / 4.5 / 7.5 -> 6.5 / 9.0 / 4.5 / 8.0 (11 cells gain, one loses a bisection step). Plain walks (2 m
+  // and 10 m at 0.2 m/s, seeds 0-1): mpc+position logs byte-identical (the stance tilt never passes 0.3 deg),
+  // instantaneous+position changed in 3 of 4 below 0.01 mm in every error metric. With the deadband at 1 deg the
+  // correction is 1 deg short and the 6 N s push to the left in double support (the case in levelLanding's
+  // comment) still hovered 3.9 mm; at 0.5 deg the 6 N s single-support push to the left fell for seed 0.
+  bool level_landing = true;                ///< the landing foot's reference undoes the stance foot's tilt
+  double level_landing_deadband_deg = 0.3;  ///< [deg] stance tilts up to this are left alone
+  double level_landing_max_deg = 6.0;       ///< [deg] the tilt undone, at most
+  double level_landing_rate = 0.5;          ///< [rad/s] rate limit of the correction
   template <class V>
   void visit(V& v) {
     v.flag("enabled", enabled,
@@ -99,6 +133,19 @@ struct StepAdjustmentParams {
     v.flag("recovery_keeps_loaded_foot", recovery_keeps_loaded_foot,
            "No recovery step when the other foot carries less than tip_hold.trigger_share of the normal force "
            "(the robot tipped onto the foot that would step)");
+    v.num("swing_leg_gain", swing_leg_gain, "s^2", closed(0.0, 0.05),
+          "The retargeted swing leg's acceleration in the DCM prediction at touchdown: the centroidal moment pivot "
+          "is the ZMP minus this gain times the swing sole's horizontal acceleration (step_adapter.hpp eq. 3); 0: "
+          "the LIP alone");
+    v.flag("level_landing", level_landing,
+           "Position-controlled IK, walking: the swing (then landing) foot's reference is rotated about the stance sole "
+           "by the inverse of the stance foot's estimated tilt, so that a foot lands on the floor while the stance "
+           "foot is rolled or pitched on an edge (applies whether or not step adjustment is enabled)");
+    v.num("level_landing_deadband_deg", level_landing_deadband_deg, "deg", closed(0.0, 10.0),
+          "Stance foot tilts up to this are left alone (the correction is the tilt beyond it)");
+    v.num("level_landing_max_deg", level_landing_max_deg, "deg", closed(0.0, 20.0), "The tilt undone, at most");
+    v.num("level_landing_rate", level_landing_rate, "rad/s", open(0.0, 100.0),
+          "Rate limit of the correction's rotation (continuous references when the stance foot changes)");
   }
   /// Cross-field conditions: width_min <= width_max. Throws ConfigError naming the fields.
   void check() const;
@@ -114,6 +161,13 @@ struct StepAdapterIn {
   planner::HalfPlanes stance_foot;                        ///< the stance foot rectangle in W
   double T_nom = 0.3;            ///< [s] planned time to touchdown (> 0)
   double T_min = 0.15, T_max = 0.4;  ///< [s] bounds of the time to touchdown, 0 < T_min <= T_max
+  // The swing in progress (eq. 3, used when swing_leg_gain > 0): its planned sole position and velocity now, the
+  // time since its lift-off and the planner's swing_horizontal_ratio (the retargeted x, y motion ends at
+  // D = min(T, max(ratio (elapsed + T) - elapsed, ratio T)) from now, as WalkingPlan's retargeted swing).
+  Eigen::Vector2d W_p_swing = Eigen::Vector2d::Zero();  ///< [m]
+  Eigen::Vector2d W_v_swing = Eigen::Vector2d::Zero();  ///< [m/s]
+  double swing_elapsed = 0.0;                           ///< [s] >= 0
+  double horizontal_ratio = 0.8;                        ///< (0, 1]
 };
 
 struct StepAdapterOut {
@@ -125,7 +179,12 @@ struct StepAdapterOut {
   double T = 0.0;     ///< [s] time to touchdown
   double tau = 1.0;   ///< exp(omega T)
   double cost = 0.0;  ///< the QP's cost at the solution
+  Eigen::Vector2d W_S = Eigen::Vector2d::Zero();  ///< eq. (3)'s swing-leg term at the solution [m] (0 when k = 0)
 };
+
+/// Eq. (3)'s S [m] for a swing from (p0, v0) now to u with zero velocity after D > 0 [s] (k [s^2], omega [1/s]).
+Eigen::Vector2d swingLegShift(double omega, double k, double D, const Eigen::Vector2d& p0, const Eigen::Vector2d& v0,
+                              const Eigen::Vector2d& u);
 
 /// Exact minimizer of 1/2 x' H x + g' x over lo <= x <= hi (x in R^3, H symmetric positive definite) by
 /// enumeration of the 27 active sets. Returns false when no candidate is feasible (lo > hi somewhere).

@@ -199,3 +199,88 @@ TEST(StepAdapter, AWidthRangeThatIsEmptyIsAConfigErrorNamingBothFields) {
     EXPECT_NE(std::string(e.what()).find("step_adjustment.width_min, step_adjustment.width_max"), std::string::npos);
   }
 }
+
+namespace {
+/// x, y of the retargeted swing (WalkingPlan::evalRetargeted): the cubic from (p0, v0) at 0 to (u, 0) at D, then u.
+Vector2d swingAcceleration(const Vector2d& p0, const Vector2d& v0, const Vector2d& u, double D, double s) {
+  if (s >= D) return Vector2d::Zero();
+  const Vector2d a2 = (3.0 * (u - p0) - 2.0 * v0 * D) / (D * D), a3 = (2.0 * (p0 - u) + v0 * D) / (D * D * D);
+  return 2.0 * a2 + 6.0 * a3 * s;
+}
+}  // namespace
+
+// Eq. (3)'s closed form against the integral itself (Simpson, 20000 intervals), for swings braking and
+// accelerating, long and short; and its limit as D -> 0 (the series branch) meets the closed form.
+TEST(StepAdapter, SwingLegShiftIsTheIntegralOfTheRetargetedSwingsAcceleration) {
+  const double k = 0.0045;
+  const Vector2d p0(0.05, 0.10), cases_u[3] = {{0.15, 0.18}, {0.05, 0.10}, {-0.02, 0.14}};
+  const Vector2d cases_v[3] = {{0.5, 0.6}, {0.0, 0.0}, {-0.3, 0.2}};
+  for (double D : {0.02, 0.12, 0.3}) {
+    for (int c = 0; c < 3; ++c) {
+      const int n = 20000;
+      const double h = D / n;
+      Vector2d I = Vector2d::Zero();
+      for (int i = 0; i <= n; ++i) {
+        const double s = i * h, wgt = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+        I += wgt * std::exp(-kOmega * s) * swingAcceleration(p0, cases_v[c], cases_u[c], D, std::min(s, D - 1e-15));
+      }
+      I *= h / 3.0 * kOmega * k;
+      const Vector2d S = swingLegShift(kOmega, k, D, p0, cases_v[c], cases_u[c]);
+      EXPECT_NEAR((S - I).norm(), 0.0, 1e-9) << "D " << D << " case " << c;
+    }
+  }
+  // The series branch (omega D < 1e-3) and the closed form just above it agree to the series' order.
+  const Vector2d a = swingLegShift(kOmega, k, 0.999e-3 / kOmega, p0, cases_v[0], cases_u[0]);
+  const Vector2d b = swingLegShift(kOmega, k, 1.001e-3 / kOmega, p0, cases_v[0], cases_u[0]);
+  EXPECT_NEAR((a - b).norm(), 0.0, 1e-6);
+  EXPECT_EQ(swingLegShift(kOmega, 0.0, 0.1, p0, cases_v[0], cases_u[0]), Vector2d::Zero());
+}
+
+// With the swing leg's term (swing_leg_gain > 0), the adapter's step is the one of the model it states: the DCM
+// integrated (RK4) under xi_dot = omega (xi - r) + omega k P a_sw, with the ZMP held at r and a_sw the retargeted
+// swing's acceleration to the step returned (P: across the edge r is held on), reaches u + b at the touchdown. A
+// foot flying outward that has to brake slows the DCM: the step is narrower than the LIP's (k = 0), and k = 0 is
+// the LIP's adapter exactly.
+TEST(StepAdapter, WithTheSwingLegTermTheDcmAtTouchdownIsTheOneItPlannedFor) {
+  StepAdjustmentParams p;
+  StepAdapter lip, leg;
+  lip.initialize(p, kOmega);
+  p.swing_leg_gain = 0.0045;
+  leg.initialize(p, kOmega);
+  StepAdapterIn in = nominalStep(Vector2d(0.0, -0.08), 0.0, 0.2);
+  in.W_xi += Vector2d(0.0, 0.06);  // pushed towards the swing side (left)
+  in.W_p_swing = Vector2d(0.05, 0.12);  // the left foot in flight, moving outward (an earlier adjustment)
+  in.W_v_swing = Vector2d(0.3, 0.5);
+  in.swing_elapsed = 0.2;
+  in.horizontal_ratio = 0.8;
+  const StepAdapterOut o0 = lip.solve(in);
+  const StepAdapterOut& o = leg.solve(in);
+  ASSERT_FALSE(o.capturable);
+  EXPECT_LT(o.W_S.y(), -0.005);            // braking the outward foot: the DCM runs out less
+  EXPECT_NEAR(o.W_S.x(), 0.0, 1e-12);      // only across the edge the ZMP is held on (the inner edge, y)
+  EXPECT_LT(o.W_u.y(), o0.W_u.y() - 0.005);  // a narrower step than the LIP's
+  const double D = std::min(o.T, std::max(0.8 * (0.2 + o.T) - 0.2, 0.8 * o.T));
+  Vector2d xi = in.W_xi;
+  const int n = 4000;
+  const double hh = o.T / n;
+  auto f = [&](double s, const Vector2d& x) {
+    Vector2d a = swingAcceleration(in.W_p_swing, in.W_v_swing, o.W_u, D, s);
+    a.x() = 0.0;  // P: the y edge only
+    return Vector2d(kOmega * (x - o.W_r) + kOmega * p.swing_leg_gain * a);
+  };
+  for (int i = 0; i < n; ++i) {
+    const double s = i * hh;
+    const Vector2d k1 = f(s, xi), k2 = f(s + 0.5 * hh, xi + 0.5 * hh * k1), k3 = f(s + 0.5 * hh, xi + 0.5 * hh * k2),
+                   k4 = f(s + hh, xi + hh * k3);
+    xi += hh / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  EXPECT_NEAR((xi - o.W_u - o.W_b).norm(), 0.0, 2e-5);  // the cubic's kink at D limits RK4 to about this
+  // k = 0 is the LIP's adapter to the bit.
+  p.swing_leg_gain = 0.0;
+  StepAdapter zero;
+  zero.initialize(p, kOmega);
+  const StepAdapterOut& oz = zero.solve(in);
+  EXPECT_EQ(oz.W_u, o0.W_u);
+  EXPECT_EQ(oz.T, o0.T);
+  EXPECT_EQ(oz.W_S, Vector2d::Zero());
+}
