@@ -4,9 +4,9 @@ Default run: one walk (mpc+position, one seed; about 10 s) with a step width nar
 CoM height below and a swing apex above the robot file's bounds (refused by the config check); the grid of every
 bundled robot placed by its robot file, and the sweep's own statement of the documented ranges (expected_refusal)
 checked against the config check on every grid point (no walks). DCMWALK_LONG_TESTS=1: the full
-sweep (7 parameters x 6 values x 4 architectures x 2 seeds, 2 jobs), which must find every value inside the
-documented ranges walked by every architecture and seed, and every value outside them refused by the config
-check (exit status 0, no cell marked `!`)."""
+sweep of every bundled robot (7 parameters x 6 values x 4 architectures x 2 seeds, 2 jobs), which must find every
+value inside the documented ranges walked by every architecture and seed, and every value outside them refused by
+the config check (exit status 0, no cell marked `!`)."""
 import csv
 import os
 import subprocess
@@ -117,9 +117,10 @@ def test_values_without_their_parameter_are_refused_naming_the_option(tmp_path):
     assert p.returncode == 2 and "--values: expected exactly one --param" in p.stderr
 
 
-@pytest.mark.skipif(not LONG, reason="the full sweep (336 walks, about 15 min on 2 cores): DCMWALK_LONG_TESTS=1")
-def test_the_defaults_walk_across_the_documented_ranges_of_every_swept_parameter(tmp_path):
-    p = _run(tmp_path, "--jobs", "2", timeout=3 * 3600)
+@pytest.mark.skipif(not LONG, reason="the full sweep (336 walks per robot, 2-10 min on 2 cores): DCMWALK_LONG_TESTS=1")
+@pytest.mark.parametrize("robot", _robots())
+def test_the_defaults_walk_across_the_documented_ranges_of_every_swept_parameter(tmp_path, robot):
+    p = _run(tmp_path, "--jobs", "2", "--robot", robot, timeout=3 * 3600)
     rows = _rows(tmp_path)
     bad = [(r["param"], r["value"], r["architecture"], r["seed"], r["status"], r["distance_m"], r["error"])
            for r in rows if r["ok"] != "True"]

@@ -47,6 +47,19 @@ joint_armature: 0.05
 planner:
   # The home posture's CoM height above the soles.
   com_height: 0.877
+  # The gait limits Talos walks with (a value beyond is refused), measured with `dcmwalk robustness --robot talos`
+  # (2 m at 0.2 m/s, nominal, seeds 0/1, the four architectures, session 6, 24 Dec 2026; all 26 of the session-5
+  # grid's 336 results that were not as expected are in these three parameters). CoM height: 0.68-0.92 m walk in every architecture;
+  # 0.93 m falls in all but instantaneous+velocity (0.36-1.62 m) and 0.95 m in all: the stance knee straightens
+  # to its 0 rad limit (URDF; 49 deg at home, minimum 7.5 deg while walking at 0.92 m, 2.1 deg at 0.93 m, from
+  # qpos.csv of mpc+position). At 0.65 m the base sinks below the fall detector's base-height bound (0.769 m).
+  com_height_min: 0.68
+  com_height_max: 0.92
+  # A swing apex of 8, 9, 10 and 10.5 cm falls in mpc+position (at 2.65, 1.01, 0.10 and 0.67 m; at 9 cm a
+  # shin, leg_right_4_link, touches the floor), 15 cm in every architecture; 6 and 7.5 cm walk in all four.
+  swing_height_max: 0.075
+  # A double support of 0.6 falls in mpc+velocity (0.12 / 0.95 m); 0.5 walks in all four.
+  double_support_ratio_max: 0.5
   # Talos's natural feet spacing in half-sitting is 0.170 m; feet 0.13 m wide.
   step_width_nominal: 0.17
   step_width_min: 0.15
