@@ -124,7 +124,8 @@ class PyWalkingController {
 
   /// One tick: readings at time t -> (q_des, dq_des).
   std::tuple<OutArr, OutArr> step(double t, const InVec& q, const InVec& dq, const InVec& imu_quat,
-                                  const InVec& imu_gyro, const InVec& wrench_left, const InVec& wrench_right) {
+                                  const InVec& imu_gyro, const InVec& wrench_left, const InVec& wrench_right,
+                                  std::optional<InVec> imu_acc) {
     const size_t n = static_cast<size_t>(model_->nJoints());
     in_.s = Eigen::Map<const Eigen::VectorXd>(checked(q, n, "q_joints"), n);
     in_.s_dot = Eigen::Map<const Eigen::VectorXd>(checked(dq, n, "dq_joints"), n);
@@ -137,6 +138,8 @@ class PyWalkingController {
     in_.imu_omega = Eigen::Map<const Eigen::Vector3d>(checked(imu_gyro, 3, "imu_gyro"));
     in_.L_wrench = Eigen::Map<const model::Vector6d>(checked(wrench_left, 6, "wrench_left"));
     in_.R_wrench = Eigen::Map<const model::Vector6d>(checked(wrench_right, 6, "wrench_right"));
+    in_.imu_acc = imu_acc ? Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(checked(*imu_acc, 3, "imu_acc")))
+                          : Eigen::Vector3d::Constant(NAN);
     ctrl_.setInput(in_, t);
     ok_ = ctrl_.advance();
     const auto& o = ctrl_.output();
@@ -314,10 +317,14 @@ void bindComponents(nb::module_& m) {
            nb::arg("overrides") = std::vector<std::string>{})
       .def("step", &PyWalkingController::step, nb::arg("t"), nb::arg("q_joints"), nb::arg("dq_joints"),
            nb::arg("imu_quat"), nb::arg("imu_gyro"), nb::arg("wrench_left"), nb::arg("wrench_right"),
+           nb::arg("imu_acc") = nb::none(),
            "One tick at time t [s] (t advances by dt every call). q_joints, dq_joints (n,) [rad, rad/s] in the "
            "order of joint_names; imu_quat (4,) (w, x, y, z): world orientation of the IMU frame; imu_gyro (3,) "
            "[rad/s] in the IMU frame; wrench_left/right (6,) (fx, fy, fz [N], tx, ty, tz [N m]): the ground's "
-           "wrench on each sole about its origin, in sole coordinates. Returns (q_des, dq_des), each (n,): "
+           "wrench on each sole about its origin, in sole coordinates; imu_acc (3,) [m/s^2], optional: the "
+           "accelerometer's proper acceleration (a - g, +9.81 up at rest) in the IMU frame, which tells the F/T "
+           "monitor a hop from a sensor dropout (estimation.sensor_monitor.accelerometer_cutoff_hz). Returns "
+           "(q_des, dq_des), each (n,): "
            "desired joint positions [rad] and velocities [rad/s] (velocity mode: q_des = the measured q).")
       .def("set_command", &PyWalkingController::setCommand, nb::arg("speed") = nb::none(),
            nb::arg("yaw_rate") = nb::none(), nb::arg("duration") = nb::none(), nb::arg("goal") = nb::none(),

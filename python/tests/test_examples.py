@@ -86,7 +86,7 @@ def python_loop_over_plant(core=dcmwalk, walk_time=3.0, stand_before=1.0, stand_
             commanded = True
         s = plant.sensors()
         q, dq = ctrl.step(t, s["q_joints"], s["dq_joints"], s["imu_quat"], s["imu_gyro"], s["wrench_left"],
-                          s["wrench_right"])
+                          s["wrench_right"], imu_acc=s["imu_acc"])  # as app::readSensors, the C++ loop
         if commanded and ctrl.started:
             t_end = min(t_end, ctrl.plan_end_time + stand_after)
         states.append(ctrl.state())
@@ -136,7 +136,8 @@ def test_step_names_the_input_of_the_wrong_size():
     n = len(ctrl.joint_names)
     good = dict(q_joints=ctrl.home_posture, dq_joints=np.zeros(n), imu_quat=np.array([1.0, 0, 0, 0]),
                 imu_gyro=np.zeros(3), wrench_left=np.zeros(6), wrench_right=np.zeros(6))
-    for name, bad in (("q_joints", np.zeros(n - 1)), ("imu_quat", np.zeros(3)), ("wrench_right", np.zeros(5))):
+    for name, bad in (("q_joints", np.zeros(n - 1)), ("imu_quat", np.zeros(3)), ("wrench_right", np.zeros(5)),
+                      ("imu_acc", np.zeros(2))):
         with pytest.raises(dcmwalk.ConfigError, match=name):
             ctrl.step(0.0, **{**good, name: bad})
     q_des, dq_des = ctrl.step(0.0, **good)

@@ -72,6 +72,7 @@ void readSensors(const sim::SensorReadings& sr, estimation::SensorInput& in) {
   in.s_dot = sr.s_dot;
   in.W_R_imu = sr.W_R_imu;
   in.imu_omega = sr.imu_omega;
+  in.imu_acc = sr.imu_acc;
   in.L_wrench = sr.L_f_left;
   in.R_wrench = sr.R_f_right;
 }

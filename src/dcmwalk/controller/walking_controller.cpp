@@ -38,7 +38,8 @@ double meanYaw(const Eigen::Matrix3d& W_R_L, const Eigen::Matrix3d& W_R_R) {
 
 bool allFinite(const estimation::SensorInput& in) {
   return in.s.allFinite() && in.s_dot.allFinite() && in.W_R_imu.allFinite() && in.imu_omega.allFinite() &&
-         in.L_wrench.allFinite() && in.R_wrench.allFinite();
+         in.L_wrench.allFinite() && in.R_wrench.allFinite() &&
+         (in.imu_acc.allFinite() || in.imu_acc.array().isNaN().all());  // all NaN: no accelerometer
 }
 
 }  // namespace
@@ -158,6 +159,7 @@ void WalkingController::setInput(const estimation::SensorInput& in, double t) {
   in_.s_dot = in.s_dot;
   in_.W_R_imu = in.W_R_imu;
   in_.imu_omega = in.imu_omega;
+  in_.imu_acc = in.imu_acc;
   in_.L_wrench = in.L_wrench;
   in_.R_wrench = in.R_wrench;
   t_ = t;

@@ -1,10 +1,15 @@
 #include "dcmwalk/estimation/sensor_monitor.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "dcmwalk/common/error.hpp"
 
 namespace dcmwalk::estimation {
+
+namespace {
+constexpr double kGravity = 9.81;  // [m/s^2] the weight the estimator passes is m * 9.81
+}  // namespace
 
 const char* ftFaultName(FtFault f) {
   switch (f) {
@@ -30,14 +35,18 @@ void SensorMonitor::reset() {
 }
 
 void SensorMonitor::advance(const model::Vector6d& L, const model::Vector6d& R, const Eigen::VectorXd& s,
-                            const ContactExpectation& c) {
+                            const ContactExpectation& c, double acc_z) {
   if (!p_.enabled) return;
   const bool moved = has_s_ && (s.array() != s_prev_.array()).any();
   s_prev_ = s;
   has_s_ = true;
-  bool light[2];  // both feet read less than the weight share (estimate: unknown while the other one is faulty)
+  // The support force the soles must carry: m a_z measured, or the weight.
+  // A missing load under min_normal_force is below what a sensor resolves (a robot in free fall reads nothing).
+  const double support = std::isfinite(acc_z) ? weight_ * std::max(0.0, acc_z) / kGravity : weight_;
+  const double expected = p_.weight_share * support;
+  bool light[2];  // both feet read less than the share of it (estimate: unknown while the other one is faulty)
   for (int f = 0; f < 2; ++f)
-    light[f] = L[2] + R[2] < p_.weight_share * weight_ && !(p_.reaction == "estimate" && faulty(1 - f));
+    light[f] = expected > min_force_ && L[2] + R[2] < expected && !(p_.reaction == "estimate" && faulty(1 - f));
   check(0, L, moved, c, light[0]);
   check(1, R, moved, c, light[1]);
 }

@@ -11,12 +11,17 @@
 //   loaded_in_swing     the plan says F is in swing, its sole is more than swing_height above the ground (the
 //                       estimate, kinematics) and f_z >= swing_force: a load no foot in the air can carry.
 //   unloaded_in_stance  the plan says F is in contact, its sole is on the ground (z < swing_height), it reads
-//                       f_z < min_normal_force and both feet together read less than weight_share of the robot's
-//                       weight, on unloaded_ticks consecutive ticks: the weight has to be somewhere (a dropout that
-//                       reads zero). In double support an unloaded foot is normal while the other carries the
-//                       weight; in single support the total is the stance foot's own reading. With reaction =
-//                       estimate the test is not made while the other foot's sensor is faulty (the total is then
-//                       unknown: a foot that lands late next to a dropped-out one is not a second fault).
+//                       f_z < min_normal_force and both feet together read less than weight_share of the support
+//                       force, on unloaded_ticks consecutive ticks: the support force has to be somewhere (a
+//                       dropout that reads zero). The support force is m a_z, a_z the accelerometer's vertical
+//                       proper acceleration (world z, low-passed at accelerometer_cutoff_hz; +g when still), or the
+//                       weight m g without an accelerometer: a robot that hops or bounces (both soles light, the
+//                       accelerometer near free fall) is not a sensor fault, nor is a missing load that
+//                       weight_share of the support force puts below min_normal_force. In double support an
+//                       unloaded foot is normal while the other carries the weight; in single support the total
+//                       is the stance foot's own reading. With reaction = estimate the test is not made while the
+//                       other foot's sensor is faulty (the total is then unknown: a foot that lands late next to
+//                       a dropped-out one is not a second fault).
 // A dropout (unloaded_in_stance) ends at the first loaded reading. A frozen or loaded-in-swing sensor stays faulty
 // until its reading has changed and been consistent (none of the three) on recover_ticks
 // loaded consecutive ticks (a loaded reading that changes from tick to tick and passes the tests; the ticks of a
@@ -33,6 +38,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 
 #include "dcmwalk/common/params.hpp"
 #include "dcmwalk/model/robot_model.hpp"
@@ -68,6 +74,12 @@ struct SensorMonitorParams {
   /// walking, the two readings add up to the weight give or take the CoM's vertical acceleration; a foot that
   /// carried half of it in double support and drops out leaves 0.5.
   double weight_share = 0.7;
+  /// [Hz] low-pass of the accelerometer's vertical proper acceleration that gives the support force of the
+  /// unloaded-in-stance test (0: the weight m g instead). Measured (Talos, instantaneous+velocity, 0.345 m/s for
+  /// 10 s, nominal, seed 0, `dcmwalk robustness --robot talos`): with the weight, the robot's hop while stopping (both
+  /// soles off the floor at 10.22-10.25 s, ground truth, the base tilting 8-11 deg) read as a right F/T dropout,
+  /// the safe stop fired at 10.32 s and the robot fell at 11.91 s; with the monitor off it walked.
+  double accelerometer_cutoff_hz = 10.0;
   int unloaded_ticks = 3;       ///< consecutive unloaded ticks of a foot in contact that make a dropout
   /// Consecutive good loaded ticks after which a frozen (or loaded in swing) sensor is trusted again. Measured (2 m
   /// at 0.2 m/s, nominal, mpc+position, seed 0, the left F/T reading zero 0.5 s): when a dropout also waited
@@ -91,7 +103,11 @@ struct SensorMonitorParams {
           "Sole height above which a foot in swing cannot be loaded (0 = the contact tests off)");
     v.num("swing_force", swing_force, "N", gt(0.0), "Normal force a foot in swing cannot read");
     v.num("weight_share", weight_share, "-", closed(0.0, 1.0),
-          "A foot in contact reading no load is a dropout when both feet read less than this share of the weight");
+          "A foot in contact reading no load is a dropout when both feet read less than this share of the support "
+          "force (m a_z from the accelerometer, else the weight)");
+    v.num("accelerometer_cutoff_hz", accelerometer_cutoff_hz, "Hz", ge(0.0),
+          "Low-pass of the accelerometer's vertical proper acceleration giving the support force of the dropout "
+          "test (0: the weight m g)");
     v.num("unloaded_ticks", unloaded_ticks, "ticks", closed(1, 1000),
           "Consecutive ticks a foot in contact may read no load (both feet below weight_share) before its sensor "
           "counts as dropped out");
@@ -118,9 +134,12 @@ class SensorMonitor {
   void initialize(const SensorMonitorParams& p, double min_normal_force, double weight, int n_joints);
   /// Forgets the history (every sensor trusted).
   void reset();
-  /// One tick with this tick's readings. No allocation.
+  /// One tick with this tick's readings; acc_z [m/s^2]: the vertical proper acceleration (world z, low-passed;
+  /// NaN: not measured, the support force is then the weight). No allocation.
   void advance(const model::Vector6d& L_wrench, const model::Vector6d& R_wrench, const Eigen::VectorXd& s,
-               const ContactExpectation& contact);
+               const ContactExpectation& contact, double acc_z = std::numeric_limits<double>::quiet_NaN());
+  /// The accelerometer's cutoff (0: not used).
+  double accelerometerCutoffHz() const { return p_.accelerometer_cutoff_hz; }
   /// The fault of foot f (0 left, 1 right); none when trusted.
   FtFault fault(int f) const { return st_[f].fault; }
   bool faulty(int f) const { return st_[f].fault != FtFault::none; }

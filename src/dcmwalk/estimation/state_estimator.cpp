@@ -57,6 +57,7 @@ void StateEstimator::reset(Anchor anchor, const Pose& W_H_anchor) {
   filt_init_ = false;
   zmp_filt_init_ = false;
   a_com_init_ = false;
+  acc_z_init_ = false;
   a_com_filt_.setZero();
   imu_filt_init_ = false;
   tilt_.reset();
@@ -80,6 +81,15 @@ void StateEstimator::setAnchor(Anchor a, const Pose& W_H_anchor) {
   P.R = rotZ(yawOf(P.R));
   out_.anchor = a;
   W_H_anchor_ = P;
+}
+
+double StateEstimator::supportAcceleration(const SensorInput& in) {
+  const double fc = monitor_.accelerometerCutoffHz();
+  if (!(fc > 0) || !in.imu_acc.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  const double a = (in.W_R_imu * in.imu_acc).z();  // the IMU's orientation as measured: a tilt error costs 1 - cos
+  acc_z_filt_ = acc_z_init_ ? acc_z_filt_ + lowPassAlpha(fc, dt_) * (a - acc_z_filt_) : a;
+  acc_z_init_ = true;
+  return acc_z_filt_;
 }
 
 Eigen::Matrix3d StateEstimator::imuOrientation(const SensorInput& in) {
@@ -119,7 +129,7 @@ void StateEstimator::advance() {
 
   // 0) The F/T readings checked (sensor_monitor.hpp; the soles' heights of the previous tick): a faulty sensor is
   //    taken as absent, its wrench zero, by the tilt correction and the ZMP.
-  monitor_.advance(in.L_wrench, in.R_wrench, in.s, contact_);
+  monitor_.advance(in.L_wrench, in.R_wrench, in.s, contact_, supportAcceleration(in));
   for (int f = 0; f < 2; ++f) out_.ft_fault[f] = monitor_.fault(f);
   // A faulty sensor: zero while its foot is in swing, its last good reading (hold) or that reading scaled to the
   // load the other foot leaves (estimate) while the plan has it in contact.

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 
 #include "dcmwalk/estimation/sensor_monitor.hpp"
 #include "dcmwalk/estimation/tilt_correction.hpp"
@@ -102,6 +103,9 @@ struct SensorInput {
   Eigen::VectorXd s_dot;          ///< joint velocities (n x 1) [rad/s]
   Eigen::Matrix3d W_R_imu = Eigen::Matrix3d::Identity();  ///< IMU orientation in world
   Eigen::Vector3d imu_omega = Eigen::Vector3d::Zero();     ///< gyro, IMU coordinates [rad/s]
+  /// Accelerometer: proper acceleration a - g, IMU coordinates [m/s^2] (+9.81 up when still). Optional: all NaN
+  /// (the default) is "not measured"; the F/T monitor then takes the support force as m g (sensor_monitor.hpp).
+  Eigen::Vector3d imu_acc = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   model::Vector6d L_wrench = model::Vector6d::Zero();       ///< (f, tau) on the left sole, sole coordinates
   model::Vector6d R_wrench = model::Vector6d::Zero();       ///< (f, tau) on the right sole, sole coordinates
 };
@@ -178,6 +182,10 @@ class StateEstimator {
   bool filt_init_ = false;
   bool zmp_filt_init_ = false;
   bool a_com_init_ = false;  // the CoM acceleration's low-pass (sensor_monitor.single_support_zmp = lip)
+  bool acc_z_init_ = false;  // the accelerometer's vertical proper acceleration, low-passed (sensor monitor)
+  double acc_z_filt_ = 0.0;
+  /// [m/s^2] world z of the accelerometer's proper acceleration, low-passed; NaN when not measured or not used.
+  double supportAcceleration(const SensorInput& in);
   Eigen::Vector2d v_com_prev_ = Eigen::Vector2d::Zero(), a_com_filt_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d zmp_filt_ = Eigen::Vector2d::Zero();
   bool imu_filt_init_ = false;

@@ -4,6 +4,7 @@
 // after recover_ticks good readings.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "dcmwalk/common/error.hpp"
@@ -104,6 +105,42 @@ TEST(SensorMonitor, ALoadedFootInTheAirAndAnUnloadedOnlyStanceFootAreInconsisten
   EXPECT_FALSE(e.mon.faulty(1));
   e.tick(150.0, 160.0);  // a dropout ends with the first loaded reading
   EXPECT_FALSE(e.mon.faulty(0));
+}
+
+TEST(SensorMonitor, AnUnloadedStanceFootIsADropoutWhenTheAccelerometerSaysTheRobotIsSupportedNotWhenItHops) {
+  // The same readings (right foot the only stance foot, both soles reading zero) three ways: the accelerometer at
+  // +g (supported: the weight has to be on the right sole, whose sensor reads zero), near free fall (a hop: the
+  // soles are truly unloaded) and not measured (NaN: the weight m g, the test as without an accelerometer).
+  const auto run = [](double acc_z) {
+    Bench b;
+    b.c.planned_swing[0] = true;
+    b.c.sole_height[0] = 0.03;
+    for (int k = 0; k < 2 * b.p.unloaded_ticks; ++k) {
+      b.make(0.0, 0.0, true);
+      b.mon.advance(b.L, b.R, b.s, b.c, acc_z);
+    }
+    return b.mon.fault(1);
+  };
+  EXPECT_EQ(run(9.81), FtFault::unloaded_in_stance);
+  EXPECT_EQ(run(std::numeric_limits<double>::quiet_NaN()), FtFault::unloaded_in_stance);
+  EXPECT_EQ(run(0.0), FtFault::none);  // free fall: no support force to be read
+  EXPECT_EQ(run(-2.0), FtFault::none);  // below free fall (a measurement): the soles carry nothing either
+  // The threshold is weight_share of m a_z. Double support, the left sole reading zero, the right one X, the
+  // accelerometer at 0.5 g (a support force of 160 N for 320 N of weight): X = 0.4 W = 128 N is consistent (the
+  // left foot unloaded, 128 > 0.7 * 160 = 112 N), X = 0.3 W = 96 N is not (a left dropout); with the weight instead
+  // both are dropouts (below 0.7 * 320 = 224 N).
+  const auto left_dropout = [](double fz_R, double acc_z) {
+    Bench b;
+    for (int k = 0; k < 2 * b.p.unloaded_ticks; ++k) {
+      b.make(0.0, fz_R, true);
+      b.mon.advance(b.L, b.R, b.s, b.c, acc_z);
+    }
+    return b.mon.fault(0) == FtFault::unloaded_in_stance;
+  };
+  EXPECT_FALSE(left_dropout(128.0, 0.5 * 9.81));
+  EXPECT_TRUE(left_dropout(96.0, 0.5 * 9.81));
+  EXPECT_TRUE(left_dropout(128.0, std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_TRUE(left_dropout(96.0, std::numeric_limits<double>::quiet_NaN()));
 }
 
 TEST(SensorMonitor, DisabledOrWithTheTestsOffNothingIsEverFaulty) {
