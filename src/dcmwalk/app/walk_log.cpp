@@ -41,6 +41,7 @@ WalkLog::WalkLog(const std::string& out_dir, const std::vector<std::string>& joi
   c_walking_ = log_.column("walking");
   c_dcm_des_ = xy("dcm", "des");
   c_dcm_meas_ = xy("dcm", "meas");
+  c_dcm_edge_ = xy("dcm", "edge");
   c_zmp_ref_ = xy("zmp", "ref");
   c_zmp_des_ = xy("zmp", "des");
   c_zmp_meas_ = xy("zmp", "meas");
@@ -110,6 +111,7 @@ void WalkLog::record(const controller::ControllerOutput& o, const sim::Plant& pl
   for (int a = 0; a < 2; ++a) {
     log_.set(c_dcm_des_[a], ps.W_xi[a]);
     log_.set(c_dcm_meas_[a], es.W_xi[a]);
+    log_.set(c_dcm_edge_[a], es.W_xi_edge[a]);
     log_.set(c_zmp_ref_[a], ps.W_zmp[a]);
     log_.set(c_zmp_des_[a], o.W_zmp_des[a]);
     log_.set(c_zmp_meas_[a], es.zmp_valid ? es.W_zmp[a] : NAN);

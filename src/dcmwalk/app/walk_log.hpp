@@ -33,7 +33,7 @@ class WalkLog {
   void recordTruth(const sim::Plant& plant, const sim::SensorReadings& sr);
   CsvLog log_, timing_;
   int c_t_, c_phase_, c_walking_;
-  XY c_dcm_des_, c_dcm_meas_, c_zmp_ref_, c_zmp_des_, c_zmp_meas_, c_com_cmd_, c_cop_true_;
+  XY c_dcm_des_, c_dcm_meas_, c_dcm_edge_, c_zmp_ref_, c_zmp_des_, c_zmp_meas_, c_com_cmd_, c_cop_true_;
   XYZ c_com_des_, c_com_meas_, c_lf_des_, c_lf_meas_, c_rf_des_, c_rf_meas_, c_base_true_, c_base_est_, c_lf_true_,
       c_rf_true_, c_com_true_;
   int c_sxmin_, c_sxmax_, c_symin_, c_symax_;

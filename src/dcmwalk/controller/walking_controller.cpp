@@ -92,6 +92,7 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   if (stiff_servo && !p_.feedforward_only)
     simplified::checkZmpLoopMargin(p_.zmp_com, omega_, p_.dt, zc_.cutoffHz(), "zmp_com.zmp_cutoff_hz");
   adapter_.initialize(p_.step_adjustment, omega_);
+  recovery_edge_ = p_.step_adjustment.recovery_dcm == "edge";
   tip_.initialize(p_.tip_hold);
   p_.wholebody.dt = p_.dt;
   ik_.initialize(p_.wholebody, model);
@@ -126,6 +127,7 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   replans_ = 0;
   reanchors_ = 0;
   adjustments_ = recoveries_ = 0;
+  recovering_ = recovery_swung_ = false;
   tip_.reset();
   level_c_[0].setZero();
   level_c_[1].setZero();
@@ -651,7 +653,18 @@ void WalkingController::levelLanding() {
 void WalkingController::adjustSteps() {
   if (!p_.step_adjustment.enabled || first_tick_ || p_.feedforward_only) return;
   const bool walking = !resting_ && t_ - t_plan0_ < plan_.duration();
-  if (walking && out_.ref.phase != planner::Phase::DoubleSupport) adjustSwing();
+  // A recovery step started from the edge-aware DCM (step_adjustment.recovery_dcm = edge): the estimate uses the
+  // edge-aware tilt correction until the recovery foot lands, then the flat-foot one again; no swing of the
+  // recovery plan is adjusted (the estimate jumps by several cm at the anchor switch onto a foot tipped on its
+  // toes, and the adapter, fed those jumps, moved the second step 0.3-0.5 m ahead: mpc+position, 12 N s forward).
+  if (!walking) {
+    recovering_ = false;
+    if (est_.usingEdgeTilt()) est_.useEdgeTilt(false);
+  } else if (est_.usingEdgeTilt()) {
+    if (out_.ref.phase != planner::Phase::DoubleSupport) recovery_swung_ = true;
+    else if (recovery_swung_) est_.useEdgeTilt(false);
+  }
+  if (walking && out_.ref.phase != planner::Phase::DoubleSupport && !recovering_) adjustSwing();
   else if (!walking && p_.step_adjustment.standing_recovery) recoverStanding();
 }
 
@@ -699,10 +712,11 @@ void WalkingController::adjustSwing() {
 void WalkingController::recoverStanding() {
   const auto& sa = p_.step_adjustment;
   const auto& ps = out_.ref;
-  const Eigen::Vector2d xi = out_.estimate.W_xi;
+  const bool edge = recovery_edge_;
+  const Eigen::Vector2d xi = edge ? out_.estimate.W_xi_edge : out_.estimate.W_xi;
   planner::HalfPlanes shrunk = ps.support.halfPlanes();
   for (int i = 0; i < shrunk.n; ++i) shrunk.b[i] -= sa.zmp_margin;
-  if (!(shrunk.violation(xi) > sa.standing_margin)) return;
+  if (!(shrunk.violation(xi) > (edge ? sa.recovery_edge_margin : sa.standing_margin))) return;
   Eigen::Vector2d r;  // the ZMP reference starts at the polygon's point nearest to the DCM
   if (!planner::minimizeOverPolygon(Eigen::Vector2d::Ones(), xi, shrunk, r)) return;
   // The foot on the side the DCM went steps; the other one holds the ZMP at its point nearest to the DCM.
@@ -719,15 +733,32 @@ void WalkingController::recoverStanding() {
   planner::FootPose stance_pose;
   stance_pose.W_p = ps.feet[st].W_p;
   stance_pose.yaw = ps.feet[st].yaw;
-  const Eigen::Vector2d z = plan_.rectangleCentre(static_cast<planner::Foot>(st), stance_pose);
-  const Eigen::Vector2d xi_td = z + (xi - z) * std::exp(omega_ * (sa.recovery_double_support + sa.recovery_swing));
-  // The swing foot's rectangle centre under the predicted touchdown DCM, within the reach of the legs.
+  const double tau = std::exp(omega_ * (sa.recovery_double_support + sa.recovery_swing));
+  const double side = swing == planner::Foot::Left ? 1.0 : -1.0;
   const Eigen::Vector2d c_off = plan_.rectangleCentre(swing, planner::FootPose{ps.feet[f].W_p, ps.feet[f].yaw}) -
                                 ps.feet[f].W_p.head<2>();
-  const Eigen::Vector2d d = xi_td - c_off - ps.feet[st].W_p.head<2>();
-  const double side = swing == planner::Foot::Left ? 1.0 : -1.0;
-  const double x = std::clamp(fwd.dot(d), -sa.backward_max, sa.forward_max);
-  const double y = side * std::clamp(side * left.dot(d), sa.width_min, sa.width_max);
+  double x, y;
+  if (edge) {
+    // Along the heading: the swing foot's rectangle centre under the DCM predicted with the ZMP held at r (the
+    // polygon's point nearest to the DCM: the toes or heels, where a tipping robot's CoP is), eq. 1 of
+    // step_adapter.hpp. Sideways: the feet's current width, plus the DCM's lateral run-away beyond the polygon
+    // if any; a prediction from the stance foot's centre (below) puts the swing foot at width_max for any forward
+    // push, and the plan's DCM then stays between the feet, over the foot that has to lift (measured,
+    // mpc+position, 12 N s forward, seed 0: the left foot planned 0.29 m from the right carried the robot at the
+    // lift-off and the robot rolled over it).
+    const Eigen::Vector2d run = (xi - r) * tau;
+    const Eigen::Vector2d d = r + run - c_off - ps.feet[st].W_p.head<2>();
+    x = std::clamp(fwd.dot(d), -sa.backward_max, sa.forward_max);
+    const double width = side * left.dot((ps.feet[f].W_p - ps.feet[st].W_p).head<2>());
+    y = side * std::clamp(width + std::max(0.0, side * left.dot(run)), sa.width_min, sa.width_max);
+  } else {
+    const Eigen::Vector2d z = plan_.rectangleCentre(static_cast<planner::Foot>(st), stance_pose);
+    const Eigen::Vector2d xi_td = z + (xi - z) * tau;
+    // The swing foot's rectangle centre under the predicted touchdown DCM, within the reach of the legs.
+    const Eigen::Vector2d d = xi_td - c_off - ps.feet[st].W_p.head<2>();
+    x = std::clamp(fwd.dot(d), -sa.backward_max, sa.forward_max);
+    y = side * std::clamp(side * left.dot(d), sa.width_min, sa.width_max);
+  }
   planner::RecoveryStep rs;
   rs.swing = swing;
   rs.W_u = ps.feet[st].W_p.head<2>() + x * fwd + y * left;
@@ -741,6 +772,9 @@ void WalkingController::recoverStanding() {
     return;
   }
   ++recoveries_;
+  if (edge) est_.useEdgeTilt(true);  // the plan starts from W_xi_edge: so does the estimate from the next tick
+  recovery_swung_ = false;
+  recovering_ = edge;
   out_.plan_time = 0.0;
   plan_.sample(0.0, out_.ref);
 }

@@ -222,6 +222,9 @@ class WalkingController {
   simplified::StepAdapter adapter_;
   simplified::StepAdapterIn adapter_in_;
   int adjustments_ = 0, recoveries_ = 0;
+  bool recovery_edge_ = false;  ///< step_adjustment.recovery_dcm == "edge"
+  bool recovery_swung_ = false;  ///< the recovery step's swing has started
+  bool recovering_ = false;      ///< a recovery plan (recovery_dcm = edge) runs: no swing adjustment
   TipHold tip_;
   Eigen::Vector3d level_c_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< levelLanding's tilt per foot [rad]
 

@@ -47,6 +47,7 @@ void StateEstimator::initialize(const EstimatorParams& p, const model::RobotMode
   s_dot_filt_ = Eigen::VectorXd::Zero(n);
   J_ = Eigen::MatrixXd::Zero(6, 6 + n);
   tilt_.initialize(p.tilt_correction_hz, p.tilt_correction_min_share, dt);
+  tilt_edge_.initialize(p.tilt_correction_hz, p.tilt_correction_min_share, dt);
   monitor_.initialize(p.sensor_monitor, p.min_normal_force, m.totalMass() * 9.81, n);
   Jcom_ = Eigen::MatrixXd::Zero(3, 6 + n);
 }
@@ -61,6 +62,8 @@ void StateEstimator::reset(Anchor anchor, const Pose& W_H_anchor) {
   a_com_filt_.setZero();
   imu_filt_init_ = false;
   tilt_.reset();
+  tilt_edge_.reset();
+  use_edge_ = false;
   monitor_.reset();
   contact_.sole_height[0] = contact_.sole_height[1] = 0.0;  // on the ground until the first estimate
 }
@@ -153,11 +156,25 @@ void StateEstimator::advance() {
   // 2) Base pose: orientation from the IMU (optionally through the complementary filter, then the tilt
   //    correction from the soles' kinematics), position from the anchor foot.
   Pose& B = out_.W_H_B;
+  const Eigen::Matrix3d W_R_imu_f = imuOrientation(in);
+  const Eigen::Matrix3d B_R_L = model::framePose(m, d, m.leftSoleFrame()).R;
+  const Eigen::Matrix3d B_R_R = model::framePose(m, d, m.rightSoleFrame()).R;
   const Eigen::Matrix3d W_R_imu =
-      tilt_.enabled() ? tilt_.apply(imuOrientation(in), B_H_imu.R, model::framePose(m, d, m.leftSoleFrame()).R,
-                                    model::framePose(m, d, m.rightSoleFrame()).R, fz_tilt_L, fz_tilt_R)
-                      : imuOrientation(in);
-  B.R = W_R_imu * B_H_imu.R.transpose();
+      tilt_.enabled() ? tilt_.apply(W_R_imu_f, B_H_imu.R, B_R_L, B_R_R, fz_tilt_L, fz_tilt_R) : W_R_imu_f;
+  // The edge-aware correction: a foot whose CoP is at its sole's edge counts as unloaded (not flat).
+  const auto flatShare = [&](const model::Vector6d& w, double fz, double sign_y) {
+    if (!(w[2] > 0.0)) return fz;
+    const model::RobotConfig& rc = m.config();
+    const double cx = -w[4] / w[2] - rc.foot_offset_x, cy = w[3] / w[2] - sign_y * rc.foot_offset_y;
+    const bool inside = std::abs(cx) <= 0.5 * rc.foot_length - p_.tilt_edge_margin &&
+                        std::abs(cy) <= 0.5 * rc.foot_width - p_.tilt_edge_margin;
+    return inside ? fz : 0.0;
+  };
+  const double fz_edge_L = flatShare(out_.L_wrench, fz_tilt_L, 1.0);
+  const double fz_edge_R = flatShare(out_.R_wrench, fz_tilt_R, -1.0);
+  const Eigen::Matrix3d W_R_imu_edge =
+      tilt_edge_.enabled() ? tilt_edge_.apply(W_R_imu_f, B_H_imu.R, B_R_L, B_R_R, fz_edge_L, fz_edge_R) : W_R_imu_f;
+  B.R = (use_edge_ ? W_R_imu_edge : W_R_imu) * B_H_imu.R.transpose();
   B.p = W_H_anchor_.p - B.R * B_H_A.p;
 
   // 3) Everything at the estimated base from the same kinematics pass (one pass per tick, not two): the robot's
@@ -167,9 +184,10 @@ void StateEstimator::advance() {
   //    Jacobian at the identity base. Base velocity from the gyro and the non-sliding anchor (W_pdot_A = 0).
   const int n = m.nJoints();
   model::frameJacobian(m, d, anchor_frame, J_);  // at the identity base
-  const Eigen::Vector3d W_omega_B = in.W_R_imu * (tilt_.correction() * in.imu_omega);
+  const Eigen::Vector3d W_omega_B = in.W_R_imu * ((use_edge_ ? tilt_edge_ : tilt_).correction() * in.imu_omega);
   Eigen::Vector3d B_v;  // B_J s_dot of the anchor, then of the CoM
   B_v.noalias() = J_.block<3, Eigen::Dynamic>(0, 6, 3, n) * out_.s_dot;
+  const Eigen::Vector3d B_v_A = B_v;
   const Eigen::Vector3d W_v_B = -(W_omega_B.cross(B.R * B_H_A.p) + B.R * B_v);
   out_.nu.head<3>() = W_v_B;
   out_.nu.segment<3>(3) = W_omega_B;
@@ -181,6 +199,15 @@ void StateEstimator::advance() {
   out_.W_p_com = B.p + W_r_com;
   out_.W_v_com = W_v_B + W_omega_B.cross(W_r_com) + B.R * B_v;
   out_.W_xi = out_.W_p_com.head<2>() + out_.W_v_com.head<2>() / omega_;
+  {  // The same with the edge-aware correction (no other kinematics): base rotation, gyro, anchor and CoM.
+    const Eigen::Matrix3d R2 = W_R_imu_edge * B_H_imu.R.transpose();
+    const Eigen::Vector3d w2 = W_R_imu_f * (tilt_edge_.correction() * in.imu_omega);
+    const Eigen::Vector3d p_B2 = W_H_anchor_.p - R2 * B_H_A.p;
+    const Eigen::Vector3d v_B2 = -(w2.cross(R2 * B_H_A.p) + R2 * B_v_A);
+    const Eigen::Vector3d r2 = R2 * model::comPosition(m, d);
+    const Eigen::Vector3d p2 = p_B2 + r2, v2 = v_B2 + w2.cross(r2) + R2 * B_v;
+    out_.W_xi_edge = p2.head<2>() + v2.head<2>() / omega_;
+  }
   const auto atBase = [&B](const Pose& B_H_F) {
     Pose W_H_F;
     W_H_F.p = B.p + B.R * B_H_F.p;

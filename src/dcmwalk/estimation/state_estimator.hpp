@@ -73,6 +73,12 @@ struct EstimatorParams {
   /// cm).
   double tilt_correction_hz = 2.0;
   double tilt_correction_min_share = 0.1;  ///< share of the total normal force each foot needs for it
+  /// The edge-aware DCM (EstimatedState::W_xi_edge) keeps a second tilt correction that does not run while a
+  /// foot's CoP (its F/T wrench) is within this distance of its sole rectangle's edge [m]: a foot that rotates
+  /// about an edge is not flat. Only the standing recovery trigger reads it (step_adjustment.recovery_dcm).
+  /// 0.01 (the one value tried): at 13 N s forward standing (mpc+position, seed 0) W_xi_edge stays within 2.3 mm
+  /// of the true DCM over the 0.1 s after the push, and equal to W_xi to 6 um while the feet stand flat.
+  double tilt_edge_margin = 0.01;
   SensorMonitorParams sensor_monitor;      ///< F/T fault detection (section estimation.sensor_monitor)
   template <class V>
   void visit(V& v) {
@@ -88,6 +94,8 @@ struct EstimatorParams {
           "Cut-off of the IMU tilt correction from leg kinematics while both feet are loaded (0 = off)");
     v.num("tilt_correction_min_share", tilt_correction_min_share, "-", closed(0.0, 0.5),
           "Share of the total normal force each foot needs for the tilt correction to run");
+    v.num("tilt_edge_margin", tilt_edge_margin, "m", closed(0.0, 0.05),
+          "Edge-aware DCM: its tilt correction pauses while a foot's CoP is this close to its sole's edge");
     v.choice("anchor", anchor, {"planned", "odometry", "reanchor"},
              "Pose of a new stance foot in leg odometry: its planned footstep, its current estimate, or its current "
              "estimate with the remaining plan moved onto it");
@@ -129,6 +137,12 @@ struct EstimatedState {
   Eigen::Vector3d W_p_com = Eigen::Vector3d::Zero();
   Eigen::Vector3d W_v_com = Eigen::Vector3d::Zero();
   Eigen::Vector2d W_xi = Eigen::Vector2d::Zero();   ///< DCM on the ground plane
+  /// The DCM from the same kinematics with the edge-aware tilt correction (paused while a foot's CoP is at its
+  /// sole's edge, estimation.tilt_edge_margin): when both feet rotate onto their toes or heels together, the
+  /// flat-foot correction pulls the base tilt to the soles' (measured, 13 N s forward standing: 2 deg estimated,
+  /// 4 deg true at the push's end) and W_xi lags the truth; W_xi_edge follows the IMU. Equal to W_xi while the
+  /// CoPs stay inside.
+  Eigen::Vector2d W_xi_edge = Eigen::Vector2d::Zero();
   Eigen::Vector2d W_zmp = Eigen::Vector2d::Zero();  ///< measured ZMP, low-passed at zmp_cutoff_hz
   Eigen::Vector2d W_zmp_raw = Eigen::Vector2d::Zero();  ///< measured ZMP of this tick's wrenches, unfiltered
   bool zmp_valid = false;
@@ -166,6 +180,16 @@ class StateEstimator {
   double omega() const { return omega_; }
   /// The IMU tilt correction (its angle, whether it ran this tick).
   const TiltCorrection& tiltCorrection() const { return tilt_; }
+  /// The edge-aware tilt correction (estimation.tilt_edge_margin), behind W_xi_edge.
+  const TiltCorrection& edgeTiltCorrection() const { return tilt_edge_; }
+  /// From the next tick on (on) the whole estimate uses the edge-aware tilt correction, W_xi = W_xi_edge; off
+  /// again, the main correction goes on from the edge-aware one (no jump). The standing recovery step turns it
+  /// on as it starts from W_xi_edge (the plan and the estimate agree) and off when the robot stands again.
+  void useEdgeTilt(bool on) {
+    if (use_edge_ && !on) tilt_.setCorrection(tilt_edge_.correction());
+    use_edge_ = on;
+  }
+  bool usingEdgeTilt() const { return use_edge_; }
 
  private:
   EstimatorParams p_;
@@ -190,7 +214,8 @@ class StateEstimator {
   Eigen::Vector2d zmp_filt_ = Eigen::Vector2d::Zero();
   bool imu_filt_init_ = false;
   Eigen::Matrix3d W_R_imu_filt_ = Eigen::Matrix3d::Identity();
-  TiltCorrection tilt_;
+  TiltCorrection tilt_, tilt_edge_;
+  bool use_edge_ = false;
   SensorMonitor monitor_;
   ContactExpectation contact_;
   Eigen::Matrix3d imuOrientation(const SensorInput& in);

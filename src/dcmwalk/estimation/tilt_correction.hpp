@@ -23,6 +23,8 @@ class TiltCorrection {
   void initialize(double cutoff_hz, double min_share, double dt);
   /// Forgets the correction (R_c = I).
   void reset() { R_c_.setIdentity(); }
+  /// Sets R_c (a rotation).
+  void setCorrection(const Eigen::Matrix3d& R_c) { R_c_ = R_c; }
   /// One tick: updates R_c when both feet are loaded (normal forces fz_L, fz_R [N] in the sole frames) and
   /// returns the corrected IMU orientation W_R_imu R_c. B_R_imu, B_R_L, B_R_R: the IMU and the soles in the base
   /// frame (joint kinematics). No allocation.

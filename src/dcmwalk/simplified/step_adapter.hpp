@@ -82,6 +82,23 @@ struct StepAdjustmentParams {
   // 0.03: with 0, 40 N (8 N s) standing pushes that the ankles take triggered a recovery step and fell (forward:
   // mpc+position and instantaneous+position, backward: instantaneous+position, seed 0); with 0.03 all three stand.
   double standing_margin = 0.03;    ///< [m] recovery step when the DCM is this far outside the (shrunk) polygon
+  /// Which DCM triggers and starts a recovery step: "estimate" (the estimator's, EstimatedState::W_xi, whose
+  /// tilt correction assumes flat feet in double support) or "edge" (W_xi_edge: that correction paused while a
+  /// foot's CoP is at its sole's edge, estimation.tilt_edge_margin; the whole estimate uses it from the recovery's
+  /// start to its first touchdown; the step is placed for the DCM run-away with the ZMP at the polygon's edge and
+  /// at the feet's current width; no swing of the recovery plan is adjusted). Measured (mpc+position, 13 N s
+  /// forward standing, seed 0, ground truth from com_x_true): 0.05 s after the push's end the true DCM is 0.121 m,
+  /// 1.4 cm beyond the toes (0.107 m), W_xi 0.088 m, W_xi_edge 0.119 m; the recovery plan starts as the push ends
+  /// (2.19 s) instead of 0.64 s later (feet pitched 3.4 instead of 21 deg). It stays "estimate": the earlier step
+  /// saves no standing push (`dcmwalk pushes --phase standing --jobs 2`, seeds 0-1, the four architectures: the
+  /// same table either way, docs/pushes.md session 6): by the lift-off the feet have pitched 9-13 deg onto their
+  /// toes and the stance foot loses its contact, or (10 N s, an earlier trigger) the step lands and the feet rock
+  /// back onto their heels.
+  std::string recovery_dcm = "estimate";
+  /// [m] with recovery_dcm = edge: a recovery step when W_xi_edge is this far outside the polygon shrunk by
+  /// zmp_margin (0.015: 5 mm beyond the soles' edge; at -0.02, 10 N s forward, which the ankles take, stepped and
+  /// fell; at 0 and 0.015 11 N s does not step).
+  double recovery_edge_margin = 0.015;
   double recovery_double_support = 0.10;  ///< [s] double support before a recovery step
   double recovery_swing = 0.40;           ///< [s] swing duration of a recovery step
   // On: at 17.5 N s sideways standing the step fired 0.56 s after the push and lifted the foot the robot was tipped
@@ -127,6 +144,11 @@ struct StepAdjustmentParams {
            "Standing: a recovery step when the DCM leaves the support polygon, then back to standing");
     v.num("standing_margin", standing_margin, "m", closed(-0.05, 0.2),
           "A recovery step when the DCM is this far outside the support polygon shrunk by zmp_margin");
+    v.choice("recovery_dcm", recovery_dcm, {"estimate", "edge"},
+             "DCM that triggers and starts a recovery step: the estimator's, or the edge-aware one (its tilt "
+             "correction paused while a foot's CoP is at its sole's edge)");
+    v.num("recovery_edge_margin", recovery_edge_margin, "m", closed(-0.05, 0.2),
+          "recovery_dcm = edge: a recovery step when that DCM is this far outside the polygon shrunk by zmp_margin");
     v.num("recovery_double_support", recovery_double_support, "s", closed(0.02, 1.0),
           "Double support before a recovery step");
     v.num("recovery_swing", recovery_swing, "s", closed(0.1, 2.0), "Swing duration of a recovery step");
