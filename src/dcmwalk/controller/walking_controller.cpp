@@ -615,7 +615,7 @@ void WalkingController::runFootCop() {
 // so the references stay continuous when the stance foot changes or the walk ends (target zero).
 void WalkingController::levelLanding() {
   const auto& sa = p_.step_adjustment;
-  if (!sa.level_landing || !out_.position_mode) return;
+  if (!sa.level_landing || (!out_.position_mode && !sa.level_landing_velocity_ik)) return;
   const auto& ps = out_.ref;
   const auto& es = out_.estimate;
   Eigen::Vector3d target[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};

@@ -120,6 +120,14 @@ struct StepAdjustmentParams {
   double level_landing_deadband_deg = 0.3;  ///< [deg] stance tilts up to this are left alone
   double level_landing_max_deg = 6.0;       ///< [deg] the tilt undone, at most
   double level_landing_rate = 0.5;          ///< [rad/s] rate limit of the correction
+  // Off: no net gain. Measured on one build (`dcmwalk pushes --arch mpc+velocity --arch instantaneous+velocity
+  // --phase single_support --phase double_support --seeds 2`, off -> on, N s forward / backward / left / right;
+  // runs/pushes_s6_velocity_ik_level_landing_off, _on): single support mpc+velocity 8.5 / 9.5 / 6.5 / 2.0 -> 9.5 /
+  // 9.5 / 6.5 / 2.5, instantaneous+velocity 8.5 / 9.0 / 2.5 / 2.5 -> 9.0 / 9.0 / 4.5 / 2.5; double support
+  // mpc+velocity 10.5 / 11.0 / 3.5 / 10.0 -> 10.5 / 10.5 / 3.5 / 9.5, instantaneous+velocity 10.0 / 9.5 / 3.0 /
+  // 8.5 -> 9.5 / 8.5 / 3.0 / 8.0 (the velocity IK already sees the foot's height in the estimated world, 4.5 mm
+  // of a true 5.9 mm hover at a 2.4 deg stance roll: the full tilt overcorrects it).
+  bool level_landing_velocity_ik = false;   ///< also with the velocity-controlled IK
   template <class V>
   void visit(V& v) {
     v.flag("enabled", enabled,
@@ -168,6 +176,8 @@ struct StepAdjustmentParams {
     v.num("level_landing_max_deg", level_landing_max_deg, "deg", closed(0.0, 20.0), "The tilt undone, at most");
     v.num("level_landing_rate", level_landing_rate, "rad/s", open(0.0, 100.0),
           "Rate limit of the correction's rotation (continuous references when the stance foot changes)");
+    v.flag("level_landing_velocity_ik", level_landing_velocity_ik,
+           "Level landing also with the velocity-controlled IK (wholebody.mode velocity)");
   }
   /// Cross-field conditions: width_min <= width_max. Throws ConfigError naming the fields.
   void check() const;
