@@ -107,6 +107,34 @@ architectures:
   # steps, the true CoP 15-24 cm behind the desired ZMP in double support, the landing foot 5-8 mm short of the floor;
   # the trailing ankle stayed above its -35 deg limit (-32.7 deg) until the fall. With the task the arms and the trunk
   # take the swing leg's momentum: on that walk the base pitches at most 0.8 deg, and it walks.
+  # The roll axis too, at twice the pitch factor (angular_momentum_axes [2, 1, 0]; session 6; the pitch-only task of
+  # session 5: [0, 1, 0]). Why: sideways pushes out over the stance foot (single support, right) and onto the foot
+  # that has just landed (double support, left) were the weakest cells, 2-3.5 N s. Log of mpc+position, 4 N s right
+  # in single support, seed 0 (ground truth): the push puts the true CoP on the stance foot's outer edge within
+  # 0.1 s and the foot rolls onto it, up to 3 deg; the swing foot then hovers 7-9 mm above the floor through the
+  # double support (its touchdown 0.2 s late), the ZMP stays on the rolled foot's edge and the DCM runs 7 cm past
+  # the new foot's outer edge; the next steps rock from edge to edge until the fall. With the roll axis weighted the arms and
+  # the trunk take the roll momentum that rocks the robot about the foot edge. Measured on one build (HEAD 35f200d
+  # + this change, iCub, nominal; `dcmwalk pushes --arch A --phase single_support --phase double_support --seeds 2
+  # --jobs 2`, with --set wholebody.angular_momentum_axes=[0,1,0] for before; runs/pushes_s6_roll_before, _after),
+  # largest impulse survived [N s], forward / backward / left / right:
+  #   mpc+velocity           single support 8.5 / 9.5 / 6.5 / 2.0 -> 11.0 / 10.0 / 7.5 / 6.0,
+  #                          double support 10.5 / 11.0 / 3.5 / 10.0 -> 12.0 / 13.5 / 7.0 / 9.5;
+  #   instantaneous+velocity single support 8.5 / 9.0 / 2.5 / 2.5 -> 12.5 / 11.5 / 5.0 / 5.5,
+  #                          double support 10.0 / 9.5 / 3.0 / 8.5 -> 10.5 / 14.0 / 7.0 / 12.0
+  # (the LIP capture bound of the single-support right cell is 11.5 N s, of double support left 18.4: hbound,
+  # docs/pushes.md). [1, 1, 0] gave the same within one bisection step in every cell (HEAD 9911310) and cost a
+  # little less in the plain walks below.
+  # Plain walks (dcmwalk walk --speed 0.2 --distance 2 / 10, seeds 0-1), [0, 1, 0] -> [2, 1, 0]: all walk;
+  # mpc+velocity 10 m: DCM error max (estimator frame) 1.57 / 1.34 -> 1.56 / 1.46 cm, ground truth 6.53 / 6.73 ->
+  # 5.98 / 6.01 cm, against the stance foot (dcm_error_stance_true_max_m) 1.37 / 1.32 -> 1.50 / 1.44 cm, ZMP
+  # error RMS 3.56 / 3.52 -> 3.49 / 3.48 cm; instantaneous+velocity 10 m: DCM error max 2.99 / 3.00 -> 3.30 / 3.30
+  # cm, ground truth 7.80 / 7.85 -> 6.74 / 6.83 cm, against the stance foot 1.06 / 1.01 -> 1.16 / 1.12 cm, ZMP error
+  # RMS 4.35 / 4.32 -> 4.44 / 4.44 cm, CoM error max 0.18 -> 0.27 / 0.28 cm (losses of 1-3 mm; the 2 m walks alike).
+  # mpc+velocity then survives 6-7.5 N s to the left in single support without step adjustment (seeds 0-1).
+  # Not in the position-controlled architectures: there (weight 50, [1, 0, 0], HEAD 9911310) it gained 1-2 N s in
+  # the same two cells and lost 0.5-1 N s in three others, and every plain walk's estimator-frame DCM and ZMP
+  # errors grew by 2-6 mm (docs/pushes.md, session 6).
   mpc_velocity:
     # Measured on one build (build/hrobustwt, HEAD effd96b + 9eb4d66, iCub, nominal), HEAD's data -> these settings:
     #   dcmwalk robustness --jobs 2 (seeds 0-1; runs/robustness_s5_before, runs/robustness_s5_after): this
@@ -119,7 +147,7 @@ architectures:
     #   _after): 2.5 / 7.0 / 6.0 / 1.5 -> 8.5 / 9.5 / 6.5 / 2.0.
     wholebody:
       angular_momentum_weight: 50
-      angular_momentum_axes: [0, 1, 0]
+      angular_momentum_axes: [2, 1, 0]
     # Toe-down pitch of the rising swing foot, as in the position-controlled presets (planner.swing_pitch_ratio; off:
     # 0): it relieves the trailing ankle at lift-off. Without the task above it made this architecture fall more often
     # (see data/architectures/mpc_position.yaml); with it, a 4 cm swing (2 m at 0.2 m/s, seeds 0-1) fell at
@@ -143,4 +171,4 @@ architectures:
     # (0.95 / 0.62 m), hence iCub's planner.swing_height_max = 0.04 m.
     wholebody:
       angular_momentum_weight: 50
-      angular_momentum_axes: [0, 1, 0]
+      angular_momentum_axes: [2, 1, 0]

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 #include "dcmwalk/common/so3.hpp"
 #include "dcmwalk/planner/walking_plan.hpp"
@@ -46,6 +47,8 @@ WholeBodyIn standingInput(const Standing& st) {
 struct WalkErrors {
   double foot_pos = 0, foot_deg = 0, com = 0, limit_violation = 0;
   double k_max = 0, k_rms = 0;  // centroidal angular momentum of the solutions [kg m^2/s] (world x and y)
+  double k_roll_rms = 0, k_pitch_rms = 0;  // its world x and y components alone
+  double k_out_diff = 0;  // max |W_k_com (the IK's output) - the recomputed one| [kg m^2/s] (task on only)
   int not_ok = 0, ticks = 0;
 };
 
@@ -54,7 +57,8 @@ struct WalkErrors {
 // every QP solve fails on that many ticks from t = 1 s (injectSolverFailures), with the given fallback; the
 // allocations of those ticks' advance() are counted in `outage_allocs`.
 WalkErrors runWalk(const std::string& mode, const std::string& backend, double k_weight = 0.0, int outage_ticks = 0,
-                   const std::string& fallback = "least_squares", long* outage_allocs = nullptr) {
+                   const std::string& fallback = "least_squares", long* outage_allocs = nullptr,
+                   const std::vector<double>& k_axes = {1.0, 1.0, 1.0}) {
   const RobotModel& m = icub();
   RobotData d(m);
   const Standing st = walkref::standingAtHome(m);
@@ -64,6 +68,7 @@ WalkErrors runWalk(const std::string& mode, const std::string& backend, double k
   p.backend = backend;
   p.angular_momentum_weight = k_weight;
   p.fallback = fallback;
+  p.angular_momentum_axes = k_axes;
   WholeBodyIk ik;
   ik.initialize(p, m);
   WholeBodyIn in = standingInput(st);
@@ -82,6 +87,10 @@ WalkErrors runWalk(const std::string& mode, const std::string& backend, double k
     ik.setInput(in);
     if (outage_ticks > 0 && tick == 100) ik.injectSolverFailures(outage_ticks);
     const bool outage = outage_ticks > 0 && tick >= 100 && tick < 100 + outage_ticks;
+    // The state this tick's QP is evaluated at: the measured one (velocity mode, and position mode's first tick),
+    // else the IK's integrated state.
+    const Pose B_eval = mode == "position" && tick > 0 ? ik.evalBasePose() : W_H_B;
+    const Eigen::VectorXd s_eval = mode == "position" && tick > 0 ? ik.evalJoints() : s;
     g_allocs = 0;
     g_count_allocs = outage;
     if (ik.advance() != IkStatus::ok) ++e.not_ok;
@@ -96,6 +105,12 @@ WalkErrors runWalk(const std::string& mode, const std::string& backend, double k
     const Eigen::Vector3d k = A_G.bottomRows<3>() * nu;
     e.k_max = std::max(e.k_max, k.head<2>().norm());
     e.k_rms += k.head<2>().squaredNorm();
+    update(m, d, B_eval, s_eval);
+    centroidalMomentumMatrix(m, d, A_G);
+    const Eigen::Vector3d k_eval = A_G.bottomRows<3>() * nu;
+    e.k_roll_rms += k_eval.x() * k_eval.x();
+    e.k_pitch_rms += k_eval.y() * k_eval.y();
+    if (k_weight > 0) e.k_out_diff = std::max(e.k_out_diff, (o.W_k_com - k_eval).cwiseAbs().maxCoeff());
     if (mode == "position") {
       W_H_B = o.W_H_B_des;
       s = o.s_des;
@@ -115,6 +130,8 @@ WalkErrors runWalk(const std::string& mode, const std::string& backend, double k
     ++e.ticks;
   }
   e.k_rms = std::sqrt(e.k_rms / std::max(1, e.ticks));
+  e.k_roll_rms = std::sqrt(e.k_roll_rms / std::max(1, e.ticks));
+  e.k_pitch_rms = std::sqrt(e.k_pitch_rms / std::max(1, e.ticks));
   std::printf("[walk %s/%s w_k=%g] %d ticks: max foot pos err %.3g mm, foot ori err %.3g deg, CoM err %.3g mm, "
               "limit violation %.3g rad, not ok %d, |k_xy| max %.4f rms %.4f kg m^2/s\n",
               mode.c_str(), backend.c_str(), k_weight, e.ticks, e.foot_pos * 1e3, e.foot_deg, e.com * 1e3,
@@ -197,6 +214,30 @@ TEST(WholeBodyIk, AngularMomentumTaskReducesCentroidalAngularMomentumAndKeepsTra
     EXPECT_EQ(on.not_ok, 0) << mode;
     EXPECT_GT(off.k_rms, 0.0) << mode;
     EXPECT_LT(on.k_rms, 0.7 * off.k_rms) << mode;
+  }
+}
+
+// The task's per-axis factors (angular_momentum_axes, D_k) act axis by axis: the presets weight the roll axis (world
+// x), which takes the sideways pushes over the stance foot (data/robots/icub_v2_5.yaml, architectures:). On the
+// same walk, the pitch-only task (the former velocity presets, [0, 1, 0]) and the task with roll added ([2, 1, 0],
+// as the velocity presets now): the roll momentum of the solution drops, the pitch momentum changes little, the
+// hard tasks still track. Two ways to the momentum: recomputed here from the centroidal momentum matrix at the
+// evaluation state, and the IK's own output W_k_com, which agree.
+TEST(WholeBodyIk, AngularMomentumAxisFactorsReduceTheRollMomentumOnlyWhereTheRollAxisIsWeighted) {
+  for (const std::string mode : {"position", "velocity"}) {
+    const WalkErrors pitch = runWalk(mode, "ours", 50.0, 0, "least_squares", nullptr, {0.0, 1.0, 0.0});
+    const WalkErrors roll = runWalk(mode, "ours", 50.0, 0, "least_squares", nullptr, {2.0, 1.0, 0.0});
+    std::printf("[k axes %s] roll rms %.4f -> %.4f, pitch rms %.4f -> %.4f kg m^2/s\n", mode.c_str(),
+                pitch.k_roll_rms, roll.k_roll_rms, pitch.k_pitch_rms, roll.k_pitch_rms);
+    EXPECT_LT(roll.foot_pos, 1e-3) << mode;
+    EXPECT_LT(roll.foot_deg, 0.5) << mode;
+    EXPECT_LT(roll.com, 1e-3) << mode;
+    EXPECT_EQ(roll.not_ok, 0) << mode;
+    EXPECT_GT(pitch.k_roll_rms, 0.0) << mode;
+    EXPECT_LT(roll.k_roll_rms, 0.7 * pitch.k_roll_rms) << mode;
+    EXPECT_NEAR(roll.k_pitch_rms, pitch.k_pitch_rms, 0.2 * pitch.k_pitch_rms + 1e-4) << mode;
+    EXPECT_LT(roll.k_out_diff, 1e-9) << mode;
+    EXPECT_LT(pitch.k_out_diff, 1e-9) << mode;
   }
 }
 
