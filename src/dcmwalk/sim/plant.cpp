@@ -396,7 +396,8 @@ void Plant::Impl::addFootBox(mjsBody* b, double sign, const char* name) {
   box->quat[1] = box->quat[2] = box->quat[3] = 0;
   box->contype = 1;
   box->conaffinity = 0;
-  box->condim = 3;
+  box->condim = prm.torsional_friction > 0 ? 4 : 3;  // 4: sliding and torsional friction (SimParams)
+  if (prm.torsional_friction > 0) box->friction[1] = prm.torsional_friction;
   box->solref[0] = prm.contact_timeconst;  // contact stiffness: the sole's compliance
   box->solref[1] = prm.contact_dampratio;
   box->mass = 0;
@@ -414,8 +415,9 @@ void Plant::Impl::addFloorAndImu(mjSpec* s) {
   floor->size[2] = 0.05;
   floor->contype = 0;
   floor->conaffinity = 3;
-  floor->condim = 3;
+  floor->condim = prm.torsional_friction > 0 ? 4 : 3;
   floor->friction[0] = prm.floor_friction;
+  if (prm.torsional_friction > 0) floor->friction[1] = prm.torsional_friction;
   mjsSensor* gyro = mjs_addSensor(s);
   gyro->type = mjSENS_GYRO;
   gyro->objtype = mjOBJ_SITE;
@@ -615,7 +617,10 @@ void Plant::Impl::resetEpisode() {
   mj_resetData(m, d);
   // Model perturbations (the controller keeps the nominal model).
   friction = prm.floor_friction * uniform(real.fric_lo, real.fric_hi);
-  for (int gid : {floor_geom, box_l, box_r}) m->geom_friction[3 * gid] = friction;
+  for (int gid : {floor_geom, box_l, box_r}) {
+    m->geom_friction[3 * gid] = friction;
+    if (prm.torsional_friction > 0) m->geom_friction[3 * gid + 1] = prm.torsional_friction * friction / prm.floor_friction;
+  }
   for (int b = 1; b < m->nbody; ++b) {
     const double f = 1.0 + uniform(-real.mass_pct, real.mass_pct);
     m->body_mass[b] = mass0[b] * f;

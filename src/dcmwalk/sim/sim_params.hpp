@@ -28,6 +28,20 @@ struct SimParams {
   double control_dt = 0.01;   ///< [s] controller period, integer multiple of physics_dt
   std::string profile = "ideal";
   double floor_friction = 1.0;  ///< [-] sliding friction coefficient of the floor (nominal value)
+  /// Torsional friction of the feet contacts [m]: the moment about the contact normal each contact point resists,
+  /// per newton of its normal force (MuJoCo condim 4), at the nominal floor_friction (scaled with the drawn
+  /// friction like the sliding coefficient). 0 (the default): point contacts, condim 3, as before. Why it exists:
+  /// MuJoCo reduces a flat sole on the floor to its box's corner points, and a point resists no moment about the
+  /// normal; a flat foot still resists yaw through the corners' sliding friction, but a foot rolled onto one corner
+  /// (as the stance foot is when the CoP is on the sole's edge at speed) resists none, while a real sole's rubber
+  /// touches over a patch there: a disc of radius a under uniform pressure resists (2/3) mu a per newton, 0.01 m for
+  /// a 1.5 cm patch at mu = 1. Opt-in: it changes the physics of every walk. Measured, Table I (`dcmwalk benchmark
+  /// --workers 2 --seeds 2 --v-min 0.35 --set sim.torsional_friction=0.01`, 10 m, nominal, session 6, before the
+  /// fast_gait landing speed), mpc+velocity / mpc+position / instantaneous+velocity / instantaneous+position
+  /// 0.506 / 0.459 / 0.412 / 0.459 -> 0.522 / 0.475 / 0.412 / 0.459 m/s (one bisection step for the MPC ones, none
+  /// for the others; true stance-frame DCM error max 4.35 / 4.57 / 2.31 / 2.87 -> 4.66 / 6.13 / 2.20 / 2.01 cm), so
+  /// it stays off. With 0 the log.csv of a walk is byte-identical to the build before this field (10 m, 0.35 m/s).
+  double torsional_friction = 0.0;
   // Stiff position servo (a geared, position-controlled joint). Measured at 0.2 m/s: with kp 1000 / kd 10
   // the stance hip roll sags ~1 deg, the swing foot lands 1.3 cm short/inward and 0.1 s early and every
   // architecture falls after 3-4 steps; with kp 20000 / kd 200 (and the reflected rotor inertia of the robot
@@ -93,6 +107,8 @@ struct SimParams {
     v.num("control_dt", control_dt, "s", open(0.0, 1.0), "Controller period (integer multiple of physics_dt)");
     v.choice("profile", profile, {"ideal", "nominal", "harsh"}, "Realism profile (noise, bias, delay, masses)");
     v.num("floor_friction", floor_friction, "-", gt(0.0), "Floor sliding friction coefficient (nominal)");
+    v.num("torsional_friction", torsional_friction, "m", closed(0.0, 0.1),
+          "Torsional friction of the feet contacts per newton of normal force (0: point contacts, condim 3)");
     v.num("position_kp", position_kp, "N m/rad", ge(0.0), "Position servo P gain (default for every joint)");
     v.num("position_ki", position_ki, "N m/(rad s)", ge(0.0), "Position servo I gain (default)");
     v.num("position_kd", position_kd, "N m s/rad", ge(0.0), "Position servo D gain (default)");

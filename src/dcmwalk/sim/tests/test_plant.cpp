@@ -1,5 +1,6 @@
 // Tests of the MuJoCo plant: standing, sensors, consistency with the model layer, determinism, pushes, errors.
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include "dcmwalk/common/test_support.hpp"
 #include <unistd.h>
@@ -261,6 +262,46 @@ TEST(Plant, FloorFrictionIsDrawnFromTheProfileRangeBySeed) {
   EXPECT_NE(a.totalMass(), b.totalMass());  // masses perturbed per seed
   sp.profile = "ideal";
   EXPECT_EQ(Plant(icub(), sp, 3).frictionCoefficient(), 1.0);
+}
+
+// sim.torsional_friction: off (0), the feet's contacts are MuJoCo's point contacts (condim 3) as before; on, the feet
+// boxes and the floor get condim 4 with the torsional coefficient scaled like the drawn sliding one. Read back from
+// the compiled model the plant saves, under ideal (factor 1) and nominal (a drawn factor).
+TEST(Plant, TorsionalFrictionIsOptInAndScalesWithTheDrawnFloorFriction) {
+  const std::string dir = tmpDir("torsion");
+  std::filesystem::create_directories(dir);
+  auto model = [&](const SimParams& sp, std::uint64_t seed) {
+    Plant p(icub(), sp, seed);
+    const std::string f = dir + "/m" + std::to_string(seed) + sp.profile + std::to_string(sp.torsional_friction) + ".mjb";
+    p.saveModel(f);
+    mjModel* m = mj_loadModel(f.c_str(), nullptr);
+    EXPECT_NE(m, nullptr) << f;
+    return std::make_pair(m, p.frictionCoefficient());
+  };
+  const char* geoms[] = {"dcm_l_foot_box", "dcm_r_foot_box", "dcm_floor"};
+  SimParams sp;
+  {
+    auto [m, mu] = model(sp, 1);
+    ASSERT_NE(m, nullptr);
+    for (const char* g : geoms) EXPECT_EQ(m->geom_condim[mj_name2id(m, mjOBJ_GEOM, g)], 3) << g;
+    mj_deleteModel(m);
+  }
+  sp.torsional_friction = 0.01;
+  for (const std::string profile : {"ideal", "nominal"}) {
+    sp.profile = profile;
+    auto [m, mu] = model(sp, 5);
+    ASSERT_NE(m, nullptr);
+    if (profile == "ideal") EXPECT_EQ(mu, 1.0);
+    else EXPECT_NE(mu, 1.0);
+    for (const char* g : geoms) {
+      const int id = mj_name2id(m, mjOBJ_GEOM, g);
+      EXPECT_EQ(m->geom_condim[id], 4) << g;
+      EXPECT_NEAR(m->geom_friction[3 * id], mu, 1e-12) << g;
+      EXPECT_NEAR(m->geom_friction[3 * id + 1], 0.01 * mu, 1e-12) << g;
+    }
+    mj_deleteModel(m);
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Plant, BuildsFromAnMjcfDescriptionWithSoleSites) {
