@@ -42,6 +42,18 @@ planner:
   # instantaneous+position 0.475 -> 0.459, the others unchanged; drift over 10 m at the top speeds 52/32/14/35 ->
   # 31/23/19/22 cm.
   swing_profile: quintic
+  # The swing foot lands moving down at 0.1 m/s instead of at rest (planner.landing_velocity; the quintic and the
+  # cubic both arrived with zero vertical speed). Measured (log.csv, contact flags against the plan's phase): at the
+  # speed limit the foot touched down 30-50 ms after its planned touchdown (mpc+position at 0.475 m/s, seed 0:
+  # +40 ms on most steps), a tracking error of a millimetre or two above a floor it approached at rest; in that
+  # time the plan's ZMP was already on the landing foot (desired ZMP 12-13 cm inside the stance sole, ground truth
+  # CoP on the stance sole's edge) and the stance foot carried the robot alone. With 0.1 m/s the feet touch down
+  # within one tick of the plan (+10 ms) and those walks go the 10 m (mpc+position 0.475 m/s, instantaneous+velocity
+  # 0.428 m/s, seed 0; both fell without). Table I (`dcmwalk benchmark --workers 2 --seeds 2 --v-min 0.35`, 10 m,
+  # nominal, one build, session 6; runs/table1_s6_before, runs/table1_s6_after) mpc+velocity / mpc+position /
+  # instantaneous+velocity / instantaneous+position 0.506 / 0.459 / 0.412 / 0.459 -> 0.522 / 0.491 / 0.444 /
+  # 0.459 m/s. The off switch: planner.landing_velocity=0.
+  landing_velocity: 0.1
   # Not here: the toe-down swing pitch (planner.swing_pitch_ratio 0.5, as in the position architectures' presets).
   # With long steps the trailing ankle of the velocity architectures reaches its -35 deg pitch limit at lift-off,
   # and instantaneous+velocity walks 0.397 / 0.4125 m/s with 0.5 (falls with 0, 0.55 s steps), but with 0.5 it
