@@ -68,6 +68,11 @@ planner:
 # with mpc+position and both instantaneous architectures; weight 300 falls again (mpc+position at 22.4 s,
 # instantaneous+position at 22.3 s). With the quick steps and foot CoP control below, 50 is best (the Table I
 # rows above: 100 and 70 cost instantaneous+velocity; 70 made it fall at 0.162 m/s).
+# Not the yaw axis too ([0, 1, 1]), session 6 (Table I, --seeds 2, one build; runs/table1_s6_yaw_momentum,
+# runs/table1_s6_landing_yaw): it halves the stance foot's yaw slip (mpc+position at 0.475 m/s, seed 0: 0.3-1.1 ->
+# 0-0.3 deg per step), but without the landing speed above instantaneous+velocity fell at 0.366-0.412 m/s (its torso
+# yaw joint swinging 10 deg peak to peak), and with it the table is 0.506 / 0.506 / 0.459 / 0.459 against 0.522 /
+# 0.491 / 0.444 / 0.459 m/s (mpc+velocity one step down).
 wholebody:
   angular_momentum_weight: 50
   angular_momentum_axes: [0, 1, 0]
