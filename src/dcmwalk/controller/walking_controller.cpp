@@ -611,8 +611,10 @@ void WalkingController::runFootCop() {
 // the foot landed last in double support) is rotated about the stance sole's reference by the inverse of the
 // stance foot's estimated tilt (its estimated sole orientation, the estimator's IMU tilt times the kinematics,
 // against its reference: the yaw dropped) beyond a deadband, so that it meets the floor where the real stance foot
-// has turned it. Per foot, the correction's rotation vector moves towards its target at most `level_landing_rate`,
-// so the references stay continuous when the stance foot changes or the walk ends (target zero).
+// has turned it, while the stance foot's measured CoP is at its sole's edge (a foot can turn only about an edge; with
+// the CoP inside, the estimated tilt is the IMU's error). Per foot, the correction's rotation vector moves towards
+// its target at most `level_landing_rate`, so the references stay continuous when the stance foot changes or the
+// walk ends (target zero).
 void WalkingController::levelLanding() {
   const auto& sa = p_.step_adjustment;
   if (!sa.level_landing || (!out_.position_mode && !sa.level_landing_velocity_ik)) return;
@@ -627,7 +629,8 @@ void WalkingController::levelLanding() {
     const int k = ps.step_index - 1;
     if (k >= 0 && k < static_cast<int>(steps.size())) st = 1 - static_cast<int>(steps[k].foot);
   }
-  if (st >= 0) {
+  const auto& w_st = st == 0 ? es.L_wrench : es.R_wrench;
+  if (st >= 0 && estimation::copAtSoleEdge(w_st, m_->config(), st == 0 ? 1.0 : -1.0, sa.level_landing_edge_margin)) {
     const double deg = M_PI / 180.0;
     target[1 - st] = landingTilt((st == 0 ? es.W_H_L : es.W_H_R).R, (st == 0 ? wb_in_.W_H_L_ref : wb_in_.W_H_R_ref).R,
                                  sa.level_landing_deadband_deg * deg, sa.level_landing_max_deg * deg);

@@ -86,6 +86,12 @@ void StateEstimator::setAnchor(Anchor a, const Pose& W_H_anchor) {
   W_H_anchor_ = P;
 }
 
+bool copAtSoleEdge(const model::Vector6d& w, const model::RobotConfig& rc, double sign_y, double margin) {
+  if (!(w[2] > 0.0)) return false;
+  const double cx = -w[4] / w[2] - rc.foot_offset_x, cy = w[3] / w[2] - sign_y * rc.foot_offset_y;
+  return !(std::abs(cx) <= 0.5 * rc.foot_length - margin && std::abs(cy) <= 0.5 * rc.foot_width - margin);
+}
+
 double StateEstimator::supportAcceleration(const SensorInput& in) {
   const double fc = monitor_.accelerometerCutoffHz();
   if (!(fc > 0) || !in.imu_acc.allFinite()) return std::numeric_limits<double>::quiet_NaN();
@@ -163,12 +169,7 @@ void StateEstimator::advance() {
       tilt_.enabled() ? tilt_.apply(W_R_imu_f, B_H_imu.R, B_R_L, B_R_R, fz_tilt_L, fz_tilt_R) : W_R_imu_f;
   // The edge-aware correction: a foot whose CoP is at its sole's edge counts as unloaded (not flat).
   const auto flatShare = [&](const model::Vector6d& w, double fz, double sign_y) {
-    if (!(w[2] > 0.0)) return fz;
-    const model::RobotConfig& rc = m.config();
-    const double cx = -w[4] / w[2] - rc.foot_offset_x, cy = w[3] / w[2] - sign_y * rc.foot_offset_y;
-    const bool inside = std::abs(cx) <= 0.5 * rc.foot_length - p_.tilt_edge_margin &&
-                        std::abs(cy) <= 0.5 * rc.foot_width - p_.tilt_edge_margin;
-    return inside ? fz : 0.0;
+    return copAtSoleEdge(w, m.config(), sign_y, p_.tilt_edge_margin) ? 0.0 : fz;
   };
   const double fz_edge_L = flatShare(out_.L_wrench, fz_tilt_L, 1.0);
   const double fz_edge_R = flatShare(out_.R_wrench, fz_tilt_R, -1.0);

@@ -128,6 +128,12 @@ bool zmpFromWrenches(const model::Pose& W_H_L, const model::Vector6d& L_wrench, 
                      const model::Vector6d& R_wrench, double min_foot_force, double min_total_force,
                      Eigen::Vector2d& W_zmp);
 
+/// Whether the centre of pressure of a sole wrench w ((f, tau) about the sole origin, sole coordinates) lies
+/// within margin [m] of the sole rectangle's edge (or outside it): the sole rectangle of the robot file (foot_length,
+/// foot_width, foot_offset_x, sign_y foot_offset_y with sign_y = +1 left, -1 right). A foot can turn about an edge
+/// only with its CoP on that edge: a foot with its CoP inside is flat. f_z <= 0 (no load): false.
+bool copAtSoleEdge(const model::Vector6d& w, const model::RobotConfig& rc, double sign_y, double margin);
+
 enum class Anchor { left, right };
 
 struct EstimatedState {

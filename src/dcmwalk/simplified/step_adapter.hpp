@@ -128,6 +128,13 @@ struct StepAdjustmentParams {
   // 8.5 -> 9.5 / 8.5 / 3.0 / 8.0 (the velocity IK already sees the foot's height in the estimated world, 4.5 mm
   // of a true 5.9 mm hover at a 2.4 deg stance roll: the full tilt overcorrects it).
   bool level_landing_velocity_ik = false;   ///< also with the velocity-controlled IK
+  // Only while the stance foot's measured CoP is this close to its sole's edge (estimation::copAtSoleEdge): a foot
+  // with its CoP inside is flat, and its estimated tilt is the IMU's error. Without the gate, a 2 deg IMU bias step
+  // at 4 s (test_faults.py, mpc+position, nominal, seed 0) tilted the landing foot by 1.7 deg and the robot fell at
+  // 6.24 s; with it, it walks (seeds 0 and 1). The pushes it costs (`dcmwalk pushes --arch mpc+position --arch
+  // instantaneous+position --phase single_support --phase double_support --seeds 2`, against the ungated values
+  // above): double support right mpc+position 9.0 -> 8.0 N s; the other 15 cells unchanged.
+  double level_landing_edge_margin = 0.01;  ///< [m]
   template <class V>
   void visit(V& v) {
     v.flag("enabled", enabled,
@@ -178,6 +185,9 @@ struct StepAdjustmentParams {
           "Rate limit of the correction's rotation (continuous references when the stance foot changes)");
     v.flag("level_landing_velocity_ik", level_landing_velocity_ik,
            "Level landing also with the velocity-controlled IK (wholebody.mode velocity)");
+    v.num("level_landing_edge_margin", level_landing_edge_margin, "m", closed(0.0, 0.05),
+          "The correction acts only while the stance foot's measured CoP is this close to its sole's edge (a foot "
+          "with its CoP inside is flat: its estimated tilt is the IMU's error)");
   }
   /// Cross-field conditions: width_min <= width_max. Throws ConfigError naming the fields.
   void check() const;

@@ -200,3 +200,24 @@ TEST_F(Fixture, TiltCorrectionRemovesAnImuTiltBiasWhileBothFeetAreLoadedAndKeeps
   EXPECT_NEAR(tiltAfter(0.5, 2.0, 400), 2.0, 1e-6);   // single support: not observed, left as it is
   EXPECT_NEAR(tiltAfter(0.0, 160.0, 400), 2.0, 1e-6);  // off
 }
+
+TEST(CopAtSoleEdge, IsTrueWithinTheMarginOfTheRectanglesEdgeOrOutsideAndFalseInsideOrUnloaded) {
+  // Two ways to the same point: a wrench whose CoP is p (tau_x = f_z p_y, tau_y = -f_z p_x about the sole origin),
+  // against the rectangle written out (centre (offset_x, sign * offset_y), half-sizes length / 2, width / 2).
+  model::RobotConfig rc;
+  rc.foot_length = 0.16, rc.foot_width = 0.08, rc.foot_offset_x = 0.02, rc.foot_offset_y = 0.01;
+  const auto wrench = [](double px, double py, double fz) {
+    model::Vector6d w = model::Vector6d::Zero();
+    w[2] = fz, w[3] = fz * py, w[4] = -fz * px;
+    return w;
+  };
+  for (const double sign : {1.0, -1.0}) {
+    const double cy = sign * 0.01;
+    EXPECT_FALSE(estimation::copAtSoleEdge(wrench(0.02, cy, 200.0), rc, sign, 0.01)) << sign;  // the centre
+    EXPECT_TRUE(estimation::copAtSoleEdge(wrench(0.02 + 0.075, cy, 200.0), rc, sign, 0.01)) << sign;  // 5 mm: toe
+    EXPECT_FALSE(estimation::copAtSoleEdge(wrench(0.02 + 0.065, cy, 200.0), rc, sign, 0.01)) << sign;  // 15 mm
+    EXPECT_TRUE(estimation::copAtSoleEdge(wrench(0.02, cy - 0.035, 200.0), rc, sign, 0.01)) << sign;   // a side
+    EXPECT_TRUE(estimation::copAtSoleEdge(wrench(0.02 - 0.1, cy, 200.0), rc, sign, 0.0)) << sign;      // outside
+    EXPECT_FALSE(estimation::copAtSoleEdge(wrench(0.02 + 0.075, cy, 0.0), rc, sign, 0.01)) << sign;    // no load
+  }
+}
