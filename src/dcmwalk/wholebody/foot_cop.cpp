@@ -2,9 +2,11 @@
 
 #include "dcmwalk/common/low_pass.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "dcmwalk/common/error.hpp"
 
@@ -47,9 +49,50 @@ void distributeZmp(const Eigen::Vector2d& W_zmp_des, const model::Pose W_H[2], c
   }
 }
 
+namespace {
+
+/// Largest root modulus of z^d - a z^(d-1) + L (companion matrix).
+double loopSpectralRadius(int d, double a, double L) {
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(d, d);
+  for (int i = 1; i < d; ++i) C(i, i - 1) = 1.0;
+  C(d - 1, d - 1) = a;  // -c_{d-1}, c_{d-1} = -a
+  C(0, d - 1) -= L;     // -c_0, c_0 = L (d = 1: the single entry a - L)
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(C, false);
+  return es.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
+double footCopLoopGainMargin(double admittance, double dt, double plant_stiffness, int delay_ticks, double leak_time) {
+  const double L = admittance * dt * plant_stiffness, a = 1.0 - dt / leak_time;
+  const int d = std::max(1, delay_ticks);
+  if (!(L > 0)) return 100.0;
+  auto stable = [&](double m) { return loopSpectralRadius(d, a, m * L) < 1.0; };
+  if (stable(100.0)) return 100.0;
+  if (!stable(0.0)) return 0.0;
+  double lo = 0.0, hi = 100.0;
+  while (hi - lo > 1e-6 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    (stable(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 void FootCop::initialize(const FootCopParams& p, const planner::FootGeometry& g, double dt) {
   validateParams(p, "foot_cop");
   if (!(dt > 0) || !std::isfinite(dt)) throw ConfigError(expectedGot("foot_cop: dt", "a control period > 0 s", dt));
+  if (p.enabled) {
+    const double m = footCopLoopGainMargin(p.admittance, dt, p.plant_stiffness, p.plant_delay_ticks, p.leak_time);
+    if (m < 1.0) {
+      std::ostringstream w;
+      w.precision(3);
+      w << "at most " << m * p.admittance << " rad/(N m s): with plant_stiffness = " << p.plant_stiffness
+        << " N m/rad, plant_delay_ticks = " << p.plant_delay_ticks << ", leak_time = " << p.leak_time
+        << " s and dt = " << dt << " s the foot CoP loop is unstable above it (gain margin " << m
+        << " < 1; see foot_cop.hpp)";
+      throw ConfigError(expectedGot("foot_cop.admittance", w.str(), p.admittance));
+    }
+  }
   p_ = p;
   dt_ = dt;
   box_[0] = soleBox(g, planner::Foot::Left, p.margin);

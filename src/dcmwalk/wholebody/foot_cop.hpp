@@ -56,9 +56,15 @@
 // ticks, so it is a resonance of the servo-body-contact plant that the loop gain crosses). Onset A_crit ~ 0.002.
 // Chosen A = 0.001: gain margin ~2 (6 dB) against that onset; per-tick loop gain on the double-support plant
 // L = A dt K1 = 0.074 (pitch) / 0.030 (roll), margin 9 / 14 there; the slow loop 1 / (A K_inf) = 0.62 s (pitch) /
-// 1.1 s (roll). leak_time = 1 s: a steady CoP error is reduced to 1 / (1 + A T K_inf) = 38 % (pitch) / 53 % (roll)
-// by this loop alone (the ZMP-CoM loop acts on the rest). No filter: a first-order low-pass adds phase lag at the
-// 25 Hz crossover, and the integrator's own gain at the Nyquist rate is L / 2.
+// 1.1 s (roll). Refusal (initialize, enabled only): the double-support model above with the configured plant
+// (plant_stiffness K1 [N m/rad], plant_delay_ticks d, a = 1 - dt / leak_time), z^d - a z^(d-1) + m A dt K1 = 0, must
+// keep every root inside the unit circle for m = 1 (footCopLoopGainMargin: the largest such factor m); below margin
+// 1 a ConfigError names foot_cop.admittance and the largest stable value (iCub: 0.0135 for d = 2, K1 = 7410; the
+// default 0.001 has margin 13.5 there). It bounds the model's loop only: the single-support limit cycle measured
+// above sets in at about 1/7 of that bound. leak_time = 1 s: a steady CoP error is reduced to
+// 1 / (1 + A T K_inf) = 38 % (pitch) / 53 % (roll) by this loop alone (the ZMP-CoM loop acts on the rest). No
+// filter: a first-order low-pass adds phase lag at the 25 Hz crossover, and the integrator's own gain at the
+// Nyquist rate is L / 2.
 // Measured, nominal, back to back on one build with the switch foot_cop.enabled off -> on (A = 0.001):
 // (a) HEAD d252058 (the ZMP-CoM loop's automatic 2.47 Hz filter, margin 1.2):
 //   pushes (dcmwalk pushes --phase single_support --direction forward --direction left, seeds 0-1), largest
@@ -101,6 +107,9 @@ struct FootCopParams {
   double max_angle_deg = 4.0;     ///< [deg] bound of |roll|, |pitch| of the offset
   double margin = 0.01;           ///< [m] the desired CoP stays this far inside the sole rectangle
   double min_normal_force = 30.0; ///< [N] a foot with less normal force is not controlled
+  /// [N m/rad] K1 of the loop model: sole torque per rad of ankle command in the first tick (iCub pitch, measured)
+  double plant_stiffness = 7410.0;
+  int plant_delay_ticks = 2;  ///< d of the loop model: ticks from a command to the torque it causes (nominal)
 
   template <class V>
   void visit(V& v) {
@@ -113,6 +122,10 @@ struct FootCopParams {
     v.num("max_angle_deg", max_angle_deg, "deg", closed(0.0, 15.0), "Bound of the foot roll/pitch offset");
     v.num("margin", margin, "m", ge(0.0), "Desired CoP kept this far inside the sole rectangle");
     v.num("min_normal_force", min_normal_force, "N", gt(0.0), "Normal force below which a foot is not controlled");
+    v.num("plant_stiffness", plant_stiffness, "N m/rad", gt(0.0),
+          "Loop model: sole torque per rad of ankle command in the first tick (the gain margin check)");
+    v.num("plant_delay_ticks", plant_delay_ticks, "", closed(1, 8),
+          "Loop model: ticks from an ankle command to the sole torque it causes (the gain margin check)");
   }
 };
 
@@ -150,9 +163,17 @@ SoleBox soleBox(const planner::FootGeometry& g, planner::Foot f, double margin);
 void distributeZmp(const Eigen::Vector2d& W_zmp_des, const model::Pose W_H[2], const SoleBox box[2],
                    const bool active[2], const double f_z[2], Eigen::Vector2d cop_des[2]);
 
+/// Gain margin of the admittance loop on the model of the header: the largest factor m in [0, 100] (bisection to
+/// 1e-6 relative) for which z^d - a z^(d-1) + m A dt K = 0, a = 1 - dt / leak_time, has every root inside the unit
+/// circle; < 1: the loop as configured is unstable on that model. admittance A [rad/(N m s)], dt [s], plant K
+/// [N m/rad], delay_ticks d >= 1, leak_time [s].
+double footCopLoopGainMargin(double admittance, double dt, double plant_stiffness, int delay_ticks, double leak_time);
+
 class FootCop {
  public:
   /// Validates (ConfigError "foot_cop.<field>: ...") and stores the parameters; dt [s] the control period.
+  /// Enabled, refuses an admittance whose loop has a gain margin below 1 (footCopLoopGainMargin), naming
+  /// foot_cop.admittance and the largest stable value.
   void initialize(const FootCopParams& p, const planner::FootGeometry& g, double dt);
   void reset();  ///< both offsets flat, filters cleared
   void setInput(const FootCopIn& in) { in_ = in; }

@@ -367,3 +367,54 @@ TEST(FootCop, VelocityIkGetsTheRateOnlyPositionIkAlsoTheTurnedReference) {
   const Eigen::AngleAxisd d(in.W_H_L.R.transpose() * Rp);
   EXPECT_LT((d.angle() * d.axis() - Eigen::Vector3d(o.theta.x(), o.theta.y(), 0.0)).norm(), 1e-12);
 }
+
+// The gain margin check of initialize() (foot_cop.hpp, DEVELOPERS: a loop closed through the plant at the tick rate
+// refuses a setting below margin 1). Way 1: the margin against the closed form of d = 2 without leak (z^2 - z + L
+// is stable for L < 1, so m = 1 / (A dt K)) and against the roots of the characteristic polynomial at m; way 2: the
+// block itself on the toy ankle plant of that model decays at 0.98 x the largest stable admittance and grows at
+// 1.02 x; initialize accepts the first and refuses the second, naming foot_cop.admittance.
+TEST(FootCop, AdmittanceBeyondTheLoopsGainMarginIsRefusedAndTheMarginMatchesTheBlockOnTheModelPlant) {
+  FootCopParams p = onParams();
+  p.leak_time = 1e6;       // a = 1 - 1e-8: the closed form of the leak-free loop
+  p.max_angle_deg = 15.0;  // no clamp in the toy runs
+  const double dt = 0.01;
+  const double m = footCopLoopGainMargin(p.admittance, dt, p.plant_stiffness, 2, p.leak_time);
+  EXPECT_NEAR(m, 1.0 / (p.admittance * dt * p.plant_stiffness), 1e-4 * m);
+  EXPECT_NEAR(spectralRadius(2, 1.0 - dt / p.leak_time, m * p.admittance * dt * p.plant_stiffness), 1.0, 1e-5);
+  // The defaults (iCub's K1 = 7410 N m/rad, d = 2, leak 1 s): margin 13.5 (the header).
+  const FootCopParams def;
+  EXPECT_NEAR(footCopLoopGainMargin(def.admittance, dt, def.plant_stiffness, def.plant_delay_ticks, def.leak_time),
+              13.5, 0.1);
+  const double A_max = m * p.admittance;
+  // The block at 0.98 A_max (accepted) on the toy plant, once with the configured stiffness (loop gain 0.98 of
+  // the limit) and once with a stiffer one (1.02 of it: what 1.02 A_max would close on the configured plant).
+  FootCopParams q = p;
+  q.admittance = 0.98 * A_max;
+  for (double f : {0.98, 1.02}) {
+    const double K = q.plant_stiffness * f / 0.98;
+    const auto th = runToyLoop(q, K, 2, 0.03, 0.0, 1500);
+    const double th_inf = q.admittance * q.leak_time * (-300 * 0.03) / (1 + q.admittance * q.leak_time * K);
+    double early = 0, late = 0;
+    for (int k = 20; k < 40; ++k) early = std::max(early, std::abs(th[k] - th_inf));
+    for (int k = 1400; k < 1420; ++k) late = std::max(late, std::abs(th[k] - th_inf));
+    if (f < 1) EXPECT_LT(late, 0.5 * early) << f;
+    else EXPECT_GT(late, 2.0 * early) << f;
+  }
+  {
+    FootCop fc;
+    EXPECT_NO_THROW(fc.initialize(q, icubFoot(), dt));
+    q.admittance = 1.02 * A_max;
+    try {
+      fc.initialize(q, icubFoot(), dt);
+      ADD_FAILURE() << "admittance " << q.admittance << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("foot_cop.admittance"), std::string::npos) << e.what();
+    }
+  }
+  // Off, the block closes no loop: any admittance is accepted.
+  FootCopParams off = p;
+  off.enabled = false;
+  off.admittance = 10.0 * A_max;
+  FootCop fc;
+  EXPECT_NO_THROW(fc.initialize(off, icubFoot(), dt));
+}
