@@ -132,6 +132,8 @@ architectures:
   # cm, ground truth 7.80 / 7.85 -> 6.74 / 6.83 cm, against the stance foot 1.06 / 1.01 -> 1.16 / 1.12 cm, ZMP error
   # RMS 4.35 / 4.32 -> 4.44 / 4.44 cm, CoM error max 0.18 -> 0.27 / 0.28 cm (losses of 1-3 mm; the 2 m walks alike).
   # mpc+velocity then survives 6-7.5 N s to the left in single support without step adjustment (seeds 0-1).
+  # Standing (the same command, --phase standing): mpc+velocity 12.0 / 12.0 / 17.0 / 16.5 -> 12.0 / 12.0 / 17.0 /
+  # 15.0 (a loss to the right), instantaneous+velocity 12.0 / 12.0 / 17.0 / 17.0 -> 12.0 / 12.0 / 18.0 / 18.0.
   # Not in the position-controlled architectures: there (weight 50, [1, 0, 0], HEAD 9911310) it gained 1-2 N s in
   # the same two cells and lost 0.5-1 N s in three others, and every plain walk's estimator-frame DCM and ZMP
   # errors grew by 2-6 mm (docs/pushes.md, session 6).
