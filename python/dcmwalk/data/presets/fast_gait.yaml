@@ -79,8 +79,15 @@ wholebody:
 # No online step adjustment (the mpc+velocity architecture preset turns it on for pushes at 0.2 m/s): at speed its
 # capture test fires on the plain walk and its steps cross the feet. Measured, mpc+velocity at 0.41 m/s with the
 # task above: falls at 3.9 s with it (an adjusted step lands 0.19 m to the side), walks 10 m without.
+# Nor the level landing of the position-controlled IK (step_adjustment.level_landing, on by default since session 6
+# for pushes; it acts whether or not step adjustment is enabled): Table I (--seeds 2 --v-min 0.35, one build of main
+# at cd4f7d6, session 6) with it 0.522 / 0.491 / 0.444 / 0.444 m/s, without 0.522 / 0.491 / 0.444 / 0.459 (seeds
+# 2-3: 0.537 / 0.506 / 0.444 / 0.459 against 0.537 / 0.506 / 0.444 / 0.475): instantaneous+position loses a bisection
+# step with it on both seed pairs (at 0.459 m/s, seed 1, a lower leg touched the floor at 12.4 s; without it the walk
+# goes the 10 m), mpc+position's speed is the same.
 step_adjustment:
   enabled: false
+  level_landing: false
 # Foot CoP control (wholebody/foot_cop.hpp, off by default): at speed the instantaneous+position architecture fell
 # by a growing lateral rocking, its stance CoP on the sole's side edges (64-94 % of the ticks of its last second)
 # and the foot rolling 1.6 -> 4 -> 13 deg. Measured (seed 0, 0.55 s steps): instantaneous+position walks 0.381 and
