@@ -114,6 +114,59 @@ TEST(WalkingController, AdvanceNeverAllocatesInAnyArchitecture) {
     }
 }
 
+// The session-6 paths of the tick (the accelerometer's support force in the F/T monitor, the edge-aware tilt
+// correction, the level landing) run without allocation too. Two position-IK controllers get the same readings
+// (those the robot following the first one makes): the accelerometer at +g, and from the first single support
+// on the IMU rolled by 2 deg and each loaded sole's CoP on its toe edge, so that the stance foot's estimated tilt
+// (2 deg > the 0.3 deg deadband) is corrected. The second has step_adjustment.level_landing off: its joint
+// commands equal the first's to the bit until the correction acts, and differ after it.
+TEST(WalkingController, TheAccelerometerEdgeTiltAndLevelLandingPathsNeverAllocateAndTheOffSwitchRestoresTheOld) {
+  for (const char* dcm : {"mpc", "instantaneous"}) {
+    ControllerParams p = paramsFor(dcm, "position");
+    ASSERT_TRUE(p.step_adjustment.level_landing);
+    WalkingController on, off;
+    on.initialize(p, icub());
+    p.step_adjustment.level_landing = false;
+    off.initialize(p, icub());
+    KinematicRobot robot(icub());
+    const model::RobotConfig& rc = icub().config();
+    const double weight = icub().totalMass() * 9.81, toe = rc.foot_offset_x + 0.5 * rc.foot_length;
+    const Eigen::Matrix3d roll = Eigen::AngleAxisd(2.0 * M_PI / 180.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    bool tilted = false;
+    long allocs = 0;
+    double diff_before = 0.0, diff_after = 0.0;
+    double t = 0.0;
+    for (int k = 0; k < 400; ++k, t += on.params().dt) {
+      if (k == 50) {
+        on.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 2.0));
+        off.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 2.0));
+      }
+      robot.in.imu_acc = robot.in.W_R_imu.transpose() * Eigen::Vector3d(0.0, 0.0, 9.81);
+      on.setInput(robot.in, t);
+      off.setInput(robot.in, t);
+      g_allocs = 0;
+      g_count_allocs = true;
+      const bool ok = on.advance() && off.advance();
+      g_count_allocs = false;
+      allocs += g_allocs;
+      ASSERT_TRUE(ok) << dcm << " t = " << t;
+      const double diff = (on.output().s_des - off.output().s_des).cwiseAbs().maxCoeff();
+      (tilted ? diff_after : diff_before) = std::max(tilted ? diff_after : diff_before, diff);
+      tilted = tilted || (on.walking() && on.output().ref.phase != planner::Phase::DoubleSupport);
+      robot.follow(on.output(), weight);
+      if (tilted) {
+        robot.in.W_R_imu = roll * robot.in.W_R_imu;
+        robot.in.L_wrench[4] = -robot.in.L_wrench[2] * toe;  // tau_y = -f_z x_CoP: the CoP on the toe edge
+        robot.in.R_wrench[4] = -robot.in.R_wrench[2] * toe;
+      }
+    }
+    EXPECT_EQ(allocs, 0) << dcm;
+    EXPECT_TRUE(tilted) << dcm;
+    EXPECT_EQ(diff_before, 0.0) << dcm;  // off restores the old commands to the bit while nothing is tilted
+    EXPECT_GT(diff_after, 1e-4) << dcm;  // [rad] the correction acted
+  }
+}
+
 TEST(WalkingController, ACommandGivenBeforeTheFirstTickStartsTheWalkAtThatTick) {
   WalkingController c;
   c.initialize(paramsFor("mpc", "position"), icub());
