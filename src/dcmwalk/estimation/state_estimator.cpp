@@ -202,7 +202,7 @@ void StateEstimator::advance() {
   out_.W_xi = out_.W_p_com.head<2>() + out_.W_v_com.head<2>() / omega_;
   {  // The same with the edge-aware correction (no other kinematics): base rotation, gyro, anchor and CoM.
     const Eigen::Matrix3d R2 = W_R_imu_edge * B_H_imu.R.transpose();
-    const Eigen::Vector3d w2 = W_R_imu_f * (tilt_edge_.correction() * in.imu_omega);
+    const Eigen::Vector3d w2 = in.W_R_imu * (tilt_edge_.correction() * in.imu_omega);  // as W_omega_B above
     const Eigen::Vector3d p_B2 = W_H_anchor_.p - R2 * B_H_A.p;
     const Eigen::Vector3d v_B2 = -(w2.cross(R2 * B_H_A.p) + R2 * B_v_A);
     const Eigen::Vector3d r2 = R2 * model::comPosition(m, d);
