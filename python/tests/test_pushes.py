@@ -135,7 +135,8 @@ def test_bad_input_is_refused_with_exit_status_2_naming_the_option(tmp_path, ext
 # case in the default run is not collected there). In single support the right foot is the stance foot: a push
 # to the right goes out over its outer edge, a push to the left towards the swing foot.
 LATERAL = [(a, d) for a in pushes.ARCHS for d in ("left", "right")]
-DEFAULT_SS = [("mpc+velocity", "left"), ("mpc+position", "left")]  # (architecture, side) of the 6 N s single-support push in the default run
+# (architecture, side) of the 6 N s single-support push in the default run
+DEFAULT_SS = [("mpc+velocity", "left"), ("mpc+position", "left")]
 DEFAULT_STANDING = [("mpc+position", "left")]  # (architecture, side) of the 12 N s standing push in the default run
 SS_CASES = LATERAL if LONG else DEFAULT_SS
 STANDING_CASES = LATERAL if LONG else DEFAULT_STANDING

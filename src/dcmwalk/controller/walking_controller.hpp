@@ -226,7 +226,8 @@ class WalkingController {
   bool recovery_swung_ = false;  ///< the recovery step's swing has started
   bool recovering_ = false;      ///< a recovery plan (recovery_dcm = edge) runs: no swing adjustment
   TipHold tip_;
-  Eigen::Vector3d level_c_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< levelLanding's tilt per foot [rad]
+  /// levelLanding's correction per foot (rotation vector, W) [rad]
+  Eigen::Vector3d level_c_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 
   ComHeightTransition com_height_;  ///< standing: from the start height to planner.com_height
   planner::WalkingPlan plan_;

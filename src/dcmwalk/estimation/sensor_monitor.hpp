@@ -14,10 +14,12 @@
 //                       f_z < min_normal_force and both feet together read less than weight_share of the support
 //                       force, on unloaded_ticks consecutive ticks: the support force has to be somewhere (a
 //                       dropout that reads zero). The support force is m a_z, a_z the accelerometer's vertical
-//                       proper acceleration (world z, low-passed at accelerometer_cutoff_hz; +g when still), or the
-//                       weight m g without an accelerometer: a robot that hops or bounces (both soles light, the
-//                       accelerometer near free fall) is not a sensor fault, nor is a missing load that
-//                       weight_share of the support force puts below min_normal_force. In double support an
+//                       proper acceleration (world z, low-passed at accelerometer_cutoff_hz; +g when still; the
+//                       IMU's acceleration stands for the CoM's, the base's rotation adds its centripetal and
+//                       tangential terms at the IMU), or the weight m g without an accelerometer: a robot that
+//                       hops or bounces (both soles light, the accelerometer near free fall) is not a sensor
+//                       fault, nor is a missing load that weight_share of the support force puts below
+//                       min_normal_force. In double support an
 //                       unloaded foot is normal while the other carries the weight; in single support the total
 //                       is the stance foot's own reading. With reaction = estimate the test is not made while the
 //                       other foot's sensor is faulty (the total is then unknown: a foot that lands late next to

@@ -619,7 +619,8 @@ void Plant::Impl::resetEpisode() {
   friction = prm.floor_friction * uniform(real.fric_lo, real.fric_hi);
   for (int gid : {floor_geom, box_l, box_r}) {
     m->geom_friction[3 * gid] = friction;
-    if (prm.torsional_friction > 0) m->geom_friction[3 * gid + 1] = prm.torsional_friction * friction / prm.floor_friction;
+    if (prm.torsional_friction > 0)
+      m->geom_friction[3 * gid + 1] = prm.torsional_friction * friction / prm.floor_friction;
   }
   for (int b = 1; b < m->nbody; ++b) {
     const double f = 1.0 + uniform(-real.mass_pct, real.mass_pct);

@@ -136,7 +136,8 @@ void check(const CaptureProblem& p, int steps) {
   pos("time_step", p.time_step);
   if (!(p.W_dir.norm() > 0)) throw ConfigError("capture bound: direction: expected a non-zero vector, got 0");
   if (steps < 0 || steps > 2) throw ConfigError(expectedGot("capture bound: steps", "0, 1 or 2", steps));
-  if (p.support.n < 3) throw ConfigError(expectedGot("capture bound: support", "a polygon of >= 3 vertices", p.support.n));
+  if (p.support.n < 3)
+    throw ConfigError(expectedGot("capture bound: support", "a polygon of >= 3 vertices", p.support.n));
   if (!(p.t_liftoff >= 0 && p.td1_min >= p.t_liftoff && p.td1_max >= p.td1_min && p.ds >= 0 && p.swing2_min > 0 &&
         p.swing2_max >= p.swing2_min))
     throw ConfigError("capture bound: times: expected 0 <= t_liftoff <= td1_min <= td1_max, ds >= 0, "
@@ -224,7 +225,8 @@ CaptureResult captureBound(const CaptureProblem& p, int steps) {
   };
   const int dim = 1 + steps;  // z = (J, lambda1[, lambda2])
   std::vector<double> g1 = steps == 0 ? std::vector<double>{p.td1_min} : grid(p.td1_min, p.td1_max, p.time_step);
-  std::vector<double> g2 = steps < 2 ? std::vector<double>{p.swing2_min} : grid(p.swing2_min, p.swing2_max, p.time_step);
+  std::vector<double> g2 =
+      steps < 2 ? std::vector<double>{p.swing2_min} : grid(p.swing2_min, p.swing2_max, p.time_step);
   if (p.planned_steps) {
     g1 = {p.td1_planned};
     g2 = {p.swing2_planned};

@@ -99,8 +99,9 @@ CaptureResult captureBound(const CaptureProblem& p, int steps);
 /// The problem of a push at plan time t of `plan` (the walking plan of the run's config): DCM and support from
 /// plan.sample(t); in single support the swing in progress is the first step (its planned lift-off and touchdown,
 /// T bounds as the controller gives them to the adapter), in double support the next planned footstep; the second
-/// step is the one after it (W_u*_planned, td1_planned, swing2_planned: the plan's). Standing (`standing`, t should be in the initial double support): a recovery step of
-/// `recovery_foot` after recovery_double_support, swing recovery_swing, then the other foot the same way.
+/// step is the one after it (W_u*_planned, td1_planned, swing2_planned: the plan's). Standing (`standing`, t should
+/// be in the initial double support): a recovery step of `recovery_foot` after recovery_double_support, swing
+/// recovery_swing, then the other foot the same way.
 CaptureProblem captureProblemAt(const planner::WalkingPlan& plan, double t, bool standing,
                                 planner::Foot recovery_foot, const Eigen::Vector2d& W_dir, double mass,
                                 double push_duration, const StepAdjustmentParams& sa);

@@ -175,8 +175,8 @@ struct StepAdjustmentParams {
           "is the ZMP minus this gain times the swing sole's horizontal acceleration (step_adapter.hpp eq. 3); 0: "
           "the LIP alone");
     v.flag("level_landing", level_landing,
-           "Position-controlled IK, walking: the swing (then landing) foot's reference is rotated about the stance sole "
-           "by the inverse of the stance foot's estimated tilt, so that a foot lands on the floor while the stance "
+           "Position-controlled IK, walking: the swing (then landing) foot's reference is rotated about the stance "
+           "sole by the inverse of the stance foot's estimated tilt, so that a foot lands on the floor while the stance "
            "foot is rolled or pitched on an edge (applies whether or not step adjustment is enabled)");
     v.num("level_landing_deadband_deg", level_landing_deadband_deg, "deg", closed(0.0, 10.0),
           "Stance foot tilts up to this are left alone (the correction is the tilt beyond it)");

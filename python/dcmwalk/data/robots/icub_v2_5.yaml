@@ -113,7 +113,8 @@ architectures:
   # in single support, seed 0 (ground truth): the push puts the true CoP on the stance foot's outer edge within
   # 0.1 s and the foot rolls onto it, up to 3 deg; the swing foot then hovers 7-9 mm above the floor through the
   # double support (its touchdown 0.2 s late), the ZMP stays on the rolled foot's edge and the DCM runs 7 cm past
-  # the new foot's outer edge; the next steps rock from edge to edge until the fall. With the roll axis weighted the arms and
+  # the new foot's outer edge; the next steps rock from edge to edge until the fall. With the roll axis weighted the
+  # arms and
   # the trunk take the roll momentum that rocks the robot about the foot edge. Measured on one build (HEAD 35f200d
   # + this change, iCub, nominal; `dcmwalk pushes --arch A --phase single_support --phase double_support --seeds 2
   # --jobs 2`, with --set wholebody.angular_momentum_axes=[0,1,0] for before; runs/pushes_s6_roll_before, _after),
@@ -164,7 +165,8 @@ architectures:
     #   plain walks (dcmwalk walk --speed 0.2 --distance 10, seeds 0 / 1): DCM error max in the estimator frame
     #   3.54 / 3.88 -> 2.99 / 3.00 cm, in ground truth against the stance foot (dcm_error_stance_true_max_m)
     #   2.50 / 2.68 -> 1.06 / 1.01 cm; ZMP error RMS 5.95 / 6.44 -> 4.35 / 4.32 cm. The ground-truth DCM error
-    #   max, which the odometry drift dominates, rose 5.35 / 7.59 -> 7.80 / 7.85 cm (drift_true_m 4.02 / 6.31 -> 7.10 / 7.12 cm);
+    #   max, which the odometry drift dominates, rose 5.35 / 7.59 -> 7.80 / 7.85 cm (drift_true_m 4.02 / 6.31 -> 7.10 /
+    # 7.12 cm);
     #   pushes in single support (dcmwalk pushes --phase single_support --seeds 2, largest impulse survived [N s],
     #   forward / backward / left / right; runs/pushes_s5_presets_before, _after): 1.5 / 7.0 / 3.5 / 1.5 -> 8.5 / 9.0 /
     #   2.5 / 2.5 (to the left 1 N s worse).

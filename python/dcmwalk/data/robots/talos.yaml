@@ -49,7 +49,8 @@ planner:
   com_height: 0.877
   # The gait limits Talos walks with (a value beyond is refused), measured with `dcmwalk robustness --robot talos`
   # (2 m at 0.2 m/s, nominal, seeds 0/1, the four architectures, session 6, 24 Dec 2026; all 26 of the session-5
-  # grid's 336 results that were not as expected are in these three parameters). CoM height: 0.68-0.92 m walk in every architecture;
+  # grid's 336 results that were not as expected are in these three parameters). CoM height: 0.68-0.92 m walk in every
+  # architecture;
   # 0.93 m falls in all but instantaneous+velocity (0.36-1.62 m) and 0.95 m in all: the stance knee straightens
   # to its 0 rad limit (URDF; 49 deg at home, minimum 7.5 deg while walking at 0.92 m, 2.1 deg at 0.93 m, from
   # qpos.csv of mpc+position). At 0.65 m the base sinks below the fall detector's base-height bound (0.769 m).

@@ -272,7 +272,8 @@ TEST(Plant, TorsionalFrictionIsOptInAndScalesWithTheDrawnFloorFriction) {
   std::filesystem::create_directories(dir);
   auto model = [&](const SimParams& sp, std::uint64_t seed) {
     Plant p(icub(), sp, seed);
-    const std::string f = dir + "/m" + std::to_string(seed) + sp.profile + std::to_string(sp.torsional_friction) + ".mjb";
+    const std::string f =
+        dir + "/m" + std::to_string(seed) + sp.profile + std::to_string(sp.torsional_friction) + ".mjb";
     p.saveModel(f);
     mjModel* m = mj_loadModel(f.c_str(), nullptr);
     EXPECT_NE(m, nullptr) << f;
