@@ -600,21 +600,21 @@ void WalkingController::runFootCop() {
   wb_in_.W_v_R_ref.tail<3>() = w_R;
 }
 
-// Level landing (step_adjustment.level_landing, position-controlled IK). The position-mode IK integrates its own
-// model, in which the stance foot is where its reference puts it (flat). When the real stance foot is rolled or
-// pitched on an edge by theta, the whole robot is turned by theta about it, and a foot that lands at the plan's
-// height in the model hovers above the floor in the world: measured (mpc+position, nominal, seed 0, 6 N s push to
-// the left in double support, foot CoP control on), the left stance foot rolled 2.8 deg on its outer edge and the
-// right foot, planned down at 6.00 s, hovered 9.9 mm (ground truth; the estimate 8.1 mm; 0.16 m x sin 2.8 deg =
-// 7.8 mm) and touched at 6.16 s, the end of the double support; the DCM overshot over it and the robot fell on the
-// next step. The correction: the reference of the foot not carrying the robot (the swing foot in single support,
-// the foot landed last in double support) is rotated about the stance sole's reference by the inverse of the
-// stance foot's estimated tilt (its estimated sole orientation, the estimator's IMU tilt times the kinematics,
-// against its reference: the yaw dropped) beyond a deadband, so that it meets the floor where the real stance foot
-// has turned it, while the stance foot's measured CoP is at its sole's edge (a foot can turn only about an edge; with
-// the CoP inside, the estimated tilt is the IMU's error). Per foot, the correction's rotation vector moves towards
-// its target at most `level_landing_rate`, so the references stay continuous when the stance foot changes or the
-// walk ends (target zero).
+// Level landing (step_adjustment.level_landing: position-controlled IK; velocity IK only with
+// level_landing_velocity_ik). The position-mode IK integrates its own model, in which the stance foot is where its
+// reference puts it (flat). When the real stance foot is rolled or pitched on an edge by theta, the whole robot is
+// turned by theta about it, and a foot that lands at the plan's height in the model hovers above the floor in the
+// world: measured (mpc+position, nominal, seed 0, 6 N s push to the left in double support, foot CoP control on), the
+// left stance foot rolled 2.8 deg on its outer edge and the right foot, planned down at 6.00 s, hovered 9.9 mm (ground
+// truth; the estimate 8.1 mm; 0.16 m x sin 2.8 deg = 7.8 mm) and touched at 6.16 s, the end of the double support; the
+// DCM overshot over it and the robot fell on the next step. The correction: the reference of the foot not carrying the
+// robot (the swing foot in single support, the foot landed last in double support) is rotated about the stance sole's
+// reference by the inverse of the stance foot's estimated tilt (its estimated sole orientation, the estimator's IMU
+// tilt times the kinematics, against its reference: the yaw dropped) beyond a deadband, so that it meets the floor
+// where the real stance foot has turned it, while the stance foot's measured CoP is at its sole's edge (a foot can turn
+// only about an edge; with the CoP inside, the estimated tilt is the IMU's error). Per foot, the correction's rotation
+// vector moves towards its target at most `level_landing_rate`, so the references stay continuous when the stance foot
+// changes or the walk ends (target zero).
 void WalkingController::levelLanding() {
   const auto& sa = p_.step_adjustment;
   if (!sa.level_landing || (!out_.position_mode && !sa.level_landing_velocity_ik)) return;

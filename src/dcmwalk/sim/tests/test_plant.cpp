@@ -266,7 +266,8 @@ TEST(Plant, FloorFrictionIsDrawnFromTheProfileRangeBySeed) {
 
 // sim.torsional_friction: off (0), the feet's contacts are MuJoCo's point contacts (condim 3) as before; on, the feet
 // boxes and the floor get condim 4 with the torsional coefficient scaled like the drawn sliding one. Read back from
-// the compiled model the plant saves, under ideal (factor 1) and nominal (a drawn factor).
+// the compiled model the plant saves, under ideal (factor 1) and nominal (a drawn factor), with a nominal
+// floor_friction of 0.8 (the torsional coefficient is the configured one times the drawn factor mu / 0.8).
 TEST(Plant, TorsionalFrictionIsOptInAndScalesWithTheDrawnFloorFriction) {
   const std::string dir = tmpDir("torsion");
   std::filesystem::create_directories(dir);
@@ -288,17 +289,18 @@ TEST(Plant, TorsionalFrictionIsOptInAndScalesWithTheDrawnFloorFriction) {
     mj_deleteModel(m);
   }
   sp.torsional_friction = 0.01;
+  sp.floor_friction = 0.8;
   for (const std::string profile : {"ideal", "nominal"}) {
     sp.profile = profile;
     auto [m, mu] = model(sp, 5);
     ASSERT_NE(m, nullptr);
-    if (profile == "ideal") EXPECT_EQ(mu, 1.0);
-    else EXPECT_NE(mu, 1.0);
+    if (profile == "ideal") EXPECT_EQ(mu, 0.8);
+    else EXPECT_NE(mu, 0.8);
     for (const char* g : geoms) {
       const int id = mj_name2id(m, mjOBJ_GEOM, g);
       EXPECT_EQ(m->geom_condim[id], 4) << g;
       EXPECT_NEAR(m->geom_friction[3 * id], mu, 1e-12) << g;
-      EXPECT_NEAR(m->geom_friction[3 * id + 1], 0.01 * mu, 1e-12) << g;
+      EXPECT_NEAR(m->geom_friction[3 * id + 1], 0.01 * mu / 0.8, 1e-12) << g;
     }
     mj_deleteModel(m);
   }
