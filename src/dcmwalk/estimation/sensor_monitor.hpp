@@ -80,7 +80,9 @@ struct SensorMonitorParams {
   /// unloaded-in-stance test (0: the weight m g instead). Measured (Talos, instantaneous+velocity, 0.345 m/s for
   /// 10 s, nominal, seed 0, `dcmwalk robustness --robot talos`): with the weight, the robot's hop while stopping (both
   /// soles off the floor at 10.22-10.25 s, ground truth, the base tilting 8-11 deg) read as a right F/T dropout,
-  /// the safe stop fired at 10.32 s and the robot fell at 11.91 s; with the monitor off it walked.
+  /// the safe stop fired at 10.32 s and the robot fell at 11.91 s; with the monitor off it walked. With the
+  /// accelerometer at 10 Hz (the one cutoff tried: a 16 ms time constant against the 30 ms hop, and the impacts'
+  /// spikes smoothed) it walks, no sensor is flagged, and the default and long test_faults runs pass (121 walks).
   double accelerometer_cutoff_hz = 10.0;
   int unloaded_ticks = 3;       ///< consecutive unloaded ticks of a foot in contact that make a dropout
   /// Consecutive good loaded ticks after which a frozen (or loaded in swing) sensor is trusted again. Measured (2 m
