@@ -1,6 +1,7 @@
-"""The instantaneous+velocity preset clamps eq. 7's desired ZMP into the support polygon, 2 cm inside its edges
-(data/architectures/instantaneous_velocity.yaml: dcm_controller.instantaneous.clamp_to_polygon with
-swing_zmp.polygon_margin 0.02, at most half the centroid's distance to an edge: 1.8 cm across iCub's 7.2 cm sole)."""
+"""iCub's instantaneous+velocity architecture clamps eq. 7's desired ZMP into the support polygon, 2 cm inside its
+edges (data/robots/icub_v2_5.yaml, architectures.instantaneous_velocity: dcm_controller.instantaneous.clamp_to_polygon
+with swing_zmp.polygon_margin 0.02, at most half the centroid's distance to an edge: 1.8 cm across iCub's 7.2 cm
+sole); Talos's does not (it fell at 0.345 m/s with it)."""
 import csv
 import subprocess
 import sys
@@ -45,3 +46,5 @@ def test_instantaneous_velocity_desired_zmp_keeps_the_margin_inside_the_support_
     # The position architecture keeps eq. 7 unclamped (the clamp cost it a Table I bisection step).
     assert "clamp_to_polygon: false" in run("config", "--dcm-controller", "instantaneous",
                                             "--wholebody", "position").stdout
+    assert "clamp_to_polygon: false" in run("config", "--robot", "talos", "--dcm-controller", "instantaneous",
+                                            "--wholebody", "velocity").stdout

@@ -176,3 +176,30 @@ architectures:
     wholebody:
       angular_momentum_weight: 50
       angular_momentum_axes: [2, 1, 0]
+    # Desired ZMP clamped into the support polygon, 2 cm inside its edges (dcm_controller.instantaneous.clamp_to_polygon
+    # with the integral's anti-windup, swing_zmp.polygon_margin; the margin acts only through the clamp here, at most
+    # half the centroid's distance to an edge, so 1.8 cm across iCub's 7.2 cm sole). Why: at the speed limit eq. 7's
+    # output left the stance sole on 35-48 % of the ticks, by up to 19-29 cm (Table I trials at 0.444 m/s, seeds 0-1,
+    # log.csv against the estimated stance foot). Measured on one build (1fc9b05, iCub, nominal; the off switch:
+    # --set dcm_controller.instantaneous.clamp_to_polygon=false):
+    #   Table I (`dcmwalk benchmark --workers 1 --seeds 2 --v-min 0.35 --arch instantaneous+velocity`, fast_gait):
+    #   off / clamp on the whole sole / clamp with 1 cm / with 2 cm margin: 0.444 / 0.444 / 0.444 / 0.459 m/s (seeds
+    #   0-1); off / 2 cm on seeds 2-3: 0.444 / 0.459. At 0.444 m/s the clamp on the whole sole lowers the estimated DCM
+    #   error max 12.2 -> 9.8 cm, the true drift 19 -> 10 cm, but it puts the desired ZMP on (within 5 mm of) the
+    #   sole's edge on 43-45 % of the single-support ticks (off 52-53 %, 2 cm margin 3-5 %). For
+    #   instantaneous+position the clamp costs a bisection step on seeds 0-1 (0.459 -> 0.444; 0.459 with the 2 cm
+    #   margin; seeds 2-3: 0.475 off and with 2 cm), so it stays off there.
+    #   Pushes (`dcmwalk pushes --arch instantaneous+velocity --seeds 2 --jobs 2`, fwd/bwd/left/right N s), off -> 2 cm:
+    #   single support 12.5/11.5/5.0/5.5 -> 13.0/12.5/6.5/5.0, double support 10.5/14.0/7.0/12.0 -> 12.0/14.5/6.0/13.0,
+    #   standing 12/12/18/18 -> 12/12/17.5/18 (three cells lose one or two 2.5 N bisection steps, six gain).
+    #   Plain walks (0.2 m/s, 2 m and 10 m, seeds 0-1): all walk; DCM error max (estimator) 3.30 -> 3.20/3.22 cm, true
+    #   stance-frame DCM max 1.16/1.12 -> 1.17/1.13 cm, drift 5.9 cm unchanged (the clamp acts on 7-11 % of the ticks).
+    #   Talos (2 m, seeds 0-1): both walk; seed 1's true DCM error max 1.99 -> 2.27 cm, seed 0 unchanged.
+    # In this robot file, not in data/architectures/instantaneous_velocity.yaml: on Talos the same setting made
+    # the robustness grid's 0.345 m/s walk fall for both seeds (at 2.70 / 2.30 m; `dcmwalk robustness --robot talos
+    # --arch instantaneous+velocity`, a build of 5640094), where without it the grid has 0 of 336 not as expected.
+    dcm_controller:
+      instantaneous:
+        clamp_to_polygon: true
+    swing_zmp:
+      polygon_margin: 0.02
