@@ -186,29 +186,36 @@ void StateEstimator::advance() {
   const int n = m.nJoints();
   model::frameJacobian(m, d, anchor_frame, J_);  // at the identity base
   const Eigen::Vector3d W_omega_B = in.W_R_imu * ((use_edge_ ? tilt_edge_ : tilt_).correction() * in.imu_omega);
-  Eigen::Vector3d B_v;  // B_J s_dot of the anchor, then of the CoM
-  B_v.noalias() = J_.block<3, Eigen::Dynamic>(0, 6, 3, n) * out_.s_dot;
-  const Eigen::Vector3d B_v_A = B_v;
-  const Eigen::Vector3d W_v_B = -(W_omega_B.cross(B.R * B_H_A.p) + B.R * B_v);
-  out_.nu.head<3>() = W_v_B;
+  Eigen::Vector3d B_v_A, B_v_com;  // B_J s_dot of the anchor and of the CoM
+  B_v_A.noalias() = J_.block<3, Eigen::Dynamic>(0, 6, 3, n) * out_.s_dot;
+  model::comJacobian(m, d, Jcom_);
+  B_v_com.noalias() = Jcom_.rightCols(n) * out_.s_dot;
+  const Eigen::Vector3d B_p_com = model::comPosition(m, d);
+  // The base velocity (the non-sliding anchor) and the CoM's position and velocity for a base orientation R_B and
+  // angular velocity w: one formula for the estimate and for the edge-aware DCM (the same kinematics).
+  struct BaseMotion {
+    Eigen::Vector3d W_v_B, W_p_com, W_v_com;
+  };
+  const auto baseMotion = [&](const Eigen::Matrix3d& R_B, const Eigen::Vector3d& w) {
+    BaseMotion o;
+    const Eigen::Vector3d W_p_B = W_H_anchor_.p - R_B * B_H_A.p;  // = B.p for R_B = B.R
+    o.W_v_B = -(w.cross(R_B * B_H_A.p) + R_B * B_v_A);
+    const Eigen::Vector3d W_r_com = R_B * B_p_com;  // base origin to CoM, world coordinates
+    o.W_p_com = W_p_B + W_r_com;
+    o.W_v_com = o.W_v_B + w.cross(W_r_com) + R_B * B_v_com;
+    return o;
+  };
+  const BaseMotion bm = baseMotion(B.R, W_omega_B);
+  out_.nu.head<3>() = bm.W_v_B;
   out_.nu.segment<3>(3) = W_omega_B;
   out_.nu.tail(n) = out_.s_dot;
-
-  const Eigen::Vector3d W_r_com = B.R * model::comPosition(m, d);  // base origin to CoM, world coordinates
-  model::comJacobian(m, d, Jcom_);
-  B_v.noalias() = Jcom_.rightCols(n) * out_.s_dot;
-  out_.W_p_com = B.p + W_r_com;
-  out_.W_v_com = W_v_B + W_omega_B.cross(W_r_com) + B.R * B_v;
+  out_.W_p_com = bm.W_p_com;
+  out_.W_v_com = bm.W_v_com;
   out_.W_xi = out_.W_p_com.head<2>() + out_.W_v_com.head<2>() / omega_;
-  {  // The same with the edge-aware correction (no other kinematics): base rotation, gyro, anchor and CoM.
-    const Eigen::Matrix3d R2 = W_R_imu_edge * B_H_imu.R.transpose();
-    const Eigen::Vector3d w2 = in.W_R_imu * (tilt_edge_.correction() * in.imu_omega);  // as W_omega_B above
-    const Eigen::Vector3d p_B2 = W_H_anchor_.p - R2 * B_H_A.p;
-    const Eigen::Vector3d v_B2 = -(w2.cross(R2 * B_H_A.p) + R2 * B_v_A);
-    const Eigen::Vector3d r2 = R2 * model::comPosition(m, d);
-    const Eigen::Vector3d p2 = p_B2 + r2, v2 = v_B2 + w2.cross(r2) + R2 * B_v;
-    out_.W_xi_edge = p2.head<2>() + v2.head<2>() / omega_;
-  }
+  // The edge-aware DCM: the same with the edge-aware correction's base rotation and gyro.
+  const BaseMotion be = baseMotion(W_R_imu_edge * B_H_imu.R.transpose(),
+                                   in.W_R_imu * (tilt_edge_.correction() * in.imu_omega));
+  out_.W_xi_edge = be.W_p_com.head<2>() + be.W_v_com.head<2>() / omega_;
   const auto atBase = [&B](const Pose& B_H_F) {
     Pose W_H_F;
     W_H_F.p = B.p + B.R * B_H_F.p;
