@@ -21,7 +21,9 @@ Survival: the plant's fall detector did not fire and the run did not fail, up to
 
 Each cell also gets its LIP capture bound (simplified/capture_bound.hpp through `_core.capture_bound_json`): the
 largest impulse the linear inverted pendulum with the robot's feet and the step adapter's limits could capture at
-best with at most 0, 1 and 2 steps, from the state of the nominal plan at the push start, and what binds it.
+best with at most 0, 1 and 2 steps, from the state of the nominal plan at the push start, and what binds it. The
+push acts at the pushed link's CoM, above the CoM: the bound counts its moment about the CoM (capture_bound.hpp,
+push_lever = push height / CoM height; iCub's chest 0.783 / 0.530 m).
 
 The runs are in-process calls of the C++ walk loop (`_core.walk_json`, as `dcmwalk walk` runs it) in --jobs worker
 processes, one cell per task; each worker reuses one scratch run folder.
@@ -312,8 +314,9 @@ def write_markdown(path, results, meta):
              f"{meta['tol']:g} N. Survived = no fall (the plant's fall detector) and no failed run until the end of "
              f"the run. Cells: largest impulse survived [N s] (force [N]) / the LIP capture bound [N s] that applies "
              f"to the architecture's config (the linear inverted pendulum with the robot's feet and step limits, from "
-             f"the nominal plan at the push: at most two adjusted steps where the config adjusts steps, else the ankle "
-             f"or the plan's own steps; `-`: none).", ""]
+             f"the nominal plan at the push, pushed at {meta['push_height']:.3f} m, the push body's CoM, "
+             f"{meta['push_lever']:.3f} times the CoM height: at most two adjusted steps where the config adjusts "
+             f"steps, else the ankle or the plan's own steps; `-`: none).", ""]
     if meta.get("set"):
         lines += ["Overrides: " + ", ".join(f"`{s}`" for s in meta["set"]), ""]
     for phase in meta["phases"]:
@@ -534,6 +537,7 @@ def run(args):
     walls = sorted(row["wall_s"] for r in results for row in r["runs"])
     meta = {"command": "dcmwalk " + " ".join(getattr(args, "argv", None) or ["pushes", "--out", out]),
             "version": f"dcmwalk {_core.version()}", "robot": robot, "realism": realism, "push_body": push_body,
+            "push_height": results[0]["bound"]["push_height_m"], "push_lever": results[0]["bound"]["push_lever"],
             "seeds": ", ".join(str(s) for s in range(args.seeds)), "tol": args.tol, "force_max": args.force_max,
             "archs": archs, "phases": phases, "directions": dirs, "set": list(args.set), "jobs": min(jobs, n),
             "n_runs": len(walls), "wall_s": time.time() - t0,

@@ -91,13 +91,20 @@ def test_lip_bound_of_a_standing_push_is_the_ankle_bound_computed_from_the_robot
     """The cell's LIP capture bound (simplified/capture_bound.hpp) against a hand computation from the robot file's
     foot rectangle and eq. 2: standing, both feet side by side at home, the DCM over the middle of the rectangles;
     a forward push is captured by the ankles alone while the DCM's push displacement kappa J stays within the
-    front edge, kappa = (1 - exp(-omega T_p)) / (m omega^2 T_p). And mirrored pushes (left / right) agree."""
+    front edge, kappa = lever (1 - exp(-omega T_p)) / (m omega^2 T_p), lever = the push height (the chest's CoM)
+    over the CoM height. And mirrored pushes (left / right) agree."""
     import math
     cells = pushes.make_cells(["mpc+position"], ["standing"], ["forward", "left", "right"], scratch=str(tmp_path))
     fwd, left, right = (c["bound"] for c in cells)
     w, m, tp = fwd["omega"], fwd["mass_kg"], pushes.PUSH_DURATION_S
     assert w == pytest.approx(math.sqrt(9.81 / 0.53), rel=2e-3)  # iCub's planner.com_height
-    kappa = (1 - math.exp(-w * tp)) / (m * w * w * tp)
+    assert fwd["com_height_m"] == pytest.approx(0.53, rel=2e-3)
+    # the chest (with the head and neck, whose joints the plant locks, merged into it): above the CoM, below the
+    # robot's 1.04 m
+    assert 0.7 < fwd["push_height_m"] < 0.9
+    lever = fwd["push_height_m"] / fwd["com_height_m"]
+    assert fwd["push_lever"] == pytest.approx(lever, rel=1e-6)
+    kappa = lever * (1 - math.exp(-w * tp)) / (m * w * w * tp)
     assert fwd["kappa_m_per_Ns"] == pytest.approx(kappa, rel=1e-6)
     length, offset_x = 0.16, 0.0265  # icub_v2_5.yaml foot_length, foot_offset_x
     front = offset_x + length / 2  # the front edge, ahead of the soles (both at x = 0 at home)
@@ -108,6 +115,25 @@ def test_lip_bound_of_a_standing_push_is_the_ankle_bound_computed_from_the_robot
         assert left[n]["J_at_most_Ns"] == pytest.approx(right[n]["J_at_most_Ns"], abs=0.05)
     # mpc+position takes recovery steps standing: its bound is the two-step one
     assert pushes.headline_bound(fwd)[0] == fwd[2]["J_at_most_Ns"]
+
+
+def test_push_height_is_the_pushed_links_com_from_the_description():
+    """The capture bound's push height (the pushed link's CoM above the soles, where MuJoCo applies the push) against
+    the URDF: root_link's inertial origin is 0.0440806 m below its frame, which the plant's base pose places (z up,
+    the base level at home) above the soles."""
+    import json
+    from dcmwalk import _core
+    over = ["scenario.mode=velocity", "scenario.speed=0", "scenario.distance=0", "scenario.duration=0.1"]
+    b = json.loads(_core.capture_bound_json([], over + ["scenario.push_body=root_link"], "standing", 0.0, 0.0, 0.2))
+    p = _core.Plant()
+    base, sole = p.base_pose(), p.left_sole_pose()
+    assert abs(base[2][2] - 1.0) < 1e-6  # level base
+    assert b["push_height_m"] == pytest.approx(base[2][3] - 0.0440806 - sole[2][3], abs=1e-4)
+    assert b["push_lever"] == pytest.approx(b["push_height_m"] / b["com_height_m"], rel=1e-6)
+    chest = json.loads(_core.capture_bound_json([], over, "standing", 0.0, 0.0, 0.2))
+    ratio = chest["push_lever"] / b["push_lever"]  # every bound scales by the inverse lever
+    for n in (0, 1, 2):
+        assert chest[f"steps_{n}"]["J_max_Ns"] == pytest.approx(b[f"steps_{n}"]["J_max_Ns"] / ratio, rel=1e-6)
 
 
 @pytest.mark.parametrize("extra, needle", [

@@ -169,18 +169,33 @@ std::string runCaptureBound(const Config& c, const std::string& phase, double t,
     throw PlanError(expectedGot("capture bound: t", "a time in " + phase, std::to_string(t) + " s"));
   const double ang = ps.heading + direction_rad;
   const Eigen::Vector2d dir(std::cos(ang), std::sin(ang));
+  // The push's lever (capture_bound.hpp): the pushed link's CoM height above the soles over the LIP's CoM height,
+  // on the plant in its home posture (the standing robot's; walking, the chest moves by < 1 cm).
+  double push_height = 0.0;
+  {
+    sim::SimParams sp = c.sim;
+    if (sp.mesh_shapes == "auto") sp.mesh_shapes = "hulls";
+    sim::Plant plant(c.robot_config, sp, static_cast<std::uint64_t>(c.scenario.seed));
+    plant.reset();
+    const double sole_z = 0.5 * (plant.leftSolePose().p.z() + plant.rightSolePose().p.z());
+    push_height = plant.bodyComPosition(c.scenario.push_body).z() - sole_z;
+  }
+  const double com_height = c.planner.gravity / (plan.omega() * plan.omega());
+  const double lever = push_height / com_height;
   Json j;
   // What-if knobs beyond the config: a CoP margin inside the feet, a width_min below 0 (crossing steps).
   auto problem = [&](planner::Foot first) {
     simplified::CaptureProblem q =
         simplified::captureProblemAt(plan, t, standing, first, dir, mass, push_duration, c.step_adjustment);
+    q.push_lever = lever;
     q.cop_margin = cop_margin;
     if (std::isfinite(width_min)) q.width_min = width_min;
     return q;
   };
   const auto p0 = problem(planner::Foot::Left);
   j.num("omega", p0.omega).num("mass_kg", mass).num("push_duration_s", push_duration)
-      .num("kappa_m_per_Ns", simplified::pushDisplacementPerImpulse(p0.omega, mass, push_duration))
+      .num("push_height_m", push_height).num("com_height_m", com_height).num("push_lever", lever)
+      .num("kappa_m_per_Ns", simplified::pushDisplacementPerImpulse(p0.omega, mass, push_duration, lever))
       .nums("xi0", {p0.W_xi.x(), p0.W_xi.y()}).nums("direction", {dir.x(), dir.y()});
   if (!standing)
     j.str("swing1", planner::footName(p0.swing1)).num("t_liftoff_s", p0.t_liftoff).num("td1_min_s", p0.td1_min)

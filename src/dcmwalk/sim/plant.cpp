@@ -1008,6 +1008,12 @@ Pose Plant::framePose(const std::string& frame) const {
   P.R = mat3(I.d->xmat + 9 * b);
   return P;
 }
+Eigen::Vector3d Plant::bodyComPosition(const std::string& body) const {
+  const int b = mj_name2id(impl_->m, mjOBJ_BODY, body.c_str());
+  if (b < 0)
+    throw ConfigError("body: expected a moving link of " + impl_->desc_path + ", got unknown body '" + body + "'");
+  return Eigen::Vector3d(impl_->d->xipos + 3 * b);
+}
 Eigen::Vector3d Plant::contactCoP() const { return impl_->prm.ft_tick_average ? impl_->cop_mean : impl_->cop; }
 double Plant::contactNormalForce() const { return impl_->cop_fz; }
 void Plant::setConfiguration(const Pose& W_H_B, const Eigen::Ref<const Eigen::VectorXd>& s) {

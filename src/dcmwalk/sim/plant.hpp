@@ -113,6 +113,9 @@ class Plant {
   Pose leftSolePose() const;                   ///< W_H_L
   Pose rightSolePose() const;                  ///< W_H_R
   Pose framePose(const std::string& frame) const;  ///< a kept frame: sole, torso, imu or base frame names
+  /// The centre of mass of a moving link (where a push on it acts: MuJoCo's xfrc_applied), world [m]; throws
+  /// ConfigError for an unknown body.
+  Eigen::Vector3d bodyComPosition(const std::string& body) const;
   /// Centre of pressure of MuJoCo's contact forces with the floor at the last sample (world) and the total
   /// normal force [N]; computed directly from the contact points (independent of the F/T path). With
   /// sim.ft_tick_average the CoP is averaged over the tick (force-weighted), as the F/T wrenches are.

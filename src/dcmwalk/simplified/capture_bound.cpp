@@ -133,6 +133,7 @@ void check(const CaptureProblem& p, int steps) {
   pos("omega", p.omega);
   pos("mass", p.mass);
   pos("push_duration", p.push_duration);
+  pos("push_lever", p.push_lever);
   pos("time_step", p.time_step);
   if (!(p.W_dir.norm() > 0)) throw ConfigError("capture bound: direction: expected a non-zero vector, got 0");
   if (steps < 0 || steps > 2) throw ConfigError(expectedGot("capture bound: steps", "0, 1 or 2", steps));
@@ -167,15 +168,15 @@ std::string boxFace(const Eigen::Vector2d& W_n, double yaw, double side) {
 
 }  // namespace
 
-double pushDisplacementPerImpulse(double omega, double mass, double push_duration) {
-  return (1.0 - std::exp(-omega * push_duration)) / (mass * omega * omega * push_duration);
+double pushDisplacementPerImpulse(double omega, double mass, double push_duration, double push_lever) {
+  return push_lever * (1.0 - std::exp(-omega * push_duration)) / (mass * omega * omega * push_duration);
 }
 
 CaptureResult captureBound(const CaptureProblem& p, int steps) {
   check(p, steps);
   const double w = p.omega;
   const Eigen::Vector2d d = p.W_dir.normalized();
-  const double kappa = pushDisplacementPerImpulse(p.omega, p.mass, p.push_duration);
+  const double kappa = pushDisplacementPerImpulse(p.omega, p.mass, p.push_duration, p.push_lever);
   const planner::Foot f1 = p.swing1, f0 = planner::other(p.swing1);
   const double side1 = f1 == planner::Foot::Left ? 1.0 : -1.0;
   const Eigen::Vector2d pst = p.stance1.W_p.head<2>();

@@ -7,6 +7,13 @@
 //        xi_dot = omega (xi - r) + f / (m omega),        r the CoP (= ZMP)                               (1)
 //    The CoM height is constant, no angular momentum about the CoM (no hip / upper-body strategy), no foot
 //    rolling: the CoP may sit anywhere in the support polygon, up to its edges (or cop_margin inside them).
+//  - The push's line of action at height h_p above the ground (the pushed link's CoM; the LIP's own push acts at
+//    the CoM, h_p = z_c). With no angular momentum about the CoM the moment of the push about the CoM, (h_p - z_c)
+//    f, must be taken by the CoP too: the moment balance about the CoM gives
+//        x_ddot = omega^2 (x - r) + (h_p / z_c) f / m,
+//    so a push at h_p moves the DCM as the force (h_p / z_c) f at the CoM would: f in (1) is scaled by
+//    push_lever = h_p / z_c (1 by default), and every bound by z_c / h_p. iCub's chest push: h_p = 0.747 m
+//    (the chest link's CoM in the home posture, MuJoCo), z_c = 0.530 m, push_lever 1.41.
 //  - Support. Until the first lift-off, the current support polygon (planner::SupportPolygon of the plan: the
 //    stance foot in single support, the hull of both feet in double support). During a swing, the stance foot's
 //    rectangle; after a touchdown, the hull of the two feet on the ground (the CoP anywhere between them); the
@@ -53,6 +60,7 @@ struct CaptureProblem {
   double omega = 4.3;          ///< [1/s]
   double mass = 33.0;          ///< [kg]
   double push_duration = 0.2;  ///< T_p [s]
+  double push_lever = 1.0;     ///< h_p / z_c: the push's height above the ground over the CoM height (> 0)
   Eigen::Vector2d W_dir = Eigen::Vector2d::UnitX();  ///< push direction (normalized on use)
   Eigen::Vector2d W_xi = Eigen::Vector2d::Zero();    ///< DCM at the push start [m]
   planner::SupportPolygon support;                   ///< support polygon at the push start (until t_liftoff)
@@ -90,8 +98,9 @@ struct CaptureResult {
   Eigen::Vector2d W_u1 = Eigen::Vector2d::Zero(), W_u2 = Eigen::Vector2d::Zero();  ///< sole positions at J_max
 };
 
-/// kappa of (2): the DCM displacement at the push start equivalent to a unit impulse [m / (N s)].
-double pushDisplacementPerImpulse(double omega, double mass, double push_duration);
+/// kappa of (2): the DCM displacement at the push start equivalent to a unit impulse [m / (N s)], for a push at
+/// push_lever = h_p / z_c times the CoM height.
+double pushDisplacementPerImpulse(double omega, double mass, double push_duration, double push_lever = 1.0);
 
 /// The bound with exactly n = 0, 1, 2 steps. Throws ConfigError on bad input (omega, mass, times, limits).
 CaptureResult captureBound(const CaptureProblem& p, int steps);

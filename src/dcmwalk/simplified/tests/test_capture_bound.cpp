@@ -179,6 +179,39 @@ TEST(CaptureBound, ForwardBoundsMatchTheOneDimensionalClosedForm) {
   EXPECT_NE(r2.binding.find("forward_max"), std::string::npos);
 }
 
+TEST(CaptureBound, APushAboveTheComScalesEveryBoundByTheComHeightOverThePushHeight) {
+  // A push at h_p = 1.48 z_c (iCub's chest). Two ways: (a) every bound of the problem with push_lever = h_p / z_c is
+  // the lever-1 bound over the lever; (b) the ankle bound against a forward integration of the moment balance about
+  // the front edge of the feet (the CoP there, a point mass at constant height z_c, no angular momentum about it):
+  //   m z_c x_ddot = m g (x - front) + h_p f(t),
+  // survived when the CoM comes back (x_dot < 0 while x < front), fallen when it passes the edge.
+  const double lever = 1.48, g = 9.81, zc = g / (kOmega * kOmega), hp = lever * zc;
+  CaptureProblem p = standing(Vector2d::UnitX());
+  CaptureProblem q = p;
+  q.push_lever = lever;
+  for (int n = 0; n <= 2; ++n) EXPECT_NEAR(captureBound(q, n).J_max, captureBound(p, n).J_max / lever, 1e-6) << n;
+  const double front = 0.1065;
+  auto survives = [&](double J) {
+    double x = 0.0265, v = 0.0;
+    const double dt = 1e-4;
+    for (double t = 0; t < 5.0; t += dt) {
+      const double f = t < kTp ? J / kTp : 0.0;
+      const double a = (kMass * g * (x - front) + hp * f) / (kMass * zc);
+      v += a * dt;
+      x += v * dt;
+      if (x > front) return false;
+      if (t > kTp && v < 0) return true;
+    }
+    return false;
+  };
+  const double J0 = captureBound(q, 0).J_max;
+  EXPECT_TRUE(survives(0.995 * J0)) << J0;
+  EXPECT_FALSE(survives(1.005 * J0)) << J0;
+  EXPECT_FALSE(survives(captureBound(p, 0).J_max * 0.9)) << "the CoM-height bound overstates a push at h_p";
+  q.push_lever = 0.0;
+  EXPECT_THROW(captureBound(q, 0), ConfigError);
+}
+
 TEST(CaptureBound, MirroredProblemsHaveEqualBounds) {
   // Standing: left and right pushes, the stepping foot on the push side.
   for (int n = 0; n <= 2; ++n) {
