@@ -6,7 +6,9 @@ time `dcmwalk pushes` uses. The two architectures whose presets turn the adjustm
 angular momentum task on the pitch axis alone (`wholebody.angular_momentum_axes=[0,1,0]`, its preset before session
 6): with the roll axis too (iCub's robot file now) it survives 6, 7 and 7.5 N s to the left without step
 adjustment and falls at 8 N s with it (seeds 0 and 1, `dcmwalk walk` with this protocol), so no impulse tells the
-switch apart there. Seed 0 by default, seeds
+switch apart there. mpc+position runs without its pitch angular momentum task (`wholebody.angular_momentum_weight=0`,
+its preset before session 7): with it, it survives 4 N s to the left without step adjustment too (seed 0). Seed 0 by
+default, seeds
 0-1 with DCMWALK_LONG_TESTS=1. The instantaneous architectures do not gain from it (docs/pushes.md), so they are
 not asserted."""
 import json
@@ -34,7 +36,8 @@ def _push_run(arch, force, seed, extra):
 @pytest.mark.parametrize("arch, impulse_ns", [("mpc+velocity", 6.0), ("mpc+position", 4.0)])
 def test_a_lateral_push_in_single_support_is_survived_with_step_adjustment_and_falls_without(arch, impulse_ns, seed):
     force = impulse_ns / pushes.PUSH_DURATION_S
-    extra = ["wholebody.angular_momentum_axes=[0,1,0]"] if arch == "mpc+velocity" else []
+    extra = (["wholebody.angular_momentum_axes=[0,1,0]"] if arch == "mpc+velocity"
+             else ["wholebody.angular_momentum_weight=0"])
     on = _push_run(arch, force, seed, extra)
     off = _push_run(arch, force, seed, extra + ["step_adjustment.enabled=false"])
     assert not on["fell"], on.get("fall_reason")
@@ -45,9 +48,12 @@ def test_a_lateral_push_in_single_support_is_survived_with_step_adjustment_and_f
 def test_a_6_Ns_push_towards_the_swing_foot_is_survived_with_the_level_landing_and_falls_without(seed):
     """step_adjustment.level_landing (controller/level_landing.hpp, on by default): mpc+position, 6 N s to the left
     in single support. Without it the stance foot rolls on its edge, the next landing foot hovers above the floor
-    through the double support and the robot falls (docs/pushes.md, session 6); with it the foot lands."""
+    through the double support and the robot falls (docs/pushes.md, session 6); with it the foot lands. Without the
+    pitch angular momentum task (its preset before session 7): with it, seed 1 survives without the level landing
+    too."""
     force = 6.0 / pushes.PUSH_DURATION_S
-    on = _push_run("mpc+position", force, seed, [])
-    off = _push_run("mpc+position", force, seed, ["step_adjustment.level_landing=false"])
+    am_off = ["wholebody.angular_momentum_weight=0"]
+    on = _push_run("mpc+position", force, seed, am_off)
+    off = _push_run("mpc+position", force, seed, am_off + ["step_adjustment.level_landing=false"])
     assert not on["fell"], on.get("fall_reason")
     assert off["fell"]

@@ -135,9 +135,9 @@ architectures:
   # mpc+velocity then survives 6-7.5 N s to the left in single support without step adjustment (seeds 0-1).
   # Standing (the same command, --phase standing): mpc+velocity 12.0 / 12.0 / 17.0 / 16.5 -> 12.0 / 12.0 / 17.0 /
   # 15.0 (a loss to the right), instantaneous+velocity 12.0 / 12.0 / 17.0 / 17.0 -> 12.0 / 12.0 / 18.0 / 18.0.
-  # Not in the position-controlled architectures: there (weight 50, [1, 0, 0], HEAD 9911310) it gained 1-2 N s in
-  # the same two cells and lost 0.5-1 N s in three others, and every plain walk's estimator-frame DCM and ZMP
-  # errors grew by 2-6 mm (docs/pushes.md, session 6).
+  # The roll axis is not in the position-controlled architectures: there (weight 50, [1, 0, 0], HEAD 9911310) it
+  # gained 1-2 N s in the same two cells and lost 0.5-1 N s in three others, and every plain walk's estimator-frame
+  # DCM and ZMP errors grew by 2-6 mm (docs/pushes.md, session 6). They have the pitch axis since session 7 (below).
   mpc_velocity:
     # Measured on one build (build/hrobustwt, HEAD effd96b + 9eb4d66, iCub, nominal), HEAD's data -> these settings:
     #   dcmwalk robustness --jobs 2 (seeds 0-1; runs/robustness_s5_before, runs/robustness_s5_after): this
@@ -203,3 +203,36 @@ architectures:
         clamp_to_polygon: true
     swing_zmp:
       polygon_margin: 0.02
+  # The position-controlled architectures: the same task on the pitch axis alone (session 7; the off switch:
+  # wholebody.angular_momentum_weight=0; presets/fast_gait.yaml, hence Table I, had it already). Why: a forward push
+  # in single support puts the stance foot on its toe. Log of mpc+position, 5 N s forward in single support, seed 0
+  # (ground truth): the true CoP reaches the stance toe 40 ms into the push and stays there to the touchdown (0.34 s),
+  # the stance foot pitches onto it by 2.4 deg and the whole robot with it (the IK's model keeps the foot flat); while
+  # the foot is pitched the CoP cannot leave the toe, so when the desired ZMP moves back the DCM overshoots to 4.3 cm
+  # behind its plan at the touchdown, the landing foot and the next ones hover and the robot falls 2 s later. In the
+  # position IK the task takes the swing leg's pitch momentum with the trunk and the arms (torso pitch -6 to +4 deg per
+  # step): the same push keeps the stance foot within 0.2 deg of flat and the DCM within 1.3 cm (docs/pushes.md,
+  # session 7). Measured on one build (HEAD 57747c8, iCub, nominal; `dcmwalk pushes --arch mpc+position --arch
+  # instantaneous+position --seeds 2`, off = this build with wholebody.angular_momentum_weight=0), largest impulse
+  # survived [N s], forward / backward / left / right, off -> on:
+  #   mpc+position           single support 4.0 / 9.0 / 6.0 / 3.5 -> 9.0 / 11.5 / 6.0 / 4.0,
+  #                          double support 7.0 / 9.0 / 5.5 / 8.0 -> 9.5 / 9.0 / 6.5 / 9.5, standing 11.0 / 11.5 / 16.5 ->
+  #                          11.5 / 11.5 / 16.5 (forward / backward / left);
+  #   instantaneous+position single support 3.5 / 8.5 / 3.5 / 2.0 -> 8.0 / 8.5 / 4.0 / 2.5,
+  #                          double support 6.5 / 9.0 / 4.5 / 8.0 -> 9.0 / 9.0 / 4.5 / 9.5
+  # (no cell loses; weight 25 and 100 gave the same within one bisection step or two, with 25 weaker forward).
+  # Plain walks (dcmwalk walk --speed 0.2 --distance 2 / 10, seeds 0-1), off -> on: all walk; 10 m, seeds 0 / 1:
+  # mpc+position DCM error max (estimator frame) 1.38 / 1.38 -> 1.48 / 1.47 cm, RMS 0.70 -> 0.62 / 0.61 cm, against
+  # the stance foot in ground truth (dcm_error_stance_true_max_m) 1.43 / 1.45 -> 1.50 / 1.49 cm, ZMP error RMS
+  # 3.06 / 3.08 -> 2.28 / 2.40 cm; instantaneous+position 1.46 / 1.50 -> 1.44 / 1.48, RMS 0.68 -> 0.59, stance
+  # 1.49 / 1.57 -> 0.88 / 0.88, ZMP RMS 3.24 / 3.30 -> 2.31 / 2.38 cm. Losses: the ground-truth DCM error max, which
+  # the odometry drift dominates, 9.25 / 9.33 -> 11.03 / 11.24 and 9.76 / 9.84 -> 10.81 / 10.95 cm (drift_true_m
+  # 8.3 / 8.4 -> 10.1 / 10.3 and 9.0 / 9.1 -> 10.4 / 10.5 cm), and mpc+position's estimator-frame DCM max +1 mm.
+  mpc_position:
+    wholebody:
+      angular_momentum_weight: 50
+      angular_momentum_axes: [0, 1, 0]
+  instantaneous_position:
+    wholebody:
+      angular_momentum_weight: 50
+      angular_momentum_axes: [0, 1, 0]

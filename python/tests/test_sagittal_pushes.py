@@ -1,0 +1,51 @@
+"""The centroidal angular momentum task on the pitch axis in the position-controlled architectures (iCub's robot
+file, `architectures.mpc_position` / `instantaneous_position`, session 7): a forward push of 6 N s early in a single
+support while walking at 0.2 m/s (`dcmwalk pushes` protocol: 0.2 s on the chest 20 ms after the lift-off, the right
+foot in stance, nominal realism) is survived with the task and falls with `wholebody.angular_momentum_weight=0` (the
+same build, the switch alone). The mechanism is checked as well, on the same runs: without the task the stance foot
+pitches onto its toe (ground truth, `rfoot_pitch_true_deg` of log.csv: 3.9-4.1 deg measured) before the touchdown,
+with it it stays within 1 deg of flat (0.6-0.7 deg measured). Measured with `dcmwalk pushes --phase single_support
+--direction forward --seeds 2`: mpc+position 4.0 -> 9.0 N s, instantaneous+position 3.5 -> 8.0 (docs/pushes.md).
+mpc+position, seed 0 by default; both architectures and seeds 0-1 with DCMWALK_LONG_TESTS=1."""
+import json
+import os
+import tempfile
+
+import numpy as np
+import pytest
+
+from dcmwalk import _core, cli, pushes
+
+LONG = os.environ.get("DCMWALK_LONG_TESTS") == "1"
+SEEDS = [0, 1] if LONG else [0]
+ARCHS = ["mpc+position", "instantaneous+position"] if LONG else ["mpc+position"]
+IMPULSE_NS = 6.0
+
+
+def _forward_push(arch, seed, extra):
+    """(summary, largest true pitch of the right (stance) foot [deg] from the push start to the planned touchdown)."""
+    defaults = cli._command_defaults()
+    dcm, wb = arch.split("+")
+    base = [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}"] + extra
+    with tempfile.TemporaryDirectory() as d:
+        sched = pushes.walking_schedule([], base, defaults, d)["single_support"]
+        assert sched["stance"] == "right"
+        cell = {"schedule": sched, "direction": "forward", "phase": "single_support", "base_overrides": base}
+        s = json.loads(_core.walk_json([], pushes.run_overrides(cell, IMPULSE_NS / pushes.PUSH_DURATION_S, seed), d,
+                                       None, defaults))
+        log = np.genfromtxt(os.path.join(d, "log.csv"), delimiter=",", names=True)
+    t0 = sched["push_time_s"]
+    t1 = t0 - pushes.PHASE_MARGIN_S + 0.38  # the planned touchdown: single support 0.42 s minus the 0.04 s margin
+    m = (log["t"] >= t0) & (log["t"] <= t1)
+    return s, float(np.max(log["rfoot_pitch_true_deg"][m]))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("arch", ARCHS)
+def test_a_forward_push_in_single_support_is_survived_with_the_pitch_momentum_task_and_falls_without(arch, seed):
+    on, pitch_on = _forward_push(arch, seed, [])
+    off, pitch_off = _forward_push(arch, seed, ["wholebody.angular_momentum_weight=0"])
+    assert not on["fell"], on.get("fall_reason")
+    assert off["fell"]
+    assert pitch_on < 1.0
+    assert pitch_off > 2.0
