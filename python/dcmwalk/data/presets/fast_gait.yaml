@@ -54,6 +54,13 @@ planner:
   # instantaneous+velocity / instantaneous+position 0.506 / 0.459 / 0.412 / 0.459 -> 0.522 / 0.491 / 0.444 /
   # 0.459 m/s. The off switch: planner.landing_velocity=0.
   landing_velocity: 0.1
+  # A walk from rest reaches its speed over 2 s (planner/speed_ramp.hpp; the distance is kept). Session 7: without
+  # it the walks at 0.52-0.54 m/s fell in their first 1-3 m, i.e. within the first steps from rest (mpc+velocity
+  # at 0.522 m/s seed 1 at 1.1 m, mpc+position seeds 0/1 at 1.5/1.3 m, with the yaw momentum task below); with it
+  # they walk the 10 m. Table I (`dcmwalk benchmark --workers 2 --seeds 2 --v-min 0.35`, one build, with the
+  # yaw axis and the unfiltered joint velocities below; runs/table1_s7_*): 0.506 / 0.506 / 0.475 / 0.491 ->
+  # 0.553 / 0.522 / 0.475 / 0.491 m/s (in session 4, on the gait of then, it cost instantaneous+velocity: README).
+  speed_ramp_time: 2.0
   # Not here: the toe-down swing pitch (planner.swing_pitch_ratio 0.5, as in the position architectures' presets).
   # With long steps the trailing ankle of the velocity architectures reaches its -35 deg pitch limit at lift-off,
   # and instantaneous+velocity walks 0.397 / 0.4125 m/s with 0.5 (falls with 0, 0.55 s steps), but with 0.5 it
@@ -68,14 +75,18 @@ planner:
 # with mpc+position and both instantaneous architectures; weight 300 falls again (mpc+position at 22.4 s,
 # instantaneous+position at 22.3 s). With the quick steps and foot CoP control below, 50 is best (the Table I
 # rows above: 100 and 70 cost instantaneous+velocity; 70 made it fall at 0.162 m/s).
-# Not the yaw axis too ([0, 1, 1]), session 6 (Table I, --seeds 2, one build; runs/table1_s6_yaw_momentum,
-# runs/table1_s6_landing_yaw): it halves the stance foot's yaw slip (mpc+position at 0.475 m/s, seed 0: 0.3-1.1 ->
-# 0-0.3 deg per step), but without the landing speed above instantaneous+velocity fell at 0.366-0.412 m/s (its torso
-# yaw joint swinging 10 deg peak to peak), and with it the table is 0.506 / 0.506 / 0.459 / 0.459 against 0.522 /
-# 0.491 / 0.444 / 0.459 m/s (mpc+velocity one step down).
+# And the yaw axis (session 7; in session 6 it cost mpc+velocity one bisection step: 0.506 / 0.506 / 0.459 / 0.459
+# against 0.522 / 0.491 / 0.444 / 0.459 m/s, runs/table1_s6_yaw_momentum, runs/table1_s6_landing_yaw): it halves the
+# stance foot's yaw slip (mpc+position at 0.475 m/s, seed 0: 0.3-1.1 -> 0-0.3 deg per step). Session 7, the
+# instantaneous architectures at 0.475 m/s (seeds 0-1, 10 m, ground truth): without it the stance foot's yaw
+# twist alternates and grows from step to step (instantaneous+position, seed 0: 0.6, -3.2, 4.4, -6.4 deg per
+# single support, the CoP on the sole's toe and heel edges in every step) and all four walks fall (1.9-4.8 m);
+# with it three of four walk the 10 m (twist per single support median 2.1 -> 0.8-0.9 deg, max 8.8 -> 1.6-2.1).
+# With the speed ramp and the unfiltered joint velocities below, Table I (--seeds 2 --v-min 0.35, one build,
+# runs/table1_s7_*) with it 0.553 / 0.522 / 0.475 / 0.491 m/s, without it 0.537 / 0.491 / 0.459 / 0.444.
 wholebody:
   angular_momentum_weight: 50
-  angular_momentum_axes: [0, 1, 0]
+  angular_momentum_axes: [0, 1, 1]
 # No online step adjustment (the mpc+velocity architecture preset turns it on for pushes at 0.2 m/s): at speed its
 # capture test fires on the plain walk and its steps cross the feet. Measured, mpc+velocity at 0.41 m/s with the
 # task above: falls at 3.9 s with it (an adjusted step lands 0.19 m to the side), walks 10 m without.
@@ -94,3 +105,13 @@ step_adjustment:
 # 0.41 m/s with it (falls at 0.381 without), mpc+position 0.43 m/s; Table I rows above.
 foot_cop:
   enabled: true
+# The joint velocities of the state estimate unfiltered (the instantaneous architectures' presets filter them at
+# 7 Hz for the plain walks at 0.2 m/s; the MPC ones do not filter). At speed the filter's lag is itself the
+# estimation error: the CoM velocity is computed from the gyro (unfiltered) and the filtered joint velocities, whose
+# rotations no longer cancel. Measured (instantaneous+velocity, 0.475 m/s, 10 m, seed 0, the former file; estimated
+# DCM minus the true one, the simulator's CoM differentiated, high-passed at 2 Hz): std 21 / 32 mm (x / y) at 7 Hz,
+# 7 / 4 mm unfiltered under nominal realism; under ideal realism 15 / 21 mm at 7 Hz, 2 / 2 mm unfiltered, and the
+# desired ZMP of eq. 7 follows that error (K_p = 2). Table I (as above, with the yaw axis and the ramp): the
+# instantaneous architectures 0.459 / 0.475 m/s with the filter, 0.475 / 0.491 without (velocity / position).
+estimation:
+  joint_velocity_cutoff_hz: 0
