@@ -31,12 +31,10 @@ Json statsJson(const std::vector<double>& v) {
 /// The four corners of a foot's rectangle at sole pose P, appended to pts (ground plane).
 void footCorners(const model::RobotConfig& rc, const model::Pose& P, bool left, std::array<Eigen::Vector2d, 8>& pts,
                  int& n) {
-  const double oy = left ? rc.foot_offset_y : -rc.foot_offset_y;
-  for (int sx : {-1, 1})
-    for (int sy : {-1, 1}) {
-      const Eigen::Vector3d c(rc.foot_offset_x + 0.5 * sx * rc.foot_length, oy + 0.5 * sy * rc.foot_width, 0.0);
-      pts[n++] = (P.p + P.R * c).head<2>();
-    }
+  const planner::Foot f = left ? planner::Foot::Left : planner::Foot::Right;
+  const planner::SoleBox b = planner::soleBox(planner::footGeometryOf(rc), f, 0.0);
+  for (double x : {b.lo.x(), b.hi.x()})
+    for (double y : {b.lo.y(), b.hi.y()}) pts[n++] = (P.p + P.R * Eigen::Vector3d(x, y, 0.0)).head<2>();
 }
 
 }  // namespace

@@ -120,7 +120,7 @@ planner::WalkingPlan homeStancePlan(const Config& c, double* mass, double* plan_
     f->yaw = wrapAngle(f->yaw - heading);
   }
   const auto t0 = Clock::now();
-  auto plan = planner::planWalk(c.planner, controller::footGeometryOf(c.robot_config), fl, fr, cmd);
+  auto plan = planner::planWalk(c.planner, planner::footGeometryOf(c.robot_config), fl, fr, cmd);
   if (plan_us) *plan_us = us(t0, Clock::now());
   return plan;
 }
@@ -379,7 +379,7 @@ struct Walk {
     ctrl.reset(plant->leftSolePose());  // the estimator's world is the plant's at the start
     command = worldCommand(command, plant->leftSolePose(), plant->rightSolePose());
     // Plan once now, so that a command the planner cannot meet is refused before anything runs.
-    const auto plan = planner::planWalk(c.planner, controller::footGeometryOf(c.robot_config),
+    const auto plan = planner::planWalk(c.planner, planner::footGeometryOf(c.robot_config),
                                         controller::flatFootPose(plant->leftSolePose()),
                                         controller::flatFootPose(plant->rightSolePose()), command);
     t_walk0 = c.scenario.stand_before;

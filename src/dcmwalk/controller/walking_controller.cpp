@@ -44,14 +44,7 @@ bool allFinite(const estimation::SensorInput& in) {
 
 }  // namespace
 
-planner::FootGeometry footGeometryOf(const model::RobotConfig& r) {
-  planner::FootGeometry g;
-  g.length = r.foot_length;
-  g.width = r.foot_width;
-  g.offset_x = r.foot_offset_x;
-  g.offset_y = r.foot_offset_y;
-  return g;
-}
+using planner::footGeometryOf;
 
 double feetHeading(double a, double b) { return std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b)); }
 

@@ -42,8 +42,6 @@
 
 namespace dcmwalk::controller {
 
-/// The planner's foot rectangle from the robot config.
-planner::FootGeometry footGeometryOf(const model::RobotConfig& robot);
 /// Heading of two feet [rad]: the circular mean of their yaws (a plain average of wrapped angles is wrong by pi
 /// when they lie on both sides of +-pi).
 double feetHeading(double yaw_left, double yaw_right);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "dcmwalk/common/so3.hpp"
+#include "dcmwalk/planner/planner_params.hpp"
 
 namespace dcmwalk::estimation {
 
@@ -88,8 +89,8 @@ void StateEstimator::setAnchor(Anchor a, const Pose& W_H_anchor) {
 
 bool copAtSoleEdge(const model::Vector6d& w, const model::RobotConfig& rc, double sign_y, double margin) {
   if (!(w[2] > 0.0)) return false;
-  const double cx = -w[4] / w[2] - rc.foot_offset_x, cy = w[3] / w[2] - sign_y * rc.foot_offset_y;
-  return !(std::abs(cx) <= 0.5 * rc.foot_length - margin && std::abs(cy) <= 0.5 * rc.foot_width - margin);
+  const planner::Foot f = sign_y > 0.0 ? planner::Foot::Left : planner::Foot::Right;
+  return !planner::soleBox(planner::footGeometryOf(rc), f, margin).contains(Eigen::Vector2d(-w[4] / w[2], w[3] / w[2]));
 }
 
 double StateEstimator::supportAcceleration(const SensorInput& in) {

@@ -37,7 +37,7 @@ std::string shareDir() { return envOr("DCMWALK_SHARE", DCMWALK_SHARE_DIR); }
 // The config sections a robot file may carry (merged below the user's config by the app layer).
 const std::set<std::string>& configSections() {
   static const std::set<std::string> s{"planner", "dcm_controller", "zmp_com", "wholebody",
-                                       "estimation", "sim", "scenario"};
+                                       "estimation", "foot_cop", "sim", "scenario"};
   return s;
 }
 

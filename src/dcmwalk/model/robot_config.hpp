@@ -12,8 +12,8 @@
 //     l_sole: {parent: l_ankle_2, xyz: [0, 0, -0.05], rpy_deg: [0, 0, 0]}
 // Both the model layer (a Pinocchio frame) and the plant (a MuJoCo site) add them.
 //
-// The file may also carry config sections (planner, dcm_controller, zmp_com, wholebody, estimation, sim,
-// scenario) with the robot's values of those fields, merged below the user's config, and an `architectures:`
+// The file may also carry config sections (planner, dcm_controller, zmp_com, wholebody, estimation, foot_cop,
+// sim, scenario) with the robot's values of those fields, merged below the user's config, and an `architectures:`
 // map (<dcm_controller.type>_<wholebody.mode>: sections) merged on top of the architecture's gain preset.
 // requiredConfigFields() lists the config fields every robot file must give (the gait and CoM height are the
 // robot's, not the controller's).

@@ -1,7 +1,10 @@
 #include "dcmwalk/planner/planner_params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "dcmwalk/model/robot_config.hpp"
 
 namespace dcmwalk::planner {
 
@@ -105,6 +108,30 @@ void PlannerParams::check() const {
     throw ConfigError(p + "landing_velocity, " + p + "swing_height: expected landing_velocity <= 3 swing_height / " +
                       "((1 - swing_apex_ratio) (1 - double_support_ratio) step_duration_min) = " +
                       num(3.0 * swing_height / t_down) + " m/s (monotonic descent), got " + num(landing_velocity));
+}
+
+SoleBox soleBox(const FootGeometry& g, Foot f, double margin) {
+  const double oy = f == Foot::Left ? g.offset_y : -g.offset_y;
+  const double hx = std::max(0.0, 0.5 * g.length - margin), hy = std::max(0.0, 0.5 * g.width - margin);
+  SoleBox b;
+  b.lo << g.offset_x - hx, oy - hy;
+  b.hi << g.offset_x + hx, oy + hy;
+  return b;
+}
+
+Eigen::Vector2d soleCentre(const FootGeometry& g, Foot f, const FootPose& pose) {
+  const Eigen::Vector2d S_c = soleBox(g, f, 0.0).centre();
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  return pose.W_p.head<2>() + Eigen::Vector2d(c * S_c.x() - s * S_c.y(), s * S_c.x() + c * S_c.y());
+}
+
+FootGeometry footGeometryOf(const model::RobotConfig& r) {
+  FootGeometry g;
+  g.length = r.foot_length;
+  g.width = r.foot_width;
+  g.offset_x = r.foot_offset_x;
+  g.offset_y = r.foot_offset_y;
+  return g;
 }
 
 void checkFootGeometry(const FootGeometry& g) {

@@ -17,7 +17,13 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/Core>
+
 #include "dcmwalk/common/params.hpp"
+
+namespace dcmwalk::model {
+struct RobotConfig;
+}
 
 namespace dcmwalk::planner {
 
@@ -185,11 +191,28 @@ enum class Foot : int { Left = 0, Right = 1 };
 inline Foot other(Foot f) { return f == Foot::Left ? Foot::Right : Foot::Left; }
 inline const char* footName(Foot f) { return f == Foot::Left ? "left" : "right"; }
 
+/// The sole rectangle of one foot in its sole coordinates [m], (lo, hi) corners. The one sole rectangle: the foot
+/// CoP control, the capture bound and the estimator's "CoP at the sole edge" all take it from soleBox().
+struct SoleBox {
+  Eigen::Vector2d lo, hi;
+  Eigen::Vector2d centre() const { return 0.5 * (lo + hi); }
+  Eigen::Vector2d clamp(const Eigen::Vector2d& p) const { return p.cwiseMax(lo).cwiseMin(hi); }
+  /// Whether p lies in the box, its boundary included.
+  bool contains(const Eigen::Vector2d& p) const {
+    return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+  }
+};
+/// Foot f's sole rectangle shrunk by margin [m] on every side (never below its centre point).
+SoleBox soleBox(const FootGeometry& g, Foot f, double margin);
+
 /// Pose of a sole flat on the ground: W_p (3) [m] and yaw about W z [rad].
 struct FootPose {
   Eigen::Vector3d W_p = Eigen::Vector3d::Zero();
   double yaw = 0.0;
 };
+
+/// The centre of foot f's sole rectangle in W (x, y) [m] with its sole at `pose`.
+Eigen::Vector2d soleCentre(const FootGeometry& g, Foot f, const FootPose& pose);
 
 /// Yaw halfway between a and b along the shorter arc [rad]: a + wrap(b - a) / 2 (within pi/2 of a, continuous
 /// in a and b as long as they stay less than pi apart). The mean of two feet yaws; never (a + b) / 2, which is off
@@ -220,6 +243,9 @@ struct WalkCommand {
     return c;
   }
 };
+
+/// The foot rectangle of a robot file (foot_length, foot_width, foot_offset_x, foot_offset_y).
+FootGeometry footGeometryOf(const model::RobotConfig& robot);
 
 /// Throws ConfigError for a bad foot geometry (field names "foot.length" ...).
 void checkFootGeometry(const FootGeometry& g);

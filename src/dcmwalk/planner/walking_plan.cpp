@@ -102,11 +102,7 @@ double SupportPolygon::margin(const Eigen::Vector2d& r) const {
   return n > 0 ? -halfPlanes().violation(r) : std::numeric_limits<double>::infinity();
 }
 
-Eigen::Vector2d WalkingPlan::rectangleCentre(Foot f, const FootPose& pose) const {
-  const double oy = f == Foot::Left ? geom_.offset_y : -geom_.offset_y;
-  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
-  return pose.W_p.head<2>() + Vec2(c * geom_.offset_x - s * oy, s * geom_.offset_x + c * oy);
-}
+Eigen::Vector2d WalkingPlan::rectangleCentre(Foot f, const FootPose& pose) const { return soleCentre(geom_, f, pose); }
 
 namespace {
 /// Unwrapped yaws: the right foot within pi of the left one, a kept swing's target within pi of its lift-off
@@ -472,11 +468,7 @@ WalkingPlan planWalk(const PlannerParams& p, const FootGeometry& g, const FootPo
   PlanStart st;
   st.left = W_left;
   st.right = W_right;
-  auto centre = [&](double sy, const FootPose& fp) {
-    const double c = std::cos(fp.yaw), s = std::sin(fp.yaw), oy = sy * g.offset_y;
-    return Vec2(fp.W_p.x() + c * g.offset_x - s * oy, fp.W_p.y() + s * g.offset_x + c * oy);
-  };
-  const Vec2 mid = 0.5 * (centre(1.0, W_left) + centre(-1.0, W_right));
+  const Vec2 mid = 0.5 * (soleCentre(g, Foot::Left, W_left) + soleCentre(g, Foot::Right, W_right));
   st.W_xi = mid;
   st.W_xi_dot.setZero();
   st.W_p_com << mid, 0.5 * (W_left.W_p.z() + W_right.W_p.z()) + p.com_height;

@@ -35,9 +35,8 @@ Poly rectangle(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const Eigen
 
 /// The foot rectangle of foot f in its sole frame shrunk by margin, rotated by yaw, placed at `at`.
 Poly footRect(const planner::FootGeometry& g, planner::Foot f, const Eigen::Vector2d& at, double yaw, double margin) {
-  const double oy = f == planner::Foot::Left ? g.offset_y : -g.offset_y;
-  const double hl = 0.5 * g.length - margin, hw = 0.5 * g.width - margin;
-  return rectangle({g.offset_x - hl, oy - hw}, {g.offset_x + hl, oy + hw}, at, yaw);
+  const planner::SoleBox b = planner::soleBox(g, f, margin);
+  return rectangle(b.lo, b.hi, at, yaw);
 }
 
 /// A convex counter-clockwise polygon with its edges moved inwards by m (the vertices: consecutive offset edges

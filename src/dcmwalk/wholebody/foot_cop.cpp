@@ -12,15 +12,6 @@
 
 namespace dcmwalk::wholebody {
 
-SoleBox soleBox(const planner::FootGeometry& g, planner::Foot f, double margin) {
-  const double oy = f == planner::Foot::Left ? g.offset_y : -g.offset_y;
-  const double hx = std::max(0.0, 0.5 * g.length - margin), hy = std::max(0.0, 0.5 * g.width - margin);
-  SoleBox b;
-  b.lo << g.offset_x - hx, oy - hy;
-  b.hi << g.offset_x + hx, oy + hy;
-  return b;
-}
-
 namespace {
 
 /// World point (z = 0) -> sole coordinates (x, y) of the sole pose P.

@@ -150,13 +150,8 @@ struct FootCopOut {
   FootCopFoot foot[2];  ///< [0] left, [1] right
 };
 
-/// The sole rectangle of one foot in its sole coordinates, shrunk by `margin` on every side (never below a point).
-struct SoleBox {
-  Eigen::Vector2d lo, hi;
-  Eigen::Vector2d centre() const { return 0.5 * (lo + hi); }
-  Eigen::Vector2d clamp(const Eigen::Vector2d& p) const { return p.cwiseMax(lo).cwiseMin(hi); }
-};
-SoleBox soleBox(const planner::FootGeometry& g, planner::Foot f, double margin);
+using planner::SoleBox;  // the sole rectangle, shrunk by a margin: planner/planner_params.hpp
+using planner::soleBox;
 
 /// The desired CoP of each foot in its sole coordinates (the distribution of the header). `active` says which
 /// feet carry weight; f_z their measured normal forces [N]. Inactive feet get their box centre.

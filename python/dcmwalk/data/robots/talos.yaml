@@ -74,6 +74,12 @@ planner:
   swing_height: 0.03
 scenario:
   push_body: torso_2_link
+foot_cop:
+  # The foot CoP loop model's K1 (wholebody/foot_cop.hpp): a +2 mrad step on leg_left_5_joint's position command,
+  # standing, `ideal`, gives 10570 N m/rad of sole pitch torque in the first tick (then 12880, settling to ~2300;
+  # roll, leg_left_6_joint: 9040) against iCub's 7410 (python/tests/test_foot_cop_plant.py measures it). The
+  # default admittance 0.001 then has a gain margin of 9.5 on the loop model (its limit 0.0095; iCub 13.5, 0.0135).
+  plant_stiffness: 10570
 sim:
   # Velocity servo, 3-4x iCub's (100, 5000) for a robot 2.7x heavier. Measured, mpc + velocity, 0.2 m/s, nominal,
   # seed 0, 10 m: (100, 5000) fell at 0.7 m, (200, 20000) at 3.6 m, (300, 20000) at 6.0 m; (400, 30000) walked

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dcmwalk/common/so3.hpp"
@@ -496,4 +497,32 @@ TEST(Footsteps, BackwardWalk4mKeepsItsHeading) {
   const Eigen::Vector2d mid = 0.5 * (st.back().pose.W_p + st[st.size() - 2].pose.W_p).head<2>();
   EXPECT_NEAR(mid.x(), -4.0 * c, 2e-3);
   EXPECT_NEAR(mid.y(), -4.0 * s, 2e-3);
+}
+
+// The one sole rectangle: soleBox() against the rectangle's corners written out by hand, and contains() against a
+// point-by-point distance to the box (inside by at least the margin <=> in the shrunk box).
+TEST(SoleBox, IsTheFootRectangleShrunkOnEverySideAndContainsItsBoundary) {
+  FootGeometry g;
+  g.length = 0.16;
+  g.width = 0.072;
+  g.offset_x = 0.0265;
+  g.offset_y = 0.01;
+  const SoleBox l = soleBox(g, Foot::Left, 0.005), r = soleBox(g, Foot::Right, 0.005);
+  EXPECT_NEAR(l.lo.x(), 0.0265 - 0.075, 1e-15);
+  EXPECT_NEAR(l.hi.x(), 0.0265 + 0.075, 1e-15);
+  EXPECT_NEAR(l.lo.y(), 0.01 - 0.031, 1e-15);
+  EXPECT_NEAR(l.hi.y(), 0.01 + 0.031, 1e-15);
+  EXPECT_NEAR(r.lo.y(), -0.01 - 0.031, 1e-15);  // the right sole's offset is mirrored
+  EXPECT_NEAR(r.hi.y(), -0.01 + 0.031, 1e-15);
+  EXPECT_TRUE(l.contains(l.lo) && l.contains(l.hi) && l.contains(l.centre()));
+  const SoleBox full = soleBox(g, Foot::Left, 0.0);
+  for (double x = -0.07; x <= 0.13; x += 0.0025)
+    for (double y = -0.04; y <= 0.06; y += 0.0025) {
+      const Eigen::Vector2d p(x, y);
+      const double inside =
+          std::min({p.x() - full.lo.x(), full.hi.x() - p.x(), p.y() - full.lo.y(), full.hi.y() - p.y()});
+      if (std::abs(inside - 0.005) > 1e-9) EXPECT_EQ(l.contains(p), inside > 0.005) << x << " " << y;
+    }
+  const SoleBox point = soleBox(g, Foot::Left, 0.1);  // a margin beyond the half-width: the centre point
+  EXPECT_TRUE(point.lo.isApprox(point.hi) && point.lo.isApprox(full.centre()));
 }
