@@ -6,7 +6,8 @@ same build, the switch alone). The mechanism is checked as well, on the same run
 pitches onto its toe (ground truth, `rfoot_pitch_true_deg` of log.csv: 3.9-4.1 deg measured) before the touchdown,
 with it it stays within 1 deg of flat (0.6-0.7 deg measured). Measured with `dcmwalk pushes --phase single_support
 --direction forward --seeds 2`: mpc+position 4.0 -> 9.0 N s, instantaneous+position 3.5 -> 8.0 (docs/pushes.md).
-mpc+position, seed 0 by default; both architectures and seeds 0-1 with DCMWALK_LONG_TESTS=1."""
+mpc+position, seed 0 by default; both architectures and seeds 0-1 with DCMWALK_LONG_TESTS=1. The hip strategy of
+instantaneous+position (wholebody.angular_momentum_dcm_gain) likewise at 9 N s."""
 import json
 import os
 import tempfile
@@ -22,7 +23,7 @@ ARCHS = ["mpc+position", "instantaneous+position"] if LONG else ["mpc+position"]
 IMPULSE_NS = 6.0
 
 
-def _forward_push(arch, seed, extra):
+def _forward_push(arch, seed, extra, impulse_ns=IMPULSE_NS):
     """(summary, largest true pitch of the right (stance) foot [deg] from the push start to the planned touchdown)."""
     defaults = cli._command_defaults()
     dcm, wb = arch.split("+")
@@ -31,7 +32,7 @@ def _forward_push(arch, seed, extra):
         sched = pushes.walking_schedule([], base, defaults, d)["single_support"]
         assert sched["stance"] == "right"
         cell = {"schedule": sched, "direction": "forward", "phase": "single_support", "base_overrides": base}
-        s = json.loads(_core.walk_json([], pushes.run_overrides(cell, IMPULSE_NS / pushes.PUSH_DURATION_S, seed), d,
+        s = json.loads(_core.walk_json([], pushes.run_overrides(cell, impulse_ns / pushes.PUSH_DURATION_S, seed), d,
                                        None, defaults))
         log = np.genfromtxt(os.path.join(d, "log.csv"), delimiter=",", names=True)
     t0 = sched["push_time_s"]
@@ -49,3 +50,15 @@ def test_a_forward_push_in_single_support_is_survived_with_the_pitch_momentum_ta
     assert off["fell"]
     assert pitch_on < 1.0
     assert pitch_off > 2.0
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_a_9_Ns_forward_push_is_survived_by_instantaneous_position_with_the_hip_strategy_and_falls_without(seed):
+    """wholebody.angular_momentum_dcm_gain (qp_ik.hpp's hip strategy, 3 in iCub's instantaneous+position): 9 N s
+    forward in single support; without it (0) the robot falls (seeds 0-1), with it it survives; the stance foot
+    pitches less with it (measured 2.7 against 4.3 deg at 9 N s, seed 0)."""
+    on, pitch_on = _forward_push("instantaneous+position", seed, [], 9.0)
+    off, pitch_off = _forward_push("instantaneous+position", seed, ["wholebody.angular_momentum_dcm_gain=0"], 9.0)
+    assert not on["fell"], on.get("fall_reason")
+    assert off["fell"]
+    assert pitch_on < pitch_off

@@ -562,6 +562,7 @@ void WalkingController::runWholeBody() {
     F_R_T_ = rotZ(-meanYaw(es.W_H_L.R, es.W_H_R.R)) * model::framePose(*m_, *md_, torso_frame_).R;
   }
   wb_in_.W_R_T_ref = rotZ(ps.heading) * F_R_T_;  // the plan's continuous heading (no average of wrapped yaws)
+  wb_in_.W_xi_error = es.W_xi - ps.W_xi;  // the IK's hip strategy (wholebody.angular_momentum_dcm_*)
   ik_.setInput(wb_in_);
   out_.ik_status = ik_.advance();
   const auto& io = ik_.output();

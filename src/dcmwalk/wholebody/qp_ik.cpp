@@ -94,6 +94,8 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
   DA_k_.setZero(3, nv_);
   int_k_.setZero();
   k_ref_.setZero();
+  k_hip_.setZero();
+  mass_ = model.totalMass();
   b_.setZero(15);
   in_.s.setZero(n_);
   in_.s_dot.setZero(n_);
@@ -112,6 +114,7 @@ void WholeBodyIk::reset() {
   have_state_ = false;
   box_.resetActiveSet();
   int_k_.setZero();
+  k_hip_.setZero();
   int_L_.setZero();
   int_R_.setZero();
   int_C_.setZero();
@@ -133,6 +136,8 @@ void WholeBodyIk::setInput(const WholeBodyIn& in) {
   in_.W_p_com_ref = in.W_p_com_ref;
   in_.W_v_com_ref = in.W_v_com_ref;
   in_.W_R_T_ref = in.W_R_T_ref;
+  // A non-finite DCM error (a broken estimate) does not reach the hip strategy's integral.
+  in_.W_xi_error = in.W_xi_error.allFinite() ? in.W_xi_error : Eigen::Vector2d::Zero();
   in_.B_kinematics = in.B_kinematics;
   input_ok_ = in.W_H_B.p.allFinite() && in.W_H_B.R.allFinite() && in.W_v_B.allFinite() && in.s.allFinite() &&
               in.s_dot.allFinite() && in.W_H_L_ref.p.allFinite() && in.W_H_L_ref.R.allFinite() &&
@@ -194,6 +199,16 @@ void WholeBodyIk::prepare() {
     const double wk = params_.angular_momentum_weight;
     for (int a = 0; a < 3; ++a) DA_k_.row(a) = params_.angular_momentum_axes[a] * A_G_.row(3 + a);
     k_ref_ = -params_.angular_momentum_gain * int_k_;
+    if (params_.angular_momentum_dcm_gain > 0.0) {  // hip strategy (header)
+      const double d = params_.angular_momentum_dcm_deadband, kmax = params_.angular_momentum_dcm_max;
+      auto excess = [d](double e) { return std::copysign(std::max(std::abs(e) - d, 0.0), e); };
+      const double mgG = mass_ * 9.81 * params_.angular_momentum_dcm_gain;
+      const Eigen::Vector3d rate(-mgG * excess(in_.W_xi_error.y()), mgG * excess(in_.W_xi_error.x()), 0.0);
+      k_hip_ += dt_ * (rate - k_hip_ / params_.angular_momentum_dcm_decay);
+      k_hip_ = k_hip_.cwiseMax(-kmax).cwiseMin(kmax);
+      k_ref_ += k_hip_;
+    }
+    out_.W_k_hip = k_hip_;
     p.H.noalias() += wk * A_G_.bottomRows<3>().transpose() * DA_k_;
     p.g.noalias() -= wk * DA_k_.transpose() * k_ref_;
   }

@@ -18,6 +18,17 @@
 // about the CoM), k = A_k nu the angular momentum of the QP solution [kg m^2/s] and its integral accumulated
 // from the solutions (reset by reset()). The LIP of layer 2 assumes k = 0; the swing leg violates it and the
 // task lets the arms and the trunk counter it.
+// Hip strategy (not in the paper; off by default, angular_momentum_dcm_gain = 0): k* += k_h, a momentum the trunk
+// and the arms build while the DCM error e = xi - xi* (WholeBodyIn::W_xi_error, estimate minus plan) exceeds a
+// deadband d, so that the rate of change of k moves the centroidal moment pivot past the CoP by G e_d:
+//   e_d = sign(e) max(|e| - d, 0) per axis,   k_h_dot = m g G (e_d,x ... about y; -e_d,y about x) - k_h / tau,
+//   |k_h| <= k_max per axis.
+// Why the signs: with the CoM at height z, m c_ddot_x = m omega^2 (c_x - p_x) - k_y_dot / z, so a positive k_y_dot
+// (the trunk pitching forward) decelerates a CoM the CoP on the toe can no longer; likewise k_x_dot for y with the
+// opposite sign. G [-] is the CMP shift per metre of DCM error, tau [s] returns k_h to 0 when the error is gone.
+// The factors of angular_momentum_axes weight it as the rest of the task (an axis with factor 0 has no hip
+// strategy). Plain walks whose DCM error stays within d are untouched bit for bit. On in iCub's
+// instantaneous+position (robot file, architectures:; measured there and in docs/pushes.md, session 7).
 //
 // Fallbacks (never a NaN to the joints): if the QP fails, the hard tasks are relaxed into soft ones of weight
 // `relaxed_task_weight` (status relaxed, warning set); if that fails too, the same relaxed problem without its
@@ -78,6 +89,10 @@ struct WholeBodyParams {
   double angular_momentum_weight = 0.0;  ///< w_k [s^2/(kg^2 m^4)] (0: task off)
   std::vector<double> angular_momentum_axes = {1.0, 1.0, 1.0};  ///< D_k diagonal (world x, y, z)
   double angular_momentum_gain = 0.0;   ///< K_k on the integral of k [1/s] (0: k* = 0)
+  double angular_momentum_dcm_gain = 0.0;      ///< G of the hip strategy [-] (0: off)
+  double angular_momentum_dcm_deadband = 0.02;  ///< d [m]
+  double angular_momentum_dcm_decay = 0.3;      ///< tau [s]
+  double angular_momentum_dcm_max = 3.0;        ///< k_max [kg m^2/s] per axis
   int max_iter = 1000;                  ///< QP iteration cap
   double eps_abs = 1e-9;                ///< QP absolute tolerance
   /// Velocity mode: the kinematics at the measured configuration are taken from the estimator's pass at the
@@ -114,6 +129,15 @@ struct WholeBodyParams {
            "Per-axis factors (world x, y, z) of the angular momentum task (3 values)");
     v.num("angular_momentum_gain", angular_momentum_gain, "1/s", ge(0.0),
           "Gain on the integrated angular momentum: k* = -K int k dt (0: k* = 0)");
+    v.num("angular_momentum_dcm_gain", angular_momentum_dcm_gain, "-", closed(0.0, 10.0),
+          "Hip strategy: the angular momentum reference builds while the DCM error exceeds "
+          "angular_momentum_dcm_deadband, moving the centroidal moment pivot by this gain times the excess (0: off)");
+    v.num("angular_momentum_dcm_deadband", angular_momentum_dcm_deadband, "m", closed(0.0, 0.5),
+          "Hip strategy: DCM error (per axis) below which it does not act");
+    v.num("angular_momentum_dcm_decay", angular_momentum_dcm_decay, "s", closed(0.01, 10.0),
+          "Hip strategy: time constant of the return of its momentum to 0");
+    v.num("angular_momentum_dcm_max", angular_momentum_dcm_max, "kg m^2/s", ge(0.0),
+          "Hip strategy: largest momentum per axis");
     v.num("max_iter", max_iter, "-", ge(1.0), "QP iteration cap");
     v.num("eps_abs", eps_abs, "-", gt(0.0), "QP absolute tolerance");
     v.flag("share_kinematics", share_kinematics,
@@ -137,6 +161,7 @@ struct WholeBodyIn {
   Eigen::Vector3d W_p_com_ref = Eigen::Vector3d::Zero();  ///< x* (incl. the CoM height) [m]
   Eigen::Vector3d W_v_com_ref = Eigen::Vector3d::Zero();  ///< xdot* from layer 2 [m/s]
   Eigen::Matrix3d W_R_T_ref = Eigen::Matrix3d::Identity(); ///< torso orientation reference
+  Eigen::Vector2d W_xi_error = Eigen::Vector2d::Zero();   ///< DCM estimate minus plan (hip strategy) [m]
   /// Optional (velocity mode, share_kinematics): a kinematics pass at the identity base and joint positions s,
   /// valid until advance() returns (the estimator's, StateEstimator::kinematics()); null: the IK makes its own.
   const model::RobotData* B_kinematics = nullptr;
@@ -161,6 +186,7 @@ struct WholeBodyOut {
   bool qp_fallback = false;   ///< backend ours could not solve this tick; ProxQP did
   qp::QpStatus qp_status = qp::QpStatus::not_setup;
   Eigen::Vector3d W_k_com = Eigen::Vector3d::Zero();  ///< A_k nu of the solution [kg m^2/s] (task on only)
+  Eigen::Vector3d W_k_hip = Eigen::Vector3d::Zero();  ///< the hip strategy's part of k* [kg m^2/s]
 };
 
 class WholeBodyIk {
@@ -223,6 +249,8 @@ class WholeBodyIk {
   Eigen::Vector3d int_L_, int_R_, int_C_;
   Eigen::MatrixXd A_G_, DA_k_;  // (6 x nv) centroidal momentum matrix, (3 x nv) D_k A_k
   Eigen::Vector3d int_k_ = Eigen::Vector3d::Zero(), k_ref_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d k_hip_ = Eigen::Vector3d::Zero();  ///< hip strategy's momentum k_h [kg m^2/s]
+  double mass_ = 0.0;  ///< total mass [kg]
 };
 
 }  // namespace dcmwalk::wholebody

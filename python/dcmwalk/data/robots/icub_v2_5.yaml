@@ -236,3 +236,19 @@ architectures:
     wholebody:
       angular_momentum_weight: 50
       angular_momentum_axes: [0, 1, 0]
+      # The hip strategy on that task (wholebody/qp_ik.hpp; off: wholebody.angular_momentum_dcm_gain=0): while the
+      # DCM error exceeds 2 cm the trunk and the arms build pitch momentum that moves the centroidal moment pivot
+      # past the CoP by 3 times the excess. Log of 9 N s forward in single support, seed 0 (ground truth): torso
+      # pitch joint up to +14.7 deg (+5.5 without), the stance foot pitched 2.7 deg on its toe (4.3 without), the
+      # DCM held 2 cm nearer its plan; survived (falls without). Measured (`dcmwalk pushes --arch
+      # instantaneous+position --seeds 2`, N s, off -> on; off: the tree before this change, whose walks are
+      # byte-identical to this one's with the gain at 0; standing: one build): single support forward / backward /
+      # left / right 8.0 / 8.5 / 4.0 / 2.5 -> 9.0 / 10.0 / 4.0 / 2.5, double support 9.0 / 9.0 / 4.5 / 9.5 -> 11.0 /
+      # 9.0 / 4.5 / 9.5, standing forward / backward 11.5 / 11.5 -> 12.5 / 12.5 (above the ankles' LIP bound of
+      # 11.5); gain 6: single support 9.5 / 9.0, double support 11.5 / 9.0 (forward / backward). Plain walks
+      # (0.2 m/s, 2 m and 10 m, seeds 0-1): log.csv identical byte for byte (their DCM error stays under 1.5 cm).
+      # Not in mpc+position: gain 3 there gave single support 9.0 / 9.5, double support 12.0 / 10.0 against 9.0 /
+      # 11.5, 9.5 / 9.0 without, gain 1.5 8.5 / 10.5 and 10.5 / 9.5 (forward / backward): the step adapter's
+      # replans reset the plan's DCM, after which the error is the plan running ahead of the robot, and the
+      # strategy pushes the robot after it.
+      angular_momentum_dcm_gain: 3

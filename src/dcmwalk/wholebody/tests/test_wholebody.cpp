@@ -241,6 +241,67 @@ TEST(WholeBodyIk, AngularMomentumAxisFactorsReduceTheRollMomentumOnlyWhereTheRol
   }
 }
 
+// The hip strategy (angular_momentum_dcm_*, qp_ik.hpp): standing at home in position mode, the pitch-only task
+// at the presets' weight, a forward DCM error of 5 cm held for 0.3 s, then none. Two ways to the momentum: the
+// IK's W_k_hip against the closed form of its leaky integral (k_y(n) = m g G e_d tau (1 - (1 - dt/tau)^n) while
+// the error lasts, then the decay (1 - dt/tau)^n), and the QP solution's own pitch momentum, which follows it with
+// the same sign while the feet and the CoM still track. An error within the deadband leaves the solution bit for
+// bit as with the strategy off.
+TEST(WholeBodyIk, HipStrategyBuildsPitchMomentumWhileTheDcmErrorExceedsTheDeadband) {
+  const RobotModel& m = icub();
+  const Standing st = walkref::standingAtHome(m);
+  auto params = [](double G) {
+    WholeBodyParams p;
+    p.angular_momentum_weight = 50.0;
+    p.angular_momentum_axes = {0.0, 1.0, 0.0};
+    p.angular_momentum_dcm_gain = G;
+    p.angular_momentum_dcm_max = 100.0;  // not reached: the closed form below has no clamp
+    return p;
+  };
+  const WholeBodyParams p = params(3.0);
+  WholeBodyIk ik, off, within;
+  ik.initialize(p, m);
+  off.initialize(params(0.0), m);
+  within.initialize(p, m);
+  WholeBodyIn in = standingInput(st);
+  const double e = 0.05, ed = e - p.angular_momentum_dcm_deadband, tau = p.angular_momentum_dcm_decay;
+  const double a = 1.0 - p.dt / tau, k_inf = m.totalMass() * 9.81 * p.angular_momentum_dcm_gain * ed * tau;
+  double k_sol_max = 0.0, k_hip_peak = 0.0, foot_err = 0.0;
+  const int n_on = 30;
+  for (int n = 1; n <= 60; ++n) {
+    in.W_xi_error = Eigen::Vector2d(n <= n_on ? e : 0.0, 0.0);
+    ik.setInput(in);
+    ASSERT_EQ(ik.advance(), IkStatus::ok) << n;
+    const WholeBodyOut& o = ik.output();
+    const double expected = n <= n_on ? k_inf * (1.0 - std::pow(a, n)) : k_inf * (1.0 - std::pow(a, n_on)) * std::pow(a, n - n_on);
+    EXPECT_NEAR(o.W_k_hip.y(), expected, 1e-9 * k_inf) << n;
+    EXPECT_EQ(o.W_k_hip.x(), 0.0);
+    if (n <= n_on) {
+      EXPECT_GT(o.W_k_com.y(), 0.0) << n;  // the trunk and the arms pitch forward
+      k_sol_max = std::max(k_sol_max, o.W_k_com.y());
+      k_hip_peak = std::max(k_hip_peak, o.W_k_hip.y());
+    }
+    RobotData d(m);
+    update(m, d, o.W_H_B_des, o.s_des);
+    foot_err = std::max({foot_err, (framePose(m, d, m.leftSoleFrame()).p - st.W_H_L.p).norm(),
+                         (framePose(m, d, m.rightSoleFrame()).p - st.W_H_R.p).norm()});
+    // Within the deadband (and the strategy off): the same solution.
+    WholeBodyIn in_within = in;
+    in_within.W_xi_error = Eigen::Vector2d(0.9 * p.angular_momentum_dcm_deadband, 0.0);
+    WholeBodyIn in_off = in;
+    in_off.W_xi_error.setZero();
+    within.setInput(in_within);
+    off.setInput(in_off);
+    within.advance();
+    off.advance();
+    EXPECT_EQ(within.output().nu, off.output().nu) << n;
+  }
+  std::printf("[hip strategy] k_hip peak %.3f kg m^2/s (limit %.3f), solution's pitch momentum up to %.3f, "
+              "feet within %.3g mm\n", k_hip_peak, k_inf, k_sol_max, foot_err * 1e3);
+  EXPECT_GT(k_sol_max, 0.3 * k_hip_peak);
+  EXPECT_LT(foot_err, 1e-3);
+}
+
 TEST(WholeBodyIk, PostureTaskBringsJointsToHomeWithFeetFixed) {
   const RobotModel& m = icub();
   const Standing st = walkref::standingAtHome(m);
