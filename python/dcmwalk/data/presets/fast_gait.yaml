@@ -87,6 +87,9 @@ planner:
 wholebody:
   angular_momentum_weight: 50
   angular_momentum_axes: [0, 1, 1]
+  # Not the hip strategy of iCub's instantaneous+position (robot file, session 7; for pushes at 0.2 m/s): at the
+  # speed limit the DCM error passes its 2 cm deadband on plain walks, and Table I was not measured with it.
+  angular_momentum_dcm_gain: 0
 # No online step adjustment (the mpc+velocity architecture preset turns it on for pushes at 0.2 m/s): at speed its
 # capture test fires on the plain walk and its steps cross the feet. Measured, mpc+velocity at 0.41 m/s with the
 # task above: falls at 3.9 s with it (an adjusted step lands 0.19 m to the side), walks 10 m without.
