@@ -84,8 +84,15 @@ planner:
 # with it three of four walk the 10 m (twist per single support median 2.1 -> 0.8-0.9 deg, max 8.8 -> 1.6-2.1).
 # With the speed ramp and the unfiltered joint velocities below, Table I (--seeds 2 --v-min 0.35, one build,
 # runs/table1_s7_*) with it 0.553 / 0.522 / 0.475 / 0.491 m/s, without it 0.537 / 0.491 / 0.459 / 0.444.
+# Weight 70 with the yaw axis (session 7, Table I as above, one build; runs/table1_s7_final*): seeds 0-1 0.553 /
+# 0.522 / 0.475 / 0.491 m/s at 50, 0.537 / 0.522 / 0.491 / 0.491 at 70; seeds 2-3 0.553 / 0.522 / 0.475 / 0.491 at
+# 50, 0.553 / 0.522 / 0.506 / 0.506 at 70 (the instantaneous ones gain, mpc+velocity loses a step on seeds 0-1
+# only). Single walks at 0.506 m/s (seeds 0-1, 10 m): instantaneous+position walks both with 70; at 50 seed 1 falls
+# at 3.0 m (ground truth, its steps from 4.5 to 8 s: stance foot yaw twist per single support median 1.9, max 4.3
+# deg; at 70 1.3 and 2.8). Weight 100 walks all four instantaneous walks but drops mpc+velocity at 0.553 m/s
+# (falls at 2.3 / 4.5 m) and mpc+position seed 1 at 0.522.
 wholebody:
-  angular_momentum_weight: 50
+  angular_momentum_weight: 70
   angular_momentum_axes: [0, 1, 1]
   # Not the hip strategy of iCub's instantaneous+position (robot file, session 7; for pushes at 0.2 m/s): at the
   # speed limit the DCM error passes its 2 cm deadband on plain walks, and Table I was not measured with it.
