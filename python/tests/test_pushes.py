@@ -218,9 +218,13 @@ def test_no_recovery_step_lifts_the_foot_the_robot_has_tipped_onto(tmp_path):
     """Standing, 17.5 N s to the left (beyond the tip hold, mpc+position, seed 0): the robot tips onto its left foot
     with the right one in the air, and the DCM leaves the polygon on the left. The recovery step would lift the left
     foot (docs/pushes.md, session 5); with step_adjustment.recovery_keeps_loaded_foot (the default) none fires,
-    with the guard off one does. The robot falls either way: this checks the guard, not a survival."""
-    on = _standing_summary("mpc+position", "left", 17.5, 0, tmp_path)
+    with the guard off one does. The robot falls either way: this checks the guard, not a survival. On session 6's
+    recovery (the estimate's DCM, the planner's plan): the MPC presets' hold recovery fires no sideways step at all
+    (step_adjustment.recovery_plan, docs/pushes.md session 7)."""
+    s6 = ["step_adjustment.recovery_dcm=estimate", "step_adjustment.recovery_plan=replan",
+          "step_adjustment.recovery_steps=2"]
+    on = _standing_summary("mpc+position", "left", 17.5, 0, tmp_path, s6)
     off = _standing_summary("mpc+position", "left", 17.5, 0, tmp_path,
-                            ["step_adjustment.recovery_keeps_loaded_foot=false"])
+                            s6 + ["step_adjustment.recovery_keeps_loaded_foot=false"])
     assert on["recovery_steps"] == 0, on
     assert off["recovery_steps"] >= 1, off

@@ -40,9 +40,15 @@ def _true_dcm_x(d):
     return d["com_x_true"] + v / omega
 
 
+# Session 6's recovery (the estimate's DCM triggers, the planner's recovery plan), which the MPC presets replaced in
+# session 7 (edge, hold, one step): the estimate lags the truth in this run from the push's end on.
+SESSION6 = ["step_adjustment.recovery_dcm=estimate", "step_adjustment.recovery_plan=replan",
+            "step_adjustment.recovery_steps=2"]
+
+
 @pytest.fixture(scope="module", params=ARCHS)
 def estimate_run(request, tmp_path_factory):
-    return _run(tmp_path_factory.mktemp("estimate"), "run", arch=request.param)
+    return _run(tmp_path_factory.mktemp("estimate"), "run", SESSION6, arch=request.param)
 
 
 def test_the_edge_aware_dcm_equals_the_estimate_while_the_feet_stand_flat(estimate_run):
@@ -69,12 +75,56 @@ def test_the_edge_aware_dcm_follows_the_truth_when_the_feet_tip_onto_their_toes(
 
 
 def test_the_edge_aware_trigger_starts_the_recovery_step_at_the_push_end_not_after_it(tmp_path):
-    """mpc+position. Default (recovery_dcm = estimate): the recovery plan starts more than 0.5 s after the push
-    ends; with the edge-aware DCM within 0.1 s of it, one recovery each. Neither survives this push (docs/pushes.md,
-    session 6)."""
+    """mpc+position. recovery_dcm = estimate (session 6's default): the recovery plan starts more than 0.5 s after
+    the push ends; with the edge-aware DCM (the preset's since session 7) within 0.1 s of it, one recovery each.
+    Neither survives this push (docs/pushes.md, sessions 6 and 7)."""
     starts = []
-    for s, d in (_run(tmp_path, "estimate"), _run(tmp_path, "edge", ["step_adjustment.recovery_dcm=edge"])):
+    edge = SESSION6[1:] + ["step_adjustment.recovery_dcm=edge"]
+    for s, d in (_run(tmp_path, "estimate", SESSION6), _run(tmp_path, "edge", edge)):
         assert s["recovery_steps"] == 1
         t_walk = d["t"][(d["walking"] > 0.5) & (d["t"] > pushes.STAND_PUSH_S)]
         starts.append(t_walk[0] - PUSH_END_S)
     assert starts[0] > 0.5 and starts[1] < 0.1, starts
+
+
+# A standing push beyond the ankles survived with a recovery step (issue 11): backward, beyond the LIP's ankle bound
+# of the chest push (11.5 N s, capture_bound.hpp), with the MPC presets' recovery (recovery_dcm = edge,
+# recovery_plan = hold, recovery_steps = 1; docs/pushes.md, session 7). mpc+velocity in the default run (13 N s),
+# mpc+position (12.5 N s) with DCMWALK_LONG_TESTS=1; the instantaneous presets take no recovery step
+# (step_adjustment.enabled false there).
+SAVED = [("mpc+velocity", 13.0)] + ([("mpc+position", 12.5)] if LONG else [])
+
+
+def _run_backward(tmp_path, arch, impulse, seed, overrides=()):
+    cell, = pushes.make_cells([arch], ["standing"], ["backward"], overrides=list(overrides),
+                              scratch=str(tmp_path / "plan"))
+    o = pushes.run_overrides(cell, impulse / pushes.PUSH_DURATION_S, seed)
+    out = str(tmp_path / f"s{seed}")
+    os.makedirs(out, exist_ok=True)
+    s = json.loads(_core.walk_json(cell["files"], o, out, None, cell["defaults"]))
+    return cell, s, np.genfromtxt(os.path.join(out, "log.csv"), delimiter=",", names=True)
+
+
+@pytest.mark.parametrize("arch, impulse", SAVED)
+def test_a_backward_push_beyond_the_ankles_is_survived_with_one_recovery_step_and_falls_without(tmp_path, arch,
+                                                                                               impulse):
+    """Seeds 0 and 1: the push exceeds the cell's ankle-only LIP bound; the run survives (the plant's fall
+    detector) with exactly one recovery step and stands on the stride: from 2.5 to 3.5 s after the push both soles
+    flat on the floor (within 2 mm and 1 deg; measured 0.4 mm, 0.25 deg), the true DCM (com_x_true and its velocity) at rest within 2 cm of the CoM, the feet 10-30 cm apart
+    along x (ground truth); the run's closing walk command (pushes.run_overrides) then brings the feet side by side
+    (within 5 cm along x at the end). With the planner's recovery plan (recovery_plan = replan, the off switch)
+    seed 0 falls."""
+    for seed in (0, 1):
+        cell, s, d = _run_backward(tmp_path / f"{arch}_{seed}", arch, impulse, seed)
+        assert impulse > cell["bound"][0]["J_max_Ns"] + 0.5  # beyond the ankles (11.5 N s)
+        assert not s["fell"] and not s["failed"], (seed, s.get("fall_reason"), s.get("failure"))
+        assert s["recovery_steps"] == 1
+        w = (d["t"] > PUSH_END_S + 2.5) & (d["t"] < PUSH_END_S + 3.5)
+        for f in ("lfoot", "rfoot"):  # both soles flat on the floor (the contact flag flickers on 2-3 % of ticks)
+            assert np.abs(d[f"{f}_z_true"][w]).max() < 0.002 and np.abs(d[f"{f}_pitch_true_deg"][w]).max() < 1.0
+        assert np.abs(_true_dcm_x(d)[w] - d["com_x_true"][w]).max() < 0.02
+        gap = np.abs(d["lfoot_x_true"][w] - d["rfoot_x_true"][w])
+        assert np.all((0.10 < gap) & (gap < 0.30)), (gap.min(), gap.max())
+        assert abs(d["lfoot_x_true"][-1] - d["rfoot_x_true"][-1]) < 0.05
+    _, s, _ = _run_backward(tmp_path / f"{arch}_off", arch, impulse, 0, ["step_adjustment.recovery_plan=replan"])
+    assert s["fell"]

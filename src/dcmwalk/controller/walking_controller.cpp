@@ -756,19 +756,66 @@ void WalkingController::recoverStanding() {
     x = std::clamp(fwd.dot(d), -sa.backward_max, sa.forward_max);
     y = side * std::clamp(side * left.dot(d), sa.width_min, sa.width_max);
   }
+  Eigen::Vector2d r_ds = Eigen::Vector2d::Constant(NAN), r_sw = r_ds;
+  if (sa.recovery_plan == "hold") {
+    // Sideways no step adds to the ankles standing (the LIP bound: 16.7 N s with 0, 1 or 2 steps, docs/pushes.md):
+    // a DCM run out more sideways than along the heading is left to the ankles and the tip hold. Measured
+    // (mpc+velocity, 17 N s to the left, seed 1): without this a recovery step fired and the robot fell; the tip
+    // hold alone stands.
+    if (std::abs(left.dot(xi - r)) > std::abs(fwd.dot(xi - r))) return;
+    // Nor while the tip hold holds (the robot rocking on one foot's edge, or in the air after it: the estimate's
+    // DCM jumps by 10 cm on those ticks; same run: the step fired from such a tick at 2.55 s).
+    if (tip_.held()) return;
+    // The stance rectangle shrunk by zmp_margin, its inner edge's lateral coordinate (heading frame, from mid).
+    const planner::FootGeometry& g = plan_.foot();
+    const Eigen::Vector2d cs = plan_.rectangleCentre(static_cast<planner::Foot>(st), stance_pose);
+    const double hl = 0.5 * g.length - sa.zmp_margin, hw = 0.5 * g.width - sa.zmp_margin;
+    std::array<Eigen::Vector2d, planner::SupportPolygon::kMax> q;
+    const Eigen::Matrix2d R = rotZ(ps.feet[st].yaw).topLeftCorner<2, 2>();
+    q[0] = cs + R * Eigen::Vector2d(-hl, -hw);
+    q[1] = cs + R * Eigen::Vector2d(hl, -hw);
+    q[2] = cs + R * Eigen::Vector2d(hl, hw);
+    q[3] = cs + R * Eigen::Vector2d(-hl, hw);
+    const planner::HalfPlanes stance_rect = planner::SupportPolygon::convexHull(q, 4).halfPlanes();
+    const double e = std::exp(omega_ * sa.recovery_double_support), e_sw = std::exp(omega_ * sa.recovery_swing);
+    // The DCM's lateral coordinate at the lift-off: inside the stance rectangle's inner edge y_in (the swing foot
+    // unloaded), where the swing with the ZMP at y_in takes it to the new foot's centre at the feet's current
+    // width by the touchdown (at y_in itself the DCM stays behind the stance foot, outside the stride's support).
+    const double y_in = left.dot(cs - mid) + side * hw;
+    const double width = std::clamp(side * left.dot((ps.feet[f].W_p - ps.feet[st].W_p).head<2>()), sa.width_min,
+                                    sa.width_max);
+    // ... the DCM aimed (width - width_min) inside the new foot's centre, towards the stance foot.
+    const double y_td = left.dot(ps.feet[st].W_p.head<2>() + c_off - mid) + side * sa.width_min;
+    const double y_lo = y_in + (y_td - y_in) / e_sw;
+    Eigen::Vector2d want = r;  // along the heading: the point nearest the DCM (toes or heels)
+    const double lat = (y_lo - left.dot(xi - mid) * e) / (1.0 - e);  // lateral ZMP that shifts it there
+    want += (lat - left.dot(r - mid)) * left;
+    if (!planner::minimizeOverPolygon(Eigen::Vector2d::Ones(), want, shrunk, r_ds)) return;
+    const Eigen::Vector2d xi_lo = r_ds + (xi - r_ds) * e;
+    if (!planner::minimizeOverPolygon(Eigen::Vector2d::Ones(), xi_lo, stance_rect, r_sw)) return;
+    const Eigen::Vector2d xi_td = r_sw + (xi_lo - r_sw) * e_sw;
+    const Eigen::Vector2d d = xi_td - c_off - ps.feet[st].W_p.head<2>();
+    x = std::clamp(fwd.dot(d), -sa.backward_max, sa.forward_max);
+    y = side * std::max(width, std::clamp(side * left.dot(d), sa.width_min, sa.width_max));
+  }
   planner::RecoveryStep rs;
+  rs.steps = sa.recovery_steps;
+  rs.W_zmp_ds = r_ds;
+  rs.W_zmp_swing = r_sw;
   rs.swing = swing;
   rs.W_u = ps.feet[st].W_p.head<2>() + x * fwd + y * left;
   rs.W_xi = xi;
   rs.W_zmp = r;
   rs.double_support = sa.recovery_double_support;
   rs.swing_duration = sa.recovery_swing;
+  if (sa.recovery_com == "estimate") rs.W_com = out_.estimate.W_p_com.head<2>() + (xi - out_.estimate.W_xi);
   try {
     installPlan(planner::recoverySteps(plan_, out_.plan_time, rs));
   } catch (const std::exception&) {
     return;
   }
   ++recoveries_;
+  if (rs.W_com.allFinite()) zc_.reset(rs.W_com, true);  // eq. 13's integrated CoM starts there too
   if (edge) est_.useEdgeTilt(true);  // the plan starts from W_xi_edge: so does the estimate from the next tick
   recovery_swung_ = false;
   recovering_ = edge;

@@ -276,6 +276,15 @@ WalkingPlan WalkingPlan::buildFromSteps(const PlannerParams& p, const FootGeomet
     s.t1 = ss[j].t1;
     if (start.has_swing && j == 0) {
       s.c = xi - s.z;  // forward from the current state (the current plan is exponential here too)
+    } else if (j == 0 && start.W_zmp_ds.allFinite()) {
+      // Standing recovery: the double support with the ZMP held at W_zmp_ds (the cubic through the exponential's
+      // end state), then the swing forward from there with the ZMP at W_zmp_swing.
+      if (start.W_zmp_swing.allFinite()) s.z = start.W_zmp_swing;
+      if (ss[0].t0 > t + 1e-12) {
+        const Vec2 p1 = start.W_zmp_ds + (xi - start.W_zmp_ds) * std::exp(om * (ss[0].t0 - t));
+        addCubic(ss[0].t0, p1, om * (p1 - start.W_zmp_ds), ss[0].step);
+      }
+      s.c = xi - s.z;
     } else {
       s.c = (eos[j] - s.z) * std::exp(om * (ss[j].t0 - send[j]));
       if (ss[j].t0 > t + 1e-12) addCubic(ss[j].t0, s.z + s.c, om * s.c, ss[j].step);
@@ -287,6 +296,11 @@ WalkingPlan WalkingPlan::buildFromSteps(const PlannerParams& p, const FootGeomet
     s.support.n = 4;
     for (int i = 0; i < 4; ++i) s.support.W_v[i] = q[i];
     finishSeg(s);
+    // Standing recovery with the ZMP held: at the touchdown the ZMP moves under the DCM (the step is placed under
+    // it), so the double support after it starts with the DCM at rest instead of carrying the swing's run-away
+    // speed into a cubic that overshoots past the new foot (measured: 13 N s forward, mpc+position, the plan's DCM
+    // 9 cm past its touchdown value, 0.317 m, and the robot followed it over the new foot's toes).
+    if (j == 0 && !start.has_swing && start.W_zmp_ds.allFinite()) xid.setZero();
     const int sw = static_cast<int>(other(ss[j].stance));
     cur[sw] = plan.steps_[s.step].pose;
   }
@@ -606,6 +620,12 @@ WalkingPlan recoverySteps(const WalkingPlan& cur, double t, const RecoveryStep& 
   st.W_xi = r.W_xi;
   st.W_xi_dot = cur.omega_ * (r.W_xi - r.W_zmp);
   st.W_p_com = smp.W_p_com;
+  if (r.W_com.allFinite()) st.W_p_com.head<2>() = r.W_com;
+  if (r.W_zmp_ds.allFinite() && r.W_zmp_swing.allFinite()) {
+    st.W_zmp_ds = r.W_zmp_ds;
+    st.W_zmp_swing = r.W_zmp_swing;
+    st.W_xi_dot = cur.omega_ * (r.W_xi - r.W_zmp_ds);
+  }
   st.next_swing = f;
   st.first_ds_duration = r.double_support;
   const double T = r.swing_duration / (1.0 - cur.params_.double_support_ratio);  // swing = (1 - ratio) T
@@ -618,6 +638,7 @@ WalkingPlan recoverySteps(const WalkingPlan& cur, double t, const RecoveryStep& 
   steps[1].pose = feet[o];
   steps[1].pose.W_p.head<2>() += r.W_u - feet[f].W_p.head<2>();
   steps[1].t_touchdown = 2.0 * T;
+  if (r.steps == 1) steps.resize(1);
   return WalkingPlan::buildFromSteps(cur.params_, cur.geom_, st, steps);
 }
 

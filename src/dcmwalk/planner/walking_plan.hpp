@@ -89,6 +89,10 @@ struct PlanStart {
   /// Step adjustment (adjustStep): the ZMP of the kept swing's single support [m] (NaN: the stance rectangle
   /// centre), and the swing foot retargeted in flight from its pose and velocity at plan time 0.
   Eigen::Vector2d W_zmp_swing = Eigen::Vector2d::Constant(NAN);
+  /// Standing recovery (recoverySteps with RecoveryStep::hold_zmp): the ZMP held at W_zmp_ds through the first
+  /// double support and at W_zmp_swing through the first single support, the DCM forward from the current state
+  /// (exponential) instead of the backward recursion's (NaN: off).
+  Eigen::Vector2d W_zmp_ds = Eigen::Vector2d::Constant(NAN);
   bool retarget = false;
   Eigen::Vector3d swing_W_p = Eigen::Vector3d::Zero(), swing_W_v = Eigen::Vector3d::Zero();  ///< [m], [m/s]
   double swing_yaw = 0.0, swing_yaw_rate = 0.0;  ///< [rad], [rad/s]
@@ -204,6 +208,12 @@ struct RecoveryStep {
   Foot swing = Foot::Left;
   Eigen::Vector2d W_u = Eigen::Vector2d::Zero(), W_xi = Eigen::Vector2d::Zero(), W_zmp = Eigen::Vector2d::Zero();
   double double_support = 0.1, swing_duration = 0.4;
+  Eigen::Vector2d W_com = Eigen::Vector2d::Constant(NAN);  ///< CoM the plan starts from (NaN: the current plan's)
+  /// The ZMP held through the double support (W_zmp_ds) and the swing (W_zmp_swing) of the recovery step, the DCM
+  /// run forward from W_xi (PlanStart::W_zmp_ds); NaN: the planner's DCM (the backward recursion, cubic double
+  /// support).
+  Eigen::Vector2d W_zmp_ds = Eigen::Vector2d::Constant(NAN), W_zmp_swing = Eigen::Vector2d::Constant(NAN);
+  int steps = 2;  ///< 2: the other foot then beside the recovery foot; 1: the robot stands on the stride
 };
 WalkingPlan recoverySteps(const WalkingPlan& current, double t, const RecoveryStep& r);
 

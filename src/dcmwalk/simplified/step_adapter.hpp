@@ -99,6 +99,25 @@ struct StepAdjustmentParams {
   /// zmp_margin (0.015: 5 mm beyond the soles' edge; at -0.02, 10 N s forward, which the ankles take, stepped and
   /// fell; at 0 and 0.015 11 N s does not step).
   double recovery_edge_margin = 0.015;
+  /// The CoM a recovery plan starts from: the standing plan's (plan) or the estimate's (estimate; with
+  /// recovery_dcm = edge shifted by W_xi_edge - W_xi; eq. 13's integrated CoM is reset to it too), so that eq. 13's
+  /// CoM reference starts where the CoM is. Stays "plan": with recovery_plan = hold it saved no push either way
+  /// (13 N s forward, mpc+position, seed 0: the feet flat at the start, then the stance foot pitched 9-14 deg in the
+  /// swing; `dcmwalk pushes --phase standing`, mpc architectures, forward / backward, seeds 0-1: the same table).
+  std::string recovery_com = "plan";
+  /// The recovery plan's DCM: the planner's (replan: the backward recursion from the final stance, its first
+  /// double support a cubic from the measured DCM, whatever ZMP that takes) or held (hold: the ZMP held in the
+  /// support polygon through the double support, placed to bring the DCM over the stance foot's inner edge by the
+  /// lift-off, then on the stance foot's point nearest the DCM through the swing; the step under the DCM that
+  /// gives at touchdown, at least the feet's current width apart; at the touchdown the ZMP moves under the DCM).
+  /// With replan the plan's first double support pulls the DCM 6 cm back in 0.1 s (its ZMP 0.28 m, beyond the toes;
+  /// 13 N s forward, mpc+position, seed 0), its CoM reference lags the falling robot and eq. 13 tips the feet onto
+  /// their toes. The MPC presets set hold (data/architectures/mpc_*.yaml, with the measurements).
+  std::string recovery_plan = "replan";
+  /// 2: the recovery foot, then the other beside it; 1: the robot stands on the stride. With hold, 2 steps saved
+  /// one backward push fewer and one forward more (mpc+position standing 11.5 / 11.5 against 11.0 / 12.5 N s
+  /// forward / backward; mpc+velocity 12.0 / 13.0 either way; the second swing lets the DCM run out sideways).
+  int recovery_steps = 2;
   double recovery_double_support = 0.10;  ///< [s] double support before a recovery step
   double recovery_swing = 0.40;           ///< [s] swing duration of a recovery step
   // On: at 17.5 N s sideways standing the step fired 0.56 s after the push and lifted the foot the robot was tipped
@@ -164,6 +183,16 @@ struct StepAdjustmentParams {
              "correction paused while a foot's CoP is at its sole's edge)");
     v.num("recovery_edge_margin", recovery_edge_margin, "m", closed(-0.05, 0.2),
           "recovery_dcm = edge: a recovery step when that DCM is this far outside the polygon shrunk by zmp_margin");
+    v.choice("recovery_com", recovery_com, {"plan", "estimate"},
+             "CoM a recovery plan starts from: the standing plan's, or the estimate's (with recovery_dcm = edge "
+             "shifted as the edge-aware DCM is), so that eq. 13's CoM reference starts where the CoM is");
+    v.choice("recovery_plan", recovery_plan, {"replan", "hold"},
+             "Recovery plan's DCM: the planner's backward recursion (replan), or forward from the measured DCM with "
+             "the ZMP held in the polygon through the double support (shifting the DCM over the stance foot) and "
+             "on the stance foot through the swing (hold)");
+    v.num("recovery_steps", recovery_steps, "", closed(1, 2),
+          "Steps of a standing recovery: 2, the recovery foot then the other beside it; 1, the recovery foot "
+          "only (the robot then stands on the stride)");
     v.num("recovery_double_support", recovery_double_support, "s", closed(0.02, 1.0),
           "Double support before a recovery step");
     v.num("recovery_swing", recovery_swing, "s", closed(0.1, 2.0), "Swing duration of a recovery step");

@@ -8,6 +8,18 @@
 # at 0.2 m/s (seeds 0 and 1) give the same summary to the last digit (no step is adjusted).
 step_adjustment:
   enabled: true
+  # Standing recovery (session 7, docs/pushes.md): the step fires on the edge-aware DCM, its plan holds the ZMP in
+  # the support polygon (the double support shifting the DCM over the stance foot, the swing on the stance foot's
+  # point nearest the DCM), the robot stands on the stride after one step, and no step fires sideways or while the
+  # tip hold holds. Measured (`dcmwalk pushes --phase standing --arch mpc+position --arch mpc+velocity --seeds 2`,
+  # one build of 0ac65f9 + this, iCub, nominal; runs/pushes_s7_standing_{before,after}) against session 6's
+  # recovery_dcm estimate, recovery_plan replan, recovery_steps 2: forward / backward / left / right N s
+  # mpc+position 11.5 / 11.5 / 16.5 / 16.5 -> 11.5 / 12.5 / 16.5 / 16.5, mpc+velocity 12.0 / 12.0 / 17.0 / 15.0 ->
+  # 12.0 / 13.0 / 17.5 / 18.5 (the ankles' LIP bound: 11.5 forward and backward, 16.7 sideways); the plain 2 m and
+  # 10 m walks at 0.2 m/s (seeds 0-1) give the same log.csv to the byte (no recovery step fires).
+  recovery_dcm: edge
+  recovery_plan: hold
+  recovery_steps: 1
 # Safe stop (controller/safe_stop.hpp) on, as in every architecture, after 0.1 s of a F/T fault (the default 0.05 s
 # is for the position architectures). Measured on one build (15 Dec 2026, 2 m at 0.2 m/s, nominal, seeds 0-1, each
 # F/T fault at 4 s: left/right, zero/stuck, 0.5 s and lasting, 16 walks; README fault table): the reaction

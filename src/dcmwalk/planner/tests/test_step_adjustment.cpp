@@ -119,3 +119,49 @@ TEST(RecoverySteps, LandTheSwingFootAtTheTargetBringTheOtherBesideItAndEndAtRest
   EXPECT_NEAR(b.W_xi_dot.norm(), 0.0, 1e-12);
   EXPECT_NEAR((b.W_p_com.head<2>() - b.W_xi).norm(), 0.0, 1e-5);
 }
+
+TEST(RecoverySteps, WithTheZmpHeldTheDcmRunsForwardAsTheLipWithThatZmpAndOneStepEndsOnTheStride) {
+  // recovery_plan = hold (step_adjustment.recovery_plan): the plan's ZMP is W_zmp_ds through the double support
+  // (up to the cubic's rounding of the exponential) and W_zmp_swing through the swing; the DCM at the lift-off and
+  // at the touchdown is the LIP's closed form xi(t) = r + (xi0 - r) exp(omega t) with those ZMPs. With steps = 1
+  // the plan has one footstep and comes to rest between the feet where they are after it. The CoM starts at W_com.
+  const WalkingPlan w = planWalk(PlannerParams(), FootGeometry(), pose(0, 0.08), pose(0, -0.08),
+                                 WalkCommand::goal(0.0, 0.0, 0.0));
+  PlanSample a;
+  w.sample(0.5, a);
+  RecoveryStep r;
+  r.swing = Foot::Left;
+  r.W_u = Vector2d(0.22, 0.06);
+  r.W_xi = Vector2d(0.115, 0.0);
+  r.W_zmp = Vector2d(0.1065, 0.0);
+  r.W_zmp_ds = Vector2d(0.0965, 0.08);
+  r.W_zmp_swing = Vector2d(0.0965, -0.054);
+  r.W_com = Vector2d(0.056, 0.0);
+  r.steps = 1;
+  const WalkingPlan v = recoverySteps(w, 0.5, r);
+  const double om = v.omega(), T_ds = r.double_support, T_sw = r.swing_duration;
+  PlanSample b;
+  v.sample(0.0, b);
+  EXPECT_NEAR((b.W_xi - r.W_xi).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((b.W_p_com.head<2>() - r.W_com).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((b.W_zmp - r.W_zmp_ds).norm(), 0.0, 1e-9);
+  ASSERT_EQ(v.footsteps().size(), 1u);
+  const Vector2d xi_lo = r.W_zmp_ds + (r.W_xi - r.W_zmp_ds) * std::exp(om * T_ds);
+  const Vector2d xi_td = r.W_zmp_swing + (xi_lo - r.W_zmp_swing) * std::exp(om * T_sw);
+  Vector2d xi, xid;
+  v.dcmAt(T_ds, xi, xid);
+  EXPECT_NEAR((xi - xi_lo).norm(), 0.0, 1e-9);
+  v.dcmAt(T_ds + T_sw, xi, xid);
+  EXPECT_NEAR((xi - xi_td).norm(), 0.0, 1e-9);
+  // In the double support the cubic's ZMP stays within 2 mm of the held one; in the swing it is the held one.
+  for (double t = 0.0; t < T_ds; t += 0.005) {
+    v.sample(t, b);
+    EXPECT_LT((b.W_zmp - r.W_zmp_ds).norm(), 2e-3) << t;
+  }
+  v.sample(T_ds + 0.5 * T_sw, b);
+  EXPECT_NEAR((b.W_zmp - r.W_zmp_swing).norm(), 0.0, 1e-12);
+  v.sample(v.duration(), b);
+  EXPECT_NEAR((b.feet[0].W_p.head<2>() - r.W_u).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((b.feet[1].W_p.head<2>() - Vector2d(0.0, -0.08)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(b.W_xi_dot.norm(), 0.0, 1e-12);
+}
