@@ -34,7 +34,9 @@ def config_markdown(fields):
            "", "```", ".venv/bin/dcmwalk config --markdown > docs/configuration.md", "```", "",
            "The defaults are the schema's (and the commands' own default `sim.profile: nominal`). A robot file "
            "(`python/dcmwalk/data/robots/<name>.yaml`) and the architecture presets "
-           "(`python/dcmwalk/data/architectures/<type>_<mode>.yaml`) set some fields above these defaults; "
+           "(`python/dcmwalk/data/architectures/<type>_<mode>.yaml`) set some fields above these defaults, and a robot file, a config file or a preset may set "
+           "fields for one architecture only in an `architectures:` map (`<type>_<mode>:` sections of the fields "
+           "below, merged right above that file's own sections); "
            "`dcmwalk config --dcm-controller D --wholebody W` prints the values in force for an architecture and "
            "where each comes from. SI units; degrees only in fields whose name ends in `_deg`. See "
            "[configuration in the README](../README.md#configuration) for files, presets and overrides, and "

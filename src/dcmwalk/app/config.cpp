@@ -52,7 +52,54 @@ struct Layer {
   std::string origin;  ///< "command default", "architecture preset NAME", a file path, "command line"
   ConfigTree tree;
   bool from_file = false;  ///< origin is a path: leaves carry their line
+  bool per_architecture = false;  ///< an `architectures:` section of a robot or config file (follows the architecture)
 };
+
+/// The architectures <dcm_controller.type>_<wholebody.mode>, from the schema's choices of the two fields.
+std::vector<std::string> architectureNames() {
+  auto choices = [](const std::string& key) {
+    std::vector<std::string> out;
+    for (const auto& f : listFields(Config{}))
+      if (f.key == key) {
+        std::string rest = f.range;
+        for (auto bar = rest.find(" | "); ; bar = rest.find(" | ")) {
+          out.push_back(rest.substr(0, bar));
+          if (bar == std::string::npos) break;
+          rest = rest.substr(bar + 3);
+        }
+      }
+    return out;
+  };
+  std::vector<std::string> names;
+  for (const auto& type : choices("dcm_controller.type"))
+    for (const auto& mode : choices("wholebody.mode")) names.push_back(type + "_" + mode);
+  return names;
+}
+
+/// The layer of the architecture `arch` from the `architectures:` map of a robot file or a config file
+/// (<type>_<mode>: config sections), which goes right above that file's own sections. Every key of the map must
+/// name an architecture and every section hold known fields (all of them, not only the one in force: a typo in
+/// another architecture's section is refused too), and none may set a field that chooses the layers
+/// (robot, dcm_controller.type, wholebody.mode). `origin` names the file.
+Layer architectureLayer(const ConfigTree& archs, const std::string& arch, const std::string& origin, bool from_file,
+                        const std::vector<std::string>& known) {
+  const std::vector<std::string> names = architectureNames();
+  for (const auto& key : archs.keys()) {
+    if (std::find(names.begin(), names.end(), key) == names.end())
+      throw ConfigError(origin + ": architectures." + key + ": unknown architecture; expected one of " +
+                        joined(names) + " (<dcm_controller.type>_<wholebody.mode>)");
+    const std::string where = origin + " (architectures." + key + ")";
+    const ConfigTree section = archs.child(key);
+    section.checkKnownFields(known, where, from_file);
+    for (const auto& leaf : section.leaves())
+      if (leaf.key == "robot" || leaf.key == "dcm_controller.type" || leaf.key == "wholebody.mode")
+        throw ConfigError(where + ": " + leaf.key + ": chooses the architecture's layers, cannot be set for one "
+                          "architecture (set it outside architectures:)");
+  }
+  Layer l{origin + " (architectures." + arch + ")", archs.child(arch), from_file};
+  l.per_architecture = true;
+  return l;
+}
 
 /// The layers of a config, lowest first (see loadConfig), each checked for unknown fields on its own.
 std::vector<Layer> layersOf(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
@@ -61,12 +108,20 @@ std::vector<Layer> layersOf(const std::vector<std::string>& files, const std::ve
   Layer cmd_defaults{"command default", ConfigTree{}};
   for (const auto& d : defaults) cmd_defaults.tree.applyOverride(d);
   cmd_defaults.tree.checkKnownFields(known, "command default", false);
-  std::vector<Layer> user;
+  // Config files (presets included): their sections, and their `architectures:` maps (architectureLayer).
+  std::vector<Layer> file_layers;
+  std::vector<ConfigTree> file_archs;
   for (const auto& f : files) {
     const std::string path = configFilePath(f);
-    Layer l{path, ConfigTree::fromFile(path), true};
+    const ConfigTree whole = ConfigTree::fromFile(path);
+    Layer l{path, whole.without("architectures"), true};
     l.tree.checkKnownFields(known, path);
-    user.push_back(l);
+    file_layers.push_back(l);
+    try {
+      file_archs.push_back(whole.child("architectures"));
+    } catch (const ConfigError&) {
+      throw ConfigError(path + ": architectures: expected a map <type>_<mode>: sections");
+    }
   }
   Layer cmd{"command line", ConfigTree{}};
   for (const auto& o : overrides) {
@@ -75,11 +130,11 @@ std::vector<Layer> layersOf(const std::vector<std::string>& files, const std::ve
     one.checkKnownFields(known, "--set " + o, false);
     cmd.tree.merge(one);
   }
-  user.push_back(cmd);
   // The architecture the user chose (files, command line) selects its gain preset, which goes below them.
   ConfigTree probe_tree;
   probe_tree.merge(cmd_defaults.tree);
-  for (const auto& l : user) probe_tree.merge(l.tree);
+  for (const auto& l : file_layers) probe_tree.merge(l.tree);
+  probe_tree.merge(cmd.tree);
   // Only the three fields that choose the lower layers, without the sections' cross-field checks: those need the
   // robot file's values (checked on the built-in defaults, `--robot talos --set planner.step_duration_min=0.85`
   // was refused against the default step_duration_max of 0.75 s, Talos's being 1.0 s). readLayers checks it all.
@@ -101,11 +156,14 @@ std::vector<Layer> layersOf(const std::vector<std::string>& files, const std::ve
     p.tree.checkKnownFields(known, preset);
     layers.push_back(p);
   }
-  Layer robot_arch{"robot file " + robot.file + " (architectures." + arch + ")",
-                   ConfigTree::fromString(robot.architectures_yaml, robot.file).child(arch)};
-  robot_arch.tree.checkKnownFields(known, robot.file + " (architectures." + arch + ")");
-  layers.push_back(robot_arch);
-  layers.insert(layers.end(), user.begin(), user.end());
+  layers.push_back(architectureLayer(ConfigTree::fromString(robot.architectures_yaml, robot.file), arch,
+                                     "robot file " + robot.file, false, known));
+  // Each config file's architecture section right above the file's own sections, then the next file.
+  for (size_t i = 0; i < file_layers.size(); ++i) {
+    layers.push_back(file_layers[i]);
+    layers.push_back(architectureLayer(file_archs[i], arch, file_layers[i].origin, true, known));
+  }
+  layers.push_back(cmd);
   return layers;
 }
 
@@ -224,9 +282,17 @@ std::string resolveConfigYaml(const std::vector<std::string>& files, const std::
   std::map<std::string, std::pair<std::string, bool>> origin;  // key -> (origin text, set by a file or the user)
   for (const auto& l : layers)
     for (const auto& leaf : l.tree.leaves())
-      if (!leaf.empty)
-        origin[leaf.key] = {l.from_file && leaf.line > 0 ? l.origin + ":" + std::to_string(leaf.line) : l.origin,
-                          l.from_file || l.origin == "command line"};
+      if (!leaf.empty) {
+        // "file:line", or for a file's architecture section "file:line (architectures.<arch>)"
+        std::string where = l.origin;
+        if (l.from_file && leaf.line > 0) {
+          const auto arch_at = l.per_architecture ? l.origin.rfind(" (architectures.") : std::string::npos;
+          where = arch_at == std::string::npos
+                      ? l.origin + ":" + std::to_string(leaf.line)
+                      : l.origin.substr(0, arch_at) + ":" + std::to_string(leaf.line) + l.origin.substr(arch_at);
+        }
+        origin[leaf.key] = {where, (l.from_file && !l.per_architecture) || l.origin == "command line"};
+      }
   // Fields that follow the architecture (some architecture preset, or the robot file's architecture sections, sets
   // them) or the robot (its file's config sections set them), and what sets them.
   std::map<std::string, std::string> preset_owned;
@@ -256,6 +322,18 @@ std::string resolveConfigYaml(const std::vector<std::string>& files, const std::
       }
     }
   }
+  // Config files' per-architecture sections (a preset's for one architecture must not follow another's dump).
+  for (const auto& l : layers) {
+    if (!l.per_architecture || !l.from_file) continue;
+    const std::string file = l.origin.substr(0, l.origin.rfind(" (architectures."));
+    const ConfigTree archs = ConfigTree::fromFile(file).child("architectures");
+    for (const auto& a : archs.keys())
+      for (const auto& leaf : archs.child(a).leaves()) {
+        const std::string who = fs::path(file).stem().string() + " " + a;
+        if (preset_owned[leaf.key].find(who) == std::string::npos)
+          preset_owned[leaf.key] += (preset_owned[leaf.key].empty() ? "" : ", ") + who;
+      }
+  }
   auto annotate = [&](const std::string& key) {
     ParamWriter::Note n;
     const auto o = origin.find(key);
@@ -274,7 +352,8 @@ std::string resolveConfigYaml(const std::vector<std::string>& files, const std::
   return "# dcmwalk configuration in force. Units in brackets, admissible ranges in parentheses, then where the\n"
          "# value comes from: default < command default < architecture preset (data/architectures/<type>_<mode>.yaml)\n"
          "# < config files < command line (a robot file's config sections go below the presets, its per-architecture\n"
-         "# ones above them). Fields an architecture preset or the robot file sets are commented out unless a file or\n"
+         "# ones above them; a config file's `architectures:` section right above that file's own sections). Fields an\n"
+         "# architecture preset, the robot file or an `architectures:` section sets are commented out unless a file or\n"
          "# the command line sets them: read back with --config, this file keeps each architecture's and robot's values.\n" +
          dumpParams(c, annotate);
 }

@@ -129,8 +129,9 @@ std::string configFilePath(const std::string& name_or_path);
 
 /// Where each layer of a config comes from, lowest first:
 ///   default (the Params structs) < command default (`defaults`, the command line's own defaults such as
-///   sim.profile=nominal) < architecture preset < config files (in order) < command line (`overrides`: --set and
-///   the options that stand for fields).
+///   sim.profile=nominal) < robot file < architecture preset < robot file `architectures.<type>_<mode>` < config
+///   files in order, each followed by its own `architectures.<type>_<mode>` section < command line (`overrides`:
+///   --set and the options that stand for fields).
 /// Reads and validates (unknown fields name the file and line and the nearest valid field; every range and the
 /// cross-field checks of checkConfig), loads the robot config.
 Config loadConfig(const std::vector<std::string>& files, const std::vector<std::string>& overrides,

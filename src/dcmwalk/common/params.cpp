@@ -156,6 +156,21 @@ ConfigTree ConfigTree::child(const std::string& key) const {
   return t;
 }
 
+ConfigTree ConfigTree::without(const std::string& key) const {
+  ConfigTree t;
+  if (impl->node.IsMap())
+    for (auto it = impl->node.begin(); it != impl->node.end(); ++it)
+      if (it->first.as<std::string>() != key) t.impl->node.force_insert(it->first, it->second);
+  return t;
+}
+
+std::vector<std::string> ConfigTree::keys() const {
+  std::vector<std::string> out;
+  if (impl->node.IsMap())
+    for (auto it = impl->node.begin(); it != impl->node.end(); ++it) out.push_back(it->first.as<std::string>());
+  return out;
+}
+
 std::string ConfigTree::toYaml() const {
   YAML::Emitter e;
   e << impl->node;

@@ -56,6 +56,10 @@ class ConfigTree {
   void merge(const ConfigTree& other);
   bool has(const std::string& key) const;
   ConfigTree child(const std::string& key) const;  ///< empty map when absent
+  /// The tree without its top-level key `key` (the other keys and their lines kept; the nodes are shared).
+  ConfigTree without(const std::string& key) const;
+  /// The top-level keys, in the text's order.
+  std::vector<std::string> keys() const;
   std::string toYaml() const;
   /// A value of the tree: its dotted key (a list is one value) and its 1-based line in the text it was read
   /// from (0 when built by applyOverride or merge).
