@@ -184,7 +184,9 @@ void checkCommandLimits(const Config& c, double speed, double yaw_rate_deg, cons
     for (const auto& name : yamlNames("presets")) {
       try {
         ConfigTree t = ConfigTree::fromString(dumpParams(c));
-        t.merge(ConfigTree::fromFile(dataDir() + "/presets/" + name + ".yaml"));
+        const ConfigTree preset = ConfigTree::fromFile(dataDir() + "/presets/" + name + ".yaml");
+        t.merge(preset.without("architectures"));  // and its section for this architecture (architectureLayer)
+        t.merge(preset.child("architectures").child(c.dcm_controller.type + "_" + c.wholebody.mode));
         Config trial;
         readParams(trial, t, "");
         if (trial.planner.maxSpeed() >= speed) {
