@@ -108,3 +108,20 @@ def test_an_unknown_architecture_or_field_in_an_architecture_section_is_refused_
     p = run("config", "--config", str(f), check=2)
     assert named in p.stderr and str(f) in p.stderr, p.stderr
 
+
+def test_fast_gait_sets_its_zmp_com_gains_for_instantaneous_velocity_only():
+    # the preset's section (data/presets/fast_gait.yaml) gives what --set gives that architecture; the other three
+    # keep their own gains (their presets' or the defaults)
+    for dcm, wb in ARCHS:
+        got = values(run("config", "--preset", "fast_gait", *arch_args(dcm, wb), check=0).stdout)
+        plain = values(run("config", *arch_args(dcm, wb), check=0).stdout)
+        if (dcm, wb) == ("instantaneous", "velocity"):
+            by_set = values(run("config", "--preset", "fast_gait", "--set", "zmp_com.walking.k_zmp=[0.8,0.8]",
+                                "--set", "zmp_com.walking.k_com=[4.8,4.8]", *arch_args(dcm, wb), check=0).stdout)
+            assert {k: v for k, (v, _) in got.items()} == {k: v for k, (v, _) in by_set.items()}
+            for k, v in (("zmp_com.walking.k_zmp", "[0.8, 0.8]"), ("zmp_com.walking.k_com", "[4.8, 4.8]")):
+                assert got[k][0] == v != plain[k][0], k
+                assert "fast_gait.yaml" in got[k][1] and "architectures.instantaneous_velocity" in got[k][1]
+        else:
+            for k in ("zmp_com.walking.k_zmp", "zmp_com.walking.k_com"):
+                assert got[k][0] == plain[k][0], (dcm, wb, k)

@@ -125,3 +125,17 @@ foot_cop:
 # instantaneous architectures 0.459 / 0.475 m/s with the filter, 0.475 / 0.491 without (velocity / position).
 estimation:
   joint_velocity_cutoff_hz: 0
+# Per architecture (the `architectures:` map, merged right above this file's sections for that architecture only;
+# README "Configuration"). instantaneous+velocity's ZMP-CoM gains (eq. 13) between its preset's K_zmp 0.6 / K_com
+# 4.6 (chosen for the plain walks at 0.2 m/s, which do not load this file) and the defaults 1 / 5 the MPC
+# architectures run. Table I for that architecture (`dcmwalk benchmark --workers 2 --seeds 2 --v-min 0.35 --arch
+# instantaneous+velocity`, 10 m, nominal, one build, seeds 0-1 / 2-3 with --seed 2; every seed must walk) [m/s]:
+#   0.6 / 4.6 (the preset's): 0.491 / 0.506; 1 / 5: 0.506 / 0.491 (seed 3 falls at 0.506 m/s after 5.1 m, seed 0
+#   at 0.522 after 4.6 m); 0.8 / 4.8 (here): 0.506 / 0.506. The position architectures lose with 1 / 5
+#   (instantaneous+position 0.491 -> 0.459 on seeds 0-1, measured by --set), so the section is for this one only.
+architectures:
+  instantaneous_velocity:
+    zmp_com:
+      walking:
+        k_zmp: [0.8, 0.8]
+        k_com: [4.8, 4.8]
