@@ -190,8 +190,11 @@ if STANDING_CASES:
 
 def test_the_12_Ns_standing_lateral_push_falls_with_the_tip_hold_off(tmp_path):
     """The same push as the default standing case, the switch alone (controller/tip_hold.hpp): without the hold
-    the robot rocks on its feet's outer edges until it falls."""
-    falls = _falls("mpc+position", "standing", "left", 12.0, tmp_path, ["tip_hold.enabled=false"], seeds=(0,))
+    the robot rocks on its feet's outer edges until it falls. The CoM command bound (zmp_com.command_offset_max)
+    stops the same windup of eq. 13 that the hold stops, and with it on this push is survived without the hold
+    (seed 0, docs/pushes.md session 7), so it is off here: the hold alone is what this checks."""
+    falls = _falls("mpc+position", "standing", "left", 12.0, tmp_path,
+                   ["tip_hold.enabled=false", "zmp_com.command_offset_max=0"], seeds=(0,))
     assert len(falls) == 1, falls
 
 
@@ -228,3 +231,35 @@ def test_no_recovery_step_lifts_the_foot_the_robot_has_tipped_onto(tmp_path):
                             s6 + ["step_adjustment.recovery_keeps_loaded_foot=false"])
     assert on["recovery_steps"] == 0, on
     assert off["recovery_steps"] >= 1, off
+
+
+def _walking_run(arch, phase, direction, impulse_ns, seed, run, overrides=()):
+    """(summary.json, log.csv as a numpy record array) of one walking run of the `dcmwalk pushes` protocol."""
+    import json
+    import numpy as np
+    from dcmwalk import _core
+    cell, = pushes.make_cells([arch], [phase], [direction], overrides=list(overrides), scratch=str(run / "plan"))
+    run.mkdir(parents=True, exist_ok=True)
+    o = pushes.run_overrides(cell, impulse_ns / pushes.PUSH_DURATION_S, seed)
+    s = json.loads(_core.walk_json(cell["files"], o, str(run), None, cell["defaults"]))
+    return s, np.genfromtxt(run / "log.csv", delimiter=",", names=True), cell["schedule"]["push_time_s"]
+
+
+def test_the_com_command_bound_keeps_the_stance_foot_flat_under_a_push_onto_it(tmp_path):
+    """6 N s to the left in double support (instantaneous+position, seed 0; docs/pushes.md session 7): the push puts
+    the CoP on the left sole's outer edge for the next single support. Without zmp_com.command_offset_max eq. 13's
+    integrated CoM command winds up 7.0 cm beyond the measured CoM within 0.75 s, the stiff servos turn the robot
+    about the edge (true foot roll 7.3 deg) and it falls at 7.18 s; with the default 1 cm bound the command stays
+    within 1 cm (checked in the log), the foot rolls 1.7 deg and the robot walks on."""
+    import numpy as np
+    for bound, fell in (("0.01", False), ("0", True)):
+        s, d, t_push = _walking_run("instantaneous+position", "double_support", "left", 6.0, 0, tmp_path / bound,
+                                    [f"zmp_com.command_offset_max={bound}"])
+        m = (d["t"] > t_push) & (d["t"] < t_push + 0.75)  # the push and the single support on the left foot
+        offset = np.maximum(abs(d["com_x_cmd"] - d["com_x_meas"]), abs(d["com_y_cmd"] - d["com_y_meas"]))[m].max()
+        roll = -d["lfoot_roll_true_deg"][m].min()  # onto its outer edge: negative roll
+        assert s["fell"] == fell, (bound, s["fall_reason"])
+        if fell:
+            assert offset > 0.02 and roll > 2.5, (offset, roll)
+        else:
+            assert offset < 0.01 + 1e-6 and roll < 2.0, (offset, roll)

@@ -44,8 +44,11 @@ def _forward_push(arch, seed, extra, impulse_ns=IMPULSE_NS):
 @pytest.mark.parametrize("seed", SEEDS)
 @pytest.mark.parametrize("arch", ARCHS)
 def test_a_forward_push_in_single_support_is_survived_with_the_pitch_momentum_task_and_falls_without(arch, seed):
-    on, pitch_on = _forward_push(arch, seed, [])
-    off, pitch_off = _forward_push(arch, seed, ["wholebody.angular_momentum_weight=0"])
+    # Both runs without the CoM command bound (zmp_com.command_offset_max, session 7): it also keeps the stance foot
+    # from pitching onto its toe, and with it this push is survived without the task too; the task alone is checked.
+    bound_off = ["zmp_com.command_offset_max=0"]
+    on, pitch_on = _forward_push(arch, seed, bound_off)
+    off, pitch_off = _forward_push(arch, seed, bound_off + ["wholebody.angular_momentum_weight=0"])
     assert not on["fell"], on.get("fall_reason")
     assert off["fell"]
     assert pitch_on < 1.0

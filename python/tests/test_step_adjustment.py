@@ -38,6 +38,7 @@ def test_a_lateral_push_in_single_support_is_survived_with_step_adjustment_and_f
     force = impulse_ns / pushes.PUSH_DURATION_S
     extra = (["wholebody.angular_momentum_axes=[0,1,0]"] if arch == "mpc+velocity"
              else ["wholebody.angular_momentum_weight=0"])
+    extra += ["zmp_com.command_offset_max=0"]  # with the CoM command bound (session 7) both survive without steps
     on = _push_run(arch, force, seed, extra)
     off = _push_run(arch, force, seed, extra + ["step_adjustment.enabled=false"])
     assert not on["fell"], on.get("fall_reason")

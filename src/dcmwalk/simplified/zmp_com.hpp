@@ -34,6 +34,18 @@
 //    at 2.5 Hz) and no margin is checked.
 //  acceleration (experimental, off by default). Eq. 13 in continuous time with the LIP r = x - x_ddot/omega^2 is
 //    the same closed loop as the ZMP target and the LIP acceleration that realizes it:
+//
+// Command offset bound (command_offset_max d [m], 0: off; not in the paper). The velocity law's output is
+// integrated, x* = int com_dot* dt, and while the contact CoP is saturated on a foot edge the CoM cannot move the
+// way the command asks: with r_ref and r both on the edge the ZMP term is zero and K_com (x_ref - x) integrates on
+// (x_ref is the plan's CoM, which a push has left behind), so x* runs away from x. A stiff position servo then
+// realizes the posture of x* by turning the whole robot about the edge by about |x* - x| / CoM height (the stance
+// foot rolls, the landing foot hovers by its distance times the sine of that tilt); a velocity IK gets the same
+// offset as K_C (x* - x) in its CoM task. The bound keeps x* within d of the measured CoM per axis after each
+// integration step (x* <- x +- d on an axis where |x* - x| > d; inside the bound x* is the law's to the bit).
+// Measured (iCub, nominal, HEAD 57747c8, docs/pushes.md session 7): mpc+position, 6 N s to the left in double
+// support, x* was 2.8 cm beyond the CoM and the foot rolled 2.8 deg (2.8 cm / 0.53 m = 3.0 deg); in the plain walks
+// (0.2 m/s, 10 m, the four architectures) |x* - x| stays below 0.43 cm, so d = 0.01 m never acts there.
 #pragma once
 
 #include <Eigen/Core>
@@ -67,6 +79,14 @@ struct ZmpComParams {
   double disturbance_cutoff_hz = 10.0;  ///< [Hz] low-pass of the disturbance estimate (acceleration law)
   int command_delay_ticks = 1;  ///< ticks between a command and the measured ZMP it causes, beyond one tick
   double velocity_feedback_hz = 5.0;  ///< [Hz] x_dot in r_target: command + LPF(measured - command), 0: command
+  /// [m] the integrated desired CoM stays within this distance of the measured CoM, per axis (0: no bound). See
+  /// "Command offset bound" in the header. 0.01 measured on one build (HEAD 53597a0, iCub, nominal, `dcmwalk pushes
+  /// --jobs 2`, seeds 0-1, 0 -> 0.01, docs/pushes.md session 7): 25 of the 32 walking cells gain 0.5-4.0 N s, one
+  /// loses 0.5 (instantaneous+velocity single support backward 12.5 -> 12.0), walking cells at 10 N s or more 10 ->
+  /// 16 of 32; standing mpc+position forward 11.5 -> 11.0, the other 15 unchanged. Plain walks (0.2 m/s, 2 and 10 m,
+  /// the four architectures, seeds 0-1; Talos 2 m, seed 0): never acts (|x* - x| < 0.43 cm on iCub; log.csv
+  /// byte-identical with the bound off).
+  double command_offset_max = 0.01;
   template <class V>
   void visit(V& v) {
     v.choice("law", law, {"velocity", "acceleration"},
@@ -91,6 +111,9 @@ struct ZmpComParams {
     v.num("velocity_feedback_hz", velocity_feedback_hz, "Hz", ge(0.0),
           "Acceleration law: the CoM velocity of eq. 13's velocity error is the last command plus the measured "
           "deviation from it low-passed at this cutoff (0: the command alone)");
+    v.num("command_offset_max", command_offset_max, "m", closed(0.0, 0.2),
+          "The integrated desired CoM is kept within this distance of the measured CoM, per axis: no windup of "
+          "the CoM command while the CoP is saturated on a foot edge (0: no bound)");
   }
 };
 
@@ -113,6 +136,7 @@ struct ZmpComOut {
   Eigen::Vector2d W_r_target = Eigen::Vector2d::Zero();   ///< acceleration law: ZMP target [m]
   Eigen::Vector2d W_x_ddot_des = Eigen::Vector2d::Zero(); ///< acceleration law: x_ddot* [m/s^2]
   Eigen::Vector2d W_d_hat = Eigen::Vector2d::Zero();      ///< acceleration law: ZMP disturbance estimate [m]
+  bool offset_bounded = false;  ///< this tick's W_x_des was moved to within command_offset_max of W_x
   bool ok = true;
 };
 

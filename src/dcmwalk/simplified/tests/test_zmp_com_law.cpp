@@ -244,6 +244,70 @@ TEST(ZmpComLaw, TheAutomaticCutoffGivesTheRequestedMarginForTheLargerGainOfBothS
   EXPECT_EQ(zc.cutoffHz(), 4.0);
 }
 
+/// Walking-gain velocity law against a CoM pinned at the origin (the contact CoP saturated on a foot edge: the
+/// robot cannot move its CoM the way the command asks), the CoM reference 2 cm away and the measured ZMP on the
+/// desired one: returns the largest |W_x_des - x| over `ticks` ticks, and the ticks the bound acted on.
+double pinnedCommandOffset(double bound, int ticks, int* bounded = nullptr) {
+  ZmpComParams p;
+  p.command_offset_max = bound;
+  ZmpCom zc;
+  zc.initialize(p, kOmega, 0.01, true);
+  zc.reset(Vector2d::Zero(), true);
+  double worst = 0;
+  int n = 0;
+  for (int k = 0; k < ticks; ++k) {
+    ZmpComIn in;
+    in.W_x_ref = {0.0, -0.02};
+    in.W_r_ref = in.W_r = {0.0, 0.11};
+    zc.setInput(in);
+    EXPECT_TRUE(zc.advance());
+    worst = std::max(worst, zc.output().W_x_des.cwiseAbs().maxCoeff());
+    n += zc.output().offset_bounded;
+  }
+  if (bounded) *bounded = n;
+  return worst;
+}
+
+TEST(ZmpComLaw, CommandOffsetBoundStopsTheWindupOfTheCoMCommandAgainstAPinnedCoM) {
+  // Unbounded, the integral of K_com (x_ref - x) runs on linearly: 5 1/s x 2 cm x 0.5 s = 5 cm after 50 ticks.
+  EXPECT_NEAR(pinnedCommandOffset(0.0, 50), 5.0 * 0.02 * 0.5, 1e-9);
+  EXPECT_NEAR(pinnedCommandOffset(0.0, 100), 5.0 * 0.02 * 1.0, 1e-9);
+  // Bounded at 1 cm it reaches the bound after 0.1 s (10 ticks of 1 mm; the 10th lands on it to rounding) and
+  // stays on it.
+  int bounded = 0;
+  EXPECT_NEAR(pinnedCommandOffset(0.01, 100, &bounded), 0.01, 1e-12);
+  EXPECT_GE(bounded, 90);
+  EXPECT_LE(bounded, 91);
+}
+
+TEST(ZmpComLaw, CommandOffsetBoundAboveTheOffsetsOfAWalkChangesNothing) {
+  // The standing hold of the stiff-servo plant (filtered, stable) from a 1 cm CoM offset: the command stays within
+  // 1 cm of the CoM, so a 2 cm bound never acts and every output is the unbounded law's to the bit.
+  for (int variant = 0; variant < 2; ++variant) {
+    ZmpComParams p[2];
+    p[0].command_offset_max = 0.0;  // the law unbounded
+    p[1].command_offset_max = 0.02;
+    ZmpCom zc[2];
+    StiffServoPlant plant[2];
+    for (int i = 0; i < 2; ++i) {
+      p[i].zmp_cutoff_hz = 1.5;
+      zc[i].initialize(p[i], kOmega);
+      plant[i].x = {0.01, variant ? -0.005 : 0.0};
+      zc[i].reset(plant[i].x, false);
+    }
+    for (int k = 0; k < 300; ++k) {
+      for (int i = 0; i < 2; ++i) {
+        zc[i].setInput(plant[i].standingInput(k, 0.01));
+        ASSERT_TRUE(zc[i].advance());
+        plant[i].step(zc[i].output(), 0.01);
+      }
+      ASSERT_FALSE(zc[1].output().offset_bounded) << k;
+      ASSERT_EQ(zc[0].output().W_x_des, zc[1].output().W_x_des) << k;
+      ASSERT_EQ(zc[0].output().W_x_dot_des, zc[1].output().W_x_dot_des) << k;
+    }
+  }
+}
+
 TEST(ZmpComLaw, UnknownLawIsAConfigErrorNamingTheField) {
   ZmpComParams p;
   p.law = "torque";
