@@ -190,11 +190,8 @@ if STANDING_CASES:
 
 def test_the_12_Ns_standing_lateral_push_falls_with_the_tip_hold_off(tmp_path):
     """The same push as the default standing case, the switch alone (controller/tip_hold.hpp): without the hold
-    the robot rocks on its feet's outer edges until it falls. The CoM command bound (zmp_com.command_offset_max)
-    stops the same windup of eq. 13 that the hold stops, and with it on this push is survived without the hold
-    (seed 0, docs/pushes.md session 7), so it is off here: the hold alone is what this checks."""
-    falls = _falls("mpc+position", "standing", "left", 12.0, tmp_path,
-                   ["tip_hold.enabled=false", "zmp_com.command_offset_max=0"], seeds=(0,))
+    the robot rocks on its feet's outer edges until it falls."""
+    falls = _falls("mpc+position", "standing", "left", 12.0, tmp_path, ["tip_hold.enabled=false"], seeds=(0,))
     assert len(falls) == 1, falls
 
 

@@ -60,8 +60,10 @@ def test_a_9_Ns_forward_push_is_survived_by_instantaneous_position_with_the_hip_
     """wholebody.angular_momentum_dcm_gain (qp_ik.hpp's hip strategy, 3 in iCub's instantaneous+position): 9 N s
     forward in single support; without it (0) the robot falls (seeds 0-1), with it it survives; the stance foot
     pitches less with it (measured 2.7 against 4.3 deg at 9 N s, seed 0)."""
-    on, pitch_on = _forward_push("instantaneous+position", seed, [], 9.0)
-    off, pitch_off = _forward_push("instantaneous+position", seed, ["wholebody.angular_momentum_dcm_gain=0"], 9.0)
+    bound_off = ["zmp_com.command_offset_max=0"]  # with the CoM command bound (session 7) it survives without it too
+    on, pitch_on = _forward_push("instantaneous+position", seed, bound_off, 9.0)
+    off, pitch_off = _forward_push("instantaneous+position", seed,
+                                   bound_off + ["wholebody.angular_momentum_dcm_gain=0"], 9.0)
     assert not on["fell"], on.get("fall_reason")
     assert off["fell"]
     assert pitch_on < pitch_off

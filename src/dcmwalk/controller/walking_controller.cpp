@@ -120,7 +120,7 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   replans_ = 0;
   reanchors_ = 0;
   adjustments_ = recoveries_ = 0;
-  recovering_ = recovery_swung_ = false;
+  recovering_ = recovery_swung_ = recovery_plan_ = false;
   tip_.reset();
   level_c_[0].setZero();
   level_c_[1].setZero();
@@ -520,6 +520,7 @@ void WalkingController::runZmpCom() {
   zc_in_.r_valid = es.zmp_valid;
   zc_in_.W_x_dot = es.W_v_com.head<2>();
   zc_in_.walking = out_.walking;
+  zc_in_.bound_offset = !recovery_plan_;
   // Tip hold (tip_hold.hpp): while the robot rocks on a foot edge eq. 13 sees no error (the measured CoM and
   // ZMP replaced by their references), so the desired CoM moves with the reference velocity only (standing: it
   // stays); continuous at both ends. Off (tip_hold.enabled = false): eq. 13 on the measurements every tick.
@@ -655,7 +656,7 @@ void WalkingController::adjustSteps() {
   // recovery plan is adjusted (the estimate jumps by several cm at the anchor switch onto a foot tipped on its
   // toes, and the adapter, fed those jumps, moved the second step 0.3-0.5 m ahead: mpc+position, 12 N s forward).
   if (!walking) {
-    recovering_ = false;
+    recovering_ = recovery_plan_ = false;
     if (est_.usingEdgeTilt()) est_.useEdgeTilt(false);
   } else if (est_.usingEdgeTilt()) {
     if (out_.ref.phase != planner::Phase::DoubleSupport) recovery_swung_ = true;
@@ -815,6 +816,7 @@ void WalkingController::recoverStanding() {
     return;
   }
   ++recoveries_;
+  recovery_plan_ = true;
   if (rs.W_com.allFinite()) zc_.reset(rs.W_com, true);  // eq. 13's integrated CoM starts there too
   if (edge) est_.useEdgeTilt(true);  // the plan starts from W_xi_edge: so does the estimate from the next tick
   recovery_swung_ = false;

@@ -222,6 +222,7 @@ class WalkingController {
   int adjustments_ = 0, recoveries_ = 0;
   bool recovery_edge_ = false;  ///< step_adjustment.recovery_dcm == "edge"
   bool recovery_swung_ = false;  ///< the recovery step's swing has started
+  bool recovery_plan_ = false;   ///< a standing recovery plan is in force (no CoM command bound, zmp_com.hpp)
   bool recovering_ = false;      ///< a recovery plan (recovery_dcm = edge) runs: no swing adjustment
   TipHold tip_;
   /// levelLanding's correction per foot (rotation vector, W) [rad]

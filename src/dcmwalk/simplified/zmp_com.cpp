@@ -190,7 +190,8 @@ bool ZmpCom::advance() {
   out_.W_x_dot_des = v;
   out_.W_x_des += v * in.dt;
   out_.offset_bounded = false;
-  if (p_.command_offset_max > 0.0) {  // no windup against a CoP saturated on a foot edge (header)
+  // No windup against a CoP saturated on a foot edge (header); walking only, not in a standing recovery plan.
+  if (p_.command_offset_max > 0.0 && in.walking && in.bound_offset) {
     for (int i = 0; i < 2; ++i) {  // only an offset beyond the bound is touched (inside it: the law's to the bit)
       const double d = out_.W_x_des(i) - in.W_x(i), m = p_.command_offset_max;
       if (std::abs(d) > m) {

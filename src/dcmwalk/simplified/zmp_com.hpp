@@ -42,7 +42,9 @@
 // realizes the posture of x* by turning the whole robot about the edge by about |x* - x| / CoM height (the stance
 // foot rolls, the landing foot hovers by its distance times the sine of that tilt); a velocity IK gets the same
 // offset as K_C (x* - x) in its CoM task. The bound keeps x* within d of the measured CoM per axis after each
-// integration step (x* <- x +- d on an axis where |x* - x| > d; inside the bound x* is the law's to the bit).
+// integration step (x* <- x +- d on an axis where |x* - x| > d; inside the bound x* is the law's to the bit),
+// while walking (ZmpComIn::walking; standing, the tip hold handles the rocking) and while ZmpComIn::bound_offset
+// (the controller clears it in a standing recovery plan).
 // Measured (iCub, nominal, HEAD 57747c8, docs/pushes.md session 7): mpc+position, 6 N s to the left in double
 // support, x* was 2.8 cm beyond the CoM and the foot rolled 2.8 deg (2.8 cm / 0.53 m = 3.0 deg); in the plain walks
 // (0.2 m/s, 10 m, the four architectures) |x* - x| stays below 0.43 cm, so d = 0.01 m never acts there.
@@ -83,7 +85,8 @@ struct ZmpComParams {
   /// "Command offset bound" in the header. 0.01 measured on one build (HEAD 53597a0, iCub, nominal, `dcmwalk pushes
   /// --jobs 2`, seeds 0-1, 0 -> 0.01, docs/pushes.md session 7): 25 of the 32 walking cells gain 0.5-4.0 N s, one
   /// loses 0.5 (instantaneous+velocity single support backward 12.5 -> 12.0), walking cells at 10 N s or more 10 ->
-  /// 16 of 32; standing mpc+position forward 11.5 -> 11.0, the other 15 unchanged. Plain walks (0.2 m/s, 2 and 10 m,
+  /// 16 of 32 (standing, where it acted then too: mpc+position forward 11.5 -> 11.0, 15 cells unchanged; it now
+  /// acts only while walking, outside a standing recovery plan). Plain walks (0.2 m/s, 2 and 10 m,
   /// the four architectures, seeds 0-1; Talos 2 m, seed 0): never acts (|x* - x| < 0.43 cm on iCub; log.csv
   /// byte-identical with the bound off).
   double command_offset_max = 0.01;
@@ -126,6 +129,9 @@ struct ZmpComIn {
   bool r_valid = true;                                    ///< W_r is a measurement (feet loaded)
   Eigen::Vector2d W_x_dot = Eigen::Vector2d::Zero();      ///< CoM velocity [m/s] (acceleration law)
   bool walking = true;
+  /// command_offset_max applies this tick (it does only while walking too); the controller clears it during a
+  /// standing recovery plan (measured: with it, a 13 N s backward push that one recovery step saves fell).
+  bool bound_offset = true;
   double dt = 0.01;  ///< [s]
 };
 
