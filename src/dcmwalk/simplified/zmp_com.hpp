@@ -34,6 +34,11 @@
 //    at 2.5 Hz) and no margin is checked.
 //  acceleration (experimental, off by default). Eq. 13 in continuous time with the LIP r = x - x_ddot/omega^2 is
 //    the same closed loop as the ZMP target and the LIP acceleration that realizes it:
+//      r_target = r_ref - (x_dot_ref - x_dot + K_com (x_ref - x)) / K_zmp      (eq. 13 solved for the ZMP)
+//      d_hat   <- low-pass(disturbance_cutoff_hz) of r_meas - (x - x_ddot*_{k-1-n} / omega^2)  (ZMP observer)
+//      x_ddot* = omega^2 (x - r_target + disturbance_gain d_hat)              (the LIP, paper eq. 2)
+//    with x_dot the integrated command plus a velocity_feedback_hz low-pass of its deviation from the measured
+//    CoM velocity, n = command_delay_ticks (zmp_com.cpp, ZmpCom::accelerationLaw).
 //
 // Command offset bound (command_offset_max d [m], 0: off; not in the paper). The velocity law's output is
 // integrated, x* = int com_dot* dt, and while the contact CoP is saturated on a foot edge the CoM cannot move the
