@@ -24,6 +24,14 @@ WalkingPlan walk() {
   return planWalk(PlannerParams(), FootGeometry(), pose(0, 0.08), pose(0, -0.08), WalkCommand::velocity(0.2, 0.0, 5.0));
 }
 
+/// Standing on feet 0.16 m apart (a plan to the pose the feet are at), and its sample at t = 0.5 s.
+WalkingPlan standing(PlanSample& at_half_second) {
+  WalkingPlan w = planWalk(PlannerParams(), FootGeometry(), pose(0, 0.08), pose(0, -0.08),
+                           WalkCommand::goal(0.0, 0.0, 0.0));
+  w.sample(0.5, at_half_second);
+  return w;
+}
+
 /// A time in the middle of the swing of the second footstep.
 double midSwing(const WalkingPlan& w, int k = 1) {
   const Footstep& s = w.footsteps()[k];
@@ -95,10 +103,8 @@ TEST(AdjustStep, InDoubleSupportIsAPlanError) {
 }
 
 TEST(RecoverySteps, LandTheSwingFootAtTheTargetBringTheOtherBesideItAndEndAtRest) {
-  const WalkingPlan w = planWalk(PlannerParams(), FootGeometry(), pose(0, 0.08), pose(0, -0.08),
-                                 WalkCommand::goal(0.0, 0.0, 0.0));
   PlanSample a;
-  w.sample(0.5, a);
+  const WalkingPlan w = standing(a);
   RecoveryStep r;
   r.swing = Foot::Left;
   r.W_u = Vector2d(0.02, 0.18);
@@ -125,10 +131,8 @@ TEST(RecoverySteps, WithTheZmpHeldTheDcmRunsForwardAsTheLipWithThatZmpAndOneStep
   // (up to the cubic's rounding of the exponential) and W_zmp_swing through the swing; the DCM at the lift-off and
   // at the touchdown is the LIP's closed form xi(t) = r + (xi0 - r) exp(omega t) with those ZMPs. With steps = 1
   // the plan has one footstep and comes to rest between the feet where they are after it. The CoM starts at W_com.
-  const WalkingPlan w = planWalk(PlannerParams(), FootGeometry(), pose(0, 0.08), pose(0, -0.08),
-                                 WalkCommand::goal(0.0, 0.0, 0.0));
   PlanSample a;
-  w.sample(0.5, a);
+  const WalkingPlan w = standing(a);
   RecoveryStep r;
   r.swing = Foot::Left;
   r.W_u = Vector2d(0.22, 0.06);
