@@ -768,15 +768,13 @@ void WalkingController::recoverStanding() {
     // DCM jumps by 10 cm on those ticks; same run: the step fired from such a tick at 2.55 s).
     if (tip_.held()) return;
     // The stance rectangle shrunk by zmp_margin, its inner edge's lateral coordinate (heading frame, from mid).
-    const planner::FootGeometry& g = plan_.foot();
+    const planner::SoleBox box = planner::soleBox(plan_.foot(), static_cast<planner::Foot>(st), sa.zmp_margin);
     const Eigen::Vector2d cs = plan_.rectangleCentre(static_cast<planner::Foot>(st), stance_pose);
-    const double hl = 0.5 * g.length - sa.zmp_margin, hw = 0.5 * g.width - sa.zmp_margin;
+    const double hw = 0.5 * (box.hi.y() - box.lo.y());
     std::array<Eigen::Vector2d, planner::SupportPolygon::kMax> q;
     const Eigen::Matrix2d R = rotZ(ps.feet[st].yaw).topLeftCorner<2, 2>();
-    q[0] = cs + R * Eigen::Vector2d(-hl, -hw);
-    q[1] = cs + R * Eigen::Vector2d(hl, -hw);
-    q[2] = cs + R * Eigen::Vector2d(hl, hw);
-    q[3] = cs + R * Eigen::Vector2d(-hl, hw);
+    const Eigen::Vector2d S_c[4] = {box.lo, {box.hi.x(), box.lo.y()}, box.hi, {box.lo.x(), box.hi.y()}};
+    for (int i = 0; i < 4; ++i) q[i] = ps.feet[st].W_p.head<2>() + R * S_c[i];
     const planner::HalfPlanes stance_rect = planner::SupportPolygon::convexHull(q, 4).halfPlanes();
     const double e = std::exp(omega_ * sa.recovery_double_support), e_sw = std::exp(omega_ * sa.recovery_swing);
     // The DCM's lateral coordinate at the lift-off: inside the stance rectangle's inner edge y_in (the swing foot

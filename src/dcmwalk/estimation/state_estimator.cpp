@@ -90,7 +90,8 @@ void StateEstimator::setAnchor(Anchor a, const Pose& W_H_anchor) {
 bool copAtSoleEdge(const model::Vector6d& w, const model::RobotConfig& rc, double sign_y, double margin) {
   if (!(w[2] > 0.0)) return false;
   const planner::Foot f = sign_y > 0.0 ? planner::Foot::Left : planner::Foot::Right;
-  return !planner::soleBox(planner::footGeometryOf(rc), f, margin).contains(Eigen::Vector2d(-w[4] / w[2], w[3] / w[2]));
+  const Eigen::Vector2d S_cop(-w[4] / w[2], w[3] / w[2]);  // the CoP in sole coordinates
+  return !planner::soleBox(planner::footGeometryOf(rc), f, margin).contains(S_cop);
 }
 
 double StateEstimator::supportAcceleration(const SensorInput& in) {
