@@ -51,28 +51,22 @@ std::vector<std::string> fieldKeys() {
 struct Layer {
   std::string origin;  ///< "command default", "architecture preset NAME", a file path, "command line"
   ConfigTree tree;
-  bool from_file = false;  ///< origin is a path: leaves carry their line
-  bool per_architecture = false;  ///< an `architectures:` section of a robot or config file (follows the architecture)
+  std::string path{};     ///< the config file the layer was read from ("" if none): its leaves carry their line
+  std::string section{};  ///< for an `architectures:` section of a robot or config file: its architecture, else ""
+  ConfigTree architectures{};  ///< that file's whole `architectures:` map (every architecture's section), if section
+  bool perArchitecture() const { return !section.empty(); }  ///< follows the architecture
 };
 
 /// The architectures <dcm_controller.type>_<wholebody.mode>, from the schema's choices of the two fields.
 std::vector<std::string> architectureNames() {
-  auto choices = [](const std::string& key) {
-    std::vector<std::string> out;
-    for (const auto& f : listFields(Config{}))
-      if (f.key == key) {
-        std::string rest = f.range;
-        for (auto bar = rest.find(" | "); ; bar = rest.find(" | ")) {
-          out.push_back(rest.substr(0, bar));
-          if (bar == std::string::npos) break;
-          rest = rest.substr(bar + 3);
-        }
-      }
-    return out;
-  };
+  std::vector<std::string> types, modes;
+  for (const auto& f : listFields(Config{})) {
+    if (f.key == "dcm_controller.type") types = f.choices;
+    if (f.key == "wholebody.mode") modes = f.choices;
+  }
   std::vector<std::string> names;
-  for (const auto& type : choices("dcm_controller.type"))
-    for (const auto& mode : choices("wholebody.mode")) names.push_back(type + "_" + mode);
+  for (const auto& type : types)
+    for (const auto& mode : modes) names.push_back(type + "_" + mode);
   return names;
 }
 
@@ -80,9 +74,10 @@ std::vector<std::string> architectureNames() {
 /// (<type>_<mode>: config sections), which goes right above that file's own sections. Every key of the map must
 /// name an architecture and every section hold known fields (all of them, not only the one in force: a typo in
 /// another architecture's section is refused too), and none may set a field that chooses the layers
-/// (robot, dcm_controller.type, wholebody.mode). `origin` names the file.
-Layer architectureLayer(const ConfigTree& archs, const std::string& arch, const std::string& origin, bool from_file,
-                        const std::vector<std::string>& known) {
+/// (robot, dcm_controller.type, wholebody.mode). `origin` names the file, `path` is its path if it was read from
+/// one (its leaves then carry their line).
+Layer architectureLayer(const ConfigTree& archs, const std::string& arch, const std::string& origin,
+                        const std::string& path, const std::vector<std::string>& known) {
   const std::vector<std::string> names = architectureNames();
   for (const auto& key : archs.keys()) {
     if (std::find(names.begin(), names.end(), key) == names.end())
@@ -90,15 +85,13 @@ Layer architectureLayer(const ConfigTree& archs, const std::string& arch, const 
                         joined(names) + " (<dcm_controller.type>_<wholebody.mode>)");
     const std::string where = origin + " (architectures." + key + ")";
     const ConfigTree section = archs.child(key);
-    section.checkKnownFields(known, where, from_file);
+    section.checkKnownFields(known, where, !path.empty());
     for (const auto& leaf : section.leaves())
       if (leaf.key == "robot" || leaf.key == "dcm_controller.type" || leaf.key == "wholebody.mode")
         throw ConfigError(where + ": " + leaf.key + ": chooses the architecture's layers, cannot be set for one "
                           "architecture (set it outside architectures:)");
   }
-  Layer l{origin + " (architectures." + arch + ")", archs.child(arch), from_file};
-  l.per_architecture = true;
-  return l;
+  return Layer{origin + " (architectures." + arch + ")", archs.child(arch), path, arch, archs};
 }
 
 /// The layers of a config, lowest first (see loadConfig), each checked for unknown fields on its own.
@@ -114,7 +107,7 @@ std::vector<Layer> layersOf(const std::vector<std::string>& files, const std::ve
   for (const auto& f : files) {
     const std::string path = configFilePath(f);
     const ConfigTree whole = ConfigTree::fromFile(path);
-    Layer l{path, whole.without("architectures"), true};
+    Layer l{path, whole.without("architectures"), path};
     l.tree.checkKnownFields(known, path);
     file_layers.push_back(l);
     try {
@@ -157,11 +150,11 @@ std::vector<Layer> layersOf(const std::vector<std::string>& files, const std::ve
     layers.push_back(p);
   }
   layers.push_back(architectureLayer(ConfigTree::fromString(robot.architectures_yaml, robot.file), arch,
-                                     "robot file " + robot.file, false, known));
+                                     "robot file " + robot.file, "", known));
   // Each config file's architecture section right above the file's own sections, then the next file.
   for (size_t i = 0; i < file_layers.size(); ++i) {
     layers.push_back(file_layers[i]);
-    layers.push_back(architectureLayer(file_archs[i], arch, file_layers[i].origin, true, known));
+    layers.push_back(architectureLayer(file_archs[i], arch, file_layers[i].path, file_layers[i].path, known));
   }
   layers.push_back(cmd);
   return layers;
@@ -287,13 +280,10 @@ std::string resolveConfigYaml(const std::vector<std::string>& files, const std::
       if (!leaf.empty) {
         // "file:line", or for a file's architecture section "file:line (architectures.<arch>)"
         std::string where = l.origin;
-        if (l.from_file && leaf.line > 0) {
-          const auto arch_at = l.per_architecture ? l.origin.rfind(" (architectures.") : std::string::npos;
-          where = arch_at == std::string::npos
-                      ? l.origin + ":" + std::to_string(leaf.line)
-                      : l.origin.substr(0, arch_at) + ":" + std::to_string(leaf.line) + l.origin.substr(arch_at);
-        }
-        origin[leaf.key] = {where, (l.from_file && !l.per_architecture) || l.origin == "command line"};
+        if (!l.path.empty() && leaf.line > 0)
+          where = l.path + ":" + std::to_string(leaf.line) +
+                  (l.perArchitecture() ? " (architectures." + l.section + ")" : "");
+        origin[leaf.key] = {where, (!l.path.empty() && !l.perArchitecture()) || l.origin == "command line"};
       }
   // Fields that follow the architecture (some architecture preset, or the robot file's architecture sections, sets
   // them) or the robot (its file's config sections set them), and what sets them.
@@ -326,12 +316,10 @@ std::string resolveConfigYaml(const std::vector<std::string>& files, const std::
   }
   // Config files' per-architecture sections (a preset's for one architecture must not follow another's dump).
   for (const auto& l : layers) {
-    if (!l.per_architecture || !l.from_file) continue;
-    const std::string file = l.origin.substr(0, l.origin.rfind(" (architectures."));
-    const ConfigTree archs = ConfigTree::fromFile(file).child("architectures");
-    for (const auto& a : archs.keys())
-      for (const auto& leaf : archs.child(a).leaves()) {
-        const std::string who = fs::path(file).stem().string() + " " + a;
+    if (!l.perArchitecture() || l.path.empty()) continue;
+    for (const auto& a : l.architectures.keys())
+      for (const auto& leaf : l.architectures.child(a).leaves()) {
+        const std::string who = fs::path(l.path).stem().string() + " " + a;
         if (preset_owned[leaf.key].find(who) == std::string::npos)
           preset_owned[leaf.key] += (preset_owned[leaf.key].empty() ? "" : ", ") + who;
       }

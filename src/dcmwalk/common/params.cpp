@@ -478,7 +478,7 @@ void ParamWriter::nums(const char* name, std::vector<double>& x, const char* uni
 // --------------------------------------------------------------------------------------------- FieldLister
 void FieldLister::add(const char* name, const char* unit, const std::string& range, const char* doc,
                       const std::string& v) {
-  out_.push_back({full(name), unit, range, doc, v});
+  out_.push_back({full(name), unit, range, doc, v, {}});
 }
 namespace {
 std::string rangeOf(const Bounds& b) { return std::isfinite(b.lo) || std::isfinite(b.hi) ? b.describe() : ""; }
@@ -494,6 +494,7 @@ void FieldLister::text(const char* name, std::string& x, const char* doc) { add(
 void FieldLister::choice(const char* name, std::string& x, const std::vector<std::string>& choices,
                          const char* doc) {
   add(name, "", joinChoices(choices), doc, x);
+  out_.back().choices = choices;
 }
 void FieldLister::list(const char* name, std::vector<std::string>& x, const char* doc) {
   add(name, "", "", doc, listText(x));

@@ -168,6 +168,7 @@ struct FieldInfo {
   std::string range;  ///< Bounds::describe(), the choices "a | b", or ""
   std::string doc;
   std::string value;  ///< the value as the dump writes it
+  std::vector<std::string> choices;  ///< a `choice` field's admissible values, in order; empty for other fields
 };
 
 /// Collects FieldInfo of every field (visitor with the interface of ParamReader/ParamWriter).

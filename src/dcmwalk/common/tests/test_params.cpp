@@ -149,6 +149,8 @@ TEST(Params, FieldListerListsEveryFieldWithTheDumpsValue) {
   EXPECT_EQ(fields[0].unit, "m");
   EXPECT_EQ(fields[0].range, "> 0");
   EXPECT_EQ(fields[2].range, "a | b");
+  EXPECT_EQ(fields[2].choices, (std::vector<std::string>{"a", "b"}));  // the same choices, as a list
+  EXPECT_TRUE(fields[0].choices.empty());
   EXPECT_EQ(fields[3].key, "inner.gain");
   // The dump writes the same values.
   EXPECT_NE(dumpParams(o).find("  gain: " + fields[3].value), std::string::npos);
