@@ -109,7 +109,9 @@ struct FootCopParams {
   double min_normal_force = 30.0; ///< [N] a foot with less normal force is not controlled
   /// [N m/rad] K1 of the loop model: sole torque per rad of ankle command in the first tick (iCub pitch, measured)
   double plant_stiffness = 7410.0;
-  int plant_delay_ticks = 2;  ///< d of the loop model: ticks from a command to the torque it causes (nominal)
+  /// d of the loop model: the tick in which an ankle command first shows in the sole torque. 2 under `nominal` and
+  /// `harsh` (their one-tick actuation delay), 1 under `ideal`: measured by test_foot_cop_plant.py's +2 mrad step.
+  int plant_delay_ticks = 2;
 
   template <class V>
   void visit(V& v) {
