@@ -260,3 +260,26 @@ def test_the_com_command_bound_keeps_the_stance_foot_flat_under_a_push_onto_it(t
             assert offset > 0.02 and roll > 2.5, (offset, roll)
         else:
             assert offset < 0.01 + 1e-6 and roll < 2.0, (offset, roll)
+
+
+def test_a_push_towards_the_swing_foot_is_caught_by_landing_sooner(tmp_path):
+    """10 N s to the left in single support (mpc+position, seed 0; docs/pushes.md session 8): the left foot is in
+    the air and the push moves the DCM towards it. With the default step_adjustment.weight_time the adapter lands
+    the foot sooner (as the LIP bound's optimum, capture_bound.hpp: the earliest touchdown) and the robot walks on;
+    with session 7's 0.1 the touchdown comes 0.35 s after the lift-off instead of 0.28, the step goes out to width_max,
+    the DCM runs out over the left foot while the right foot swings across to follow it, and the robot falls. Checked two ways: the
+    fall detector, and the landing foot's touchdown in the log (its reference back on the floor) against the
+    plan's."""
+    swings = {}
+    for weight, fell in ((None, False), ("0.1", True)):
+        extra = [] if weight is None else [f"step_adjustment.weight_time={weight}"]
+        s, d, t_push = _walking_run("mpc+position", "single_support", "left", 10.0, 0,
+                                    tmp_path / (weight or "default"), extra)
+        t_liftoff = t_push - pushes.PHASE_MARGIN_S  # the planned lift-off of the left foot
+        after = d["t"] > t_liftoff + 0.05
+        t_td = d["t"][after & (d["lfoot_z_des"] < 1e-4)][0]  # the left foot's reference back on the floor
+        swings[weight] = t_td - t_liftoff
+        assert s["fell"] == fell, (weight, s["fall_reason"])
+        assert s["step_adjustments"] > 0
+    # The plan's single support is 0.42 s, the step adapter's swing_min 0.30 s.
+    assert swings[None] < 0.32 and swings["0.1"] > swings[None] + 0.04, swings

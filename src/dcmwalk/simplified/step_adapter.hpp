@@ -75,7 +75,20 @@ struct StepAdjustmentParams {
   double delay_max = 0.10;          ///< [s] a touchdown may come at most this much later than planned
   double weight_position = 1.0;     ///< w_u [1/m^2]
   double weight_offset = 10.0;      ///< w_b [1/m^2]
-  double weight_time = 0.1;         ///< w_tau [-]
+  // 0.0003 (0.1 until session 8). The cost's scales: tau = exp(omega T) is about 4 mid-swing and moves by about
+  // 1.4 for a touchdown 0.1 s sooner, so at 0.1 that cost as much as moving the foot 45 cm (w_u |du|^2) and the
+  // touchdown time moved only when a reach bound stopped the foot; at 0.0003 as much as 2.5 cm. A push towards the
+  // swing side is then caught by landing sooner before landing wider, as the LIP bound's optimum does (the earliest
+  // touchdown, capture_bound.hpp): the DCM runs out less, the step is narrower and the next swing (the other foot,
+  // which has to follow the wide step sideways and whose leg's lateral swing pushes the DCM back out) is shorter.
+  // Measured (iCub, nominal, `dcmwalk pushes --arch mpc+position --arch mpc+velocity --phase single_support --phase
+  // double_support --seeds 2`, one build, 0.1 -> 0.001 -> 0.0003 [-> 0.0001], N s forward / backward / left / right;
+  // docs/pushes.md session 8): single support mpc+position 9.5 / 15.5 / 6.0 / 5.5 -> 10.0 / 15.0 / 10.0 / 6.5 ->
+  // 10.0 / 14.5 / 13.0 / 6.0, mpc+velocity 11.0 / 13.5 / 9.0 / 7.0 -> 10.5 / 13.5 / 11.0 / 7.0 -> 11.0 / 13.5 /
+  // 11.5 / 7.0; double support mpc+position 11.5 / 13.5 / 7.5 / 9.5 -> 11.0 / 13.0 / 8.0 / 10.5 -> 11.5 / 13.0 /
+  // 8.0 / 11.0, mpc+velocity 13.0 / 17.0 / 7.0 / 9.5 -> 13.5 / 17.5 / 6.5 / 10.5 -> 13.5 / 17.0 / 6.5 / 10.5.
+  // Plain walks never adjust (the capture test does not depend on the weights): logs byte-identical.
+  double weight_time = 0.0003;      ///< w_tau [-]
   double replan_distance = 0.01;    ///< [m] the plan is regenerated when the footstep moves at least this much
   double replan_time = 0.02;        ///< [s] ... or the touchdown moves at least this much
   bool standing_recovery = true;    ///< standing: a recovery step when the DCM leaves the support polygon

@@ -23,6 +23,9 @@ planner:
 # 11/11/16/16 either way (the tip hold takes the lateral pushes, controller/tip_hold.hpp). The other
 # architectures do not gain from it in single support (instantaneous+position 2/8/2/2 either way,
 # instantaneous+velocity left 3 -> 2), so they keep it off; mpc+velocity has it in its own preset.
+# Session 8: the adapter's touchdown-time weight is 0.0003 by default (step_adjustment.weight_time, 0.1 before;
+# simplified/step_adapter.hpp): a push towards the swing foot lands sooner before it lands wider. Single
+# support left 6.0 -> 13.0 N s for mpc+position (one build, seeds 0-1; docs/pushes.md, session 8).
 step_adjustment:
   enabled: true
   # Standing recovery (session 7, docs/pushes.md): the step fires on the edge-aware DCM, its plan holds the ZMP in

@@ -6,6 +6,9 @@
 # is survived on, seeds 0 and 1; none of the other 19 pushes of 2-6 N s (left, right, forward, backward, seeds 0-1)
 # changes outcome; standing pushes of 8-20 N s (4 directions, seed 0) fall or stand either way; the plain 10 m walks
 # at 0.2 m/s (seeds 0 and 1) give the same summary to the last digit (no step is adjusted).
+# Session 8: the adapter's touchdown-time weight is 0.0003 by default (step_adjustment.weight_time, 0.1 before;
+# simplified/step_adapter.hpp): a push towards the swing foot lands sooner before it lands wider. Single
+# support left 9.0 -> 11.5 N s for mpc+velocity (one build, seeds 0-1; docs/pushes.md, session 8).
 step_adjustment:
   enabled: true
   # Standing recovery (session 7, docs/pushes.md): the step fires on the edge-aware DCM, its plan holds the ZMP in

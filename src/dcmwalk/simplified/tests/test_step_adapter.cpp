@@ -4,6 +4,7 @@
 // reach bounds (no leg crossing). The no-allocation test is in test_simplified.cpp (the binary's counter).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -283,4 +284,65 @@ TEST(StepAdapter, WithTheSwingLegTermTheDcmAtTouchdownIsTheOneItPlannedFor) {
   EXPECT_EQ(oz.W_u, o0.W_u);
   EXPECT_EQ(oz.T, o0.T);
   EXPECT_EQ(oz.W_S, Vector2d::Zero());
+}
+
+// With the default weights a push towards the swing side is caught by landing sooner before landing wider (the
+// LIP bound's optimum, capture_bound.hpp: the earliest touchdown): the adapter moves the touchdown well ahead of the
+// plan and takes a narrower step than with the touchdown time held (weight_time huge), and both restore the
+// plan's DCM offset. Cross-checked two ways: the active-set solution against a grid search over the touchdown
+// time (for a fixed tau the cost is separable in u: the unconstrained optimum clipped into the reach box is exact),
+// and the DCM at touchdown (u + b, eq. 1) against the ideal LIP integrated (RK4) with the ZMP held at r.
+TEST(StepAdapter, APushTowardsTheSwingSideLandsSoonerBeforeLandingWider) {
+  StepAdjustmentParams p;
+  StepAdapter a;
+  a.initialize(p, kOmega);
+  StepAdjustmentParams held = p;
+  held.weight_time = 1e3;
+  StepAdapter h;
+  h.initialize(held, kOmega);
+  StepAdapterIn in = nominalStep(Vector2d(0.0, -0.08), 0.0, 0.32);  // right stance, 0.1 s into the swing
+  in.T_min = 0.2;                                                    // swing_min 0.3 s after the lift-off
+  in.T_max = 0.42;
+  in.W_xi += Vector2d(0.0, 0.05);  // pushed 5 cm to the left, towards the swing foot
+  const StepAdapterOut o = a.solve(in);
+  const StepAdapterOut& oh = h.solve(in);
+  ASSERT_FALSE(o.capturable);
+  ASSERT_FALSE(oh.capturable);
+  EXPECT_NEAR(oh.T, in.T_nom, 1e-3);       // time held: the step alone catches it
+  EXPECT_LT(o.T, in.T_nom - 0.05);         // default: at least 50 ms sooner
+  EXPECT_LT(o.W_u.y(), oh.W_u.y() - 0.02);  // and at least 2 cm narrower
+  const Vector2d b_nom = in.W_xi_td_nom - in.W_u_nom;
+  EXPECT_LT((o.W_b - b_nom).norm(), 0.02);
+  EXPECT_LT((oh.W_b - b_nom).norm(), 0.02);
+  // Grid search over T (0.1 ms) of the same cost, u optimal for each tau (in S = W here: yaw 0, origin the stance
+  // sole): the grid's best is no better than the active set's and sits at the same T.
+  const Vector2d r = o.W_r - in.W_p_stance, xi = in.W_xi - in.W_p_stance, un = in.W_u_nom - in.W_p_stance;
+  const Vector2d c = r - b_nom, av = xi - r;
+  const double wu = p.weight_position, wb = p.weight_offset, wt = p.weight_time;
+  const double tau_nom = std::exp(kOmega * in.T_nom);
+  double best = 1e300, T_best = 0.0;
+  for (double T = in.T_min; T <= in.T_max + 1e-12; T += 1e-4) {
+    const double tau = std::exp(kOmega * T);
+    Vector2d u = (wu * un + wb * (c + av * tau)) / (wu + wb);
+    u.x() = std::clamp(u.x(), -p.backward_max, p.forward_max);
+    u.y() = std::clamp(u.y(), p.width_min, p.width_max);
+    const double J = wu * (u - un).squaredNorm() + wt * (tau - tau_nom) * (tau - tau_nom) +
+                     wb * (c + av * tau - u).squaredNorm();
+    if (J < best) best = J, T_best = T;
+  }
+  EXPECT_GE(best, o.cost - 1e-12);
+  EXPECT_LT(best, o.cost + 1e-6);
+  EXPECT_NEAR(T_best, o.T, 5e-4);
+  // The ideal LIP with the ZMP held at r until the adapted touchdown reaches u + b (eq. 1).
+  for (const StepAdapterOut* s : {&o, &oh}) {
+    Vector2d x = in.W_xi;
+    const int n = 4000;
+    const double hh = s->T / n;
+    auto f = [&](const Vector2d& y) { return Vector2d(kOmega * (y - s->W_r)); };
+    for (int i = 0; i < n; ++i) {
+      const Vector2d k1 = f(x), k2 = f(x + 0.5 * hh * k1), k3 = f(x + 0.5 * hh * k2), k4 = f(x + hh * k3);
+      x += hh / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    EXPECT_NEAR((x - s->W_u - s->W_b).norm(), 0.0, 1e-9);
+  }
 }
