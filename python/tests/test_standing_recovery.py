@@ -44,6 +44,9 @@ def _true_dcm_x(d):
 # session 7 (edge, hold, one step): the estimate lags the truth in this run from the push's end on.
 SESSION6 = ["step_adjustment.recovery_dcm=estimate", "step_adjustment.recovery_plan=replan",
             "step_adjustment.recovery_steps=2"]
+# mpc+position's standing hip strategy (iCub's robot file since session 8) takes this push without a step: the
+# trigger test below turns it off to check the trigger alone.
+NO_HIP = ["wholebody.angular_momentum_dcm_gain=0"]
 
 
 @pytest.fixture(scope="module", params=ARCHS)
@@ -79,8 +82,8 @@ def test_the_edge_aware_trigger_starts_the_recovery_step_at_the_push_end_not_aft
     the push ends; with the edge-aware DCM (the preset's since session 7) within 0.1 s of it, one recovery each.
     Neither survives this push (docs/pushes.md, sessions 6 and 7)."""
     starts = []
-    edge = SESSION6[1:] + ["step_adjustment.recovery_dcm=edge"]
-    for s, d in (_run(tmp_path, "estimate", SESSION6), _run(tmp_path, "edge", edge)):
+    edge = SESSION6[1:] + ["step_adjustment.recovery_dcm=edge"] + NO_HIP
+    for s, d in (_run(tmp_path, "estimate", SESSION6 + NO_HIP), _run(tmp_path, "edge", edge)):
         assert s["recovery_steps"] == 1
         t_walk = d["t"][(d["walking"] > 0.5) & (d["t"] > pushes.STAND_PUSH_S)]
         starts.append(t_walk[0] - PUSH_END_S)
@@ -129,3 +132,39 @@ def test_a_backward_push_beyond_the_ankles_is_survived_with_one_recovery_step_an
         assert abs(d["lfoot_x_true"][-1] - d["rfoot_x_true"][-1]) < 0.05
     _, s, _ = _run_backward(tmp_path / f"{arch}_off", arch, impulse, 0, ["step_adjustment.recovery_plan=replan"])
     assert s["fell"]
+
+
+# A forward standing push beyond the ankles survived (issue 11): mpc+position's hip strategy while standing
+# (wholebody.angular_momentum_dcm_phases = standing, gain 3, on the edge-aware DCM; iCub's robot file, session 8).
+def test_a_forward_standing_push_beyond_the_ankles_is_survived_by_the_standing_hip_strategy_and_falls_without(
+        tmp_path):
+    """mpc+position, 13 N s forward (the ankles' LIP bound with the chest push's lever: 11.5 N s), seeds 0 and 1:
+    survived (the plant's fall detector) without a recovery step, and standing where it stood: from 2.5 to 3.5 s after
+    the push both soles flat on the floor (ground truth within 2 mm and 2 deg; measured 0.2 mm, 0.01 deg; the feet
+    pitch 6.1 / 6.8 deg onto their toes during the push), the feet still side by side (within 1 cm along x) and the
+    true DCM at rest within 2 cm of the CoM. With the strategy off (gain 0) seed 1 falls (a recovery step fires and
+    the robot falls after it; docs/pushes.md, session 8)."""
+    for seed in (0, 1):
+        cell, s, d = _run_forward(tmp_path / f"on_{seed}", 13.0, seed)
+        assert 13.0 > cell["bound"][0]["J_max_Ns"] + 1.0  # beyond the ankles (11.5 N s)
+        assert not s["fell"] and not s["failed"], (seed, s.get("fall_reason"), s.get("failure"))
+        assert s["recovery_steps"] == 0
+        w = (d["t"] > PUSH_END_S + 2.5) & (d["t"] < PUSH_END_S + 3.5)
+        for f in ("lfoot", "rfoot"):
+            assert np.abs(d[f"{f}_z_true"][w]).max() < 0.002 and np.abs(d[f"{f}_pitch_true_deg"][w]).max() < 2.0
+        tipped = (d["t"] > pushes.STAND_PUSH_S) & (d["t"] < PUSH_END_S + 0.4)
+        assert d["lfoot_pitch_true_deg"][tipped].max() > 3.0  # the push did tip the feet onto their toes
+        assert np.abs(d["lfoot_x_true"][w] - d["rfoot_x_true"][w]).max() < 0.01
+        assert np.abs(_true_dcm_x(d)[w] - d["com_x_true"][w]).max() < 0.02
+    _, s, _ = _run_forward(tmp_path / "off", 13.0, 1, NO_HIP)
+    assert s["fell"]
+
+
+def _run_forward(tmp_path, impulse, seed, overrides=(), arch="mpc+position"):
+    cell, = pushes.make_cells([arch], ["standing"], ["forward"], overrides=list(overrides),
+                              scratch=str(tmp_path / "plan"))
+    o = pushes.run_overrides(cell, impulse / pushes.PUSH_DURATION_S, seed)
+    out = str(tmp_path / "run")
+    os.makedirs(out, exist_ok=True)
+    s = json.loads(_core.walk_json(cell["files"], o, out, None, cell["defaults"]))
+    return cell, s, np.genfromtxt(os.path.join(out, "log.csv"), delimiter=",", names=True)

@@ -563,7 +563,15 @@ void WalkingController::runWholeBody() {
     F_R_T_ = rotZ(-meanYaw(es.W_H_L.R, es.W_H_R.R)) * model::framePose(*m_, *md_, torso_frame_).R;
   }
   wb_in_.W_R_T_ref = rotZ(ps.heading) * F_R_T_;  // the plan's continuous heading (no average of wrapped yaws)
-  wb_in_.W_xi_error = es.W_xi - ps.W_xi;  // the IK's hip strategy (wholebody.angular_momentum_dcm_*)
+  // The IK's hip strategy (wholebody.angular_momentum_dcm_*). Standing only (angular_momentum_dcm_phases =
+  // standing): on the edge-aware DCM, which follows the truth when both feet tip onto their toes (the estimate's
+  // lags it by 2.5-4.6 cm, docs/pushes.md session 6), and no error while a plan runs. Measured (mpc+position, 13 N s
+  // forward standing, seeds 0-1, gain 3): on the estimate's DCM seed 0 took a recovery step and fell; on the
+  // edge-aware one both stand without a step (docs/pushes.md, session 8).
+  if (p_.wholebody.angular_momentum_dcm_phases == "standing")
+    wb_in_.W_xi_error = out_.walking ? Eigen::Vector2d::Zero() : Eigen::Vector2d(es.W_xi_edge - ps.W_xi);
+  else
+    wb_in_.W_xi_error = es.W_xi - ps.W_xi;
   ik_.setInput(wb_in_);
   out_.ik_status = ik_.advance();
   const auto& io = ik_.output();

@@ -171,40 +171,23 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
   const double th0 = midYaw(left.yaw, right.yaw);  // unwrapped near the feet yaws (the path continues them)
   std::vector<UnicycleSample> U;
   integrateUnicycle(p, mid.x(), mid.y(), th0, c, U, from_rest);
-  const int last = static_cast<int>(U.size()) - 1;
+  int last = static_cast<int>(U.size()) - 1;
   const double dt = p.unicycle_dt, z = mid.z(), w = p.step_width_nominal;
   const int tmin = static_cast<int>(std::ceil(p.step_duration_min / dt - 1e-9));
   const int tmax = static_cast<int>(std::floor(p.step_duration_max / dt + 1e-9));
   const double yaw_max = p.stepYawMax();
 
   FootPose feet[2] = {left, right};
-  const FootPose final_pose[2] = {footOnPath(U.back(), Foot::Left, w, z), footOnPath(U.back(), Foot::Right, w, z)};
+  FootPose final_pose[2] = {footOnPath(U.back(), Foot::Left, w, z), footOnPath(U.back(), Foot::Right, w, z)};
   auto at_final = [&](int f) { return samePose(feet[f], final_pose[f]); };
 
-  Foot s;
-  if (first_swing == 0 || first_swing == 1) {
-    s = static_cast<Foot>(first_swing);
-  } else {
-    const double dth = U[std::min(tmin, last)].theta - th0;
-    s = dth > 1e-9 ? Foot::Left : Foot::Right;
-    if (last == 0 && at_final(static_cast<int>(s)) && !at_final(static_cast<int>(other(s)))) s = other(s);
-  }
-
-  std::vector<Footstep> steps;
-  // A command that leaves the unicycle where it is (a goal at the current pose, a zero speed) needs no step.
-  bool stays = true;
-  for (const auto& u : U)
-    stays = stays && std::hypot(u.x - U.front().x, u.y - U.front().y) < 1e-3 && std::abs(wrapAngle(u.theta - th0)) < 1e-3;
-  if (stays && at_final(0) && at_final(1)) return steps;
-  int prev = 0;
-  while (!(prev >= last && at_final(0) && at_final(1))) {
-    if (steps.size() > 20000) throw PlanError("command: the walk needs more than 20000 footsteps");
-    const FootPose& st = feet[static_cast<int>(other(s))];
+  // The best impact tick of foot s's step from the stance foot st after tick prev (cost: step duration and length
+  // against their nominal values), -1 when none is admissible.
+  auto bestStep = [&](Foot s, const FootPose& st, int prev, FootPose& best_pose) {
     const double side = s == Foot::Left ? 1.0 : -1.0;
     const double cs = std::cos(st.yaw), ss = std::sin(st.yaw);
     double best = std::numeric_limits<double>::infinity();
     int best_tick = -1;
-    FootPose best_pose;
     for (int tick = prev + tmin; tick <= prev + tmax; ++tick) {
       const FootPose cand = footOnPath(U[std::min(tick, last)], s, w, z);
       const Eigen::Vector2d d = cand.W_p.head<2>() - st.W_p.head<2>();
@@ -223,6 +206,54 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
         best_pose = cand;
       }
     }
+    return best_tick;
+  };
+
+  Foot s;
+  if (first_swing == 0 || first_swing == 1) {
+    s = static_cast<Foot>(first_swing);
+  } else {
+    const double dth = U[std::min(tmin, last)].theta - th0;
+    s = dth > 1e-9 ? Foot::Left : Foot::Right;
+    if (last == 0 && at_final(static_cast<int>(s)) && !at_final(static_cast<int>(other(s)))) s = other(s);
+    // The other foot first when this one has no admissible first step and the other has: from feet apart along the
+    // heading (a standing recovery step's stride, step_adjustment.recovery_steps = 1) the back foot's step to the
+    // middle is a long backward one (0.197 m against step_length_backward_max 0.18 for iCub after a 0.23 m forward
+    // stride) while the front foot's is a forward one within step_length_max.
+    FootPose unused;
+    const bool s_ok = bestStep(s, feet[static_cast<int>(other(s))], 0, unused) >= 0;
+    const bool o_ok = !s_ok && bestStep(other(s), feet[static_cast<int>(s)], 0, unused) >= 0;
+    if (o_ok) s = other(s);
+    // Neither (a stride longer than either step to the middle: 0.25 m for iCub): a command that leaves the unicycle
+    // where it is stands beside the front foot instead, the back foot stepping up to it (the safe stop's beside gait,
+    // controller/safe_stop.hpp).
+    bool still = true;
+    for (const auto& u : U)
+      still = still && std::hypot(u.x - mid.x(), u.y - mid.y()) < 1e-3 && std::abs(u.theta - th0) < 1e-3;
+    if (!s_ok && !o_ok && still) {
+      const Eigen::Vector2d fwd(std::cos(th0), std::sin(th0));
+      const int front = fwd.dot((left.W_p - right.W_p).head<2>()) >= 0.0 ? 0 : 1;
+      const FootPose& pf = feet[front];
+      const Eigen::Vector2d lat(-std::sin(pf.yaw), std::cos(pf.yaw));
+      const Eigen::Vector2d g = pf.W_p.head<2>() + (front == 0 ? -0.5 : 0.5) * w * lat;
+      integrateUnicycle(p, g.x(), g.y(), pf.yaw, c, U, from_rest);
+      last = static_cast<int>(U.size()) - 1;
+      for (int f = 0; f < 2; ++f) final_pose[f] = footOnPath(U.back(), static_cast<Foot>(f), w, z);
+      s = static_cast<Foot>(1 - front);
+    }
+  }
+
+  std::vector<Footstep> steps;
+  // A command that leaves the unicycle where it is (a goal at the current pose, a zero speed) needs no step.
+  bool stays = true;
+  for (const auto& u : U)
+    stays = stays && std::hypot(u.x - U.front().x, u.y - U.front().y) < 1e-3 && std::abs(wrapAngle(u.theta - th0)) < 1e-3;
+  if (stays && at_final(0) && at_final(1)) return steps;
+  int prev = 0;
+  while (!(prev >= last && at_final(0) && at_final(1))) {
+    if (steps.size() > 20000) throw PlanError("command: the walk needs more than 20000 footsteps");
+    FootPose best_pose;
+    const int best_tick = bestStep(s, feet[static_cast<int>(other(s))], prev, best_pose);
     if (best_tick < 0)
       throw PlanError("command: no admissible impact time for the " + std::string(footName(s)) + " footstep after t = " +
                       str(prev * dt) + " s of the unicycle path (it needs a step longer than planner.step_length_max, " +

@@ -93,6 +93,10 @@ struct WholeBodyParams {
   double angular_momentum_dcm_deadband = 0.02;  ///< d [m]
   double angular_momentum_dcm_decay = 0.3;      ///< tau [s]
   double angular_momentum_dcm_max = 3.0;        ///< k_max [kg m^2/s] per axis
+  /// When the hip strategy acts (the controller sets WholeBodyIn::W_xi_error): always (walking and standing, on the
+  /// estimate's DCM), or standing only (on the edge-aware DCM, EstimatedState::W_xi_edge; the error is zero while a
+  /// plan runs, standing recovery plans included, so its momentum decays then).
+  std::string angular_momentum_dcm_phases = "always";
   int max_iter = 1000;                  ///< QP iteration cap
   double eps_abs = 1e-9;                ///< QP absolute tolerance
   /// Velocity mode: the kinematics at the measured configuration are taken from the estimator's pass at the
@@ -138,6 +142,9 @@ struct WholeBodyParams {
           "Hip strategy: time constant of the return of its momentum to 0");
     v.num("angular_momentum_dcm_max", angular_momentum_dcm_max, "kg m^2/s", ge(0.0),
           "Hip strategy: largest momentum per axis");
+    v.choice("angular_momentum_dcm_phases", angular_momentum_dcm_phases, {"always", "standing"},
+             "Hip strategy: when it acts: walking and standing on the estimate's DCM (always), or only while "
+             "standing, on the edge-aware DCM, its momentum decaying while a plan runs (standing)");
     v.num("max_iter", max_iter, "-", ge(1.0), "QP iteration cap");
     v.num("eps_abs", eps_abs, "-", gt(0.0), "QP absolute tolerance");
     v.flag("share_kinematics", share_kinematics,

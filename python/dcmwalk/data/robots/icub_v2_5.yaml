@@ -232,6 +232,19 @@ architectures:
     wholebody:
       angular_momentum_weight: 50
       angular_momentum_axes: [0, 1, 0]
+      # The hip strategy on that task while standing only (angular_momentum_dcm_phases: standing, on the edge-aware
+      # DCM, its momentum decaying while a plan runs; off: wholebody.angular_momentum_dcm_gain=0; session 8,
+      # docs/pushes.md). Why: a forward standing push beyond the ankles (their LIP bound 11.5 N s) tips both feet
+      # onto their toes and the recovery step then starts from a robot pitched 4-8 deg: it fell after the step at
+      # 12-13 N s. With the strategy the trunk and the arms take the push's pitch momentum and the robot stands
+      # without a step up to 13 N s. Measured on one build (this change, iCub, nominal; `dcmwalk pushes --arch
+      # mpc+position --phase standing --seeds 2`, off = the gain at 0), N s forward / backward / left / right:
+      # 11.5 / 12.5 / 16.5 / 16.5 -> 13.0 / 12.5 / 16.5 / 16.5. On the estimate's DCM (phases always, standing only)
+      # seed 0 of 13 N s forward stepped and fell. Not while walking: gain 3 there lost single-support cells (see
+      # instantaneous_position below). Not in mpc+velocity: forward 12.0 -> 13.0 but backward 13.0 -> 12.5 (the
+      # trunk leans back 24-27 deg, the recovery step comes 0.55 s after the push and falls).
+      angular_momentum_dcm_gain: 3
+      angular_momentum_dcm_phases: standing
   instantaneous_position:
     wholebody:
       angular_momentum_weight: 50

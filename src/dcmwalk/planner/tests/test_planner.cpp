@@ -526,3 +526,49 @@ TEST(SoleBox, IsTheFootRectangleShrunkOnEverySideAndContainsItsBoundary) {
   const SoleBox point = soleBox(g, Foot::Left, 0.1);  // a margin beyond the half-width: the centre point
   EXPECT_TRUE(point.lo.isApprox(point.hi) && point.lo.isApprox(full.centre()));
 }
+
+// A zero-speed command from feet apart along the heading, as a standing recovery step leaves them
+// (step_adjustment.recovery_steps = 1; docs/pushes.md, session 8): the feet end side by side, every step within the
+// limits. iCub's gait (robots/icub_v2_5.yaml). A 0.23 m forward stride: the back foot's step to the middle (0.197 m
+// backward) is beyond step_length_backward_max (0.18), the front foot's (0.197 m forward) within step_length_max
+// (0.20): the front foot steps first (the back foot first throws, as the automatic choice did before). A 0.25 m
+// stride: neither step to the middle is admissible (0.204 m): the back foot steps up beside the front one.
+TEST(Footsteps, ZeroSpeedFromARecoveryStrideEndsSideBySideWithinTheLimits) {
+  PlannerParams p;
+  p.step_length_max = 0.20;
+  p.step_length_backward_max = 0.18;
+  p.step_width_min = 0.14;
+  p.step_width_nominal = 0.16;
+  p.step_duration_min = 0.55;
+  p.step_duration_max = 0.75;
+  p.step_duration_nominal = 0.65;
+  const WalkCommand stop = WalkCommand::velocity(0.0, 0.0, 0.1);
+  for (const double sign : {1.0, -1.0}) {  // the left foot ahead, then the right one
+    for (const double stride : {0.23, 0.25}) {
+      const FootPose left = pose(sign > 0 ? stride : 0.0, 0.08), right = pose(sign > 0 ? 0.0 : stride, -0.08);
+      std::vector<Footstep> steps;
+      ASSERT_NO_THROW(steps = planFootsteps(p, left, right, stop)) << "stride " << stride << " sign " << sign;
+      ASSERT_FALSE(steps.empty());
+      FootPose feet[2] = {left, right};
+      for (const Footstep& s : steps) {
+        const FootPose& st = feet[static_cast<int>(other(s.foot))];
+        const Eigen::Vector2d d = s.pose.W_p.head<2>() - st.W_p.head<2>();
+        EXPECT_LE(d.norm(), (d.x() < 0.0 ? p.step_length_backward_max : p.step_length_max) + 1e-9);
+        EXPECT_GE(std::abs(d.y()), p.step_width_min - 1e-9);
+        feet[static_cast<int>(s.foot)] = s.pose;
+      }
+      EXPECT_NEAR(feet[0].W_p.x(), feet[1].W_p.x(), 1e-6);  // side by side
+      EXPECT_NEAR(feet[0].W_p.y() - feet[1].W_p.y(), p.step_width_nominal, 1e-6);
+      const Foot front = sign > 0 ? Foot::Left : Foot::Right;
+      if (stride < 0.24) {  // at the stride's middle, the front foot first
+        EXPECT_EQ(steps.front().foot, front);
+        EXPECT_NEAR(feet[0].W_p.x(), 0.5 * stride, 1e-6);
+        EXPECT_THROW(planFootsteps(p, left, right, stop, static_cast<int>(other(front))), PlanError);
+      } else {  // beside the front foot, which does not move: one step
+        EXPECT_EQ(steps.size(), 1u);
+        EXPECT_EQ(steps.front().foot, other(front));
+        EXPECT_NEAR(feet[0].W_p.x(), stride, 1e-6);
+      }
+    }
+  }
+}
