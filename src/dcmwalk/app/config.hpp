@@ -89,6 +89,7 @@ struct Config {
   wholebody::WholeBodyParams wholebody;
   estimation::EstimatorParams estimation;
   simplified::StepAdjustmentParams step_adjustment;
+  simplified::StepTimingParams step_timing;  ///< the next lift-off delayed in double support
   wholebody::FootCopParams foot_cop;
   controller::TipHoldParams tip_hold;  ///< standing: the desired CoM held while a foot is unloaded
   controller::SwingZmpParams swing_zmp;     ///< swing-leg ZMP compensation (controller/swing_zmp.hpp)
@@ -107,6 +108,7 @@ struct Config {
     v.section("wholebody", wholebody);
     v.section("estimation", estimation);
     v.section("step_adjustment", step_adjustment);
+    v.section("step_timing", step_timing);
     v.section("foot_cop", foot_cop);
     v.section("tip_hold", tip_hold);
     v.section("swing_zmp", swing_zmp);

@@ -266,6 +266,7 @@ controller::ControllerParams controllerParams(const Config& c) {
   p.wholebody = c.wholebody;
   p.estimation = c.estimation;
   p.step_adjustment = c.step_adjustment;
+  p.step_timing = c.step_timing;
   p.foot_cop = c.foot_cop;
   p.swing_zmp = c.swing_zmp;
   p.tip_hold = c.tip_hold;
@@ -449,6 +450,7 @@ std::string summaryJson(const Walk& w, const WalkMetrics& metrics, const FaultIn
       .flag("replanned", w.ctrl.replans() > 0)
       .num("reanchors", w.ctrl.reanchors())
       .num("step_adjustments", w.ctrl.stepAdjustments())
+      .num("liftoff_delays", w.ctrl.liftoffDelays())
       .num("recovery_steps", w.ctrl.recoverySteps())
       .num("tip_holds", w.ctrl.tipHolds())
       .num("duration_s", t)

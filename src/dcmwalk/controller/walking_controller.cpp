@@ -7,6 +7,7 @@
 #include "dcmwalk/common/error.hpp"
 #include "dcmwalk/common/so3.hpp"
 #include "dcmwalk/controller/level_landing.hpp"
+#include "dcmwalk/planner/liftoff_delay.hpp"
 
 namespace dcmwalk::controller {
 
@@ -91,6 +92,7 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   ik_.initialize(p_.wholebody, model);
   fcop_.initialize(p_.foot_cop, footGeometryOf(model.config()), p_.dt);
   validateParams(p_.swing_zmp, "swing_zmp");
+  validateParams(p_.step_timing, "step_timing");
   swing_zmp_.initialize(p_.swing_zmp, p_.dt);
   torso_frame_ = p_.wholebody.torso_frame.empty()
                      ? model.torsoFrame()
@@ -120,6 +122,8 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   replans_ = 0;
   reanchors_ = 0;
   adjustments_ = recoveries_ = 0;
+  liftoff_delays_ = 0;
+  ds_delayed_ = 0.0;
   recovering_ = recovery_swung_ = recovery_plan_ = false;
   tip_.reset();
   level_c_[0].setZero();
@@ -287,6 +291,7 @@ bool WalkingController::advance() {
   checkSafeStop();
   const auto t1 = Clock::now();
   adjustSteps();
+  delayLiftoff();
   sampleReferences();
   if (poison_ == 1) out_.ref.W_xi.x() = NAN, poison_ = 0;  // injectNonFinite (tests)
   if (!guard(ps.W_xi.allFinite() && ps.W_p_com.allFinite() && ps.W_v_com.allFinite() &&
@@ -711,6 +716,53 @@ void WalkingController::adjustSwing() {
     return;  // the planner refused it (PlanError): the current plan goes on
   }
   ++adjustments_;
+  out_.plan_time = 0.0;
+  plan_.sample(0.0, out_.ref);
+}
+
+// Step timing (simplified/liftoff_timing.hpp): on the last tick of a double support before a lift-off, the
+// lift-off waits delay_step more while the measured DCM is not capturable by the next stance foot and still inside
+// the double-support polygon (planner::delayLiftoff regenerates the plan from its own state: no reference jumps).
+// Independent of step_adjustment.enabled; not in a standing recovery plan. Replanning allocates, only on a tick
+// that delays.
+void WalkingController::delayLiftoff() {
+  const auto& p = p_.step_timing;
+  if (!p.enabled || first_tick_ || p_.feedforward_only) return;
+  const auto& ps = out_.ref;
+  const bool walking = !resting_ && t_ - t_plan0_ < plan_.duration();
+  if (!walking || ps.phase != planner::Phase::DoubleSupport) {
+    ds_delayed_ = 0.0;
+    return;
+  }
+  if (recovery_plan_) return;
+  const auto& steps = plan_.footsteps();
+  if (ps.step_index < 0 || ps.step_index >= static_cast<int>(steps.size())) return;
+  const planner::Footstep& step = steps[ps.step_index];
+  const double tp = out_.plan_time;
+  if (step.t_liftoff - tp > std::max(p.lead, p_.dt) + 1e-9) return;  // the lift-off is not near yet
+  Eigen::Vector2d xi_td, xid_td;
+  plan_.dcmAt(step.t_touchdown, xi_td, xid_td);
+  plan_.supportAt(0.5 * (step.t_liftoff + step.t_touchdown), sp_);  // the next single support: its stance foot
+  timing_in_.W_xi = out_.estimate.W_xi;
+  timing_in_.W_xi_td_nom = xi_td;
+  timing_in_.T = step.t_touchdown - tp;
+  timing_in_.next_stance = sp_.halfPlanes();
+  const int st = 1 - static_cast<int>(step.foot);
+  planner::FootPose stance;
+  stance.W_p = ps.feet[st].W_p;
+  stance.yaw = ps.feet[st].yaw;
+  timing_in_.W_c_stance = plan_.rectangleCentre(static_cast<planner::Foot>(st), stance);
+  timing_in_.stance_yaw = stance.yaw;
+  timing_in_.support = ps.support.halfPlanes();
+  timing_in_.delayed = ds_delayed_;
+  if (!simplified::liftoffTiming(p, omega_, timing_in_).delay) return;
+  try {
+    installPlan(planner::delayLiftoff(plan_, tp, p.delay_step));
+  } catch (const std::exception&) {
+    return;  // the planner refused it (PlanError): the current plan goes on
+  }
+  ds_delayed_ += p.delay_step;
+  ++liftoff_delays_;
   out_.plan_time = 0.0;
   plan_.sample(0.0, out_.ref);
 }

@@ -34,6 +34,7 @@
 #include "dcmwalk/planner/walking_plan.hpp"
 #include "dcmwalk/simplified/dcm_instantaneous.hpp"
 #include "dcmwalk/simplified/dcm_mpc.hpp"
+#include "dcmwalk/simplified/liftoff_timing.hpp"
 #include "dcmwalk/simplified/step_adapter.hpp"
 #include "dcmwalk/simplified/zmp_com.hpp"
 #include "dcmwalk/wholebody/foot_cop.hpp"
@@ -56,6 +57,7 @@ struct ControllerParams {
   wholebody::WholeBodyParams wholebody;
   estimation::EstimatorParams estimation;
   simplified::StepAdjustmentParams step_adjustment;  ///< online step adjustment, standing recovery steps
+  simplified::StepTimingParams step_timing;  ///< the next lift-off delayed in double support (liftoff_timing.hpp)
   wholebody::FootCopParams foot_cop;
   TipHoldParams tip_hold;  ///< standing: the desired CoM held while a foot is unloaded (tip_hold.hpp)
   double dt = 0.01;               ///< control period [s]
@@ -168,6 +170,8 @@ class WalkingController {
   int reanchors() const { return reanchors_; }
   /// Number of step adjustments (swings retargeted) and standing recovery steps since reset().
   int stepAdjustments() const { return adjustments_; }
+  /// Double supports extended by step_timing (each extension by delay_step counts once).
+  int liftoffDelays() const { return liftoff_delays_; }
   int recoverySteps() const { return recoveries_; }
   /// Number of tip holds (tip_hold.hpp) since reset().
   int tipHolds() const { return tip_.count(); }
@@ -185,6 +189,7 @@ class WalkingController {
   void sampleReferences();
   void adjustSteps();
   void adjustSwing();
+  void delayLiftoff();
   void recoverStanding();
   void installPlan(planner::WalkingPlan&& next);
   void runDcmController();
@@ -220,6 +225,9 @@ class WalkingController {
   simplified::StepAdapter adapter_;
   simplified::StepAdapterIn adapter_in_;
   int adjustments_ = 0, recoveries_ = 0;
+  int liftoff_delays_ = 0;
+  double ds_delayed_ = 0.0;  ///< [s] the double support in progress extended so far (step_timing)
+  simplified::LiftoffTimingIn timing_in_;
   bool recovery_edge_ = false;  ///< step_adjustment.recovery_dcm == "edge"
   bool recovery_swung_ = false;  ///< the recovery step's swing has started
   bool recovery_plan_ = false;   ///< a standing recovery plan is in force (no CoM command bound, zmp_com.hpp)

@@ -472,3 +472,64 @@ TEST(WalkingController, StepAdjustmentAllocatesOnlyOnTheTicksThatAdjustAndRetarg
     EXPECT_GT((adjusted.pose.W_p - planned.pose.W_p).norm(), 0.01) << dcm;
   }
 }
+
+// Step timing on (step_timing.enabled, simplified/liftoff_timing.hpp): a walk whose DCM is capturable at every
+// lift-off never delays one, so advance() never allocates; a lateral DCM error in double support (both ankle rolls'
+// velocity readings offset by 3 rad/s: the estimated body rolls about the ankles) delays the next lift-off, with
+// the DCM, CoM and feet references continuous at every tick (no jump where the plan is regenerated).
+TEST(WalkingController, StepTimingDelaysTheLiftoffOnlyWhenTheDcmIsNotCapturableAndNoReferenceJumps) {
+  for (const char* dcm : {"mpc", "instantaneous"}) {
+    int delayed_runs = 0;
+    for (double sign : {1.0, -1.0}) {
+      ControllerParams p = paramsFor(dcm, "position");
+      p.step_timing.enabled = true;
+      WalkingController c;
+      c.initialize(p, icub());
+      KinematicRobot robot(icub());
+      double t = 0.0;
+      long allocs = run(c, robot, t, 50);
+      c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 4.0));
+      allocs += run(c, robot, t, 150);
+      EXPECT_EQ(allocs, 0) << dcm;
+      EXPECT_EQ(c.liftoffDelays(), 0) << dcm;
+      // Run to the start of a double support before a footstep, then offset the ankle roll readings.
+      const auto stepAhead = [&] {
+        const auto& fs = c.plan().footsteps();
+        return c.output().ref.phase == planner::Phase::DoubleSupport && c.output().ref.step_index < (int)fs.size() &&
+               fs[c.output().ref.step_index].t_liftoff - c.output().plan_time > 0.12;
+      };
+      for (int k = 0; k < 200 && !stepAhead(); ++k) run(c, robot, t, 1);
+      ASSERT_TRUE(stepAhead()) << dcm;
+      const auto& names = icub().jointNames();
+      std::vector<int> ankles;
+      for (const char* n : {"l_ankle_roll", "r_ankle_roll"})
+        ankles.push_back(static_cast<int>(std::find(names.begin(), names.end(), n) - names.begin()));
+      const double weight = icub().totalMass() * 9.81;
+      planner::PlanSample prev = c.output().ref;
+      double jump_dcm = 0.0, jump_com = 0.0, jump_feet = 0.0;
+      for (int k = 0; k < 30; ++k, t += c.params().dt) {
+        for (int a : ankles) robot.in.s_dot[a] = sign * 3.0;
+        c.setInput(robot.in, t);
+        ASSERT_TRUE(c.advance());
+        robot.follow(c.output(), weight);
+        const auto& r = c.output().ref;
+        // The change beyond what the previous tick's velocity predicts (a jump shows whole; smooth motion leaves
+        // an acceleration times dt^2, below 0.2 mm here).
+        const double dt = c.params().dt;
+        jump_dcm = std::max(jump_dcm, (r.W_xi - prev.W_xi - dt * prev.W_xi_dot).norm());
+        jump_com = std::max(jump_com, (r.W_p_com - prev.W_p_com - dt * prev.W_v_com).norm());
+        for (int f = 0; f < 2; ++f)
+          jump_feet = std::max(jump_feet, (r.feet[f].W_p - prev.feet[f].W_p - dt * prev.feet[f].W_v).norm());
+        prev = r;
+      }
+      if (c.liftoffDelays() == 0) continue;
+      ++delayed_runs;
+      // 1 mm; the estimated DCM is 2.5-4 cm off the plan's here: a plan restarted on it would jump by that.
+      EXPECT_LT(jump_dcm, 1e-3) << dcm;
+      EXPECT_LT(jump_com, 1e-3) << dcm;
+      EXPECT_LT(jump_feet, 1e-3) << dcm;
+      EXPECT_GT((c.output().estimate.W_xi - c.output().ref.W_xi).norm(), 0.02) << dcm;
+    }
+    EXPECT_GE(delayed_runs, 1) << dcm << ": neither sign of the DCM error delayed a lift-off";
+  }
+}

@@ -1,0 +1,57 @@
+"""Step timing (step_timing.*, simplified/liftoff_timing.hpp): in double support the next lift-off waits while the
+measured DCM is not capturable by the next stance foot, and the plan is regenerated from its own state, so no
+reference jumps. Closed loop, the `dcmwalk pushes` protocol (docs/pushes.md)."""
+import numpy as np
+
+from test_pushes import _walking_run
+
+
+def _double_supports(d, t0):
+    """[(start, duration)] of the double supports that start after t0 and end before the log does [s]."""
+    ph, t = d["phase"], d["t"]
+    out, i = [], 0
+    while i < len(t):
+        if ph[i] == 0 and t[i] > t0:
+            j = i
+            while j < len(t) and ph[j] == 0:
+                j += 1
+            if j < len(t):
+                out.append((t[i], t[j] - t[i]))
+            i = j
+        else:
+            i += 1
+    return out
+
+
+def test_the_liftoff_is_delayed_while_the_dcm_is_not_capturable_and_no_reference_jumps(tmp_path):
+    """8 N s to the left in double support (mpc+position, seed 0): without step timing the right foot lands with the
+    DCM 5 cm left of the plan, the left foot lifts 0.18 s later with the DCM still there, and the robot falls
+    sideways two steps later; with it that double support waits (the CoP on the left sole's outer edge moves the DCM
+    back onto the plan) and the robot walks on. Cross-checked two ways: the controller's count of delays against
+    the double-support durations in the log, and the run without the switch (every double support as planned)."""
+    dt, step = 0.01, 0.04
+    runs = {}
+    for on in (True, False):
+        runs[on] = _walking_run("mpc+position", "double_support", "left", 8.0, 0, tmp_path / str(on),
+                                [f"step_timing.enabled={str(on).lower()}", f"step_timing.delay_step={step}"])
+    (s_on, d_on, t_push), (s_off, d_off, _) = runs[True], runs[False]
+    assert not s_on["fell"] and s_off["fell"], (s_on["fall_reason"], s_off["fall_reason"])
+    assert s_on["liftoff_delays"] >= 1 and s_off["liftoff_delays"] == 0
+    planned = [dur for _, dur in _double_supports(d_off, t_push - 0.1)]
+    assert planned and max(planned) - min(planned) < dt / 2, planned  # as planned: no double support longer
+    ds = _double_supports(d_on, t_push - 0.1)
+    extra = [dur - planned[0] for _, dur in ds]
+    assert abs(sum(extra) - s_on["liftoff_delays"] * step) < dt / 2 * len(ds), (ds, s_on["liftoff_delays"])
+    # No reference jumps through the extended double supports (per tick: DCM 5 mm, CoM 3 mm, ZMP 2 cm; a plan
+    # restarted on the measured DCM would jump by the 4-5 cm the DCM is off the plan here); the feet refs stay where
+    # they are (up to a re-anchoring on the landed foot, estimation.anchor: 0.24 mm here).
+    for t0, dur in ds:
+        if dur < planned[0] + dt / 2:
+            continue
+        m = (d_on["t"] >= t0 - dt) & (d_on["t"] <= t0 + dur)
+        for c, bound in (("dcm_x_des", 0.005), ("dcm_y_des", 0.005), ("com_x_des", 0.003), ("com_y_des", 0.003),
+                         ("zmp_x_ref", 0.02), ("zmp_y_ref", 0.02)):
+            assert np.abs(np.diff(d_on[c][m])).max() < bound, (c, t0)
+        inner = (d_on["t"] > t0) & (d_on["t"] < t0 + dur - dt)
+        for c in ("lfoot_x_des", "lfoot_y_des", "lfoot_z_des", "rfoot_x_des", "rfoot_y_des", "rfoot_z_des"):
+            assert np.ptp(d_on[c][inner]) < 1e-3, (c, t0)

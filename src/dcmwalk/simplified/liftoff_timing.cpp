@@ -1,0 +1,31 @@
+#include "dcmwalk/simplified/liftoff_timing.hpp"
+
+#include <cmath>
+
+#include "dcmwalk/common/error.hpp"
+
+namespace dcmwalk::simplified {
+
+LiftoffTimingOut liftoffTiming(const StepTimingParams& p, double omega, const LiftoffTimingIn& in) {
+  if (!(omega > 0.0) || !std::isfinite(omega)) throw ConfigError(expectedGot("omega", "> 0 1/s", omega));
+  if (!(in.T > 0.0) || !std::isfinite(in.T)) throw ConfigError(expectedGot("step_timing: T", "> 0 s", in.T));
+  LiftoffTimingOut o;
+  const double tau = std::exp(omega * in.T);
+  o.W_r_req = (tau * in.W_xi - in.W_xi_td_nom) / (tau - 1.0);
+  planner::HalfPlanes st = in.next_stance, sup = in.support;
+  for (int i = 0; i < st.n; ++i) st.b[i] -= p.zmp_margin;
+  for (int i = 0; i < sup.n; ++i) sup.b[i] -= p.dcm_margin;
+  Eigen::Vector2d r = o.W_r_req;
+  if (p.axes == "lateral") {  // along the sole's x axis onto its centre: the lateral offset alone
+    const Eigen::Vector2d ex(std::cos(in.stance_yaw), std::sin(in.stance_yaw));
+    r -= ex * ex.dot(r - in.W_c_stance);
+  }
+  o.stance_violation = st.violation(r);
+  o.support_violation = sup.violation(in.W_xi);
+  o.capturable = !(o.stance_violation > 0.0);
+  o.delay = p.enabled && !o.capturable && !(o.support_violation > 0.0) &&
+            in.delayed + p.delay_step <= p.delay_max + 1e-9;
+  return o;
+}
+
+}  // namespace dcmwalk::simplified
