@@ -24,15 +24,16 @@ def _double_supports(d, t0):
 
 
 def test_the_liftoff_is_delayed_while_the_dcm_is_not_capturable_and_no_reference_jumps(tmp_path):
-    """8 N s to the left in double support (mpc+position, seed 0): without step timing the right foot lands with the
-    DCM 5 cm left of the plan, the left foot lifts 0.18 s later with the DCM still there, and the robot falls
-    sideways two steps later; with it that double support waits (the CoP on the left sole's outer edge moves the DCM
-    back onto the plan) and the robot walks on. Cross-checked two ways: the controller's count of delays against
-    the double-support durations in the log, and the run without the switch (every double support as planned)."""
+    """7.5 N s to the left in double support (instantaneous+position, which adjusts no step; seed 0; ground truth):
+    without step timing the right foot lifts as planned during the push, the next double support ends with the DCM
+    10 cm left of the plan and the robot falls at 7.22 s; with it the push's double support waits 0.28 s (7 delays,
+    the push is over before the right foot lifts), the next one ends with the DCM 1 cm off the plan, and the robot
+    walks on. Cross-checked two ways: the controller's count of delays against the double-support durations in the log,
+    and the run without the switch (every double support as planned)."""
     dt, step = 0.01, 0.04
     runs = {}
     for on in (True, False):
-        runs[on] = _walking_run("mpc+position", "double_support", "left", 8.0, 0, tmp_path / str(on),
+        runs[on] = _walking_run("instantaneous+position", "double_support", "left", 7.5, 0, tmp_path / str(on),
                                 [f"step_timing.enabled={str(on).lower()}", f"step_timing.delay_step={step}"])
     (s_on, d_on, t_push), (s_off, d_off, _) = runs[True], runs[False]
     assert not s_on["fell"] and s_off["fell"], (s_on["fall_reason"], s_off["fall_reason"])
@@ -43,8 +44,8 @@ def test_the_liftoff_is_delayed_while_the_dcm_is_not_capturable_and_no_reference
     extra = [dur - planned[0] for _, dur in ds]
     assert abs(sum(extra) - s_on["liftoff_delays"] * step) < dt / 2 * len(ds), (ds, s_on["liftoff_delays"])
     # No reference jumps through the extended double supports (per tick: DCM 5 mm, CoM 3 mm, ZMP 2 cm; a plan
-    # restarted on the measured DCM would jump by the 4-5 cm the DCM is off the plan here); the feet refs stay where
-    # they are (up to a re-anchoring on the landed foot, estimation.anchor: 0.24 mm here).
+    # restarted on the measured DCM would jump by the centimetres the DCM is off the plan); the feet refs stay where
+    # they are (up to a re-anchoring on the landed foot, estimation.anchor: below 1 mm).
     for t0, dur in ds:
         if dur < planned[0] + dt / 2:
             continue
