@@ -44,8 +44,8 @@ def _true_dcm_x(d):
 # session 7 (edge, hold, one step): the estimate lags the truth in this run from the push's end on.
 SESSION6 = ["step_adjustment.recovery_dcm=estimate", "step_adjustment.recovery_plan=replan",
             "step_adjustment.recovery_steps=2"]
-# mpc+position's standing hip strategy (iCub's robot file since session 8) takes this push without a step: the
-# trigger test below turns it off to check the trigger alone.
+# The MPC architectures' standing hip strategy (iCub's robot file since session 8) takes these pushes without a step:
+# the trigger and recovery-step tests below turn it off to check those alone.
 NO_HIP = ["wholebody.angular_momentum_dcm_gain=0"]
 
 
@@ -117,9 +117,10 @@ def test_a_backward_push_beyond_the_ankles_is_survived_with_one_recovery_step_an
     1.1 deg for mpc+position; a foot on its edge is pitched 3 deg and more), the true DCM (com_x_true and its velocity) at rest within 2 cm of the CoM, the feet 10-30 cm apart
     along x (ground truth); the run's closing walk command (pushes.run_overrides) then brings the feet side by side
     (within 5 cm along x at the end). With the planner's recovery plan (recovery_plan = replan, the off switch)
-    seed 0 falls."""
+    seed 0 falls. The MPC architectures' standing hip strategy (session 8) takes these pushes without a step: it is
+    off here (NO_HIP), so that the test checks the recovery step alone."""
     for seed in (0, 1):
-        cell, s, d = _run_backward(tmp_path / f"{arch}_{seed}", arch, impulse, seed)
+        cell, s, d = _run_backward(tmp_path / f"{arch}_{seed}", arch, impulse, seed, NO_HIP)
         assert impulse > cell["bound"][0]["J_max_Ns"] + 0.5  # beyond the ankles (11.5 N s)
         assert not s["fell"] and not s["failed"], (seed, s.get("fall_reason"), s.get("failure"))
         assert s["recovery_steps"] == 1
@@ -130,22 +131,25 @@ def test_a_backward_push_beyond_the_ankles_is_survived_with_one_recovery_step_an
         gap = np.abs(d["lfoot_x_true"][w] - d["rfoot_x_true"][w])
         assert np.all((0.10 < gap) & (gap < 0.30)), (gap.min(), gap.max())
         assert abs(d["lfoot_x_true"][-1] - d["rfoot_x_true"][-1]) < 0.05
-    _, s, _ = _run_backward(tmp_path / f"{arch}_off", arch, impulse, 0, ["step_adjustment.recovery_plan=replan"])
+    off = ["step_adjustment.recovery_plan=replan"] + NO_HIP
+    _, s, _ = _run_backward(tmp_path / f"{arch}_off", arch, impulse, 0, off)
     assert s["fell"]
 
 
 # A forward standing push beyond the ankles survived (issue 11): mpc+position's hip strategy while standing
 # (wholebody.angular_momentum_dcm_phases = standing, gain 3, on the edge-aware DCM; iCub's robot file, session 8).
+@pytest.mark.parametrize("arch", ["mpc+position"] + (["mpc+velocity"] if LONG else []))
 def test_a_forward_standing_push_beyond_the_ankles_is_survived_by_the_standing_hip_strategy_and_falls_without(
-        tmp_path):
-    """mpc+position, 13 N s forward (the ankles' LIP bound with the chest push's lever: 11.5 N s), seeds 0 and 1:
-    survived (the plant's fall detector) without a recovery step, and standing where it stood: from 2.5 to 3.5 s after
-    the push both soles flat on the floor (ground truth within 2 mm and 2 deg; measured 0.2 mm, 0.01 deg; the feet
-    pitch 6.1 / 6.8 deg onto their toes during the push), the feet still side by side (within 1 cm along x) and the
-    true DCM at rest within 2 cm of the CoM. With the strategy off (gain 0) seed 1 falls (a recovery step fires and
-    the robot falls after it; docs/pushes.md, session 8)."""
+        tmp_path, arch):
+    """mpc+position (mpc+velocity with DCMWALK_LONG_TESTS=1, its momentum decaying in 0.15 s), 13 N s forward (the
+    ankles' LIP bound with the chest push's lever: 11.5 N s), seeds 0 and 1: survived (the plant's fall detector)
+    without a recovery step, and standing where it stood: from 2.5 to 3.5 s after the push both soles flat on the
+    floor (ground truth within 2 mm and 2 deg; measured 0.2 mm, 0.02 deg in both architectures; the feet pitch 6.1 /
+    6.8 deg onto their toes during the push, mpc+velocity 4.7 / 5.4), the feet still side by side (within 1 cm along
+    x; measured 2 mm) and the true DCM at rest within 2 cm of the CoM. With the strategy off (gain 0) seed 1 falls (a
+    recovery step fires and the robot falls after it; docs/pushes.md, session 8)."""
     for seed in (0, 1):
-        cell, s, d = _run_forward(tmp_path / f"on_{seed}", 13.0, seed)
+        cell, s, d = _run_forward(tmp_path / f"on_{seed}", 13.0, seed, arch=arch)
         assert 13.0 > cell["bound"][0]["J_max_Ns"] + 1.0  # beyond the ankles (11.5 N s)
         assert not s["fell"] and not s["failed"], (seed, s.get("fall_reason"), s.get("failure"))
         assert s["recovery_steps"] == 0
@@ -156,7 +160,7 @@ def test_a_forward_standing_push_beyond_the_ankles_is_survived_by_the_standing_h
         assert d["lfoot_pitch_true_deg"][tipped].max() > 3.0  # the push did tip the feet onto their toes
         assert np.abs(d["lfoot_x_true"][w] - d["rfoot_x_true"][w]).max() < 0.01
         assert np.abs(_true_dcm_x(d)[w] - d["com_x_true"][w]).max() < 0.02
-    _, s, _ = _run_forward(tmp_path / "off", 13.0, 1, NO_HIP)
+    _, s, _ = _run_forward(tmp_path / "off", 13.0, 1, NO_HIP, arch=arch)
     assert s["fell"]
 
 

@@ -151,6 +151,17 @@ architectures:
     wholebody:
       angular_momentum_weight: 50
       angular_momentum_axes: [2, 1, 0]
+      # The hip strategy while standing, as in mpc_position below, with its momentum returning to 0 twice as fast
+      # (angular_momentum_dcm_decay 0.15 s; off: wholebody.angular_momentum_dcm_gain=0; session 8, docs/pushes.md).
+      # Why the faster decay: at 0.3 s a 13 N s backward push (seed 0) was held with the pelvis pitched back
+      # 24-27 deg for 0.55 s, the recovery step fired from there and the robot fell; at 0.15 s seeds 0-1 stand
+      # without a step, forward and backward. Measured on one build (`dcmwalk pushes --arch mpc+velocity --phase
+      # standing --seeds 2`, iCub, nominal), off -> on, N s forward / backward / left / right: 12.0 / 13.0 / 17.0 /
+      # 18.5 -> 13.0 / 13.0 / 18.0 / 19.0 (decay 0.3: 13.0 / 12.5 / 17.5 / 18.5; 13 N s forward, seeds 0-1, with
+      # deadband 0.03 backward seed 1 fell, with decay 1.0 forward seed 1 and backward seed 0 fell).
+      angular_momentum_dcm_gain: 3
+      angular_momentum_dcm_phases: standing
+      angular_momentum_dcm_decay: 0.15
     # Toe-down pitch of the rising swing foot, as in the position-controlled presets (planner.swing_pitch_ratio; off:
     # 0): it relieves the trailing ankle at lift-off. Without the task above it made this architecture fall more often
     # (see data/architectures/mpc_position.yaml); with it, a 4 cm swing (2 m at 0.2 m/s, seeds 0-1) fell at
