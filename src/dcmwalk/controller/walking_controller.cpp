@@ -686,6 +686,13 @@ void WalkingController::adjustSwing() {
   const double tp = out_.plan_time, T_nom = step.t_touchdown - tp;
   if (T_nom < sa.remaining_min) return;  // too late to move the foot
   const int st = 1 - static_cast<int>(step.foot);
+  // Not while the swing foot still carries the robot (step_adjustment.swing_unloaded_share; both F/T sensors
+  // trusted): the adapter's law has the stance foot's CoP alone drive the DCM from now on, and the plan it installs
+  // runs the DCM away from that CoP, which the DCM controller then enforces.
+  const auto& e = out_.estimate;
+  const double fz[2] = {std::max(e.L_wrench(2), 0.0), std::max(e.R_wrench(2), 0.0)};
+  const bool trusted = e.ft_fault[0] == estimation::FtFault::none && e.ft_fault[1] == estimation::FtFault::none;
+  if (sa.swing_unloaded_share > 0.0 && trusted && fz[1 - st] > sa.swing_unloaded_share * (fz[0] + fz[1])) return;
   Eigen::Vector2d xi_td, xid_td;
   plan_.dcmAt(step.t_touchdown, xi_td, xid_td);
   adapter_in_.W_xi = out_.estimate.W_xi;

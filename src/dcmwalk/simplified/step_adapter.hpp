@@ -167,6 +167,24 @@ struct StepAdjustmentParams {
   // instantaneous+position --phase single_support --phase double_support --seeds 2`, against the ungated values
   // above): double support right mpc+position 9.0 -> 8.0 N s; the other 15 cells unchanged.
   double level_landing_edge_margin = 0.01;  ///< [m]
+  // A swing is adjusted only once its foot has let go of the robot: while the planned swing foot still carries more
+  // than this share of the total normal force (both F/T sensors trusted), no adjustment (0: no such test). Why
+  // (mpc+velocity, 10 N s to the right 20 ms into the double support, seed 0, log.csv): the push tips the robot
+  // onto the right foot, the one that lifts next; at the planned lift-off it still carries the robot (true CoP
+  // under it) and the adapter, seeing a DCM 2.6 cm short of the plan's, retargets the step outwards and installs a
+  // plan whose DCM runs away from the stance foot's edge; the true CoP, still under the lifting foot, lags it, the
+  // DCM controller drives the CoP to the stance foot's outer edge to catch up, and 13 adjustments later the foot
+  // lands 14 cm wide with the DCM beyond it. Without adjustment the robot stands on the stance foot's inner edge and
+  // walks on. Measured on one build (`dcmwalk pushes --arch mpc+velocity --arch mpc+position --phase single_support
+  // --phase double_support`, seeds 0-1, N s forward / backward / left / right, 0 -> 0.2, with weight_time 0.0003):
+  // single support mpc+velocity 11.0 / 13.5 / 11.5 / 7.0 -> 11.5 / 13.5 / 11.5 / 7.0, mpc+position 10.0 / 14.5 /
+  // 13.0 / 6.0 -> 10.0 / 15.0 / 13.0 / 6.0; double support mpc+velocity 13.5 / 17.0 / 6.5 / 10.5 -> 13.5 / 16.0 /
+  // 6.5 / 14.5, mpc+position 11.5 / 13.0 / 8.0 / 11.0 -> 11.0 / 13.0 / 8.0 / 11.5 (runs/pushes_s8_unloaded_off,
+  // _on). Before weight_time 0.0003 (weight 0.1): double support right 9.5 -> 13.0 / 10.5 (mpc+velocity /
+  // mpc+position); with 0.1 / 0.35 instead of 0.2, mpc+velocity double support backward 14.5 / 16.0 and right 13.0
+  // / 12.5. Plain walks (2 m and 10 m at 0.2 m/s, both mpc architectures, seeds 0-1): no adjustment, log.csv
+  // byte-identical.
+  double swing_unloaded_share = 0.2;  ///< [-] of the total normal force
   template <class V>
   void visit(V& v) {
     v.flag("enabled", enabled,
@@ -230,6 +248,10 @@ struct StepAdjustmentParams {
     v.num("level_landing_edge_margin", level_landing_edge_margin, "m", closed(0.0, 0.05),
           "The correction acts only while the stance foot's measured CoP is this close to its sole's edge (a foot "
           "with its CoP inside is flat: its estimated tilt is the IMU's error)");
+    v.num("swing_unloaded_share", swing_unloaded_share, "", closed(0.0, 1.0),
+          "Walking: no swing is adjusted while its foot still carries more than this share of the total normal "
+          "force (measured, both F/T sensors trusted): a push tipped the robot onto it or it has not lifted yet "
+          "(0: no such test)");
   }
   /// Cross-field conditions: width_min <= width_max. Throws ConfigError naming the fields.
   void check() const;

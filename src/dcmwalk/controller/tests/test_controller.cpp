@@ -94,6 +94,21 @@ struct TwentyTicksIn {
   }
 };
 
+/// Ticks on until the early single support of a left swing (less than 0.05 s after its planned lift-off).
+void runToEarlyLeftSwing(WalkingController& c, KinematicRobot& robot, double& t) {
+  for (int k = 0; k < 200 && !(c.output().ref.phase == planner::Phase::RightStance &&
+                               c.output().plan_time - c.plan().footsteps()[c.output().ref.step_index].t_liftoff < 0.05);
+       ++k)
+    run(c, robot, t, 1);
+}
+
+int jointIndex(const std::string& name) {
+  const auto& names = icub().jointNames();
+  const int j = static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+  EXPECT_LT(j, static_cast<int>(names.size())) << name;
+  return j;
+}
+
 }  // namespace
 
 TEST(WalkingController, AdvanceNeverAllocatesInAnyArchitecture) {
@@ -445,15 +460,10 @@ TEST(WalkingController, StepAdjustmentAllocatesOnlyOnTheTicksThatAdjustAndRetarg
     EXPECT_EQ(c.stepAdjustments(), 0) << dcm;
     // Run to the early single support of a left swing, then add the ankle roll velocity.
     const double weight = icub().totalMass() * 9.81;
-    for (int k = 0; k < 200 && !(c.output().ref.phase == planner::Phase::RightStance &&
-                                 c.output().plan_time - c.plan().footsteps()[c.output().ref.step_index].t_liftoff < 0.05);
-         ++k)
-      run(c, robot, t, 1);
+    runToEarlyLeftSwing(c, robot, t);
     ASSERT_EQ(c.output().ref.phase, planner::Phase::RightStance) << dcm;
     const planner::Footstep planned = c.plan().footsteps()[c.output().ref.step_index];
-    const auto& names = icub().jointNames();
-    const int ankle = static_cast<int>(std::find(names.begin(), names.end(), "r_ankle_roll") - names.begin());
-    ASSERT_LT(ankle, static_cast<int>(names.size()));
+    const int ankle = jointIndex("r_ankle_roll");
     Eigen::Vector3d foot_prev = c.output().ref.feet[0].W_p;
     double jump = 0.0;
     for (int k = 0; k < 15 && c.stepAdjustments() == 0; ++k, t += c.params().dt) {
@@ -531,5 +541,40 @@ TEST(WalkingController, StepTimingDelaysTheLiftoffOnlyWhenTheDcmIsNotCapturableA
       EXPECT_GT((c.output().estimate.W_xi - c.output().ref.W_xi).norm(), 0.02) << dcm;
     }
     EXPECT_GE(delayed_runs, 1) << dcm << ": neither sign of the DCM error delayed a lift-off";
+  }
+}
+
+// step_adjustment.swing_unloaded_share: the DCM error of the test above, but with the left (swing) foot's sensor
+// still reading a share of the weight (the robot has not left it yet). Above the share no swing is adjusted; with
+// the test off (share 0), or once the foot reads less, the same readings adjust it.
+TEST(WalkingController, ASwingWhoseFootStillCarriesTheRobotIsNotAdjusted) {
+  struct Case {
+    double share, swing_load;
+    bool adjusts;
+  };
+  for (const Case k : {Case{0.2, 0.4, false}, Case{0.0, 0.4, true}, Case{0.2, 0.1, true}}) {
+    ControllerParams p = paramsFor("mpc", "position");
+    p.step_adjustment.enabled = true;
+    p.step_adjustment.swing_unloaded_share = k.share;
+    WalkingController c;
+    c.initialize(p, icub());
+    KinematicRobot robot(icub());
+    double t = 0.0;
+    run(c, robot, t, 50);
+    c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 4.0));
+    run(c, robot, t, 150);
+    runToEarlyLeftSwing(c, robot, t);
+    ASSERT_EQ(c.output().ref.phase, planner::Phase::RightStance);
+    const int ankle = jointIndex("r_ankle_roll");
+    const double weight = icub().totalMass() * 9.81;
+    for (int tick = 0; tick < 15 && c.stepAdjustments() == 0; ++tick, t += c.params().dt) {
+      robot.in.s_dot[ankle] += 3.0;
+      robot.in.L_wrench[2] = k.swing_load * weight;  // the planned swing foot still on the floor, loaded
+      robot.in.R_wrench[2] = (1.0 - k.swing_load) * weight;
+      c.setInput(robot.in, t);
+      ASSERT_TRUE(c.advance());
+      robot.follow(c.output(), weight);
+    }
+    EXPECT_EQ(c.stepAdjustments() > 0, k.adjusts) << "share " << k.share << ", swing foot load " << k.swing_load;
   }
 }
