@@ -51,7 +51,8 @@ NO_HIP = ["wholebody.angular_momentum_dcm_gain=0"]
 
 @pytest.fixture(scope="module", params=ARCHS)
 def estimate_run(request, tmp_path_factory):
-    return _run(tmp_path_factory.mktemp("estimate"), "run", SESSION6, arch=request.param)
+    hip = NO_HIP if request.param.startswith("mpc") else []  # the feet tip as they did before session 8's strategy
+    return _run(tmp_path_factory.mktemp("estimate"), "run", SESSION6 + hip, arch=request.param)
 
 
 def test_the_edge_aware_dcm_equals_the_estimate_while_the_feet_stand_flat(estimate_run):
@@ -136,16 +137,16 @@ def test_a_backward_push_beyond_the_ankles_is_survived_with_one_recovery_step_an
     assert s["fell"]
 
 
-# A forward standing push beyond the ankles survived (issue 11): mpc+position's hip strategy while standing
-# (wholebody.angular_momentum_dcm_phases = standing, gain 3, on the edge-aware DCM; iCub's robot file, session 8).
+# A forward standing push beyond the ankles survived (issue 11): the MPC architectures' hip strategy while standing
+# (wholebody.angular_momentum_dcm_phases = standing, on the edge-aware DCM; iCub's robot file, session 8).
 @pytest.mark.parametrize("arch", ["mpc+position"] + (["mpc+velocity"] if LONG else []))
 def test_a_forward_standing_push_beyond_the_ankles_is_survived_by_the_standing_hip_strategy_and_falls_without(
         tmp_path, arch):
     """mpc+position (mpc+velocity with DCMWALK_LONG_TESTS=1, its momentum decaying in 0.15 s), 13 N s forward (the
     ankles' LIP bound with the chest push's lever: 11.5 N s), seeds 0 and 1: survived (the plant's fall detector)
     without a recovery step, and standing where it stood: from 2.5 to 3.5 s after the push both soles flat on the
-    floor (ground truth within 2 mm and 2 deg; measured 0.2 mm, 0.02 deg in both architectures; the feet pitch 6.1 /
-    6.8 deg onto their toes during the push, mpc+velocity 4.7 / 5.4), the feet still side by side (within 1 cm along
+    floor (ground truth within 2 mm and 2 deg; measured 0.2 mm, 0.02 deg in both architectures; the feet pitch 4.4 /
+    5.5 deg onto their toes during the push, mpc+velocity 4.7 / 5.4), the feet still side by side (within 1 cm along
     x; measured 2 mm) and the true DCM at rest within 2 cm of the CoM. With the strategy off (gain 0) seed 1 falls (a
     recovery step fires and the robot falls after it; docs/pushes.md, session 8)."""
     for seed in (0, 1):

@@ -151,7 +151,8 @@ architectures:
     wholebody:
       angular_momentum_weight: 50
       angular_momentum_axes: [2, 1, 0]
-      # The hip strategy while standing, as in mpc_position below, with its momentum returning to 0 twice as fast
+      # The hip strategy while standing, as in mpc_position below (there gain 6, here 3 and at most 3 kg m^2/s: gain
+      # 6 / max 5 gave 12.5 / 12.5 / 17.0 / 18.5 N s standing), with its momentum returning to 0 twice as fast
       # (angular_momentum_dcm_decay 0.15 s; off: wholebody.angular_momentum_dcm_gain=0; session 8, docs/pushes.md).
       # Why the faster decay: at 0.3 s a 13 N s backward push (seed 0) was held with the pelvis pitched back
       # 24-27 deg for 0.55 s, the recovery step fired from there and the robot fell; at 0.15 s seeds 0-1 stand
@@ -248,13 +249,15 @@ architectures:
       # docs/pushes.md). Why: a forward standing push beyond the ankles (their LIP bound 11.5 N s) tips both feet
       # onto their toes and the recovery step then starts from a robot pitched 4-8 deg: it fell after the step at
       # 12-13 N s. With the strategy the trunk and the arms take the push's pitch momentum and the robot stands
-      # without a step up to 13 N s. Measured on one build (this change, iCub, nominal; `dcmwalk pushes --arch
-      # mpc+position --phase standing --seeds 2`, off = the gain at 0), N s forward / backward / left / right:
-      # 11.5 / 12.5 / 16.5 / 16.5 -> 13.0 / 12.5 / 16.5 / 16.5. On the estimate's DCM (phases always, standing only)
-      # seed 0 of 13 N s forward stepped and fell. Not while walking: gain 3 there lost single-support cells (see
-      # instantaneous_position below). Not in mpc+velocity: forward 12.0 -> 13.0 but backward 13.0 -> 12.5 (the
-      # trunk leans back 24-27 deg, the recovery step comes 0.55 s after the push and falls).
-      angular_momentum_dcm_gain: 3
+      # without a step up to 13.5 N s. Measured on one build (`dcmwalk pushes --arch mpc+position --phase standing
+      # --seeds 2`, iCub, nominal; off = the gain at 0), N s forward / backward / left / right: 11.5 / 12.5 / 16.5 /
+      # 16.5 -> 13.0 / 12.5 / 16.5 / 16.5 at gain 3 (momentum at most 3 kg m^2/s), 13.5 / 13.0 / 16.5 / 16.5 at gain 6
+      # and at most 5 kg m^2/s (gain 6 / max 3 and gain 3 / max 5 fell at 13.5 N s forward, seed 1); every walking
+      # run of the pushes table and the plain walks (2 / 10 m at 0.2 m/s, seeds 0-1) are the same to the byte (the
+      # error is zero while walking). On the estimate's DCM (standing only) seed 0 of 13 N s forward stepped and fell.
+      # Not while walking: gain 3 there lost single-support cells (see instantaneous_position below).
+      angular_momentum_dcm_gain: 6
+      angular_momentum_dcm_max: 5
       angular_momentum_dcm_phases: standing
   instantaneous_position:
     wholebody:
