@@ -279,3 +279,15 @@ architectures:
       # replans reset the plan's DCM, after which the error is the plan running ahead of the robot, and the
       # strategy pushes the robot after it.
       angular_momentum_dcm_gain: 3
+    # Step timing (simplified/liftoff_timing.hpp; off: step_timing.enabled=false): in double support the next
+    # lift-off waits (0.04 s at a time, at most 0.3 s) while the measured DCM is not capturable sideways by the next
+    # stance foot. Measured on one build (bb3d44e, iCub, nominal; `dcmwalk pushes --phase single_support --phase
+    # double_support --seeds 2`, off -> on, N s forward / backward / left / right): double support 13.0 / 14.0 /
+    # 6.5 / 12.0 -> 13.5 / 14.5 / 8.0 / 15.0, single support 11.5 / 12.5 / 6.5 / 5.0 -> 11.0 / 11.5 / 6.5 / 5.5.
+    # Plain walks (0.2 m/s, 2 m and 10 m, seeds 0-1): log.csv identical byte for byte (no delay fires). Not in the
+    # other architectures (same runs): double support left / right gain there too (mpc+position 8.0 / 11.0 -> 8.0
+    # / 14.0, mpc+velocity 6.5 / 10.5 -> 9.0 / 14.5, instantaneous+velocity 7.5 / 13.5 -> 8.5 / 15.5) but
+    # backward loses (13.0 -> 11.0, 17.0 -> 16.5, 15.5 -> 14.5) and forward for the velocity ones (13.5 -> 12.5,
+    # 13.0 -> 12.5); docs/pushes.md, session 8.
+    step_timing:
+      enabled: true
