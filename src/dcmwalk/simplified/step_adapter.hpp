@@ -183,7 +183,7 @@ struct StepAdjustmentParams {
   // _on). Before weight_time 0.0003 (weight 0.1): double support right 9.5 -> 13.0 / 10.5 (mpc+velocity /
   // mpc+position); with 0.1 / 0.35 instead of 0.2, mpc+velocity double support backward 14.5 / 16.0 and right 13.0
   // / 12.5. Plain walks (2 m and 10 m at 0.2 m/s, both mpc architectures, seeds 0-1): no adjustment, log.csv
-  // byte-identical.
+  // byte-identical. Talos (the same pushes, --robot talos): 4 cells gain 0.4-4.0 N s, 2 lose 1.8, all >= 15.5.
   double swing_unloaded_share = 0.2;  ///< [-] of the total normal force
   template <class V>
   void visit(V& v) {
