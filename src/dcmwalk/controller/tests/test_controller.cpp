@@ -94,6 +94,15 @@ struct TwentyTicksIn {
   }
 };
 
+/// A controller with params `p` on the kinematic robot `robot`: 50 ticks standing, then 150 ticks into a walk at
+/// 0.15 m/s for 4 s. Returns the heap allocations inside advance() over those ticks.
+long startWalking(WalkingController& c, const ControllerParams& p, KinematicRobot& robot, double& t) {
+  c.initialize(p, icub());
+  long allocs = run(c, robot, t, 50);
+  c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 4.0));
+  return allocs + run(c, robot, t, 150);
+}
+
 /// Ticks on until the early single support of a left swing (less than 0.05 s after its planned lift-off).
 void runToEarlyLeftSwing(WalkingController& c, KinematicRobot& robot, double& t) {
   for (int k = 0; k < 200 && !(c.output().ref.phase == planner::Phase::RightStance &&
@@ -450,12 +459,9 @@ TEST(WalkingController, StepAdjustmentAllocatesOnlyOnTheTicksThatAdjustAndRetarg
     ControllerParams p = paramsFor(dcm, "position");
     p.step_adjustment.enabled = true;
     WalkingController c;
-    c.initialize(p, icub());
     KinematicRobot robot(icub());
     double t = 0.0;
-    long allocs = run(c, robot, t, 50);
-    c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 4.0));
-    allocs += run(c, robot, t, 150);
+    const long allocs = startWalking(c, p, robot, t);
     EXPECT_EQ(allocs, 0) << dcm;
     EXPECT_EQ(c.stepAdjustments(), 0) << dcm;
     // Run to the early single support of a left swing, then add the ankle roll velocity.
@@ -494,12 +500,9 @@ TEST(WalkingController, StepTimingDelaysTheLiftoffOnlyWhenTheDcmIsNotCapturableA
       ControllerParams p = paramsFor(dcm, "position");
       p.step_timing.enabled = true;
       WalkingController c;
-      c.initialize(p, icub());
       KinematicRobot robot(icub());
       double t = 0.0;
-      long allocs = run(c, robot, t, 50);
-      c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 4.0));
-      allocs += run(c, robot, t, 150);
+      const long allocs = startWalking(c, p, robot, t);
       EXPECT_EQ(allocs, 0) << dcm;
       EXPECT_EQ(c.liftoffDelays(), 0) << dcm;
       // Run to the start of a double support before a footstep, then offset the ankle roll readings.
@@ -557,12 +560,9 @@ TEST(WalkingController, ASwingWhoseFootStillCarriesTheRobotIsNotAdjusted) {
     p.step_adjustment.enabled = true;
     p.step_adjustment.swing_unloaded_share = k.share;
     WalkingController c;
-    c.initialize(p, icub());
     KinematicRobot robot(icub());
     double t = 0.0;
-    run(c, robot, t, 50);
-    c.setCommand(planner::WalkCommand::velocity(0.15, 0.0, 4.0));
-    run(c, robot, t, 150);
+    startWalking(c, p, robot, t);
     runToEarlyLeftSwing(c, robot, t);
     ASSERT_EQ(c.output().ref.phase, planner::Phase::RightStance);
     const int ankle = jointIndex("r_ankle_roll");
