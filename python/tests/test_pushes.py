@@ -190,8 +190,11 @@ if STANDING_CASES:
 
 def test_the_12_Ns_standing_lateral_push_falls_with_the_tip_hold_off(tmp_path):
     """The same push as the default standing case, the switch alone (controller/tip_hold.hpp): without the hold
-    the robot rocks on its feet's outer edges until it falls."""
-    falls = _falls("mpc+position", "standing", "left", 12.0, tmp_path, ["tip_hold.enabled=false"], seeds=(0,))
+    the robot rocks on its feet's outer edges until it falls. Without the lateral hip strategy as well
+    (wholebody.angular_momentum_dcm_lateral_gain, session 8): with it the robot survives this push without the hold
+    (its standing sideways cells 16.5 -> 18.5 N s), so the hold's switch alone is checked on the robot without it."""
+    falls = _falls("mpc+position", "standing", "left", 12.0, tmp_path,
+                   ["tip_hold.enabled=false", "wholebody.angular_momentum_dcm_lateral_gain=0"], seeds=(0,))
     assert len(falls) == 1, falls
 
 
@@ -220,9 +223,11 @@ def test_no_recovery_step_lifts_the_foot_the_robot_has_tipped_onto(tmp_path):
     foot (docs/pushes.md, session 5); with step_adjustment.recovery_keeps_loaded_foot (the default) none fires,
     with the guard off one does. The robot falls either way: this checks the guard, not a survival. On session 6's
     recovery (the estimate's DCM, the planner's plan): the MPC presets' hold recovery fires no sideways step at all
-    (step_adjustment.recovery_plan, docs/pushes.md session 7)."""
+    (step_adjustment.recovery_plan, docs/pushes.md session 7). Without the lateral hip strategy
+    (wholebody.angular_momentum_dcm_lateral_gain, session 8): with it the robot does not tip onto its foot and survives
+    this push with no recovery step either way (seed 0)."""
     s6 = ["step_adjustment.recovery_dcm=estimate", "step_adjustment.recovery_plan=replan",
-          "step_adjustment.recovery_steps=2"]
+          "step_adjustment.recovery_steps=2", "wholebody.angular_momentum_dcm_lateral_gain=0"]
     on = _standing_summary("mpc+position", "left", 17.5, 0, tmp_path, s6)
     off = _standing_summary("mpc+position", "left", 17.5, 0, tmp_path,
                             s6 + ["step_adjustment.recovery_keeps_loaded_foot=false"])

@@ -7,6 +7,12 @@
 
 namespace dcmwalk::wholebody {
 
+namespace {
+// Time constant of the lateral burst's momentum once its budget is spent (qp_ik.hpp): the trunk stops within
+// about 0.1 s; slower, and the momentum's leaky return (tau, 0.3 s) would turn it 2-3 times its budget further.
+constexpr double kLateralStopTau = 0.03;  // [s]
+}  // namespace
+
 using model::Pose;
 
 const char* toString(IkStatus s) {
@@ -95,6 +101,8 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
   int_k_.setZero();
   k_ref_.setZero();
   k_hip_.setZero();
+  lat_q_ = 0.0;
+  lat_spent_ = false;
   mass_ = model.totalMass();
   b_.setZero(15);
   in_.s.setZero(n_);
@@ -115,6 +123,8 @@ void WholeBodyIk::reset() {
   box_.resetActiveSet();
   int_k_.setZero();
   k_hip_.setZero();
+  lat_q_ = 0.0;
+  lat_spent_ = false;
   int_L_.setZero();
   int_R_.setZero();
   int_C_.setZero();
@@ -197,17 +207,37 @@ void WholeBodyIk::prepare() {
   if (params_.angular_momentum_weight > 0.0) {
     model::centroidalMomentumMatrix(m, d, A_G_);
     const double wk = params_.angular_momentum_weight;
-    for (int a = 0; a < 3; ++a) DA_k_.row(a) = params_.angular_momentum_axes[a] * A_G_.row(3 + a);
     k_ref_ = -params_.angular_momentum_gain * int_k_;
-    if (params_.angular_momentum_dcm_gain > 0.0) {  // hip strategy (header)
+    Eigen::Vector3d axes(params_.angular_momentum_axes[0], params_.angular_momentum_axes[1],
+                         params_.angular_momentum_axes[2]);
+    const double G = params_.angular_momentum_dcm_gain, G_lat = params_.angular_momentum_dcm_lateral_gain;
+    if (G > 0.0 || G_lat > 0.0) {  // hip strategy (header)
       const double d = params_.angular_momentum_dcm_deadband, kmax = params_.angular_momentum_dcm_max;
       auto excess = [d](double e) { return std::copysign(std::max(std::abs(e) - d, 0.0), e); };
-      const double mgG = mass_ * 9.81 * params_.angular_momentum_dcm_gain;
-      const Eigen::Vector3d rate(-mgG * excess(in_.W_xi_error.y()), mgG * excess(in_.W_xi_error.x()), 0.0);
-      k_hip_ += dt_ * (rate - k_hip_ / params_.angular_momentum_dcm_decay);
+      const double g_roll = G_lat > 0.0 ? G_lat : G;  // G alone: both axes, as before the lateral gain
+      Eigen::Vector3d rate(-mass_ * 9.81 * g_roll * excess(in_.W_xi_error.y()),
+                           mass_ * 9.81 * G * excess(in_.W_xi_error.x()), 0.0);
+      Eigen::Vector3d decay = k_hip_ / params_.angular_momentum_dcm_decay;
+      const double B = params_.angular_momentum_dcm_lateral_budget;
+      if (G_lat > 0.0 && B > 0.0) {  // the lateral burst's budget (header)
+        if (k_hip_.x() != 0.0 && !lat_spent_) {
+          lat_q_ += out_.W_k_com.x() * dt_;  // the previous solution's roll momentum
+          if (lat_q_ * std::copysign(1.0, k_hip_.x()) >= B) lat_spent_ = true;
+        }
+        if (lat_spent_) rate.x() = 0.0, decay.x() = k_hip_.x() / kLateralStopTau;
+      }
+      k_hip_ += dt_ * (rate - decay);
       k_hip_ = k_hip_.cwiseMax(-kmax).cwiseMin(kmax);
+      if (G_lat > 0.0 && std::abs(k_hip_.x()) < 1e-9) {  // decayed: the burst is over
+        k_hip_.x() = 0.0;
+        lat_q_ = 0.0;
+        if (std::abs(in_.W_xi_error.y()) <= d) lat_spent_ = false;  // re-armed once the error is back
+      }
       k_ref_ += k_hip_;
+      if (G_lat > 0.0 && params_.angular_momentum_dcm_lateral_weight > 0.0 && k_hip_.x() != 0.0)
+        axes.x() += params_.angular_momentum_dcm_lateral_weight * std::min(1.0, std::abs(k_hip_.x()) / (0.1 * kmax));
     }
+    for (int a = 0; a < 3; ++a) DA_k_.row(a) = axes[a] * A_G_.row(3 + a);
     out_.W_k_hip = k_hip_;
     p.H.noalias() += wk * A_G_.bottomRows<3>().transpose() * DA_k_;
     p.g.noalias() -= wk * DA_k_.transpose() * k_ref_;

@@ -29,6 +29,22 @@
 // The factors of angular_momentum_axes weight it as the rest of the task (an axis with factor 0 has no hip
 // strategy). Plain walks whose DCM error stays within d are untouched bit for bit. On in iCub's
 // instantaneous+position (robot file, architectures:; measured there and in docs/pushes.md, session 7).
+// Lateral hip strategy (session 8; off by default, angular_momentum_dcm_lateral_gain = 0): with G_lat > 0, G above
+// drives the pitch axis (sagittal error e_x) alone and G_lat the roll axis (with G_lat = 0, G drives both, as
+// before): k_h_dot,x = -m g G_lat e_d,y - k_h,x / tau. A push
+// out to the right (e_y < 0) builds k_x > 0, the trunk rolling to the right, into the push: its reaction rolls the
+// rest of the robot back over the stance foot and moves the CMP past the CoP on the foot's outer edge. Where the
+// roll axis has no factor of its own (the position-controlled presets: a standing roll regularisation cost their
+// plain walks, session 6) angular_momentum_dcm_lateral_weight f_lat gives it one while the strategy acts:
+//   D_k,x = axes_x + f_lat min(1, |k_h,x| / (0.1 k_max)),
+// ramped with k_h,x so that the weight neither jumps when it starts nor stays once k_h,x has decayed (below 1e-9
+// kg m^2/s k_h,x is reset to 0 and the term is gone); the posture task then returns the trunk. A budget B
+// (angular_momentum_dcm_lateral_budget, 0 = none) ends a burst early: once the solution's roll momentum, integrated
+// since k_h,x left 0, reaches B (an inertia times an angle) k_h,x returns to 0 with a 0.03 s time constant, and the
+// next burst waits for the error to come back within d (measured on iCub: a budget lost 0.5-1.5 N s, so none is
+// set). The joint limits bound the burst as well: the QP stops a joint at its limit (18). How much it can give:
+// rotating the trunk by theta (inertia I about the CoM) moves the DCM by at most I theta / (m z) (docs/pushes.md,
+// "Lateral hip strategy"): on iCub 0.81 kg m^2 over the torso roll's 30 deg, 2.4 cm, 3.5 N s of chest push.
 //
 // Fallbacks (never a NaN to the joints): if the QP fails, the hard tasks are relaxed into soft ones of weight
 // `relaxed_task_weight` (status relaxed, warning set); if that fails too, the same relaxed problem without its
@@ -97,6 +113,9 @@ struct WholeBodyParams {
   /// estimate's DCM), or standing only (on the edge-aware DCM, EstimatedState::W_xi_edge; the error is zero while a
   /// plan runs, standing recovery plans included, so its momentum decays then).
   std::string angular_momentum_dcm_phases = "always";
+  double angular_momentum_dcm_lateral_gain = 0.0;    ///< G_lat of the roll hip strategy [-] (0: off)
+  double angular_momentum_dcm_lateral_weight = 0.0;  ///< f_lat, roll factor added while it acts [-]
+  double angular_momentum_dcm_lateral_budget = 0.0;  ///< B, roll momentum integral per burst [kg m^2] (0: none)
   int max_iter = 1000;                  ///< QP iteration cap
   double eps_abs = 1e-9;                ///< QP absolute tolerance
   /// Velocity mode: the kinematics at the measured configuration are taken from the estimator's pass at the
@@ -145,6 +164,17 @@ struct WholeBodyParams {
     v.choice("angular_momentum_dcm_phases", angular_momentum_dcm_phases, {"always", "standing"},
              "Hip strategy: when it acts: walking and standing on the estimate's DCM (always), or only while "
              "standing, on the edge-aware DCM, its momentum decaying while a plan runs (standing)");
+    v.num("angular_momentum_dcm_lateral_gain", angular_momentum_dcm_lateral_gain, "-", closed(0.0, 10.0),
+          "Lateral hip strategy: as angular_momentum_dcm_gain for the lateral (world y) DCM error, which builds "
+          "roll (world x) momentum (0: off, angular_momentum_dcm_gain drives both axes; > 0: that gain drives "
+          "the pitch axis alone)");
+    v.num("angular_momentum_dcm_lateral_weight", angular_momentum_dcm_lateral_weight, "-", ge(0.0),
+          "Lateral hip strategy: factor added to the roll axis of angular_momentum_axes while its momentum is "
+          "not 0, ramped with it (0: the roll axis keeps its factor; where that is 0 the strategy has no effect)");
+    v.num("angular_momentum_dcm_lateral_budget", angular_momentum_dcm_lateral_budget, "kg m^2", ge(0.0),
+          "Lateral hip strategy: once the roll momentum of the solution integrates to this (inertia times angle) "
+          "since a burst began, its momentum returns to 0 within 0.1 s and it acts again only once the error is "
+          "back within the deadband (0: no budget)");
     v.num("max_iter", max_iter, "-", ge(1.0), "QP iteration cap");
     v.num("eps_abs", eps_abs, "-", gt(0.0), "QP absolute tolerance");
     v.flag("share_kinematics", share_kinematics,
@@ -257,6 +287,8 @@ class WholeBodyIk {
   Eigen::MatrixXd A_G_, DA_k_;  // (6 x nv) centroidal momentum matrix, (3 x nv) D_k A_k
   Eigen::Vector3d int_k_ = Eigen::Vector3d::Zero(), k_ref_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d k_hip_ = Eigen::Vector3d::Zero();  ///< hip strategy's momentum k_h [kg m^2/s]
+  double lat_q_ = 0.0;       ///< the lateral burst's integral of the solution's roll momentum [kg m^2]
+  bool lat_spent_ = false;   ///< the lateral burst has used its budget (k_h,x returns to 0)
   double mass_ = 0.0;  ///< total mass [kg]
 };
 

@@ -240,6 +240,35 @@ architectures:
   # 1.49 / 1.57 -> 0.88 / 0.88, ZMP RMS 3.24 / 3.30 -> 2.31 / 2.38 cm. Losses: the ground-truth DCM error max, which
   # the odometry drift dominates, 9.25 / 9.33 -> 11.03 / 11.24 and 9.76 / 9.84 -> 10.81 / 10.95 cm (drift_true_m
   # 8.3 / 8.4 -> 10.1 / 10.3 and 9.0 / 9.1 -> 10.4 / 10.5 cm), and mpc+position's estimator-frame DCM max +1 mm.
+  # The lateral hip strategy in both (session 8; wholebody/qp_ik.hpp; off:
+  # wholebody.angular_momentum_dcm_lateral_gain=0): while the lateral DCM error exceeds 2 cm the roll axis gets a
+  # factor (4, ramped in with the momentum) and a roll momentum that moves the centroidal moment pivot past the CoP
+  # by 3 times the excess: the trunk leans into the push (torso roll up to its 30 deg limit), the far arm rises, the
+  # rest of the robot rolls back over the stance foot. Why: a push out over the stance foot (single support, right)
+  # puts the true CoP on that foot's outer edge 20 ms into the push and the foot rolls onto it (2.9 deg); the single
+  # support itself captures the DCM (6 N s, instantaneous+position, seed 0, ground truth: 2.5 cm short of the edge),
+  # but at the touchdown it is 9 cm behind its plan, the rolled foot unloads, the CoP goes to the new foot's inner
+  # edge and the DCM runs out over the rolled one (docs/pushes.md, session 8). Measured on one build (HEAD 3d7c335 +
+  # this change, iCub, nominal; `dcmwalk pushes --arch mpc+position --arch instantaneous+position --seeds 2 --jobs
+  # 2`, the gain at 0 -> 3), largest impulse survived [N s]:
+  #   instantaneous+position standing left / right 16.5 / 16.5 -> 18.5 / 18.5, single support 6.5 / 5.0 -> 8.0 /
+  #                          7.0, double support 6.5 / 12.0 -> 8.5 / 13.5, double support backward 14.0 -> 15.0,
+  #                          the other cells unchanged;
+  #   mpc+position           (its angular_momentum_dcm_phases: standing holds for this strategy too: standing only,
+  #                          on the edge-aware DCM) standing left / right 16.5 / 16.5 -> 18.5 / 18.5, every walking
+  #                          run identical (70 of 70). Acting while walking as well (the controller keeping the
+  #                          lateral error in every phase, on the same tree) it gained single support backward /
+  #                          left / right 14.5 / 13.0 / 6.0 -> 15.0 / 14.0 / 6.5 but lost double support forward /
+  #                          backward / left 11.5 / 13.0 / 8.0 -> 11.0 / 11.5 / 7.0 (on 540a5ba, before the step
+  #                          adapter's weight_time 0.0003, it had lost none).
+  # On single support right (on 540a5ba, mpc+position / instantaneous+position acting while walking), gain /
+  # weight 6 / 4 gave the same as 3 / 4 (6.5 / 7.0), 3 / 1, 3 / 2, 6 / 2, 10 / 4 0.5-1.5 N s less and 3 / 8, 6 / 8
+  # 1-3 N s less; a budget on the burst (angular_momentum_dcm_lateral_budget 0.2 / 0.4 kg m^2) lost 0.5-1.5 N s, 0.8
+  # as none. Plain walks (0.2 m/s, 2 m and 10 m, seeds 0-1): log.csv identical byte for byte to the gain at 0 (their
+  # lateral DCM error stays under 2 cm). Not in the velocity-controlled architectures (their roll axis is weighted
+  # already): on 540a5ba, single support left / right, double support left / right, off -> gain 3, weight 0:
+  # mpc+velocity 9.0 / 7.0, 7.0 / 9.5 -> 8.5 / 6.0, 7.0 / 11.5, instantaneous+velocity 9.0 / 8.0, 7.5 / 13.5 -> 8.0 /
+  # 7.5, 7.0 / 14.5; weight 4 or gain 1.5 lost on the single-support cells too.
   mpc_position:
     wholebody:
       angular_momentum_weight: 50
@@ -259,10 +288,14 @@ architectures:
       angular_momentum_dcm_gain: 6
       angular_momentum_dcm_max: 5
       angular_momentum_dcm_phases: standing
+      angular_momentum_dcm_lateral_gain: 3
+      angular_momentum_dcm_lateral_weight: 4
   instantaneous_position:
     wholebody:
       angular_momentum_weight: 50
       angular_momentum_axes: [0, 1, 0]
+      angular_momentum_dcm_lateral_gain: 3
+      angular_momentum_dcm_lateral_weight: 4
       # The hip strategy on that task (wholebody/qp_ik.hpp; off: wholebody.angular_momentum_dcm_gain=0): while the
       # DCM error exceeds 2 cm the trunk and the arms build pitch momentum that moves the centroidal moment pivot
       # past the CoP by 3 times the excess. Log of 9 N s forward in single support, seed 0 (ground truth): torso

@@ -302,6 +302,85 @@ TEST(WholeBodyIk, HipStrategyBuildsPitchMomentumWhileTheDcmErrorExceedsTheDeadba
   EXPECT_LT(foot_err, 1e-3);
 }
 
+// The lateral hip strategy (angular_momentum_dcm_lateral_*, qp_ik.hpp): standing at home in position mode with the
+// position presets' pitch-only task (the roll axis has no factor of its own), a lateral DCM error of 2.5 cm to the
+// right (e_y < 0, a push out to the right) held for 0.3 s, then none. The roll momentum it builds has the sign that
+// pulls the DCM back (k_x > 0: m c_ddot_y = m omega^2 (c_y - p_y) + k_x_dot / z accelerates the CoM to +y), checked
+// two ways: the IK's W_k_hip against the closed form of its leaky integral, and the roll momentum of the QP
+// solution recomputed here from the centroidal momentum matrix at the solution's state (the IK's W_k_com agrees),
+// which follows it with the same sign while the feet and the CoM still track; the mirrored error gives the mirrored
+// momentum. With the lateral gain at 0 the roll axis has no factor and the solution is the pitch-only task's bit
+// for bit, and within the deadband too.
+TEST(WholeBodyIk, LateralHipStrategyBuildsRollMomentumOfTheSignThatPullsTheDcmBack) {
+  const RobotModel& m = icub();
+  const Standing st = walkref::standingAtHome(m);
+  auto params = [](double G_lat) {
+    WholeBodyParams p;
+    p.angular_momentum_weight = 50.0;
+    p.angular_momentum_axes = {0.0, 1.0, 0.0};
+    p.angular_momentum_dcm_lateral_gain = G_lat;
+    p.angular_momentum_dcm_lateral_weight = 2.0;
+    return p;
+  };
+  const WholeBodyParams p = params(3.0);
+  const double e = 0.025, ed = e - p.angular_momentum_dcm_deadband, tau = p.angular_momentum_dcm_decay;
+  // k_inf (1.46 kg m^2/s) stays below the default k_max (3): the closed form below has no clamp.
+  const double a = 1.0 - p.dt / tau, k_inf = m.totalMass() * 9.81 * p.angular_momentum_dcm_lateral_gain * ed * tau;
+  const int n_on = 30;
+  for (const double sign : {-1.0, 1.0}) {  // -1: the DCM right of its plan, +1: left of it
+    WholeBodyIk ik, off, within;
+    ik.initialize(p, m);
+    off.initialize(params(0.0), m);
+    within.initialize(p, m);
+    WholeBodyIn in = standingInput(st);
+    double k_sol_min = 1e9, k_sol_max = -1e9, k_hip_peak = 0.0, foot_err = 0.0, com_err = 0.0, k_diff = 0.0;
+    Eigen::MatrixXd A_G(6, m.nv());
+    for (int n = 1; n <= 60; ++n) {
+      in.W_xi_error = Eigen::Vector2d(0.0, n <= n_on ? sign * e : 0.0);
+      ik.setInput(in);
+      // The state the QP is evaluated at: the measured one at the first tick, then the previous solution's.
+      const Pose B_eval = n == 1 ? in.W_H_B : ik.output().W_H_B_des;
+      const Eigen::VectorXd s_eval = n == 1 ? in.s : ik.output().s_des;
+      ASSERT_EQ(ik.advance(), IkStatus::ok) << n;
+      const WholeBodyOut& o = ik.output();
+      RobotData d(m);
+      update(m, d, B_eval, s_eval);  // the solution's momentum at the state the QP was evaluated at
+      centroidalMomentumMatrix(m, d, A_G);
+      const Eigen::Vector3d k = A_G.bottomRows<3>() * o.nu;
+      k_diff = std::max(k_diff, (k - o.W_k_com).cwiseAbs().maxCoeff());
+      const double expected = -sign * (n <= n_on ? k_inf * (1.0 - std::pow(a, n))
+                                                 : k_inf * (1.0 - std::pow(a, n_on)) * std::pow(a, n - n_on));
+      EXPECT_NEAR(o.W_k_hip.x(), expected, 1e-9 * k_inf) << n;
+      EXPECT_EQ(o.W_k_hip.y(), 0.0) << n;
+      if (n <= n_on) {
+        k_sol_min = std::min(k_sol_min, -sign * k.x());
+        k_sol_max = std::max(k_sol_max, -sign * k.x());
+        k_hip_peak = std::max(k_hip_peak, std::abs(o.W_k_hip.x()));
+      }
+      update(m, d, o.W_H_B_des, o.s_des);
+      foot_err = std::max({foot_err, (framePose(m, d, m.leftSoleFrame()).p - st.W_H_L.p).norm(),
+                           (framePose(m, d, m.rightSoleFrame()).p - st.W_H_R.p).norm()});
+      com_err = std::max(com_err, (comPosition(m, d) - st.W_p_com).norm());
+      WholeBodyIn in_within = in;
+      in_within.W_xi_error = Eigen::Vector2d(0.0, sign * 0.9 * p.angular_momentum_dcm_deadband);
+      WholeBodyIn in_off = in;
+      off.setInput(in_off);
+      within.setInput(in_within);
+      off.advance();
+      within.advance();
+      EXPECT_EQ(within.output().nu, off.output().nu) << n;
+    }
+    std::printf("[lateral hip strategy, e_y %+.3f m] k_hip peak %.3f kg m^2/s (limit %.3f), the solution's roll "
+                "momentum (sign that pulls back) %.3f .. %.3f, feet within %.3g mm, CoM %.3g mm\n", sign * e,
+                k_hip_peak, k_inf, k_sol_min, k_sol_max, foot_err * 1e3, com_err * 1e3);
+    EXPECT_LT(k_diff, 1e-9);
+    EXPECT_GT(k_sol_min, 0.0);  // every tick of the burst: the sign that pulls the DCM back
+    EXPECT_GT(k_sol_max, 0.3 * k_hip_peak);
+    EXPECT_LT(foot_err, 1e-3);
+    EXPECT_LT(com_err, 1e-3);
+  }
+}
+
 TEST(WholeBodyIk, PostureTaskBringsJointsToHomeWithFeetFixed) {
   const RobotModel& m = icub();
   const Standing st = walkref::standingAtHome(m);
