@@ -252,11 +252,14 @@ def test_the_com_command_bound_keeps_the_stance_foot_flat_under_a_push_onto_it(t
     the CoP on the left sole's outer edge for the next single support. Without zmp_com.command_offset_max eq. 13's
     integrated CoM command winds up 7.0 cm beyond the measured CoM within 0.75 s, the stiff servos turn the robot
     about the edge (true foot roll 7.3 deg) and it falls at 7.18 s; with the default 1 cm bound the command stays
-    within 1 cm (checked in the log), the foot rolls 1.7 deg and the robot walks on."""
+    within 1 cm (checked in the log), the foot rolls 1.7 deg and the robot walks on. Without the lateral hip strategy
+    (wholebody.angular_momentum_dcm_lateral_gain, session 8), with which the robot walks on without the bound too: the
+    bound's switch alone is checked."""
     import numpy as np
     for bound, fell in (("0.01", False), ("0", True)):
         s, d, t_push = _walking_run("instantaneous+position", "double_support", "left", 6.0, 0, tmp_path / bound,
-                                    [f"zmp_com.command_offset_max={bound}"])
+                                    [f"zmp_com.command_offset_max={bound}",
+                                     "wholebody.angular_momentum_dcm_lateral_gain=0"])
         m = (d["t"] > t_push) & (d["t"] < t_push + 0.75)  # the push and the single support on the left foot
         offset = np.maximum(abs(d["com_x_cmd"] - d["com_x_meas"]), abs(d["com_y_cmd"] - d["com_y_meas"]))[m].max()
         roll = -d["lfoot_roll_true_deg"][m].min()  # onto its outer edge: negative roll

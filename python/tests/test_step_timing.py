@@ -29,12 +29,15 @@ def test_the_liftoff_is_delayed_while_the_dcm_is_not_capturable_and_no_reference
     10 cm left of the plan and the robot falls at 7.22 s; with it the push's double support waits 0.28 s (7 delays,
     the push is over before the right foot lifts), the next one ends with the DCM 1 cm off the plan, and the robot
     walks on. Cross-checked two ways: the controller's count of delays against the double-support durations in the log,
-    and the run without the switch (every double support as planned)."""
+    and the run without the switch (every double support as planned). Without the lateral hip strategy
+    (wholebody.angular_momentum_dcm_lateral_gain, session 8), with which the robot walks on without step timing too:
+    the switch alone is checked."""
     dt, step = 0.01, 0.04
     runs = {}
     for on in (True, False):
         runs[on] = _walking_run("instantaneous+position", "double_support", "left", 7.5, 0, tmp_path / str(on),
-                                [f"step_timing.enabled={str(on).lower()}", f"step_timing.delay_step={step}"])
+                                [f"step_timing.enabled={str(on).lower()}", f"step_timing.delay_step={step}",
+                                 "wholebody.angular_momentum_dcm_lateral_gain=0"])
     (s_on, d_on, t_push), (s_off, d_off, _) = runs[True], runs[False]
     assert not s_on["fell"] and s_off["fell"], (s_on["fall_reason"], s_off["fall_reason"])
     assert s_on["liftoff_delays"] >= 1 and s_off["liftoff_delays"] == 0

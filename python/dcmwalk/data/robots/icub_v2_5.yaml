@@ -261,6 +261,11 @@ architectures:
   #                          left / right 14.5 / 13.0 / 6.0 -> 15.0 / 14.0 / 6.5 but lost double support forward /
   #                          backward / left 11.5 / 13.0 / 8.0 -> 11.0 / 11.5 / 7.0 (on 540a5ba, before the step
   #                          adapter's weight_time 0.0003, it had lost none).
+  # On the final tree (2194d87 + this change; step timing on in instantaneous+position): instantaneous+position
+  # standing left / right 16.5 / 16.5 -> 18.5 / 18.5, single support left / right 6.5 / 5.5 -> 8.0 / 7.5, double
+  # support left 8.0 -> 9.0, but double support right 15.0 -> 13.0 and forward 13.5 -> 13.0 (kept: five cells gain,
+  # three of them below 10 N s; the two that lose stay above); mpc+position standing left / right 16.5 / 16.5 ->
+  # 19.5 / 19.0.
   # On single support right (on 540a5ba, mpc+position / instantaneous+position acting while walking), gain /
   # weight 6 / 4 gave the same as 3 / 4 (6.5 / 7.0), 3 / 1, 3 / 2, 6 / 2, 10 / 4 0.5-1.5 N s less and 3 / 8, 6 / 8
   # 1-3 N s less; a budget on the burst (angular_momentum_dcm_lateral_budget 0.2 / 0.4 kg m^2) lost 0.5-1.5 N s, 0.8
