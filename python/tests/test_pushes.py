@@ -291,3 +291,23 @@ def test_a_push_towards_the_swing_foot_is_caught_by_landing_sooner(tmp_path):
         assert s["step_adjustments"] > 0
     # The plan's single support is 0.42 s, the step adapter's swing_min 0.30 s.
     assert swings[None] < 0.32 and swings["0.1"] > swings[None] + 0.04, swings
+
+
+def test_outward_only_step_adjustment_catches_a_push_towards_the_swing_foot_on_instantaneous_position(tmp_path):
+    """10 N s to the left in single support (instantaneous+position, seed 0; docs/pushes.md session 8): iCub's robot
+    file turns step adjustment on in the instantaneous architectures for outward steps only
+    (step_adjustment.outward_only): the left foot lands sooner and further out than planned and the robot walks
+    on; with step adjustment off the plan's step lands where planned and the robot falls. Checked two ways: the
+    fall detector, and the left foot's landing in the log (its reference back on the floor) against the plan's."""
+    landing = {}
+    for enabled, fell in (("true", False), ("false", True)):
+        s, d, t_push = _walking_run("instantaneous+position", "single_support", "left", 10.0, 0, tmp_path / enabled,
+                                    [f"step_adjustment.enabled={enabled}"])
+        t_liftoff = t_push - pushes.PHASE_MARGIN_S
+        td = (d["t"] > t_liftoff + 0.05) & (d["lfoot_z_des"] < 1e-4)
+        i = td.nonzero()[0][0]
+        landing[enabled] = (d["t"][i] - t_liftoff, d["lfoot_y_des"][i])
+        assert s["fell"] == fell, (enabled, s["fall_reason"])
+        assert (s["step_adjustments"] > 0) == (enabled == "true"), s["step_adjustments"]
+    (sw_on, y_on), (sw_off, y_off) = landing["true"], landing["false"]
+    assert y_on > y_off + 0.02 and sw_on < sw_off - 0.05, landing

@@ -24,7 +24,8 @@ def _double_supports(d, t0):
 
 
 def test_the_liftoff_is_delayed_while_the_dcm_is_not_capturable_and_no_reference_jumps(tmp_path):
-    """7.5 N s to the left in double support (instantaneous+position, which adjusts no step; seed 0; ground truth):
+    """7.5 N s to the left in double support (instantaneous+position with step adjustment off, as it was until iCub's
+    robot file turned its outward steps on in session 8; seed 0; ground truth):
     without step timing the right foot lifts as planned during the push, the next double support ends with the DCM
     10 cm left of the plan and the robot falls at 7.22 s; with it the push's double support waits 0.28 s (7 delays,
     the push is over before the right foot lifts), the next one ends with the DCM 1 cm off the plan, and the robot
@@ -37,7 +38,7 @@ def test_the_liftoff_is_delayed_while_the_dcm_is_not_capturable_and_no_reference
     for on in (True, False):
         runs[on] = _walking_run("instantaneous+position", "double_support", "left", 7.5, 0, tmp_path / str(on),
                                 [f"step_timing.enabled={str(on).lower()}", f"step_timing.delay_step={step}",
-                                 "wholebody.angular_momentum_dcm_lateral_gain=0"])
+                                 "wholebody.angular_momentum_dcm_lateral_gain=0", "step_adjustment.enabled=false"])
     (s_on, d_on, t_push), (s_off, d_off, _) = runs[True], runs[False]
     assert not s_on["fell"] and s_off["fell"], (s_on["fall_reason"], s_off["fall_reason"])
     assert s_on["liftoff_delays"] >= 1 and s_off["liftoff_delays"] == 0

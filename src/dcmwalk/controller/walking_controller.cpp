@@ -711,6 +711,11 @@ void WalkingController::adjustSwing() {
   adapter_in_.horizontal_ratio = plan_.params().swing_horizontal_ratio;
   const simplified::StepAdapterOut& o = adapter_.solve(adapter_in_);
   if (o.capturable) return;
+  if (sa.outward_only) {  // only steps that move the swing foot out towards its own side (step_adapter.hpp)
+    const Eigen::Vector2d lat(-std::sin(adapter_in_.stance_yaw), std::cos(adapter_in_.stance_yaw));
+    const double side = adapter_in_.swing_left ? 1.0 : -1.0;
+    if (side * lat.dot(o.W_u - adapter_in_.W_u_nom) < sa.replan_distance) return;
+  }
   if ((o.W_u - adapter_in_.W_u_nom).norm() < sa.replan_distance && std::abs(o.T - T_nom) < sa.replan_time) return;
   planner::StepAdjustment adj;
   adj.W_xi = adapter_in_.W_xi;
