@@ -295,7 +295,7 @@ def test_a_push_towards_the_swing_foot_is_caught_by_landing_sooner(tmp_path):
 
 def test_outward_only_step_adjustment_catches_a_push_towards_the_swing_foot_on_instantaneous_position(tmp_path):
     """10 N s to the left in single support (instantaneous+position, seed 0; docs/pushes.md session 8): iCub's robot
-    file turns step adjustment on in the instantaneous architectures for outward steps only
+    file turns step adjustment on in instantaneous+position for outward steps only
     (step_adjustment.outward_only): the left foot lands sooner and further out than planned and the robot walks
     on; with step adjustment off the plan's step lands where planned and the robot falls. Checked two ways: the
     fall detector, and the left foot's landing in the log (its reference back on the floor) against the plan's."""

@@ -137,9 +137,9 @@ struct StepAdjustmentParams {
   // onto; with the guard the pushes table is unchanged and plain walks byte-identical (docs/pushes.md, session 5).
   bool recovery_keeps_loaded_foot = true;  ///< no recovery step lifts the foot the robot has tipped onto
   double swing_leg_gain = 0.0;  ///< [s^2] k of eq. (3): the swing leg's acceleration in the prediction (0: off)
-  // Off by default; on in iCub's instantaneous architectures (its robot file, with the measurements): there the
+  // Off by default; on in iCub's instantaneous+position (its robot file, with the measurements): there the
   // forward, backward and inward retargets lose more cells than they save, the outward ones catch a push towards
-  // the swing foot (single support left 6.5 -> 12.0 / 9.0 -> 10.0 N s, docs/pushes.md session 8).
+  // the swing foot (single support left 6.5 -> 12.0 N s, docs/pushes.md session 8).
   bool outward_only = false;  ///< walking: only adjustments that move the swing foot outward (its side)
   // Level landing (WalkingController::levelLanding, controller/level_landing.hpp; position-controlled IK only,
   // whether or not `enabled`). Measured on one build (iCub, nominal, `dcmwalk pushes --arch mpc+position --arch

@@ -170,23 +170,6 @@ architectures:
     planner:
       swing_pitch_ratio: 0.5
   instantaneous_velocity:
-    # Step adjustment for outward steps only (step_adjustment.outward_only; session 8, docs/pushes.md; off:
-    # step_adjustment.enabled=false): the swing retargets only when the adapter moves it out towards its own side,
-    # which catches a push towards the swing foot; the other retargets (forward, backward, inward) lost cells here
-    # (session 6, and session 8 with all directions). No standing recovery steps (standing_recovery: false: the
-    # standing cells are the ankles' and the tip hold's, as without step adjustment). Measured on one build
-    # (`dcmwalk pushes --arch instantaneous+position --arch instantaneous+velocity --phase single_support --phase
-    # double_support --seeds 2`, off -> this, N s forward / backward / left / right): single support
-    # instantaneous+position 11.5 / 12.5 / 6.5 / 5.0 -> 11.0 / 12.5 / 12.0 / 5.5, instantaneous+velocity 13.0 / 12.0
-    # / 9.0 / 8.0 -> 13.0 / 13.0 / 10.0 / 6.0; double support instantaneous+position 13.0 / 14.0 / 6.5 / 12.0 -> 13.0
-    # / 12.5 / 7.0 / 14.5, instantaneous+velocity 13.0 / 15.5 / 7.5 / 13.5 -> 12.5 / 16.0 / 7.0 / 14.0 (8 cells gain,
-    # 5 lose, single support right instantaneous+velocity most, -2.0; cells at 10 N s or more 10 -> 12 of 16). With
-    # every direction adjusted, 10 of the 16 lose up to 5 N s. Plain walks (2 m, 10 m, seeds 0-1): no step adjusted,
-    # log.csv byte-identical. In this robot file: not measured on Talos.
-    step_adjustment:
-      enabled: true
-      outward_only: true
-      standing_recovery: false
     # Measured on one build (build/hrobustwt, HEAD effd96b + 9eb4d66, iCub, nominal), HEAD's data -> these settings:
     #   dcmwalk robustness --jobs 2 (seeds 0-1; runs/robustness_s5_before, runs/robustness_s5_after): this
     #   architecture's results not as expected 17 -> 0 (CoM 0.52-0.55 m, 3 cm swing, 0.55 s steps, 0.215 m/s,
@@ -325,7 +308,10 @@ architectures:
     # / 12.5 / 7.0 / 14.5, instantaneous+velocity 13.0 / 15.5 / 7.5 / 13.5 -> 12.5 / 16.0 / 7.0 / 14.0 (8 cells gain,
     # 5 lose, single support right instantaneous+velocity most, -2.0; cells at 10 N s or more 10 -> 12 of 16). With
     # every direction adjusted, 10 of the 16 lose up to 5 N s. Plain walks (2 m, 10 m, seeds 0-1): no step adjusted,
-    # log.csv byte-identical. In this robot file: not measured on Talos.
+    # log.csv byte-identical; the robustness grid (`dcmwalk robustness --arch instantaneous+position`) all as
+    # expected. Not in instantaneous+velocity: there the grid's com_height 0.52, swing_height 0.03 and
+    # step_width_nominal 0.10 walks fell for both seeds (17 adjustments in the 0.52 seed-0 walk, which walks
+    # without step adjustment). In this robot file: not measured on Talos.
     step_adjustment:
       enabled: true
       outward_only: true
