@@ -311,7 +311,9 @@ architectures:
     # log.csv byte-identical; the robustness grid (`dcmwalk robustness --arch instantaneous+position`) all as
     # expected. Not in instantaneous+velocity: there the grid's com_height 0.52, swing_height 0.03 and
     # step_width_nominal 0.10 walks fell for both seeds (17 adjustments in the 0.52 seed-0 walk, which walks
-    # without step adjustment). In this robot file: not measured on Talos.
+    # without step adjustment). With step_timing (below) on as well, on one build (off = step_adjustment.enabled=
+    # false): single support 11.0 / 11.5 / 6.5 / 5.5 -> 11.0 / 13.5 / 12.0 / 5.5, double support 13.5 / 14.5 / 8.0 /
+    # 15.0 -> 12.5 / 14.0 / 8.0 / 15.5. In this robot file: not measured on Talos.
     step_adjustment:
       enabled: true
       outward_only: true
