@@ -54,10 +54,12 @@ def test_a_6_Ns_push_towards_the_swing_foot_is_survived_with_the_level_landing_a
     too. And with session 7's touchdown-time weight (step_adjustment.weight_time 0.1): with the default 0.0003 the
     foot lands sooner and narrower, and seed 0 walks without the level landing too (docs/pushes.md, session 8). And
     without step_adjustment.swing_unloaded_share (session 8): with it the swing is not retargeted while the push
-    still holds the robot on the swing foot, and seed 0 survives without the level landing too."""
+    still holds the robot on the swing foot, and seed 0 survives without the level landing too. And without step
+    timing (step_timing, on in iCub's mpc+position since session 8): with it seed 0 walks without the level landing
+    too (the next lift-off waits while the DCM is off the next stance sole)."""
     force = 6.0 / pushes.PUSH_DURATION_S
     am_off = ["wholebody.angular_momentum_weight=0", "step_adjustment.weight_time=0.1",
-              "step_adjustment.swing_unloaded_share=0"]
+              "step_adjustment.swing_unloaded_share=0", "step_timing.enabled=false"]
     on = _push_run("mpc+position", force, seed, am_off)
     off = _push_run("mpc+position", force, seed, am_off + ["step_adjustment.level_landing=false"])
     assert not on["fell"], on.get("fall_reason")

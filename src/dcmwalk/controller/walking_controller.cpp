@@ -765,6 +765,7 @@ void WalkingController::delayLiftoff() {
   stance.yaw = ps.feet[st].yaw;
   timing_in_.W_c_stance = plan_.rectangleCentre(static_cast<planner::Foot>(st), stance);
   timing_in_.stance_yaw = stance.yaw;
+  timing_in_.swing_left = step.foot == planner::Foot::Left;
   timing_in_.support = ps.support.halfPlanes();
   timing_in_.delayed = ds_delayed_;
   if (!simplified::liftoffTiming(p, omega_, timing_in_).delay) return;

@@ -23,7 +23,12 @@ LiftoffTimingOut liftoffTiming(const StepTimingParams& p, double omega, const Li
   o.stance_violation = st.violation(r);
   o.support_violation = sup.violation(in.W_xi);
   o.capturable = !(o.stance_violation > 0.0);
-  o.delay = p.enabled && !o.capturable && !(o.support_violation > 0.0) &&
+  bool inward = true;
+  if (p.axes == "lateral" && p.inward_only) {
+    const Eigen::Vector2d ey(-std::sin(in.stance_yaw), std::cos(in.stance_yaw));
+    inward = (in.swing_left ? 1.0 : -1.0) * ey.dot(o.W_r_req - in.W_c_stance) > 0.0;
+  }
+  o.delay = p.enabled && !o.capturable && inward && !(o.support_violation > 0.0) &&
             in.delayed + p.delay_step <= p.delay_max + 1e-9;
   return o;
 }

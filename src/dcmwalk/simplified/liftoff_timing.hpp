@@ -39,6 +39,12 @@ struct StepTimingParams {
   /// Which part of the capture test counts: "lateral" (r_req moved along the stance sole's x axis onto its centre:
   /// only a DCM off sideways delays) or "both".
   std::string axes = "lateral";
+  /// A delay only while r_req is off the stance sole towards the swing foot (axes lateral): a DCM beyond the stance
+  /// sole's outer edge is not helped by the double support, whose extra support lies on the other side. Off by
+  /// default: instantaneous+position's double support left (the delay in the push's own double support, the DCM
+  /// going out over the next stance sole) needs it off (8.0 -> 7.0 N s with it, seeds 0-1); on in iCub's
+  /// mpc+position (icub_v2_5.yaml, with the measurements).
+  bool inward_only = false;
   template <class V>
   void visit(V& v) {
     v.flag("enabled", enabled,
@@ -53,6 +59,9 @@ struct StepTimingParams {
     v.choice("axes", axes, {"lateral", "both"},
              "Which offset of the capture test's ZMP from the next stance foot delays: across the sole only (lateral) "
              "or in any direction (both)");
+    v.flag("inward_only", inward_only,
+           "With axes lateral: a delay only while the capture test's ZMP is off the next stance sole on the swing "
+           "foot's side (the double support cannot bring back a DCM beyond the stance sole's outer edge)");
     v.num("lead", lead, "s", closed(0.0, 0.5),
           "The test runs on the first tick this close to the planned lift-off (at least the last tick before it); "
           "the extended double support's DCM is a cubic over lead + delay_step");
@@ -66,6 +75,7 @@ struct LiftoffTimingIn {
   planner::HalfPlanes next_stance;  ///< the next stance foot's rectangle in W
   Eigen::Vector2d W_c_stance = Eigen::Vector2d::Zero();  ///< its centre [m]
   double stance_yaw = 0.0;                               ///< its yaw [rad]
+  bool swing_left = false;  ///< the foot that lifts next is the left one (on the stance sole's +y side)
   planner::HalfPlanes support;      ///< the double-support polygon in W
   double delayed = 0.0;            ///< [s] this double support's extension so far
 };

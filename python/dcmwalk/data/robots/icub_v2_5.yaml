@@ -295,6 +295,17 @@ architectures:
       angular_momentum_dcm_phases: standing
       angular_momentum_dcm_lateral_gain: 3
       angular_momentum_dcm_lateral_weight: 4
+    # Step timing with inward_only (simplified/liftoff_timing.hpp; off: step_timing.enabled=false): the next lift-off
+    # waits while the measured DCM is off the next stance sole sideways towards the swing foot. Measured on one build
+    # (2194d87 + this, iCub, nominal; `dcmwalk pushes --phase single_support --phase double_support --seeds 2`, off
+    # -> on, N s forward / backward / left / right): double support 11.0 / 13.0 / 8.0 / 11.5 -> 11.0 / 13.0 / 8.0 /
+    # 14.0, single support 10.0 / 15.0 / 13.0 / 6.0 either way. Without inward_only (bb3d44e) double support backward
+    # lost 13.0 -> 11.0 (a backward push left the DCM beyond the right sole's outer edge; the wait let it run out).
+    # The same table on 1323fb5 + this (with the lateral hip strategy above). Plain walks (0.2 m/s, 2 m and 10 m,
+    # seeds 0-1, on both builds): log.csv identical byte for byte (no delay fires).
+    step_timing:
+      enabled: true
+      inward_only: true
   instantaneous_position:
     # Step adjustment for outward steps only (step_adjustment.outward_only; session 8, docs/pushes.md; off:
     # step_adjustment.enabled=false): the swing retargets only when the adapter moves it out towards its own side,

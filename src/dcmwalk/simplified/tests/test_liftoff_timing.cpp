@@ -35,6 +35,7 @@ LiftoffTimingIn input(double xi_y) {
   in.next_stance = box(-0.05, 0.07, -0.10, -0.027);  // the right sole, the left one at y in [0.041, 0.114]
   in.support = box(-0.05, 0.07, -0.10, 0.114);
   in.W_c_stance = Vector2d(0.01, -0.0635);
+  in.swing_left = true;
   return in;
 }
 
@@ -65,6 +66,17 @@ TEST(LiftoffTiming, DelaysWhileTheDcmIsNotCapturableByTheNextStanceFootAndStillI
   EXPECT_GT(o.stance_violation, 0.0);
   EXPECT_LT(o.support_violation, 0.0);
   EXPECT_TRUE(o.delay);
+  // Off the right sole on its outer side (away from the swing foot): the double support's extra support lies on the
+  // other side: with inward_only no delay, without it a delay.
+  LiftoffTimingIn out = input(-0.095);
+  out.W_xi_td_nom.y() = -0.06;
+  EXPECT_FALSE(liftoffTiming(p, kOmega, out).capturable);
+  EXPECT_LT(liftoffTiming(p, kOmega, out).W_r_req.y(), -0.10 + p.zmp_margin);
+  EXPECT_TRUE(liftoffTiming(p, kOmega, out).delay);
+  p.inward_only = true;
+  EXPECT_FALSE(liftoffTiming(p, kOmega, out).delay);
+  EXPECT_TRUE(liftoffTiming(p, kOmega, input(0.01)).delay);  // the inward case still delays
+  p.inward_only = false;
   // Beyond the polygon: waiting cannot bring it back, no delay.
   o = liftoffTiming(p, kOmega, input(0.12));
   EXPECT_FALSE(o.capturable);
