@@ -7,23 +7,13 @@
 
 #include "dcmwalk/common/error.hpp"
 #include "dcmwalk/planner/liftoff_delay.hpp"
+#include "walk_fixture.hpp"
 
 using namespace dcmwalk;
 using namespace dcmwalk::planner;
 
-namespace {
-
-FootPose pose(double x, double y) {
-  FootPose p;
-  p.W_p = Eigen::Vector3d(x, y, 0.0);
-  return p;
-}
-
-WalkingPlan walk() {
-  return planWalk(PlannerParams(), FootGeometry(), pose(0, 0.08), pose(0, -0.08), WalkCommand::velocity(0.2, 0.0, 5.0));
-}
-
-}  // namespace
+using fixture::pose;
+using fixture::walk;
 
 TEST(DelayLiftoff, StartsWhereTheCurrentPlanIsAndIsTheCurrentPlanShiftedByTheDelayAfterTheLiftoff) {
   const WalkingPlan w = walk();

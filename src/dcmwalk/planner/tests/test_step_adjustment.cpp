@@ -7,6 +7,7 @@
 
 #include "dcmwalk/common/error.hpp"
 #include "dcmwalk/planner/walking_plan.hpp"
+#include "walk_fixture.hpp"
 
 using namespace dcmwalk;
 using namespace dcmwalk::planner;
@@ -14,15 +15,8 @@ using Eigen::Vector2d;
 
 namespace {
 
-FootPose pose(double x, double y) {
-  FootPose p;
-  p.W_p = Eigen::Vector3d(x, y, 0.0);
-  return p;
-}
-
-WalkingPlan walk() {
-  return planWalk(PlannerParams(), FootGeometry(), pose(0, 0.08), pose(0, -0.08), WalkCommand::velocity(0.2, 0.0, 5.0));
-}
+using fixture::pose;
+using fixture::walk;
 
 /// Standing on feet 0.16 m apart (a plan to the pose the feet are at), and its sample at t = 0.5 s.
 WalkingPlan standing(PlanSample& at_half_second) {
