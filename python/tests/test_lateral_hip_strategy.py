@@ -1,5 +1,6 @@
-"""The lateral hip strategy (wholebody.angular_momentum_dcm_lateral_gain, wholebody/qp_ik.hpp; iCub's robot file,
-`architectures.instantaneous_position`, session 8): a push out over the stance foot of 6.5 N s early in a single
+"""The lateral hip strategy (wholebody.angular_momentum_dcm_lateral_gain, wholebody/qp_ik.hpp, session 8; switched on
+here: off in iCub's robot file since it tripped the robustness grid, see its `architectures.instantaneous_position`
+comment): a push out over the stance foot of 6.5 N s early in a single
 support while walking at 0.2 m/s (`dcmwalk pushes` protocol: 0.2 s on the chest 20 ms after the left foot's
 lift-off, the right foot in stance, nominal realism) is survived by instantaneous+position with the strategy and
 falls with the gain at 0 (the same build, the switch alone). The mechanism on the same runs: with it the trunk leans
@@ -44,7 +45,9 @@ def _right_push(arch, seed, extra):
 
 @pytest.mark.parametrize("seed", SEEDS)
 def test_a_push_out_over_the_stance_foot_is_survived_with_the_lateral_hip_strategy_and_falls_without(seed):
-    on, roll_on, _ = _right_push(ARCH, seed, [])
+    # The strategy is off in the robot file's instantaneous_position section (the robustness grid): switched on here.
+    on, roll_on, _ = _right_push(ARCH, seed, ["wholebody.angular_momentum_dcm_lateral_gain=3",
+                                              "wholebody.angular_momentum_dcm_lateral_weight=4"])
     off, _, roll_off_abs = _right_push(ARCH, seed, ["wholebody.angular_momentum_dcm_lateral_gain=0"])
     assert not on["fell"], on.get("fall_reason")
     assert off["fell"]

@@ -133,7 +133,13 @@ estimation:
 #   0.6 / 4.6 (the preset's): 0.491 / 0.506; 1 / 5: 0.506 / 0.491 (seed 3 falls at 0.506 m/s after 5.1 m, seed 0
 #   at 0.522 after 4.6 m); 0.8 / 4.8 (here): 0.506 / 0.506. The position architectures lose with 1 / 5
 #   (instantaneous+position 0.491 -> 0.459 on seeds 0-1, measured by --set), so the section is for this one only.
+# mpc+position without the robot file's step timing (iCub, session 8: step_timing.inward_only, for pushes at 0.2
+# m/s): Table I (the command above, seeds 0-1, one build) 0.506 m/s with it, 0.569 without (the session-7 walk to
+# the digit: 0.569 walks with a 16 cm estimator-frame DCM max and 46 cm of true drift).
 architectures:
+  mpc_position:
+    step_timing:
+      enabled: false
   instantaneous_velocity:
     zmp_com:
       walking:

@@ -332,8 +332,12 @@ architectures:
     wholebody:
       angular_momentum_weight: 50
       angular_momentum_axes: [0, 1, 0]
-      angular_momentum_dcm_lateral_gain: 3
-      angular_momentum_dcm_lateral_weight: 4
+      # Not the lateral hip strategy (above; it was on here for part of session 8, with the gains listed there):
+      # on the final tree the parameter-robustness grid's planner.com_height 0.55, seed 0, fell at 1.77 m with it
+      # (15 step adjustments and 12 lift-off delays in a plain 2 m walk: the burst fires at that height, and the
+      # outward steps and the step timing follow it) and walks with the gain at 0 (none of either), as it does with
+      # step adjustment or step timing off; Table I (fast_gait) 0.506 with it, 0.522 m/s without (one build,
+      # seeds 0-1). To use it: --set wholebody.angular_momentum_dcm_lateral_gain=3 (and _lateral_weight=4).
       # The hip strategy on that task (wholebody/qp_ik.hpp; off: wholebody.angular_momentum_dcm_gain=0): while the
       # DCM error exceeds 2 cm the trunk and the arms build pitch momentum that moves the centroidal moment pivot
       # past the CoP by 3 times the excess. Log of 9 N s forward in single support, seed 0 (ground truth): torso
