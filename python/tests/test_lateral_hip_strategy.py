@@ -9,14 +9,13 @@ CoM back to +y) by more than 10 deg before the touchdown (measured 30 deg, its l
 stays within 2 deg (1.2 deg measured). Measured with `dcmwalk pushes --phase single_support --direction right
 --seeds 2`: 5.0 -> 7.0 N s (docs/pushes.md). mpc+position runs the strategy while standing only
 (angular_momentum_dcm_phases), so it is not checked here. Seed 0 by default; seeds 0-1 with DCMWALK_LONG_TESTS=1."""
-import json
 import os
-import tempfile
 
 import numpy as np
 import pytest
 
-from dcmwalk import _core, cli, pushes
+from dcmwalk import pushes
+from push_runs import single_support_push
 
 LONG = os.environ.get("DCMWALK_LONG_TESTS") == "1"
 SEEDS = [0, 1] if LONG else [0]
@@ -26,16 +25,7 @@ IMPULSE_NS = 6.5
 
 def _right_push(arch, seed, extra):
     """(summary, most negative torso roll joint angle [deg] from the push start to the planned touchdown)."""
-    defaults = cli._command_defaults()
-    dcm, wb = arch.split("+")
-    base = [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}"] + extra
-    with tempfile.TemporaryDirectory() as d:
-        sched = pushes.walking_schedule([], base, defaults, d)["single_support"]
-        assert sched["stance"] == "right"
-        cell = {"schedule": sched, "direction": "right", "phase": "single_support", "base_overrides": base}
-        s = json.loads(_core.walk_json([], pushes.run_overrides(cell, IMPULSE_NS / pushes.PUSH_DURATION_S, seed), d,
-                                       None, defaults))
-        log = np.genfromtxt(os.path.join(d, "log.csv"), delimiter=",", names=True)
+    s, log, sched = single_support_push(arch, "right", IMPULSE_NS / pushes.PUSH_DURATION_S, seed, extra)
     t0 = sched["push_time_s"]
     t1 = t0 - pushes.PHASE_MARGIN_S + 0.42  # the planned touchdown: single support 0.42 s after the lift-off
     m = (log["t"] >= t0) & (log["t"] <= t1)

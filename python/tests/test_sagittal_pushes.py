@@ -8,14 +8,13 @@ with it it stays within 1 deg of flat (0.6-0.7 deg measured). Measured with `dcm
 --direction forward --seeds 2`: mpc+position 4.0 -> 9.0 N s, instantaneous+position 3.5 -> 8.0 (docs/pushes.md).
 mpc+position, seed 0 by default; both architectures and seeds 0-1 with DCMWALK_LONG_TESTS=1. The hip strategy of
 instantaneous+position (wholebody.angular_momentum_dcm_gain) likewise at 9 N s."""
-import json
 import os
-import tempfile
 
 import numpy as np
 import pytest
 
-from dcmwalk import _core, cli, pushes
+from dcmwalk import pushes
+from push_runs import single_support_push
 
 LONG = os.environ.get("DCMWALK_LONG_TESTS") == "1"
 SEEDS = [0, 1] if LONG else [0]
@@ -25,16 +24,7 @@ IMPULSE_NS = 6.0
 
 def _forward_push(arch, seed, extra, impulse_ns=IMPULSE_NS):
     """(summary, largest true pitch of the right (stance) foot [deg] from the push start to the planned touchdown)."""
-    defaults = cli._command_defaults()
-    dcm, wb = arch.split("+")
-    base = [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}"] + extra
-    with tempfile.TemporaryDirectory() as d:
-        sched = pushes.walking_schedule([], base, defaults, d)["single_support"]
-        assert sched["stance"] == "right"
-        cell = {"schedule": sched, "direction": "forward", "phase": "single_support", "base_overrides": base}
-        s = json.loads(_core.walk_json([], pushes.run_overrides(cell, impulse_ns / pushes.PUSH_DURATION_S, seed), d,
-                                       None, defaults))
-        log = np.genfromtxt(os.path.join(d, "log.csv"), delimiter=",", names=True)
+    s, log, sched = single_support_push(arch, "forward", impulse_ns / pushes.PUSH_DURATION_S, seed, extra)
     t0 = sched["push_time_s"]
     t1 = t0 - pushes.PHASE_MARGIN_S + 0.38  # the planned touchdown: single support 0.42 s minus the 0.04 s margin
     m = (log["t"] >= t0) & (log["t"] <= t1)

@@ -11,25 +11,18 @@ its preset before session 7): with it, it survives 4 N s to the left without ste
 default, seeds
 0-1 with DCMWALK_LONG_TESTS=1. The instantaneous architectures do not gain from it (docs/pushes.md), so they are
 not asserted."""
-import json
 import os
-import tempfile
 
 import pytest
 
-from dcmwalk import _core, cli, pushes
+from dcmwalk import pushes
+from push_runs import single_support_push
 
 SEEDS = [0, 1] if os.environ.get("DCMWALK_LONG_TESTS") == "1" else [0]
 
 
 def _push_run(arch, force, seed, extra):
-    defaults = cli._command_defaults()
-    dcm, wb = arch.split("+")
-    base = [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}"] + extra
-    with tempfile.TemporaryDirectory() as d:
-        sched = pushes.walking_schedule([], base, defaults, d)["single_support"]
-        cell = {"schedule": sched, "direction": "left", "phase": "single_support", "base_overrides": base}
-        return json.loads(_core.walk_json([], pushes.run_overrides(cell, force, seed), d, None, defaults))
+    return single_support_push(arch, "left", force, seed, extra)[0]
 
 
 @pytest.mark.parametrize("seed", SEEDS)
