@@ -93,6 +93,7 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   fcop_.initialize(p_.foot_cop, footGeometryOf(model.config()), p_.dt);
   validateParams(p_.swing_zmp, "swing_zmp");
   validateParams(p_.step_timing, "step_timing");
+  hip_standing_only_ = p_.wholebody.angular_momentum_dcm_phases == "standing";
   swing_zmp_.initialize(p_.swing_zmp, p_.dt);
   torso_frame_ = p_.wholebody.torso_frame.empty()
                      ? model.torsoFrame()
@@ -344,7 +345,7 @@ bool WalkingController::guard(bool finite, const char* block, const char* signal
 void WalkingController::checkSafeStop() {
   const auto& es = out_.estimate;
   for (int f = 0; f < 2; ++f) ft_faulty_s_[f] = es.ft_fault[f] != estimation::FtFault::none ? ft_faulty_s_[f] + p_.dt : 0.0;
-  const bool walking = !resting_ && t_ - t_plan0_ < plan_.duration();
+  const bool walking = planRunning();
   if (out_.safe_stop.active || out_.safe_stop.refused || !walking || !safeStopDue(p_.safe_stop, ft_faulty_s_))
     return;
   const int f = ft_faulty_s_[0] >= ft_faulty_s_[1] ? 0 : 1;
@@ -469,7 +470,7 @@ void WalkingController::reanchorPlan(estimation::Anchor a) {
 }
 
 void WalkingController::sampleReferences() {
-  out_.walking = !resting_ && t_ - t_plan0_ < plan_.duration();
+  out_.walking = planRunning();
   swing_zmp_.update(plan_, out_.plan_time, out_.ref);  // zero when off (swing_zmp.hpp)
   if (!use_mpc_) return;
   const double tp = out_.plan_time, T = p_.dcm_controller.mpc.T;
@@ -573,7 +574,7 @@ void WalkingController::runWholeBody() {
   // lags it by 2.5-4.6 cm, docs/pushes.md session 6), and no error while a plan runs. Measured (mpc+position, 13 N s
   // forward standing, seeds 0-1, gain 3): on the estimate's DCM seed 0 took a recovery step and fell; on the
   // edge-aware one both stand without a step (docs/pushes.md, session 8).
-  if (p_.wholebody.angular_momentum_dcm_phases == "standing")
+  if (hip_standing_only_)
     wb_in_.W_xi_error = out_.walking ? Eigen::Vector2d::Zero() : Eigen::Vector2d(es.W_xi_edge - ps.W_xi);
   else
     wb_in_.W_xi_error = es.W_xi - ps.W_xi;
@@ -663,7 +664,7 @@ void WalkingController::levelLanding() {
 // capturable never does: test_controller's no-allocation test walks with step adjustment on).
 void WalkingController::adjustSteps() {
   if (!p_.step_adjustment.enabled || first_tick_ || p_.feedforward_only) return;
-  const bool walking = !resting_ && t_ - t_plan0_ < plan_.duration();
+  const bool walking = planRunning();
   // A recovery step started from the edge-aware DCM (step_adjustment.recovery_dcm = edge): the estimate uses the
   // edge-aware tilt correction until the recovery foot lands, then the flat-foot one again; no swing of the
   // recovery plan is adjusted (the estimate jumps by several cm at the anchor switch onto a foot tipped on its
@@ -690,9 +691,9 @@ void WalkingController::adjustSwing() {
   // trusted): the adapter's law has the stance foot's CoP alone drive the DCM from now on, and the plan it installs
   // runs the DCM away from that CoP, which the DCM controller then enforces.
   const auto& e = out_.estimate;
-  const double fz[2] = {std::max(e.L_wrench(2), 0.0), std::max(e.R_wrench(2), 0.0)};
+  const Eigen::Vector2d fz = normalForces();
   const bool trusted = e.ft_fault[0] == estimation::FtFault::none && e.ft_fault[1] == estimation::FtFault::none;
-  if (sa.swing_unloaded_share > 0.0 && trusted && fz[1 - st] > sa.swing_unloaded_share * (fz[0] + fz[1])) return;
+  if (sa.swing_unloaded_share > 0.0 && trusted && fz[1 - st] > sa.swing_unloaded_share * fz.sum()) return;
   Eigen::Vector2d xi_td, xid_td;
   plan_.dcmAt(step.t_touchdown, xi_td, xid_td);
   adapter_in_.W_xi = out_.estimate.W_xi;
@@ -741,7 +742,7 @@ void WalkingController::delayLiftoff() {
   const auto& p = p_.step_timing;
   if (!p.enabled || first_tick_ || p_.feedforward_only) return;
   const auto& ps = out_.ref;
-  const bool walking = !resting_ && t_ - t_plan0_ < plan_.duration();
+  const bool walking = planRunning();
   if (!walking || ps.phase != planner::Phase::DoubleSupport) {
     ds_delayed_ = 0.0;
     return;
@@ -799,8 +800,8 @@ void WalkingController::recoverStanding() {
   // Not the foot the robot has tipped onto (the other one unloaded, the tip hold's case, tip_hold.hpp): lifting
   // it drops the robot. Measured (mpc+position, standing, 17.5 N s to the left, seed 0): the step fired 0.56 s after
   // the push with the right foot in the air and the base tilted 11.8 deg, and the robot fell as it lifted the left.
-  const double fz[2] = {std::max(out_.estimate.L_wrench(2), 0.0), std::max(out_.estimate.R_wrench(2), 0.0)};
-  if (sa.recovery_keeps_loaded_foot && fz[st] < p_.tip_hold.trigger_share * (fz[0] + fz[1])) return;
+  const Eigen::Vector2d fz = normalForces();
+  if (sa.recovery_keeps_loaded_foot && fz[st] < p_.tip_hold.trigger_share * fz.sum()) return;
   planner::FootPose stance_pose;
   stance_pose.W_p = ps.feet[st].W_p;
   stance_pose.yaw = ps.feet[st].yaw;

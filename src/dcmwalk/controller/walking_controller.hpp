@@ -190,6 +190,12 @@ class WalkingController {
   void adjustSteps();
   void adjustSwing();
   void delayLiftoff();
+  /// A walk plan is running now (the robot is not at rest after it); computed afresh: a replan this tick moves it.
+  bool planRunning() const { return !resting_ && t_ - t_plan0_ < plan_.duration(); }
+  /// The estimate's normal forces of the left and right foot [N], negative readings as 0.
+  Eigen::Vector2d normalForces() const {
+    return {std::max(out_.estimate.L_wrench(2), 0.0), std::max(out_.estimate.R_wrench(2), 0.0)};
+  }
   void recoverStanding();
   void installPlan(planner::WalkingPlan&& next);
   void runDcmController();
@@ -230,6 +236,7 @@ class WalkingController {
   simplified::LiftoffTimingIn timing_in_;
   bool recovery_edge_ = false;  ///< step_adjustment.recovery_dcm == "edge"
   bool recovery_swung_ = false;  ///< the recovery step's swing has started
+  bool hip_standing_only_ = false;  ///< wholebody.angular_momentum_dcm_phases == standing (set by initialize)
   bool recovery_plan_ = false;   ///< a standing recovery plan is in force (no CoM command bound, zmp_com.hpp)
   bool recovering_ = false;      ///< a recovery plan (recovery_dcm = edge) runs: no swing adjustment
   TipHold tip_;
