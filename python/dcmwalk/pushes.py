@@ -56,10 +56,13 @@ SET_BY_COMMAND = ["dcm_controller.type", "wholebody.mode"] + [
     f"scenario.{k}" for k in ("mode", "speed", "yaw_rate_deg", "distance", "duration", "stand_before",
                               "stand_after", "seed", "push_time", "push_force", "push_duration", "change_time")]
 
+# What the controller did in a run (summary.json counts): the columns of pushes.csv and the per-phase table of
+# pushes.md at the largest force survived, e.g. whether a standing push was held with a recovery step.
+ACTIONS = ["recovery_steps", "step_adjustments", "liftoff_delays", "tip_holds"]
 CSV_FIELDS = ["arch", "phase", "direction", "seed", "force_N", "impulse_Ns", "survived", "fall_time_s",
               "push_time_s", "fall_reason", "wall_s", "cpu_s",
               "lip_bound_Ns", "lip_binding", "lip_strategy", "lip_bound_0_Ns", "lip_bound_1_Ns", "lip_bound_2_Ns",
-              "lip_planned_1_Ns", "lip_planned_2_Ns"]
+              "lip_planned_1_Ns", "lip_planned_2_Ns"] + ACTIONS
 BOUND_STEPS = (0, 1, 2)
 
 
@@ -211,6 +214,7 @@ def run_once(cell, force, seed, scratch):
         row.update(survived=not fell and not failed,
                    fall_time_s=s.get("fall_time_s") if fell else float("nan"),
                    fall_reason=s.get("fall_reason", "") if fell else (s.get("failure", "") if failed else ""))
+        row.update({k: int(s.get(k, 0)) for k in ACTIONS})
     except (_core.InternalError, _core.RunError) as e:  # a run that broke: not survived, and the reason says why
         row.update(survived=False, fall_time_s=float("nan"), fall_reason=f"run failed: {type(e).__name__}: {e}")
     row["wall_s"] = round(time.time() - t0, 3)
@@ -304,6 +308,28 @@ def _phase_title(phase, sched):
             f"{sched['duration_s']:.1f} s, the run ends with the plan)")
 
 
+def actions_at_limit(r):
+    """{action: [count per seed]} of the runs at a cell's largest force survived (empty when none survived)."""
+    runs = [x for x in r["runs"] if x["survived"] and r["lo_N"] > 0.0 and abs(x["force_N"] - r["lo_N"]) < 1e-6]
+    return {k: [x.get(k, 0) for x in sorted(runs, key=lambda x: x["seed"])] for k in ACTIONS} if runs else {}
+
+
+def _actions_table(rs, meta):
+    """The table of what the controller did at each cell's largest force survived, one value per seed."""
+    lines = ["", "At the largest force survived, per seed: " + ", ".join(a.replace("_", " ") for a in ACTIONS) +
+             " (summary.json of each run):", "",
+             "| architecture | direction | " + " | ".join(a.replace("_", " ") for a in ACTIONS) + " |",
+             "|---|---|" + "---|" * len(ACTIONS)]
+    for arch in meta["archs"]:
+        for d in meta["directions"]:
+            r = next((r for r in rs if r["arch"] == arch and r["direction"] == d), None)
+            acts = actions_at_limit(r) if r is not None else {}
+            if acts:
+                lines.append(f"| {arch} | {d} | " + " | ".join(", ".join(str(v) for v in acts[a]) for a in ACTIONS)
+                             + " |")
+    return lines
+
+
 def write_markdown(path, results, meta):
     lines = ["# Largest push survived: `dcmwalk pushes`", "",
              f"Command: `{meta['command']}` ({meta['version']}). Robot {meta['robot']}, realism "
@@ -332,6 +358,7 @@ def write_markdown(path, results, meta):
                 lines.append(f"| {arch} | " + " | ".join(
                     f"{cell_text(by_dir[d])} / {_ns(headline_bound(by_dir[d]['bound'])[0])}" if d in by_dir else ""
                     for d in meta["directions"]) + " |")
+        lines += _actions_table(rs, meta)
         lines += ["", "LIP capture bound [N s] (docs/pushes.md, \"LIP capture bound\"): with at most 0 / 1 / 2 "
                   "adjusted steps, with the plan's 1 / 2 steps, the one the architecture's config applies (after "
                   "the `/` above) and what binds it:", "",

@@ -62,6 +62,13 @@ def test_one_cell_writes_its_files_and_the_bisection_brackets_the_evaluated_runs
     bound = float(rows[0]["lip_bound_Ns"])
     assert f" / {bound:.1f} |" in row and "LIP capture bound" in md
     assert all(r["lip_bound_Ns"] == rows[0]["lip_bound_Ns"] and r["lip_binding"] for r in rows)
+    # what the controller did (summary.json counts) in every CSV row, and at the largest force survived in the
+    # markdown's table, one value per seed: the same numbers both ways
+    assert all(r[a].isdigit() for r in rows for a in pushes.ACTIONS)
+    at_lo = sorted((r for r in rows if float(r["force_N"]) == lo), key=lambda r: int(r["seed"]))
+    acts = next(ln for ln in md.splitlines() if ln.startswith("| mpc+position | left |"))
+    assert acts == "| mpc+position | left | " + " | ".join(", ".join(r[a] for r in at_lo)
+                                                              for a in pushes.ACTIONS) + " |"
 
 
 def test_walking_push_times_are_at_the_planned_liftoff_and_touchdown(tmp_path):
