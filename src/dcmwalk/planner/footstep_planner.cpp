@@ -159,6 +159,17 @@ void integrateUnicycle(const PlannerParams& p, double x0, double y0, double th0,
   out.back().theta = r.th;
 }
 
+namespace {
+/// Whether every sample of the unicycle path U stays at its first position (to 1 mm) with heading th0 (to 1 mrad):
+/// a command that leaves the unicycle where it is.
+bool pathStays(const std::vector<UnicycleSample>& U, double th0) {
+  for (const auto& u : U)
+    if (!(std::hypot(u.x - U.front().x, u.y - U.front().y) < 1e-3 && std::abs(wrapAngle(u.theta - th0)) < 1e-3))
+      return false;
+  return true;
+}
+}  // namespace
+
 std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left, const FootPose& right,
                                     const WalkCommand& c, int first_swing, bool from_rest) {
   checkCommand(p, c);
@@ -227,10 +238,7 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
     // Neither (a stride longer than either step to the middle: 0.25 m for iCub): a command that leaves the unicycle
     // where it is stands beside the front foot instead, the back foot stepping up to it (the safe stop's beside gait,
     // controller/safe_stop.hpp).
-    bool still = true;
-    for (const auto& u : U)
-      still = still && std::hypot(u.x - mid.x(), u.y - mid.y()) < 1e-3 && std::abs(u.theta - th0) < 1e-3;
-    if (!s_ok && !o_ok && still) {
+    if (!s_ok && !o_ok && pathStays(U, th0)) {
       const Eigen::Vector2d fwd(std::cos(th0), std::sin(th0));
       const int front = fwd.dot((left.W_p - right.W_p).head<2>()) >= 0.0 ? 0 : 1;
       const FootPose& pf = feet[front];
@@ -245,10 +253,7 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
 
   std::vector<Footstep> steps;
   // A command that leaves the unicycle where it is (a goal at the current pose, a zero speed) needs no step.
-  bool stays = true;
-  for (const auto& u : U)
-    stays = stays && std::hypot(u.x - U.front().x, u.y - U.front().y) < 1e-3 && std::abs(wrapAngle(u.theta - th0)) < 1e-3;
-  if (stays && at_final(0) && at_final(1)) return steps;
+  if (pathStays(U, th0) && at_final(0) && at_final(1)) return steps;
   int prev = 0;
   while (!(prev >= last && at_final(0) && at_final(1))) {
     if (steps.size() > 20000) throw PlanError("command: the walk needs more than 20000 footsteps");

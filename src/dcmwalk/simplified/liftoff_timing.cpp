@@ -7,8 +7,10 @@
 namespace dcmwalk::simplified {
 
 LiftoffTimingOut liftoffTiming(const StepTimingParams& p, double omega, const LiftoffTimingIn& in) {
-  if (!(omega > 0.0) || !std::isfinite(omega)) throw ConfigError(expectedGot("omega", "> 0 1/s", omega));
-  if (!(in.T > 0.0) || !std::isfinite(in.T)) throw ConfigError(expectedGot("step_timing: T", "> 0 s", in.T));
+  // Both come from a checked config and plan (omega from planner.com_height, T from a touchdown after the
+  // lift-off): a violation is a bug, not bad input.
+  DCMWALK_CHECK(omega > 0.0 && std::isfinite(omega), "omega " << omega << " 1/s");
+  DCMWALK_CHECK(in.T > 0.0 && std::isfinite(in.T), "time from the lift-off to the touchdown " << in.T << " s");
   LiftoffTimingOut o;
   const double tau = std::exp(omega * in.T);
   o.W_r_req = (tau * in.W_xi - in.W_xi_td_nom) / (tau - 1.0);

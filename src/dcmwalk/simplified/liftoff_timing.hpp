@@ -88,7 +88,8 @@ struct LiftoffTimingOut {
   bool delay = false;              ///< extend the double support by delay_step
 };
 
-/// The decision above (no allocation). Throws ConfigError on non-positive omega or T.
+/// The decision above (no allocation). Throws std::logic_error (DCMWALK_CHECK) on a non-positive or non-finite omega
+/// or T: both are invariants of a checked config and plan.
 LiftoffTimingOut liftoffTiming(const StepTimingParams& p, double omega, const LiftoffTimingIn& in);
 
 }  // namespace dcmwalk::simplified

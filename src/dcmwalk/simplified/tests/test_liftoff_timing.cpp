@@ -99,5 +99,8 @@ TEST(LiftoffTiming, DelaysWhileTheDcmIsNotCapturableByTheNextStanceFootAndStillI
   EXPECT_TRUE(liftoffTiming(p, kOmega, in).delay);
   p.enabled = false;
   EXPECT_FALSE(liftoffTiming(p, kOmega, input(0.01)).delay);
-  EXPECT_THROW(liftoffTiming(p, 0.0, input(0.0)), ConfigError);
+  EXPECT_THROW(liftoffTiming(p, 0.0, input(0.0)), std::logic_error);
+  LiftoffTimingIn no_swing = input(0.0);
+  no_swing.T = 0.0;
+  EXPECT_THROW(liftoffTiming(p, kOmega, no_swing), std::logic_error);
 }
