@@ -84,8 +84,8 @@ def test_six_steps_at_0_2_mps_under_nominal_realism_within_the_papers_error_boun
     assert s["n_steps"] >= 6
     assert s["dcm_error_max_m"] < 0.05 and s["com_error_max_m"] < 0.02, s
     # The same bounds hold against the simulator's ground truth (world frame) on this short walk; on 10 m walks
-    # they did not with estimation.anchor = planned (the true robot drifted from the plan by 3-19 cm: see README,
-    # Results); test_drift.py checks them with the re-anchoring (DCMWALK_LONG_TESTS=1).
+    # they did not with estimation.anchor = planned (the true robot drifted from the plan by 3-19 cm: see
+    # docs/history.md, "Closed-loop walking"); test_drift.py checks them with the re-anchoring (DCMWALK_LONG_TESTS=1).
     assert s["dcm_error_true_max_m"] < 0.05 and s["com_error_true_max_m"] < 0.02, s
     assert s["foot_placement_error_true_max_m"] < 0.02, s
     assert s["distance_m"] > 0.55

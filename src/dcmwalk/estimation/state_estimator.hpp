@@ -38,7 +38,7 @@ struct EstimatorParams {
   /// soles drift ~1 mm/step from the plan), "odometry" (its current estimate, projected on the ground) or
   /// "reanchor" (its current estimate, and the controller moves the remaining plan and the IK's integrated world
   /// rigidly onto it: WalkingController::reanchorPlan). The estimator treats "reanchor" as "odometry".
-  /// Measured (10 m at 0.2 m/s, nominal, seed 0, four architectures, README "Re-anchoring"): with "planned" the
+  /// Measured (10 m at 0.2 m/s, nominal, seed 0, four architectures, docs/history.md "Re-anchoring"): with "planned" the
   /// true robot drifts from its plan by every landing error (true CoM error max: Talos 4.4-21.1 cm, iCub 3.6-11.1
   /// cm); with "reanchor" it is 1.2-1.8 cm on Talos and 4.8-9.3 cm on iCub, whose stance foot slides (0.6-1.1 mm
   /// a step, which leg odometry cannot see).
