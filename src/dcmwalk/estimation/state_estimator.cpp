@@ -128,11 +128,18 @@ void StateEstimator::advance() {
   const auto& m = *m_;
   auto& d = *d_;
   out_.s = in.s;
+  // The gyro's rate used in the velocities: with joint_velocity_cutoff_gyro, through the joints' low-pass.
+  Eigen::Vector3d imu_omega = in.imu_omega;
   if (p_.joint_velocity_cutoff_hz > 0) {
     const double a = lowPassAlpha(p_.joint_velocity_cutoff_hz, dt_);
-    if (!filt_init_) s_dot_filt_ = in.s_dot;
+    if (!filt_init_) {
+      s_dot_filt_ = in.s_dot;
+      gyro_filt_ = in.imu_omega;
+    }
     s_dot_filt_ += a * (in.s_dot - s_dot_filt_);
+    gyro_filt_ += a * (in.imu_omega - gyro_filt_);
     out_.s_dot = s_dot_filt_;
+    if (p_.joint_velocity_cutoff_gyro) imu_omega = gyro_filt_;
   } else {
     out_.s_dot = in.s_dot;
   }
@@ -187,7 +194,7 @@ void StateEstimator::advance() {
   //    Jacobian at the identity base. Base velocity from the gyro and the non-sliding anchor (W_pdot_A = 0).
   const int n = m.nJoints();
   model::frameJacobian(m, d, anchor_frame, J_);  // at the identity base
-  const Eigen::Vector3d W_omega_B = in.W_R_imu * ((use_edge_ ? tilt_edge_ : tilt_).correction() * in.imu_omega);
+  const Eigen::Vector3d W_omega_B = in.W_R_imu * ((use_edge_ ? tilt_edge_ : tilt_).correction() * imu_omega);
   Eigen::Vector3d B_v_A, B_v_com;  // B_J s_dot of the anchor and of the CoM
   B_v_A.noalias() = J_.block<3, Eigen::Dynamic>(0, 6, 3, n) * out_.s_dot;
   model::comJacobian(m, d, Jcom_);
@@ -216,7 +223,7 @@ void StateEstimator::advance() {
   out_.W_xi = out_.W_p_com.head<2>() + out_.W_v_com.head<2>() / omega_;
   // The edge-aware DCM: the same with the edge-aware correction's base rotation and gyro.
   const BaseMotion be = baseMotion(W_R_imu_edge * B_H_imu.R.transpose(),
-                                   in.W_R_imu * (tilt_edge_.correction() * in.imu_omega));
+                                   in.W_R_imu * (tilt_edge_.correction() * imu_omega));
   out_.W_xi_edge = be.W_p_com.head<2>() + be.W_v_com.head<2>() / omega_;
   const auto atBase = [&B](const Pose& B_H_F) {
     Pose W_H_F;

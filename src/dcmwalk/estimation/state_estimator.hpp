@@ -33,6 +33,17 @@ namespace dcmwalk::estimation {
 struct EstimatorParams {
   double min_normal_force = 5.0;  ///< below it a foot carries no weight for the ZMP [N]
   double joint_velocity_cutoff_hz = 0.0;  ///< first-order low-pass on s_dot, 0 = off (the paper: unfiltered)
+  /// The gyro's rate in the base and CoM velocities through the same low-pass as the joint velocities (with
+  /// joint_velocity_cutoff_hz > 0; the orientation's propagation keeps the raw gyro). Why: with the stance foot
+  /// still, the CoM velocity is the sum of a base-rotation term (gyro x lever) and a joint term that cancel each
+  /// other for a rotation of the whole robot about the foot; with only the joint term lagged, a base that rocks
+  /// leaves the difference of the two in the estimate. Measured (instantaneous+velocity, planner.com_height 0.52,
+  /// seed 0, 2 m at 0.2 m/s, log.csv, ground truth from com_y_true): 0.09 s after the first left lift-off the pelvis
+  /// rolls 1.5 deg in 0.08 s and back; the estimated lateral CoM velocity swings -0.36 / +0.09 m/s about the true
+  /// -0.14 / -0.08 m/s, a DCM 5 cm off the true one on single ticks. Off by default (the paper's estimator has no
+  /// joint filter); on in iCub's instantaneous+velocity (its robot file, with the measurements: the plain walks'
+  /// estimator-frame DCM error max 3.2 -> 1.3 cm; docs/pushes.md, session 9).
+  bool joint_velocity_cutoff_gyro = false;
   /// Pose given to a new stance foot when it becomes the odometry anchor: "planned" (its planned footstep: the
   /// estimate, the references and the position-mode IK stay in one frame; measured: with "odometry" the estimated
   /// soles drift ~1 mm/step from the plan), "odometry" (its current estimate, projected on the ground) or
@@ -85,6 +96,9 @@ struct EstimatorParams {
     v.num("min_normal_force", min_normal_force, "N", gt(0.0), "Normal force below which a foot is ignored");
     v.num("joint_velocity_cutoff_hz", joint_velocity_cutoff_hz, "Hz", ge(0.0),
           "Low-pass cut-off on measured joint velocities (0 = unfiltered, as in the paper)");
+    v.flag("joint_velocity_cutoff_gyro", joint_velocity_cutoff_gyro,
+           "The gyro's rate in the base and CoM velocities through the same low-pass as the joint velocities "
+           "(joint_velocity_cutoff_hz > 0), so that a base rocking about the stance foot cancels in the CoM velocity");
     v.num("zmp_cutoff_hz", zmp_cutoff_hz, "Hz", ge(0.0),
           "Low-pass cut-off on the estimate's measured ZMP, as logged (0 = unfiltered); the ZMP-CoM loop uses "
           "zmp_com.zmp_cutoff_hz");
@@ -207,6 +221,7 @@ class StateEstimator {
   model::Pose W_H_anchor_;
   Eigen::MatrixXd J_, Jcom_;
   Eigen::VectorXd s_dot_filt_;
+  Eigen::Vector3d gyro_filt_ = Eigen::Vector3d::Zero();  ///< joint_velocity_cutoff_gyro: the low-passed gyro
   int imu_frame_ = 0;
   double omega_ = 4.3, dt_ = 0.01;
   bool filt_init_ = false;

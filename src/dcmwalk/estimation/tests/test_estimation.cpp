@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "dcmwalk/common/low_pass.hpp"
 #include "dcmwalk/common/so3.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
 
@@ -220,4 +221,67 @@ TEST(CopAtSoleEdge, IsTrueWithinTheMarginOfTheRectanglesEdgeOrOutsideAndFalseIns
     EXPECT_TRUE(estimation::copAtSoleEdge(wrench(0.02 - 0.1, cy, 200.0), rc, sign, 0.0)) << sign;      // outside
     EXPECT_FALSE(estimation::copAtSoleEdge(wrench(0.02 + 0.075, cy, 0.0), rc, sign, 0.01)) << sign;    // no load
   }
+}
+
+// estimation.joint_velocity_cutoff_gyro: with the joint velocities low-passed, the gyro's rate goes through the same
+// low-pass, so that the estimated CoM velocity is that low-pass of the true one. Readings at a fixed configuration
+// (the estimator is linear in s_dot and the gyro there): the joints oscillate at 5 Hz with the base turning so that
+// the left sole stays still, in a direction of the joint velocities that leaves the CoM still too (the base rocking
+// about the stance foot while the CoM holds). Cross-checked two ways: the estimate equals a first-order low-pass,
+// computed here, of the true CoM velocity J_com nu for random joint velocities; and for the CoM-still motion it is
+// zero, while with the raw gyro (the flag off, the session-8 estimator) it swings by centimetres per second.
+TEST_F(Fixture, WithTheGyroFilteredLikeTheJointsTheComVelocityIsTheLowPassOfTheTrueOneAndABaseRockingAboutAStillComReadsStill) {
+  std::srand(5);
+  model::Pose B;
+  B.p = {0.1, 0.05, 0.6};
+  B.R = model::expSO3(Eigen::Vector3d(0.03, -0.05, 0.2));
+  const Eigen::VectorXd s = m.homePosture() + 0.05 * Eigen::VectorXd::Random(n);
+  model::update(m, d, B, s);
+  Eigen::MatrixXd J(6, 6 + n), Jc(3, 6 + n);
+  model::frameJacobian(m, d, m.leftSoleFrame(), J);
+  model::comJacobian(m, d, Jc);
+  const Eigen::MatrixXd base = J.leftCols<6>().fullPivLu().solve(-J.rightCols(n));  // nu_B = base s_dot: sole still
+  const Eigen::MatrixXd M = Jc.leftCols<6>() * base + Jc.rightCols(n);               // v_com = M s_dot
+  const model::Pose L = model::framePose(m, d, m.leftSoleFrame());
+  const Eigen::VectorXd dir_any = Eigen::VectorXd::Random(n);
+  const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(n, n) - M.completeOrthogonalDecomposition().pseudoInverse() * M;
+  const Eigen::VectorXd dir_still = P * dir_any;  // the CoM does not move, the base does
+  ASSERT_LT((M * dir_still).norm(), 1e-9);
+  ASSERT_GT((base * dir_still).segment<3>(3).norm(), 0.1 * dir_still.norm());
+
+  const double dt = 0.01, fc = 7.0, a = lowPassAlpha(fc, dt);
+  const auto run = [&](bool gyro, const Eigen::VectorXd& dir, double& err_lp, double& v_max) {
+    EstimatorParams p;
+    p.joint_velocity_cutoff_hz = fc;
+    p.joint_velocity_cutoff_gyro = gyro;
+    p.imu_orientation_cutoff_hz = 0.0;
+    p.tilt_correction_hz = 0.0;
+    StateEstimator est;
+    est.initialize(p, m, 4.3, dt);
+    est.reset(Anchor::left, L);
+    SensorInput in;
+    in.s = s;
+    in.W_R_imu = B.R;
+    Eigen::Vector3d v_lp = Eigen::Vector3d::Zero();
+    err_lp = v_max = 0.0;
+    for (int k = 0; k < 100; ++k) {
+      in.s_dot = 0.5 * std::sin(2.0 * M_PI * 5.0 * k * dt) * dir;
+      const Eigen::VectorXd nu_B = base * in.s_dot;
+      in.imu_omega = B.R.transpose() * nu_B.segment<3>(3);
+      const Eigen::Vector3d v = M * in.s_dot;
+      v_lp = k == 0 ? v : Eigen::Vector3d(v_lp + a * (v - v_lp));
+      est.setInput(in);
+      est.advance();
+      err_lp = std::max(err_lp, (est.output().W_v_com - v_lp).norm());
+      v_max = std::max(v_max, est.output().W_v_com.norm());
+    }
+  };
+  double err, vmax;
+  run(true, dir_any, err, vmax);
+  EXPECT_LT(err, 1e-9);
+  EXPECT_GT(vmax, 0.01);  // the motion moves the CoM
+  run(true, dir_still, err, vmax);
+  EXPECT_LT(vmax, 1e-9);
+  run(false, dir_still, err, vmax);
+  EXPECT_GT(vmax, 0.01);  // raw gyro against lagged joints: the CoM seems to move
 }
