@@ -714,8 +714,14 @@ void WalkingController::adjustSwing() {
   if (o.capturable) return;
   if (sa.outward_only) {  // only steps that move the swing foot out towards its own side (step_adapter.hpp)
     const Eigen::Vector2d lat(-std::sin(adapter_in_.stance_yaw), std::cos(adapter_in_.stance_yaw));
+    const Eigen::Vector2d fwd(lat.y(), -lat.x());
     const double side = adapter_in_.swing_left ? 1.0 : -1.0;
-    if (side * lat.dot(o.W_u - adapter_in_.W_u_nom) < sa.replan_distance) return;
+    const Eigen::Vector2d du = o.W_u - adapter_in_.W_u_nom;
+    const double out = side * lat.dot(du);
+    if (out < sa.replan_distance) return;
+    // ... and pointing within outward_cone_deg of the outward direction (not a step back or ahead with a side part).
+    if (sa.outward_cone_deg < 90.0 && std::abs(fwd.dot(du)) > out * std::tan(sa.outward_cone_deg * M_PI / 180.0))
+      return;
   }
   if ((o.W_u - adapter_in_.W_u_nom).norm() < sa.replan_distance && std::abs(o.T - T_nom) < sa.replan_time) return;
   planner::StepAdjustment adj;

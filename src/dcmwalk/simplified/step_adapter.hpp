@@ -137,10 +137,19 @@ struct StepAdjustmentParams {
   // onto; with the guard the pushes table is unchanged and plain walks byte-identical (docs/pushes.md, session 5).
   bool recovery_keeps_loaded_foot = true;  ///< no recovery step lifts the foot the robot has tipped onto
   double swing_leg_gain = 0.0;  ///< [s^2] k of eq. (3): the swing leg's acceleration in the prediction (0: off)
-  // Off by default; on in iCub's instantaneous+position (its robot file, with the measurements): there the
-  // forward, backward and inward retargets lose more cells than they save, the outward ones catch a push towards
-  // the swing foot (single support left 6.5 -> 12.0 N s, docs/pushes.md session 8).
+  // Off by default; on in iCub's instantaneous+position and (session 9) instantaneous+velocity (its robot file, with
+  // the measurements): there the forward, backward and inward retargets lose more cells than they save, the outward
+  // ones catch a push towards the swing foot (single support left 6.5 -> 12.0 N s, docs/pushes.md session 8;
+  // instantaneous+velocity 9.0 -> 12.5, session 9).
   bool outward_only = false;  ///< walking: only adjustments that move the swing foot outward (its side)
+  // 90 by default (session 8's rule: any retarget with an outward part of at least replan_distance); 45 in iCub's
+  // instantaneous+velocity (its robot file, with the measurements). Why: after a forward push in double support the
+  // robot pitches back in the next swing, the DCM falls 3-5 cm behind its plan and the adapter moves the swing foot
+  // 9 cm back and 4.5 cm out (instantaneous+velocity, 12.5 N s forward, seed 1, footsteps.csv); the outward part
+  // passed the 90 deg gate, the backward step with it, and the robot fell at 7.67 s (it walks on without the
+  // retarget). The push towards the swing foot is caught by steps that go 4.9 cm out and 2.8 cm back (landing
+  // 0.11 s sooner; 12.5 N s to the left in single support, seed 0), inside 45 deg.
+  double outward_cone_deg = 90.0;  ///< [deg] outward_only: the retarget within this angle of the outward direction
   // Level landing (WalkingController::levelLanding, controller/level_landing.hpp; position-controlled IK only,
   // whether or not `enabled`). Measured on one build (iCub, nominal, `dcmwalk pushes --arch mpc+position --arch
   // instantaneous+position --phase single_support --phase double_support --seeds 2`, off -> on with deadband 0.3
@@ -241,6 +250,9 @@ struct StepAdjustmentParams {
     v.flag("outward_only", outward_only,
            "Walking: the swing retargets only when the adapter moves it outward, towards its own side, by at least "
            "replan_distance");
+    v.num("outward_cone_deg", outward_cone_deg, "deg", closed(1.0, 90.0),
+          "outward_only: a retarget goes ahead only when its displacement points within this angle of the outward "
+          "lateral direction (in the stance sole's frame; 90: any with an outward part of at least replan_distance)");
     v.flag("level_landing", level_landing,
            "Position-controlled IK, walking: the swing (then landing) foot's reference is rotated about the stance "
            "sole by the inverse of the stance foot's estimated tilt, so that a foot lands on the floor while the stance "
