@@ -318,3 +318,45 @@ def test_outward_only_step_adjustment_catches_a_push_towards_the_swing_foot_on_i
         assert (s["step_adjustments"] > 0) == (enabled == "true"), s["step_adjustments"]
     (sw_on, y_on), (sw_off, y_off) = landing["true"], landing["false"]
     assert y_on > y_off + 0.02 and sw_on < sw_off - 0.05, landing
+
+
+def test_outward_step_adjustment_catches_a_push_towards_the_swing_foot_on_instantaneous_velocity(tmp_path):
+    """10 N s to the left in single support (instantaneous+velocity, seed 0; docs/pushes.md session 9): iCub's robot
+    file turns outward-only step adjustment on in instantaneous+velocity too, with the gyro filtered like the joint
+    velocities (estimation.joint_velocity_cutoff_gyro): the left foot lands sooner and further out than planned and
+    the robot walks on; with step adjustment off the plan's step lands where planned and the robot falls. Checked two
+    ways: the fall detector, and the left foot's landing in the log (its reference back on the floor) against the
+    plan's."""
+    landing = {}
+    for enabled, fell in (("true", False), ("false", True)):
+        s, d, t_push = _walking_run("instantaneous+velocity", "single_support", "left", 10.0, 0, tmp_path / enabled,
+                                    [f"step_adjustment.enabled={enabled}"])
+        t_liftoff = t_push - pushes.PHASE_MARGIN_S
+        td = (d["t"] > t_liftoff + 0.05) & (d["lfoot_z_des"] < 1e-4)
+        i = td.nonzero()[0][0]
+        landing[enabled] = (d["t"][i] - t_liftoff, d["lfoot_y_des"][i])
+        assert s["fell"] == fell, (enabled, s["fall_reason"])
+        assert (s["step_adjustments"] > 0) == (enabled == "true"), s["step_adjustments"]
+    (sw_on, y_on), (sw_off, y_off) = landing["true"], landing["false"]
+    assert y_on > y_off + 0.02 and sw_on < sw_off - 0.05, landing
+
+
+def test_an_outward_retarget_that_mostly_steps_back_is_not_taken(tmp_path):
+    """12.5 N s forward in double support (instantaneous+velocity, seed 1; docs/pushes.md session 9): in the next swing
+    the robot pitches back and the DCM falls behind its plan; the adapter moves the swing foot back more than out.
+    With step_adjustment.outward_cone_deg 45 (iCub's instantaneous+velocity) that retarget is not taken and the robot
+    walks on; with 90 (any outward part) it is, the left foot lands behind its planned footstep and the robot falls.
+    Checked two ways: the fall detector, and the landed footsteps (footsteps.csv) against the default's."""
+    import numpy as np
+    steps = {}
+    for cone, fell in (("45", False), ("90", True)):
+        s, _, _ = _walking_run("instantaneous+velocity", "double_support", "forward", 12.5, 1, tmp_path / cone,
+                               [f"step_adjustment.outward_cone_deg={cone}"])
+        assert s["fell"] == fell, (cone, s["fall_reason"])
+        assert (s["step_adjustments"] > 0) == (cone == "90"), s["step_adjustments"]
+        steps[cone] = np.genfromtxt(tmp_path / cone / "footsteps.csv", delimiter=",", names=True, dtype=None,
+                                    encoding=None)
+    # The first footstep after the push's double support (the left one) lands at least 5 cm shorter with 90.
+    k = next(i for i in range(len(steps["45"])) if abs(steps["45"]["x"][i] - steps["90"]["x"][i]) > 1e-6)
+    assert steps["45"]["foot"][k] == "left" and steps["90"]["x"][k] < steps["45"]["x"][k] - 0.05, (steps["45"][k],
+                                                                                                    steps["90"][k])

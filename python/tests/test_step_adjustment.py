@@ -57,3 +57,40 @@ def test_a_6_Ns_push_towards_the_swing_foot_is_survived_with_the_level_landing_a
     off = _push_run("mpc+position", force, seed, am_off + ["step_adjustment.level_landing=false"])
     assert not on["fell"], on.get("fall_reason")
     assert off["fell"]
+
+
+def test_with_the_gyro_filtered_like_the_joints_a_plain_walk_adjusts_no_step_on_instantaneous_velocity(tmp_path):
+    """The parameter-robustness grid's CoM height 0.52 m, seed 0 (2 m at 0.2 m/s, nominal; docs/pushes.md session 9),
+    with iCub's instantaneous+velocity defaults (outward-only step adjustment on). The joint velocities are low-passed
+    at 7 Hz; with the raw gyro beside them (estimation.joint_velocity_cutoff_gyro=false) the pelvis rocking at each
+    lift-off puts the estimated DCM centimetres off the true one on single ticks, the adapter takes that for a push
+    towards the swing foot, steps out and the robot falls; with the gyro through the same filter (the default) no
+    step is adjusted and it walks. Checked two ways: the summary (falls, step adjustments), and the log's estimated
+    DCM against the ground truth's (com_*_true and its central difference): its CoM-velocity part stays within 1.5
+    cm with the filter and is off by more than 4 cm without it."""
+    import json
+    import subprocess
+    import sys
+
+    import numpy as np
+    out = {}
+    for gyro in ("true", "false"):
+        run = tmp_path / gyro
+        p = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "walk", "--dcm-controller", "instantaneous",
+                            "--wholebody", "velocity", "--speed", "0.2", "--distance", "2", "--seed", "0",
+                            "--no-figures", "--quiet", "--out", str(run), "--set", "planner.com_height=0.52",
+                            "--set", f"estimation.joint_velocity_cutoff_gyro={gyro}"],
+                           capture_output=True, text=True, timeout=600)
+        assert p.returncode in (0, 1), p.stderr
+        s = json.loads((run / "summary.json").read_text())
+        d = np.genfromtxt(run / "log.csv", delimiter=",", names=True)
+        omega = np.sqrt(9.81 / 0.52)
+        w = (d["walking"] > 0)[1:-1]
+        err = 0.0
+        for ax in "xy":
+            v_true = (d[f"com_{ax}_true"][2:] - d[f"com_{ax}_true"][:-2]) / (d["t"][2:] - d["t"][:-2])
+            est = (d[f"dcm_{ax}_meas"] - d[f"com_{ax}_meas"])[1:-1]
+            err = max(err, np.abs(est - v_true / omega)[w].max())
+        out[gyro] = (s["fell"], s["step_adjustments"], err)
+    assert out["true"][:2] == (False, 0) and out["true"][2] < 0.015, out
+    assert out["false"][0] and out["false"][1] > 0 and out["false"][2] > 0.04, out

@@ -147,8 +147,8 @@ struct StepAdjustmentParams {
   // robot pitches back in the next swing, the DCM falls 3-5 cm behind its plan and the adapter moves the swing foot
   // 9 cm back and 4.5 cm out (instantaneous+velocity, 12.5 N s forward, seed 1, footsteps.csv); the outward part
   // passed the 90 deg gate, the backward step with it, and the robot fell at 7.67 s (it walks on without the
-  // retarget). The push towards the swing foot is caught by steps that go 4.9 cm out and 2.8 cm back (landing
-  // 0.11 s sooner; 12.5 N s to the left in single support, seed 0), inside 45 deg.
+  // retarget). The push towards the swing foot is caught by a step 3.5 cm out and 3.0 cm back (landing 0.12 s
+  // sooner; 12.5 N s to the left in single support, seed 0, footsteps.csv), inside 45 deg.
   double outward_cone_deg = 90.0;  ///< [deg] outward_only: the retarget within this angle of the outward direction
   // Level landing (WalkingController::levelLanding, controller/level_landing.hpp; position-controlled IK only,
   // whether or not `enabled`). Measured on one build (iCub, nominal, `dcmwalk pushes --arch mpc+position --arch

@@ -215,6 +215,39 @@ architectures:
         clamp_to_polygon: true
     swing_zmp:
       polygon_margin: 0.02
+    # The gyro's rate through the joint velocities' 7 Hz low-pass (estimation.joint_velocity_cutoff_gyro; session 9,
+    # docs/pushes.md; off: --set estimation.joint_velocity_cutoff_gyro=false). Why: with the stance foot still the CoM
+    # velocity is a base-rotation term (gyro x lever) plus a joint term that cancel for a rotation about the foot;
+    # with the joint term alone lagged, the pelvis rocking at each lift-off (1.5 deg in 0.08 s) put the estimated DCM
+    # up to 5-6 cm off the true one on single ticks (CoM height 0.52 m, seed 0; log.csv, ground truth from
+    # com_*_true). Measured on one build (2 m and 10 m at 0.2 m/s, seeds 0-1, the CoM-velocity part of the
+    # estimated DCM against the truth's, off -> on): RMS 0.67-0.79 / 0.62-0.72 -> 0.18-0.21 / 0.34-0.39 cm (x / y),
+    # max 2.4 / 1.8 -> 0.75 / 0.82 cm; the estimator-frame DCM error max 3.20 / 3.22 -> 1.31 / 1.30 cm, RMS 0.88 ->
+    # 0.38 cm (2 m) and 1.09 -> 0.46 cm (10 m); ZMP error RMS 3.43 -> 2.76 and 4.20 -> 3.37 cm; the ground-truth DCM
+    # error max 2.01 / 2.04 -> 1.92 / 1.95 and 6.70 / 6.80 -> 6.61 / 6.64 cm (drift unchanged, 5.9 cm over 10 m).
+    # Step adjustment for outward steps only, as in instantaneous+position (below), with the retarget within 45 deg
+    # of the outward direction (step_adjustment.outward_cone_deg; off: --set step_adjustment.enabled=false). In
+    # session 8 the robustness grid fell 6 times with outward_only here: the estimate's noise above fired 108
+    # adjustments in 52 plain walks (17 and a fall in the CoM height 0.52 m seed-0 walk); with the gyro filtered,
+    # none fire and the grid is all as expected (`dcmwalk robustness --arch instantaneous+velocity --jobs 1`, 0 of
+    # 84). Measured on one build (`dcmwalk pushes --arch instantaneous+velocity --seeds 2 --jobs 2`, N s forward /
+    # backward / left / right; before = both switches off, gyro = the filter alone), before -> gyro -> this:
+    #   standing       12.0 / 12.0 / 17.5 / 18.0 in all three;
+    #   single support 13.0 / 12.0 / 9.0 / 8.0 -> 13.0 / 12.0 / 9.0 / 7.5 -> 13.0 / 12.5 / 12.5 / 8.0;
+    #   double support 13.0 / 15.5 / 7.5 / 13.5 -> 12.5 / 16.0 / 8.0 / 14.0 -> 12.5 / 16.0 / 8.0 / 16.0
+    # (5 cells gain, single support left +3.5 to the issue's 10; double support forward loses 0.5, also with 4
+    # seeds: 13.0 -> 12.5). With the cone at 90 (any outward part): single support backward 13.0, double support
+    # forward 12.0 (a 12.5 N s forward push, seed 1, retargets the next swing 9 cm back and 4.5 cm out and falls);
+    # with standing_recovery on (its default) standing right 16.0. Plain walks (2 m and 10 m, seeds 0-1): no step
+    # adjusted, log.csv byte-identical to the filter alone. Table I (fast_gait: no step adjustment, no joint
+    # velocity filter) 0.522 m/s unchanged. Not measured on Talos (hence this file).
+    estimation:
+      joint_velocity_cutoff_gyro: true
+    step_adjustment:
+      enabled: true
+      outward_only: true
+      outward_cone_deg: 45
+      standing_recovery: false
   # The position-controlled architectures: the same task on the pitch axis alone (session 7; the off switch:
   # wholebody.angular_momentum_weight=0; presets/fast_gait.yaml, hence Table I, had it already). Why: a forward push
   # in single support puts the stance foot on its toe. Log of mpc+position, 5 N s forward in single support, seed 0
@@ -320,9 +353,9 @@ architectures:
     # 5 lose, single support right instantaneous+velocity most, -2.0; cells at 10 N s or more 10 -> 12 of 16). With
     # every direction adjusted, 10 of the 16 lose up to 5 N s. Plain walks (2 m, 10 m, seeds 0-1): no step adjusted,
     # log.csv byte-identical; the robustness grid (`dcmwalk robustness --arch instantaneous+position`) all as
-    # expected. Not in instantaneous+velocity: there the grid's com_height 0.52, swing_height 0.03 and
-    # step_width_nominal 0.10 walks fell for both seeds (17 adjustments in the 0.52 seed-0 walk, which walks
-    # without step adjustment). With step_timing (below) on as well, on one build (off = step_adjustment.enabled=
+    # expected. In instantaneous+velocity the grid's com_height 0.52, swing_height 0.03 and step_width_nominal 0.10
+    # walks fell for both seeds (17 adjustments in the 0.52 seed-0 walk, which walks without step adjustment): the
+    # noise of its DCM estimate, fixed in session 9 (above, instantaneous_velocity). With step_timing (below) on as well, on one build (off = step_adjustment.enabled=
     # false): single support 11.0 / 11.5 / 6.5 / 5.5 -> 11.0 / 13.5 / 12.0 / 5.5, double support 13.5 / 14.5 / 8.0 /
     # 15.0 -> 12.5 / 14.0 / 8.0 / 15.5. In this robot file: not measured on Talos.
     step_adjustment:
