@@ -41,7 +41,13 @@ def test_instantaneous_velocity_desired_zmp_keeps_the_margin_inside_the_support_
     assert 1 in s_on  # DcmStatus::clamped: the clamp did act
     # Cross-check with the clamp off (the same walk): eq. 7's output then enters the margin and leaves the box
     # (measured: 6 % of the ticks within 1.7 cm of an edge, down to 5 mm outside), so the bound above is the clamp's.
-    off, s_off = edge_distances(tmp_path, "off", "--set", "dcm_controller.instantaneous.clamp_to_polygon=false")
+    # Both with the session-8 DCM estimate (the gyro unfiltered, estimation.joint_velocity_cutoff_gyro=false): with
+    # the filter (iCub's default since session 9) the estimate's noise is gone and on this walk eq. 7's output stays
+    # 1.59 cm or more inside the box with the clamp off too, so no plain walk tells the clamp apart there.
+    raw = ("--set", "estimation.joint_velocity_cutoff_gyro=false")
+    on_raw, s_on_raw = edge_distances(tmp_path, "on_raw", *raw)
+    assert min(on_raw) >= MARGIN - 5e-4 and 1 in s_on_raw, min(on_raw)
+    off, s_off = edge_distances(tmp_path, "off", *raw, "--set", "dcm_controller.instantaneous.clamp_to_polygon=false")
     assert min(off) < MARGIN - 5e-3 and 1 not in s_off
     # The position architecture keeps eq. 7 unclamped (the clamp cost it a Table I bisection step).
     assert "clamp_to_polygon: false" in run("config", "--dcm-controller", "instantaneous",
