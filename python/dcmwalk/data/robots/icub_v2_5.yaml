@@ -230,8 +230,9 @@ architectures:
     # session 8 the robustness grid fell 6 times with outward_only here: the estimate's noise above fired 108
     # adjustments in 52 plain walks (17 and a fall in the CoM height 0.52 m seed-0 walk); with the gyro filtered,
     # none fire and the grid is all as expected (`dcmwalk robustness --arch instantaneous+velocity --jobs 1`, 0 of
-    # 84). Measured on one build (`dcmwalk pushes --arch instantaneous+velocity --seeds 2 --jobs 2`, N s forward /
-    # backward / left / right; before = both switches off, gyro = the filter alone), before -> gyro -> this:
+    # 84; with the filter off on the same build 86 adjustments, 3 falls). Measured on one build (`dcmwalk pushes
+    # --arch instantaneous+velocity --seeds 2 --jobs 2`, N s forward / backward / left / right; before = both
+    # switches off, gyro = the filter alone; runs/pushes_s9_ivel_*), before -> gyro -> this:
     #   standing       12.0 / 12.0 / 17.5 / 18.0 in all three;
     #   single support 13.0 / 12.0 / 9.0 / 8.0 -> 13.0 / 12.0 / 9.0 / 7.5 -> 13.0 / 12.5 / 12.5 / 8.0;
     #   double support 13.0 / 15.5 / 7.5 / 13.5 -> 12.5 / 16.0 / 8.0 / 14.0 -> 12.5 / 16.0 / 8.0 / 16.0
