@@ -241,7 +241,9 @@ architectures:
     # forward 12.0 (a 12.5 N s forward push, seed 1, retargets the next swing 9 cm back and 4.5 cm out and falls);
     # with standing_recovery on (its default) standing right 16.0. Plain walks (2 m and 10 m, seeds 0-1): no step
     # adjusted, log.csv byte-identical to the filter alone. Table I (fast_gait: no step adjustment, no joint
-    # velocity filter) 0.522 m/s unchanged. Not measured on Talos (hence this file).
+    # velocity filter) 0.522 m/s unchanged. Not measured on Talos (hence this file). The filter is not in
+    # instantaneous+position (same 7 Hz joint filter): there it gained 2 pushes cells by 0.5 N s and lost 3 by 0.5,
+    # and the plain walks' ground-truth DCM max grew 1-4 mm (docs/pushes.md, session 9).
     estimation:
       joint_velocity_cutoff_gyro: true
     step_adjustment:
