@@ -94,6 +94,9 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   validateParams(p_.swing_zmp, "swing_zmp");
   validateParams(p_.step_timing, "step_timing");
   hip_standing_only_ = p_.wholebody.angular_momentum_dcm_phases == "standing";
+  hip_lateral_edge_ = p_.wholebody.angular_momentum_dcm_lateral_walking == "edge" &&
+                      p_.wholebody.angular_momentum_dcm_lateral_gain > 0.0;
+  foot_geom_ = footGeometryOf(model.config());
   swing_zmp_.initialize(p_.swing_zmp, p_.dt);
   torso_frame_ = p_.wholebody.torso_frame.empty()
                      ? model.torsoFrame()
@@ -578,6 +581,7 @@ void WalkingController::runWholeBody() {
     wb_in_.W_xi_error = out_.walking ? Eigen::Vector2d::Zero() : Eigen::Vector2d(es.W_xi_edge - ps.W_xi);
   else
     wb_in_.W_xi_error = es.W_xi - ps.W_xi;
+  if (hip_lateral_edge_ && out_.walking) wb_in_.W_xi_error.y() = lateralEdgeError();
   ik_.setInput(wb_in_);
   out_.ik_status = ik_.advance();
   const auto& io = ik_.output();
@@ -585,6 +589,32 @@ void WalkingController::runWholeBody() {
   out_.W_H_B_des = io.W_H_B_des;
   out_.s_des = out_.position_mode ? io.s_des : es.s;
   out_.s_dot_des = io.s_dot_cmd;
+}
+
+// The lateral hip strategy's error while a plan runs with angular_momentum_dcm_lateral_walking = edge: the
+// estimate's lateral (world y, as the IK takes it) DCM error against the plan, only while the ankle has no more to
+// give sideways: single support, the desired ZMP or the measured CoP (low-passed, es.W_zmp) within kEdge of the
+// stance sole's outer edge or beyond it (in the sole's own lateral axis), and the error pointing out over that edge;
+// zero otherwise, so that the IK's momentum decays with its tau. Why: a push out over the stance foot holds the CoP
+// on that edge for the whole single support (session 9, docs/pushes.md), while plain walks never open the gate, and
+// acting in every phase the strategy fell in the robustness grid (session 8: planner.com_height 0.55).
+double WalkingController::lateralEdgeError() const {
+  constexpr double kEdge = 0.005;  // [m]
+  const auto& es = out_.estimate;
+  const auto& ps = out_.ref;
+  const bool l = ps.feet[0].in_contact, r = ps.feet[1].in_contact;
+  if (l == r) return 0.0;
+  const planner::Foot f = l ? planner::Foot::Left : planner::Foot::Right;
+  const model::Pose& st = l ? es.W_H_L : es.W_H_R;
+  const planner::SoleBox b = planner::soleBox(foot_geom_, f, 0.0);
+  const double out = l ? 1.0 : -1.0;  // the outer side along the sole's y axis
+  const Eigen::Vector2d ys = st.R.col(1).head<2>().normalized();
+  const auto outward = [&](const Eigen::Vector2d& p) { return out * ys.dot(p - st.p.head<2>()); };
+  const double edge = (l ? b.hi.y() : -b.lo.y()) - kEdge;
+  // the desired ZMP, or the measured CoP (the desired ZMP of a clamped controller stays inside the edge)
+  const bool at_edge = outward(out_.W_zmp_des) >= edge || (es.zmp_valid && outward(es.W_zmp) >= edge);
+  const double e = es.W_xi.y() - ps.W_xi.y();
+  return at_edge && out * ys.y() * e > 0.0 ? e : 0.0;  // the error pointing out over the stance edge
 }
 
 // Foot CoP control (wholebody/foot_cop.hpp): the stance soles' references turned so that each foot's measured

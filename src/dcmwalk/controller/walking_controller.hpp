@@ -186,6 +186,7 @@ class WalkingController {
   void estimate();
   void reanchorPlan(estimation::Anchor a);
   bool landedFoot(const planner::PlanSample& ps, estimation::Anchor& a) const;
+  double lateralEdgeError() const;
   void sampleReferences();
   void adjustSteps();
   void adjustSwing();
@@ -237,6 +238,8 @@ class WalkingController {
   bool recovery_edge_ = false;  ///< step_adjustment.recovery_dcm == "edge"
   bool recovery_swung_ = false;  ///< the recovery step's swing has started
   bool hip_standing_only_ = false;  ///< wholebody.angular_momentum_dcm_phases == standing (set by initialize)
+  bool hip_lateral_edge_ = false;   ///< wholebody.angular_momentum_dcm_lateral_walking == edge (set by initialize)
+  planner::FootGeometry foot_geom_;  ///< the robot's soles (set by initialize)
   bool recovery_plan_ = false;   ///< a standing recovery plan is in force (no CoM command bound, zmp_com.hpp)
   bool recovering_ = false;      ///< a recovery plan (recovery_dcm = edge) runs: no swing adjustment
   TipHold tip_;

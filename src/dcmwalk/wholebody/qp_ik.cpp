@@ -234,8 +234,15 @@ void WholeBodyIk::prepare() {
         if (std::abs(in_.W_xi_error.y()) <= d) lat_spent_ = false;  // re-armed once the error is back
       }
       k_ref_ += k_hip_;
+      const double ramp = std::min(1.0, std::abs(k_hip_.x()) / (0.1 * kmax));
       if (G_lat > 0.0 && params_.angular_momentum_dcm_lateral_weight > 0.0 && k_hip_.x() != 0.0)
-        axes.x() += params_.angular_momentum_dcm_lateral_weight * std::min(1.0, std::abs(k_hip_.x()) / (0.1 * kmax));
+        axes.x() += params_.angular_momentum_dcm_lateral_weight * ramp;
+      const double f_T = params_.angular_momentum_dcm_lateral_torso_factor;
+      if (G_lat > 0.0 && f_T > 0.0 && k_hip_.x() != 0.0) {  // the torso frame's roll held level (header)
+        const double c = wT * f_T * ramp;
+        p.H.noalias() += c * J_T_.row(3).transpose() * J_T_.row(3);
+        p.g.noalias() -= (c * v_T_.x()) * J_T_.row(3).transpose();
+      }
     }
     for (int a = 0; a < 3; ++a) DA_k_.row(a) = axes[a] * A_G_.row(3 + a);
     out_.W_k_hip = k_hip_;

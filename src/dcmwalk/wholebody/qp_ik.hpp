@@ -45,6 +45,13 @@
 // set). The joint limits bound the burst as well: the QP stops a joint at its limit (18). How much it can give:
 // rotating the trunk by theta (inertia I about the CoM) moves the DCM by at most I theta / (m z) (docs/pushes.md,
 // "Lateral hip strategy"): on iCub 0.81 kg m^2 over the torso roll's 30 deg, 2.4 cm, 3.5 N s of chest push.
+// A torso factor f_T (angular_momentum_dcm_lateral_torso_factor, session 9; 0 = none) adds
+// w_T f_T min(1, |k_h,x| / (0.1 k_max)) to the torso task's roll (world x) row while k_h,x is not 0: the torso frame
+// (iCub's root_link, the pelvis) is held level, so the roll momentum comes from the trunk and the arms and not from
+// the stance hip, which lifts the swing hip (on iCub a pelvis rolled 14 deg straightened the swing knee and the
+// landing foot hovered; docs/pushes.md, session 9). Which error the walking controller passes while a plan runs:
+// angular_momentum_dcm_lateral_walking (phases: as angular_momentum_dcm_phases; edge: only in single support with
+// the desired ZMP or the measured CoP at the stance sole's outer edge, WalkingController::lateralEdgeError).
 //
 // Fallbacks (never a NaN to the joints): if the QP fails, the hard tasks are relaxed into soft ones of weight
 // `relaxed_task_weight` (status relaxed, warning set); if that fails too, the same relaxed problem without its
@@ -116,6 +123,12 @@ struct WholeBodyParams {
   double angular_momentum_dcm_lateral_gain = 0.0;    ///< G_lat of the roll hip strategy [-] (0: off)
   double angular_momentum_dcm_lateral_weight = 0.0;  ///< f_lat, roll factor added while it acts [-]
   double angular_momentum_dcm_lateral_budget = 0.0;  ///< B, roll momentum integral per burst [kg m^2] (0: none)
+  double angular_momentum_dcm_lateral_torso_factor = 0.0;  ///< f_T, torso task roll factor while it acts [-]
+  /// While a plan runs, which lateral error the lateral hip strategy gets (read by the walking controller):
+  /// "phases" as angular_momentum_dcm_phases says; "edge" only in single support while the desired ZMP or the
+  /// measured CoP is at or beyond the stance sole's outer edge and the error points out over that edge (session 9,
+  /// docs/pushes.md).
+  std::string angular_momentum_dcm_lateral_walking = "phases";
   int max_iter = 1000;                  ///< QP iteration cap
   double eps_abs = 1e-9;                ///< QP absolute tolerance
   /// Velocity mode: the kinematics at the measured configuration are taken from the estimator's pass at the
@@ -175,6 +188,16 @@ struct WholeBodyParams {
           "Lateral hip strategy: once the roll momentum of the solution integrates to this (inertia times angle) "
           "since a burst began, its momentum returns to 0 within 0.1 s and it acts again only once the error is "
           "back within the deadband (0: no budget)");
+    v.num("angular_momentum_dcm_lateral_torso_factor", angular_momentum_dcm_lateral_torso_factor, "-", ge(0.0),
+          "Lateral hip strategy: factor of torso_weight added to the torso task's roll (world x) row while its "
+          "momentum is not 0, ramped as angular_momentum_dcm_lateral_weight (0: none): the torso frame (iCub's "
+          "pelvis) kept level, so that the trunk and the arms give the roll momentum and the swing leg still "
+          "reaches the floor");
+    v.choice("angular_momentum_dcm_lateral_walking", angular_momentum_dcm_lateral_walking, {"phases", "edge"},
+             "Lateral hip strategy while a plan runs: on the lateral error angular_momentum_dcm_phases gives "
+             "(phases), or on the estimate's lateral DCM error only in single support while the desired ZMP or the "
+             "measured CoP is within 5 mm of the stance sole's outer edge or beyond it and the error points out "
+             "over that edge, zero otherwise so that its momentum decays (edge)");
     v.num("max_iter", max_iter, "-", ge(1.0), "QP iteration cap");
     v.num("eps_abs", eps_abs, "-", gt(0.0), "QP absolute tolerance");
     v.flag("share_kinematics", share_kinematics,

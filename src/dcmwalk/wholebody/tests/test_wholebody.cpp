@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -379,6 +380,61 @@ TEST(WholeBodyIk, LateralHipStrategyBuildsRollMomentumOfTheSignThatPullsTheDcmBa
     EXPECT_LT(foot_err, 1e-3);
     EXPECT_LT(com_err, 1e-3);
   }
+}
+
+// The lateral hip strategy's torso factor (angular_momentum_dcm_lateral_torso_factor, qp_ik.hpp): standing at home
+// in position mode as above, a lateral DCM error of 2.5 cm to the right held 0.3 s. With the factor the torso frame
+// (iCub's root_link, the pelvis) stays nearer level and the torso roll joint turns further, while the solution's
+// roll momentum keeps the sign that pulls the DCM back: checked on the torso frame's roll (its pose in the solution)
+// and on the torso roll joint, two views of where the momentum comes from. With the lateral gain at 0 the factor
+// leaves the solution bit for bit (it acts only while the burst's momentum is not 0).
+TEST(WholeBodyIk, LateralTorsoFactorKeepsTheTorsoFrameLevelWhileTheTrunkGivesTheRollMomentum) {
+  const RobotModel& m = icub();
+  const Standing st = walkref::standingAtHome(m);
+  auto params = [](double G_lat, double f_T) {
+    WholeBodyParams p;
+    p.angular_momentum_weight = 50.0;
+    p.angular_momentum_axes = {0.0, 1.0, 0.0};
+    p.angular_momentum_dcm_lateral_gain = G_lat;
+    p.angular_momentum_dcm_lateral_weight = 4.0;
+    p.angular_momentum_dcm_lateral_torso_factor = f_T;
+    return p;
+  };
+  const auto& names = m.jointNames();
+  const int torso_roll = static_cast<int>(std::find(names.begin(), names.end(), "torso_roll") - names.begin());
+  ASSERT_LT(torso_roll, static_cast<int>(names.size()));
+  struct Burst { double frame_roll_deg = 0, joint_roll_deg = 0, k_min = 1e9; };
+  auto burst = [&](double G_lat, double f_T, std::vector<Eigen::VectorXd>* nus) {
+    WholeBodyIk ik;
+    ik.initialize(params(G_lat, f_T), m);
+    WholeBodyIn in = standingInput(st);
+    Burst b;
+    for (int n = 1; n <= 30; ++n) {
+      in.W_xi_error = Eigen::Vector2d(0.0, -0.025);
+      ik.setInput(in);
+      EXPECT_EQ(ik.advance(), IkStatus::ok) << n;
+      const WholeBodyOut& o = ik.output();
+      if (nus) nus->push_back(o.nu);
+      b.k_min = std::min(b.k_min, o.W_k_com.x());
+      RobotData d(m);
+      update(m, d, o.W_H_B_des, o.s_des);
+      const Eigen::Matrix3d R = framePose(m, d, m.torsoFrame()).R * st.W_R_T.transpose();
+      b.frame_roll_deg = std::abs(std::atan2(R(2, 1), R(2, 2))) * 180.0 / M_PI;
+      b.joint_roll_deg = std::abs(o.s_des[torso_roll] - st.s[torso_roll]) * 180.0 / M_PI;
+    }
+    return b;
+  };
+  const Burst without = burst(3.0, 0.0, nullptr), with = burst(3.0, 10.0, nullptr);
+  std::printf("[lateral torso factor] torso frame roll %.2f -> %.2f deg, torso roll joint %.2f -> %.2f deg, the "
+              "solution's roll momentum at least %.3f / %.3f kg m^2/s\n", without.frame_roll_deg,
+              with.frame_roll_deg, without.joint_roll_deg, with.joint_roll_deg, without.k_min, with.k_min);
+  EXPECT_LT(with.frame_roll_deg, 0.5 * without.frame_roll_deg);
+  EXPECT_GT(with.joint_roll_deg, without.joint_roll_deg);
+  EXPECT_GT(with.k_min, 0.0);  // every tick: the sign that pulls the DCM back
+  std::vector<Eigen::VectorXd> off_plain, off_factor;
+  burst(0.0, 0.0, &off_plain);
+  burst(0.0, 10.0, &off_factor);
+  for (size_t i = 0; i < off_plain.size(); ++i) EXPECT_EQ(off_plain[i], off_factor[i]) << i;
 }
 
 TEST(WholeBodyIk, PostureTaskBringsJointsToHomeWithFeetFixed) {
