@@ -1,6 +1,7 @@
 """The lateral hip strategy (wholebody.angular_momentum_dcm_lateral_gain, wholebody/qp_ik.hpp, session 8; switched on
-here: off in iCub's robot file since it tripped the robustness grid, see its `architectures.instantaneous_position`
-comment): a push out over the stance foot of 6.5 N s early in a single
+here at the gains iCub's robot file gives instantaneous+position, where since session 9 it acts while walking only at
+the stance edge with a torso factor, see its `architectures.instantaneous_position` comment and
+test_lateral_hip_edge.py): a push out over the stance foot of 6.5 N s early in a single
 support while walking at 0.2 m/s (`dcmwalk pushes` protocol: 0.2 s on the chest 20 ms after the left foot's
 lift-off, the right foot in stance, nominal realism) is survived by instantaneous+position with the strategy and
 falls with the gain at 0 (the same build, the switch alone). The mechanism on the same runs: with it the trunk leans
@@ -35,7 +36,7 @@ def _right_push(arch, seed, extra):
 
 @pytest.mark.parametrize("seed", SEEDS)
 def test_a_push_out_over_the_stance_foot_is_survived_with_the_lateral_hip_strategy_and_falls_without(seed):
-    # The strategy is off in the robot file's instantaneous_position section (the robustness grid): switched on here.
+    # The gains of the robot file's instantaneous_position section, set here so that the premise is this switch's.
     on, roll_on, _ = _right_push(ARCH, seed, ["wholebody.angular_momentum_dcm_lateral_gain=3",
                                               "wholebody.angular_momentum_dcm_lateral_weight=4"])
     off, _, roll_off_abs = _right_push(ARCH, seed, ["wholebody.angular_momentum_dcm_lateral_gain=0"])

@@ -368,12 +368,32 @@ architectures:
     wholebody:
       angular_momentum_weight: 50
       angular_momentum_axes: [0, 1, 0]
-      # Not the lateral hip strategy (above; it was on here for part of session 8, with the gains listed there):
-      # on the final tree the parameter-robustness grid's planner.com_height 0.55, seed 0, fell at 1.77 m with it
-      # (15 step adjustments and 12 lift-off delays in a plain 2 m walk: the burst fires at that height, and the
-      # outward steps and the step timing follow it) and walks with the gain at 0 (none of either), as it does with
-      # step adjustment or step timing off; Table I (fast_gait) 0.506 with it, 0.522 m/s without (one build,
-      # seeds 0-1). To use it: --set wholebody.angular_momentum_dcm_lateral_gain=3 (and _lateral_weight=4).
+      # The lateral hip strategy (above), while walking only at the stance edge (session 9, docs/pushes.md "Session 9:
+      # single support right"; off: wholebody.angular_momentum_dcm_lateral_gain=0): with
+      # angular_momentum_dcm_lateral_walking: edge a plan running passes it the lateral DCM error only in single
+      # support while the desired ZMP or the measured CoP is within 5 mm of the stance sole's outer edge (or beyond)
+      # and the error points out over it; angular_momentum_dcm_lateral_torso_factor 3 holds the pelvis (iCub's torso
+      # frame) level while it acts. Why: acting in every phase (session 8) it tripped the robustness grid's
+      # planner.com_height 0.55 walk (fell at 1.77 m, 15 step adjustments, 12 lift-off delays; with the gate it walks
+      # with none) and cost Table I a bisection step; rolling the pelvis (14-15 deg through the stance hip, 6.5-7.5
+      # N s out over the stance foot, seed 0, ground truth) lifted the swing hip until the swing knee was straight
+      # (-6 deg; -21 with the factor, the pelvis within 4-5 deg) and the landing foot hovered up to 8 mm through the
+      # double support (3-4 mm with the factor, as without the strategy: the stance foot's roll). Measured on one
+      # build (d01925f + this, iCub, nominal; off = the gain at 0, the tree before):
+      #   `dcmwalk pushes --arch instantaneous+position --seeds 2`, N s forward / backward / left / right: standing
+      #   12.5 / 12.5 / 16.5 / 16.5 -> 12.5 / 12.5 / 18.5 / 18.5, single support 11.0 / 13.5 / 12.0 / 5.5 -> 11.0 /
+      #   13.5 / 12.5 / 7.0, double support 12.5 / 14.0 / 8.0 / 15.5 -> 13.0 / 14.5 / 8.5 / 14.5 (7 cells gain, double
+      #   support right loses 1.0); single support right, seeds 0-1 at 5.0-8.5 N s: survived up to 5.5 -> 7.0 (9 of
+      #   16 runs with factor 0 or 10, 7 with gain 3 at factor 0, 10 with these);
+      #   plain walks (0.2 m/s, 2 m and 10 m, seeds 0-1): log.csv byte-identical (the gate never opens);
+      #   `dcmwalk robustness --arch instantaneous+position`: 0 of 84 not as expected; Table I (`dcmwalk benchmark
+      #   --workers 1 --seeds 2 --v-min 0.35`): 0.522 m/s either way (DCM error max 7.41 -> 6.45 cm).
+      # mpc+position keeps it standing only: gated while walking it gained no walking cell there (the step adapter's
+      # replan resets the plan's DCM to the estimate, so the error it sees is ~0).
+      angular_momentum_dcm_lateral_gain: 3
+      angular_momentum_dcm_lateral_weight: 4
+      angular_momentum_dcm_lateral_walking: edge
+      angular_momentum_dcm_lateral_torso_factor: 3
       # The hip strategy on that task (wholebody/qp_ik.hpp; off: wholebody.angular_momentum_dcm_gain=0): while the
       # DCM error exceeds 2 cm the trunk and the arms build pitch momentum that moves the centroidal moment pivot
       # past the CoP by 3 times the excess. Log of 9 N s forward in single support, seed 0 (ground truth): torso
