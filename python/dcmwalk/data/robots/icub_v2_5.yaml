@@ -384,10 +384,11 @@ architectures:
       #   12.5 / 12.5 / 16.5 / 16.5 -> 12.5 / 12.5 / 18.5 / 18.5, single support 11.0 / 13.5 / 12.0 / 5.5 -> 11.0 /
       #   13.5 / 12.5 / 7.0, double support 12.5 / 14.0 / 8.0 / 15.5 -> 13.0 / 14.5 / 8.5 / 14.5 (7 cells gain, double
       #   support right loses 1.0); single support right, seeds 0-1 at 5.0-8.5 N s: survived up to 5.5 -> 7.0 (9 of
-      #   16 runs with factor 0 or 10, 7 with gain 3 at factor 0, 10 with these);
+      #   16 runs with factor 0 or 10, 7 with gain 3 at factor 0, 10 with these), on seeds 0-3 5.5 -> 7.0 too;
       #   plain walks (0.2 m/s, 2 m and 10 m, seeds 0-1): log.csv byte-identical (the gate never opens);
       #   `dcmwalk robustness --arch instantaneous+position`: 0 of 84 not as expected; Table I (`dcmwalk benchmark
-      #   --workers 1 --seeds 2 --v-min 0.35`): 0.522 m/s either way (DCM error max 7.41 -> 6.45 cm).
+      #   --workers 1 --seeds 2 --v-min 0.35`): 0.522 m/s either way (DCM error max 7.41 -> 6.45 cm). The same on
+      #   db3da83 + this.
       # mpc+position keeps it standing only: gated while walking it gained no walking cell there (the step adapter's
       # replan resets the plan's DCM to the estimate, so the error it sees is ~0).
       angular_momentum_dcm_lateral_gain: 3
