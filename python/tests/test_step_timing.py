@@ -60,3 +60,31 @@ def test_the_liftoff_is_delayed_while_the_dcm_is_not_capturable_and_no_reference
         inner = (d_on["t"] > t0) & (d_on["t"] < t0 + dur - dt)
         for c in ("lfoot_x_des", "lfoot_y_des", "lfoot_z_des", "rfoot_x_des", "rfoot_y_des", "rfoot_z_des"):
             assert np.ptp(d_on[c][inner]) < 1e-3, (c, t0)
+
+
+def test_a_dcm_just_beyond_the_double_support_polygons_front_edge_still_waits_with_a_negative_dcm_margin():
+    """iCub's instantaneous+position runs step_timing.dcm_margin -0.02 (session 9, robot file): walking forward, the
+    DCM sits on the double-support polygon's front diagonal edge. 7.5 N s out over the stance foot in single support
+    (the pushes protocol, seed 0): with margin 0 the DCM is 1 mm beyond that edge at the planned lift-off, the wait
+    stops after 2 delays and the right foot lifts at 5.68 s with the DCM 5.5 cm right of the left sole's inner edge,
+    and the robot falls; with -0.02 it lifts at 5.88 s (7 delays), the DCM 0.3 cm short of that edge, and walks.
+    Checked two ways: the fall detector, and the log's first right-foot lift-off after the push (later, and with the
+    true DCM nearer the left sole)."""
+    from dcmwalk import pushes
+    from push_runs import single_support_push
+    force = 7.5 / pushes.PUSH_DURATION_S
+    on, log_on, sched = single_support_push("instantaneous+position", "right", force, 0)
+    off, log_off, _ = single_support_push("instantaneous+position", "right", force, 0, ["step_timing.dcm_margin=0"])
+    assert not on["fell"], on.get("fall_reason")
+    assert off["fell"]
+
+    def liftoff(log):  # the first right-foot swing (phase 1) after the push, and the true DCM's y there
+        t = log["t"]
+        i = int(np.argmax((t > sched["push_time_s"]) & (log["phase"] == 1)))
+        xi = log["com_y_true"] + np.gradient(log["com_y_true"], t) / 4.30
+        return t[i], xi[i], log["lfoot_y_true"][i]
+
+    t_on, xi_on, l_on = liftoff(log_on)
+    t_off, xi_off, l_off = liftoff(log_off)
+    assert t_on > t_off + 0.1  # waited longer
+    assert (l_on - 0.036) - xi_on < (l_off - 0.036) - xi_off - 0.03  # the DCM nearer the left sole's inner edge

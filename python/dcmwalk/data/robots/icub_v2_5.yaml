@@ -421,5 +421,16 @@ architectures:
     # / 14.0, mpc+velocity 6.5 / 10.5 -> 9.0 / 14.5, instantaneous+velocity 7.5 / 13.5 -> 8.5 / 15.5) but
     # backward loses (13.0 -> 11.0, 17.0 -> 16.5, 15.5 -> 14.5) and forward for the velocity ones (13.5 -> 12.5,
     # 13.0 -> 12.5); docs/pushes.md, session 8.
+    # With dcm_margin -0.02 (session 9; the default 0): a delay also while the DCM is up to 2 cm outside the double-
+    # support polygon. Why: walking forward, the DCM sits on the polygon's front diagonal edge (the hull of the rear
+    # right foot and the front left one): 7.5 N s out over the stance foot in single support (seed 0, log.csv) puts it
+    # at (0.768, -0.034) m at the planned lift-off, 1 mm beyond that edge (x 0.769 there), so the wait stopped after
+    # 2 delays and the right foot lifted at 5.68 s with the DCM 5.5 cm right of the left sole's inner edge (fell);
+    # with -0.02 it waits 7 delays, lifts at 5.88 s with the DCM 0.3 cm short of it, and walks. Measured on one build
+    # (db3da83 + the lateral hip strategy at the edge, nominal; `dcmwalk pushes --arch instantaneous+position --seeds
+    # 2`, 0 -> -0.02, N s): single support left / right 12.5 / 7.0 -> 13.0 / 7.5, every other cell the same
+    # (single support right on seeds 0-3: 7.0 either way); plain walks (2 m, 10 m, seeds 0-1) byte-identical;
+    # `dcmwalk robustness --arch instantaneous+position` 0 of 84 not as expected; Table I 0.522 -> 0.537 m/s.
     step_timing:
       enabled: true
+      dcm_margin: -0.02
