@@ -581,7 +581,11 @@ void WalkingController::runWholeBody() {
     wb_in_.W_xi_error = out_.walking ? Eigen::Vector2d::Zero() : Eigen::Vector2d(es.W_xi_edge - ps.W_xi);
   else
     wb_in_.W_xi_error = es.W_xi - ps.W_xi;
-  if (hip_lateral_edge_ && out_.walking) wb_in_.W_xi_error.y() = lateralEdgeError();
+  wb_in_.heading = ps.heading;  // the frame of the IK's momentum axes and hip strategies (qp_ik.hpp)
+  if (hip_lateral_edge_ && out_.walking) {  // the error's lateral part (heading y) replaced by the gated one
+    const Eigen::Vector2d y_h(-std::sin(ps.heading), std::cos(ps.heading));
+    wb_in_.W_xi_error += y_h * (lateralEdgeError(y_h) - y_h.dot(wb_in_.W_xi_error));
+  }
   ik_.setInput(wb_in_);
   out_.ik_status = ik_.advance();
   const auto& io = ik_.output();
@@ -592,13 +596,13 @@ void WalkingController::runWholeBody() {
 }
 
 // The lateral hip strategy's error while a plan runs with angular_momentum_dcm_lateral_walking = edge: the
-// estimate's lateral (world y, as the IK takes it) DCM error against the plan, only while the ankle has no more to
+// estimate's lateral DCM error against the plan along y_h (the heading's left axis), only while the ankle has no more to
 // give sideways: single support, the desired ZMP or the measured CoP (low-passed, es.W_zmp) within kEdge of the
 // stance sole's outer edge or beyond it (in the sole's own lateral axis), and the error pointing out over that edge;
 // zero otherwise, so that the IK's momentum decays with its tau. Why: a push out over the stance foot holds the CoP
 // on that edge for the whole single support (session 9, docs/pushes.md), while plain walks never open the gate, and
 // acting in every phase the strategy fell in the robustness grid (session 8: planner.com_height 0.55).
-double WalkingController::lateralEdgeError() const {
+double WalkingController::lateralEdgeError(const Eigen::Vector2d& y_h) const {
   constexpr double kEdge = 0.005;  // [m]
   const auto& es = out_.estimate;
   const auto& ps = out_.ref;
@@ -613,8 +617,8 @@ double WalkingController::lateralEdgeError() const {
   const double edge = (l ? b.hi.y() : -b.lo.y()) - kEdge;
   // the desired ZMP, or the measured CoP (the desired ZMP of a clamped controller stays inside the edge)
   const bool at_edge = outward(out_.W_zmp_des) >= edge || (es.zmp_valid && outward(es.W_zmp) >= edge);
-  const double e = es.W_xi.y() - ps.W_xi.y();
-  return at_edge && out * ys.y() * e > 0.0 ? e : 0.0;  // the error pointing out over the stance edge
+  const double e = y_h.dot(es.W_xi - ps.W_xi);
+  return at_edge && out * ys.dot(y_h) * e > 0.0 ? e : 0.0;  // the error pointing out over the stance edge
 }
 
 // Foot CoP control (wholebody/foot_cop.hpp): the stance soles' references turned so that each foot's measured

@@ -186,7 +186,7 @@ class WalkingController {
   void estimate();
   void reanchorPlan(estimation::Anchor a);
   bool landedFoot(const planner::PlanSample& ps, estimation::Anchor& a) const;
-  double lateralEdgeError() const;
+  double lateralEdgeError(const Eigen::Vector2d& y_h) const;
   void sampleReferences();
   void adjustSteps();
   void adjustSwing();

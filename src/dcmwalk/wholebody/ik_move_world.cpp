@@ -11,7 +11,7 @@ void WholeBodyIk::moveWorld(const model::Pose& T) {
   };
   move(W_H_B_eval_);
   move(out_.W_H_B_des);
-  for (auto* v : {&int_L_, &int_R_, &int_C_, &int_k_, &k_hip_}) *v = T.R * *v;
+  for (auto* v : {&int_L_, &int_R_, &int_C_, &int_k_}) *v = T.R * *v;  // k_hip_ is in the heading frame
   prev_nu_.head<3>() = T.R * prev_nu_.head<3>().eval();
   prev_nu_.segment<3>(3) = T.R * prev_nu_.segment<3>(3).eval();
   if (out_.nu.size() == prev_nu_.size()) out_.nu.head<6>() = prev_nu_.head<6>();

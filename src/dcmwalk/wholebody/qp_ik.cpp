@@ -98,6 +98,7 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
   A_.setZero(15, nv_);
   A_G_.setZero(6, nv_);
   DA_k_.setZero(3, nv_);
+  J_roll_.setZero(nv_);
   int_k_.setZero();
   k_ref_.setZero();
   k_hip_.setZero();
@@ -148,6 +149,7 @@ void WholeBodyIk::setInput(const WholeBodyIn& in) {
   in_.W_R_T_ref = in.W_R_T_ref;
   // A non-finite DCM error (a broken estimate) does not reach the hip strategy's integral.
   in_.W_xi_error = in.W_xi_error.allFinite() ? in.W_xi_error : Eigen::Vector2d::Zero();
+  in_.heading = std::isfinite(in.heading) ? in.heading : 0.0;  // likewise the heading (a broken plan)
   in_.B_kinematics = in.B_kinematics;
   input_ok_ = in.W_H_B.p.allFinite() && in.W_H_B.R.allFinite() && in.W_v_B.allFinite() && in.s.allFinite() &&
               in.s_dot.allFinite() && in.W_H_L_ref.p.allFinite() && in.W_H_L_ref.R.allFinite() &&
@@ -208,20 +210,25 @@ void WholeBodyIk::prepare() {
     model::centroidalMomentumMatrix(m, d, A_G_);
     const double wk = params_.angular_momentum_weight;
     k_ref_ = -params_.angular_momentum_gain * int_k_;
+    // The axes of the task and of the hip strategy are the heading frame's (x forward, y left, z up; header):
+    // R_h = rotZ(heading), D_k = R_h diag(axes) R_h^T, the DCM error's components e_h = R_h^T e and k_h in it.
+    const double ch = std::cos(in_.heading), sh = std::sin(in_.heading);
+    R_h_ << ch, -sh, 0.0, sh, ch, 0.0, 0.0, 0.0, 1.0;
     Eigen::Vector3d axes(params_.angular_momentum_axes[0], params_.angular_momentum_axes[1],
                          params_.angular_momentum_axes[2]);
     const double G = params_.angular_momentum_dcm_gain, G_lat = params_.angular_momentum_dcm_lateral_gain;
     if (G > 0.0 || G_lat > 0.0) {  // hip strategy (header)
       const double d = params_.angular_momentum_dcm_deadband, kmax = params_.angular_momentum_dcm_max;
       auto excess = [d](double e) { return std::copysign(std::max(std::abs(e) - d, 0.0), e); };
+      const Eigen::Vector2d e_h(ch * in_.W_xi_error.x() + sh * in_.W_xi_error.y(),
+                                -sh * in_.W_xi_error.x() + ch * in_.W_xi_error.y());
       const double g_roll = G_lat > 0.0 ? G_lat : G;  // G alone: both axes, as before the lateral gain
-      Eigen::Vector3d rate(-mass_ * 9.81 * g_roll * excess(in_.W_xi_error.y()),
-                           mass_ * 9.81 * G * excess(in_.W_xi_error.x()), 0.0);
+      Eigen::Vector3d rate(-mass_ * 9.81 * g_roll * excess(e_h.y()), mass_ * 9.81 * G * excess(e_h.x()), 0.0);
       Eigen::Vector3d decay = k_hip_ / params_.angular_momentum_dcm_decay;
       const double B = params_.angular_momentum_dcm_lateral_budget;
       if (G_lat > 0.0 && B > 0.0) {  // the lateral burst's budget (header)
         if (k_hip_.x() != 0.0 && !lat_spent_) {
-          lat_q_ += out_.W_k_com.x() * dt_;  // the previous solution's roll momentum
+          lat_q_ += R_h_.col(0).dot(out_.W_k_com) * dt_;  // the previous solution's roll momentum
           if (lat_q_ * std::copysign(1.0, k_hip_.x()) >= B) lat_spent_ = true;
         }
         if (lat_spent_) rate.x() = 0.0, decay.x() = k_hip_.x() / kLateralStopTau;
@@ -231,21 +238,23 @@ void WholeBodyIk::prepare() {
       if (G_lat > 0.0 && std::abs(k_hip_.x()) < 1e-9) {  // decayed: the burst is over
         k_hip_.x() = 0.0;
         lat_q_ = 0.0;
-        if (std::abs(in_.W_xi_error.y()) <= d) lat_spent_ = false;  // re-armed once the error is back
+        if (std::abs(e_h.y()) <= d) lat_spent_ = false;  // re-armed once the error is back
       }
-      k_ref_ += k_hip_;
+      k_ref_.noalias() += R_h_ * k_hip_;
       const double ramp = std::min(1.0, std::abs(k_hip_.x()) / (0.1 * kmax));
       if (G_lat > 0.0 && params_.angular_momentum_dcm_lateral_weight > 0.0 && k_hip_.x() != 0.0)
         axes.x() += params_.angular_momentum_dcm_lateral_weight * ramp;
       const double f_T = params_.angular_momentum_dcm_lateral_torso_factor;
       if (G_lat > 0.0 && f_T > 0.0 && k_hip_.x() != 0.0) {  // the torso frame's roll held level (header)
-        const double c = wT * f_T * ramp;
-        p.H.noalias() += c * J_T_.row(3).transpose() * J_T_.row(3);
-        p.g.noalias() -= (c * v_T_.x()) * J_T_.row(3).transpose();
+        const double c = wT * f_T * ramp;  // the roll row about the heading's x axis
+        J_roll_.noalias() = ch * J_T_.row(3) + sh * J_T_.row(4);
+        p.H.noalias() += c * J_roll_.transpose() * J_roll_;
+        p.g.noalias() -= (c * (ch * v_T_.x() + sh * v_T_.y())) * J_roll_.transpose();
       }
     }
-    for (int a = 0; a < 3; ++a) DA_k_.row(a) = axes[a] * A_G_.row(3 + a);
-    out_.W_k_hip = k_hip_;
+    D_k_.noalias() = R_h_ * axes.asDiagonal() * R_h_.transpose();
+    DA_k_.noalias() = D_k_ * A_G_.bottomRows<3>();
+    out_.W_k_hip.noalias() = R_h_ * k_hip_;
     p.H.noalias() += wk * A_G_.bottomRows<3>().transpose() * DA_k_;
     p.g.noalias() -= wk * DA_k_.transpose() * k_ref_;
   }

@@ -13,7 +13,10 @@
 // The joint position limits enter as velocity bounds that stop a joint at its limit within one tick.
 //
 // Optional centroidal angular momentum task (not in the paper; off by default, angular_momentum_weight = 0):
-//   + 1/2 w_k (A_k nu - k*)^T D_k (A_k nu - k*),   k* = -K_k int_0^t k dt,   D_k = diag(angular_momentum_axes)
+//   + 1/2 w_k (A_k nu - k*)^T D_k (A_k nu - k*),   k* = -K_k int_0^t k dt,   D_k = R_h diag(axes) R_h^T
+// (axes = angular_momentum_axes in the heading frame: roll about forward, pitch about left, yaw; R_h = rotZ of
+// WholeBodyIn::heading, the plan's heading), so that the task does not depend on where the world's x axis points:
+// a robot walking along world y gets the weights of one walking along x (test_ik_move_world).
 // with A_k the angular rows of the centroidal momentum matrix (model::centroidalMomentumMatrix, world-aligned,
 // about the CoM), k = A_k nu the angular momentum of the QP solution [kg m^2/s] and its integral accumulated
 // from the solutions (reset by reset()). The LIP of layer 2 assumes k = 0; the swing leg violates it and the
@@ -22,7 +25,8 @@
 // and the arms build while the DCM error e = xi - xi* (WholeBodyIn::W_xi_error, estimate minus plan) exceeds a
 // deadband d, so that the rate of change of k moves the centroidal moment pivot past the CoP by G e_d:
 //   e_d = sign(e) max(|e| - d, 0) per axis,   k_h_dot = m g G (e_d,x ... about y; -e_d,y about x) - k_h / tau,
-//   |k_h| <= k_max per axis.
+//   |k_h| <= k_max per axis,
+// with e and k_h in the heading frame (e = R_h^T (xi - xi*), k* += R_h k_h; x forward, y left).
 // Why the signs: with the CoM at height z, m c_ddot_x = m omega^2 (c_x - p_x) - k_y_dot / z, so a positive k_y_dot
 // (the trunk pitching forward) decelerates a CoM the CoP on the toe can no longer; likewise k_x_dot for y with the
 // opposite sign. G [-] is the CMP shift per metre of DCM error, tau [s] returns k_h to 0 when the error is gone.
@@ -46,7 +50,7 @@
 // rotating the trunk by theta (inertia I about the CoM) moves the DCM by at most I theta / (m z) (docs/pushes.md,
 // "Lateral hip strategy"): on iCub 0.81 kg m^2 over the torso roll's 30 deg, 2.4 cm, 3.5 N s of chest push.
 // A torso factor f_T (angular_momentum_dcm_lateral_torso_factor, session 9; 0 = none) adds
-// w_T f_T min(1, |k_h,x| / (0.1 k_max)) to the torso task's roll (world x) row while k_h,x is not 0: the torso frame
+// w_T f_T min(1, |k_h,x| / (0.1 k_max)) to the torso task's roll (heading x) row while k_h,x is not 0: the torso frame
 // (iCub's root_link, the pelvis) is held level, so the roll momentum comes from the trunk and the arms and not from
 // the stance hip, which lifts the swing hip (on iCub a pelvis rolled 14 deg straightened the swing knee and the
 // landing foot hovered; docs/pushes.md, session 9). Which error the walking controller passes while a plan runs:
@@ -110,7 +114,7 @@ struct WholeBodyParams {
   double relaxed_task_weight = 1e4;     ///< weight of the hard tasks when relaxed after a failed solve
   std::string fallback = "least_squares";  ///< least_squares | hold: when no QP solves (ik_fallback.hpp)
   double angular_momentum_weight = 0.0;  ///< w_k [s^2/(kg^2 m^4)] (0: task off)
-  std::vector<double> angular_momentum_axes = {1.0, 1.0, 1.0};  ///< D_k diagonal (world x, y, z)
+  std::vector<double> angular_momentum_axes = {1.0, 1.0, 1.0};  ///< D_k diagonal (heading x, y, z)
   double angular_momentum_gain = 0.0;   ///< K_k on the integral of k [1/s] (0: k* = 0)
   double angular_momentum_dcm_gain = 0.0;      ///< G of the hip strategy [-] (0: off)
   double angular_momentum_dcm_deadband = 0.02;  ///< d [m]
@@ -162,7 +166,8 @@ struct WholeBodyParams {
     v.num("angular_momentum_weight", angular_momentum_weight, "s^2/(kg^2 m^4)", ge(0.0),
           "Weight of the centroidal angular momentum task (0: off)");
     v.nums("angular_momentum_axes", angular_momentum_axes, "-", ge(0.0),
-           "Per-axis factors (world x, y, z) of the angular momentum task (3 values)");
+           "Per-axis factors of the angular momentum task in the heading frame (roll about forward, pitch about "
+           "left, yaw; 3 values)");
     v.num("angular_momentum_gain", angular_momentum_gain, "1/s", ge(0.0),
           "Gain on the integrated angular momentum: k* = -K int k dt (0: k* = 0)");
     v.num("angular_momentum_dcm_gain", angular_momentum_dcm_gain, "-", closed(0.0, 10.0),
@@ -178,8 +183,8 @@ struct WholeBodyParams {
              "Hip strategy: when it acts: walking and standing on the estimate's DCM (always), or only while "
              "standing, on the edge-aware DCM, its momentum decaying while a plan runs (standing)");
     v.num("angular_momentum_dcm_lateral_gain", angular_momentum_dcm_lateral_gain, "-", closed(0.0, 10.0),
-          "Lateral hip strategy: as angular_momentum_dcm_gain for the lateral (world y) DCM error, which builds "
-          "roll (world x) momentum (0: off, angular_momentum_dcm_gain drives both axes; > 0: that gain drives "
+          "Lateral hip strategy: as angular_momentum_dcm_gain for the lateral (heading y) DCM error, which builds "
+          "roll (heading x) momentum (0: off, angular_momentum_dcm_gain drives both axes; > 0: that gain drives "
           "the pitch axis alone)");
     v.num("angular_momentum_dcm_lateral_weight", angular_momentum_dcm_lateral_weight, "-", ge(0.0),
           "Lateral hip strategy: factor added to the roll axis of angular_momentum_axes while its momentum is "
@@ -189,7 +194,7 @@ struct WholeBodyParams {
           "since a burst began, its momentum returns to 0 within 0.1 s and it acts again only once the error is "
           "back within the deadband (0: no budget)");
     v.num("angular_momentum_dcm_lateral_torso_factor", angular_momentum_dcm_lateral_torso_factor, "-", ge(0.0),
-          "Lateral hip strategy: factor of torso_weight added to the torso task's roll (world x) row while its "
+          "Lateral hip strategy: factor of torso_weight added to the torso task's roll (heading x) row while its "
           "momentum is not 0, ramped as angular_momentum_dcm_lateral_weight (0: none): the torso frame (iCub's "
           "pelvis) kept level, so that the trunk and the arms give the roll momentum and the swing leg still "
           "reaches the floor");
@@ -222,6 +227,9 @@ struct WholeBodyIn {
   Eigen::Vector3d W_v_com_ref = Eigen::Vector3d::Zero();  ///< xdot* from layer 2 [m/s]
   Eigen::Matrix3d W_R_T_ref = Eigen::Matrix3d::Identity(); ///< torso orientation reference
   Eigen::Vector2d W_xi_error = Eigen::Vector2d::Zero();   ///< DCM estimate minus plan (hip strategy) [m]
+  /// Yaw of the heading frame (x forward, y left, z up) [rad]: the angular momentum task's axes and the hip
+  /// strategies' components are taken in it (the controller passes its plan's continuous heading).
+  double heading = 0.0;
   /// Optional (velocity mode, share_kinematics): a kinematics pass at the identity base and joint positions s,
   /// valid until advance() returns (the estimator's, StateEstimator::kinematics()); null: the IK makes its own.
   const model::RobotData* B_kinematics = nullptr;
@@ -308,8 +316,10 @@ class WholeBodyIk {
   Eigen::Vector3d v_T_;
   Eigen::Vector3d int_L_, int_R_, int_C_;
   Eigen::MatrixXd A_G_, DA_k_;  // (6 x nv) centroidal momentum matrix, (3 x nv) D_k A_k
+  Eigen::Matrix3d R_h_ = Eigen::Matrix3d::Identity(), D_k_ = Eigen::Matrix3d::Identity();  // R_h, D_k
+  Eigen::RowVectorXd J_roll_;  // (nv) the torso's angular velocity row about the heading's x axis
   Eigen::Vector3d int_k_ = Eigen::Vector3d::Zero(), k_ref_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d k_hip_ = Eigen::Vector3d::Zero();  ///< hip strategy's momentum k_h [kg m^2/s]
+  Eigen::Vector3d k_hip_ = Eigen::Vector3d::Zero();  ///< hip strategy's momentum k_h, heading frame [kg m^2/s]
   double lat_q_ = 0.0;       ///< the lateral burst's integral of the solution's roll momentum [kg m^2]
   bool lat_spent_ = false;   ///< the lateral burst has used its budget (k_h,x returns to 0)
   double mass_ = 0.0;  ///< total mass [kg]
