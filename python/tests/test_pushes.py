@@ -360,3 +360,27 @@ def test_an_outward_retarget_that_mostly_steps_back_is_not_taken(tmp_path):
     k = next(i for i in range(len(steps["45"])) if abs(steps["45"]["x"][i] - steps["90"]["x"][i]) > 1e-6)
     assert steps["45"]["foot"][k] == "left" and steps["90"]["x"][k] < steps["45"]["x"][k] - 0.05, (steps["45"][k],
                                                                                                     steps["90"][k])
+
+
+def test_successive_retargets_delay_a_touchdown_by_delay_max_at_most_with_delay_from_first_plan(tmp_path):
+    """7 N s to the left in double support (mpc+velocity, seed 0; docs/pushes.md session 9, "double support left in
+    the MPC architectures"): in the next swing the DCM sits just inside the left sole's edge, the step is at the
+    no-crossing bound and the adapter buys a little of the lateral DCM offset with a later touchdown, again at each
+    retarget. With step_adjustment.delay_from_first_plan off each retarget's delay counts from the plan in force: the
+    right foot lands more than delay_max (0.1 s) after its planned touchdown, more than 20 cm ahead of the left foot,
+    and the robot falls; on (the MPC presets) the delays add up to delay_max at most, and it walks on. Checked two
+    ways: the fall detector, and the landed footsteps (footsteps.csv; the planned touchdown is the previous one plus
+    the step period of the steps before the push)."""
+    import numpy as np
+    late = {}
+    for flag, fell in (("true", False), ("false", True)):
+        s, _, t_push = _walking_run("mpc+velocity", "double_support", "left", 7.0, 0, tmp_path / flag,
+                                    [f"step_adjustment.delay_from_first_plan={flag}"])
+        assert s["fell"] == fell, (flag, s["fall_reason"])
+        f = np.genfromtxt(tmp_path / flag / "footsteps.csv", delimiter=",", names=True, dtype=None, encoding=None)
+        k = int(np.argmax(f["t_touchdown"] > t_push - pushes.STAND_BEFORE_S))  # the first landing after the push
+        assert f["foot"][k] == "right" and f["foot"][k - 1] == "left", f[k - 1:k + 1]
+        period = f["t_touchdown"][k - 1] - f["t_touchdown"][k - 2]
+        late[flag] = (f["t_touchdown"][k] - (f["t_touchdown"][k - 1] + period), f["x"][k] - f["x"][k - 1])
+    assert late["true"][0] <= 0.1 + 0.011 and late["false"][0] > 0.1 + 0.02, late
+    assert late["false"][1] > 0.2 > late["true"][1], late

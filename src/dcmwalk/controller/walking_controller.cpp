@@ -126,6 +126,7 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   replans_ = 0;
   reanchors_ = 0;
   adjustments_ = recoveries_ = 0;
+  swing_seen_ = false;
   liftoff_delays_ = 0;
   ds_delayed_ = 0.0;
   recovering_ = recovery_swung_ = recovery_plan_ = false;
@@ -710,6 +711,7 @@ void WalkingController::adjustSteps() {
     if (out_.ref.phase != planner::Phase::DoubleSupport) recovery_swung_ = true;
     else if (recovery_swung_) est_.useEdgeTilt(false);
   }
+  if (!walking || out_.ref.phase == planner::Phase::DoubleSupport) swing_seen_ = false;
   if (walking && out_.ref.phase != planner::Phase::DoubleSupport && !recovering_) adjustSwing();
   else if (!walking && p_.step_adjustment.standing_recovery) recoverStanding();
 }
@@ -719,6 +721,10 @@ void WalkingController::adjustSwing() {
   const auto& ps = out_.ref;
   const planner::Footstep& step = plan_.footsteps()[ps.step_index];
   const double tp = out_.plan_time, T_nom = step.t_touchdown - tp;
+  if (!swing_seen_) {  // the swing's touchdown as planned at its lift-off (after any lift-off delay)
+    swing_seen_ = true;
+    td_first_ = t_plan0_ + step.t_touchdown;
+  }
   if (T_nom < sa.remaining_min) return;  // too late to move the foot
   const int st = 1 - static_cast<int>(step.foot);
   // Not while the swing foot still carries the robot (step_adjustment.swing_unloaded_share; both F/T sensors
@@ -740,6 +746,8 @@ void WalkingController::adjustSwing() {
   adapter_in_.T_nom = T_nom;
   adapter_in_.T_min = std::min(T_nom, std::max(sa.remaining_min, sa.swing_min - (tp - step.t_liftoff)));
   adapter_in_.T_max = T_nom + sa.delay_max;
+  if (sa.delay_from_first_plan)  // the delays of successive retargets add up to delay_max at most
+    adapter_in_.T_max = std::max(T_nom, std::min(adapter_in_.T_max, td_first_ + sa.delay_max - (t_plan0_ + tp)));
   adapter_in_.W_p_swing = ps.feet[step.foot == planner::Foot::Left ? 0 : 1].W_p.head<2>();  // eq. (3)'s swing state
   adapter_in_.W_v_swing = ps.feet[step.foot == planner::Foot::Left ? 0 : 1].W_v.head<2>();
   adapter_in_.swing_elapsed = tp - step.t_liftoff;

@@ -232,6 +232,8 @@ class WalkingController {
   simplified::StepAdapter adapter_;
   simplified::StepAdapterIn adapter_in_;
   int adjustments_ = 0, recoveries_ = 0;
+  bool swing_seen_ = false;      ///< adjustSwing has seen the single support in progress (delay_from_first_plan)
+  double td_first_ = 0.0;        ///< [s] caller's time: that swing's touchdown as first seen
   int liftoff_delays_ = 0;
   double ds_delayed_ = 0.0;  ///< [s] the double support in progress extended so far (step_timing)
   simplified::LiftoffTimingIn timing_in_;

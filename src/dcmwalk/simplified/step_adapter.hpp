@@ -150,6 +150,15 @@ struct StepAdjustmentParams {
   // retarget). The push towards the swing foot is caught by a step 3.5 cm out and 3.0 cm back (landing 0.12 s
   // sooner; 12.5 N s to the left in single support, seed 0, footsteps.csv), inside 45 deg.
   double outward_cone_deg = 90.0;  ///< [deg] outward_only: the retarget within this angle of the outward direction
+  // Off by default: delay_max then bounds each retarget's touchdown against the plan in force, and successive
+  // retargets can add their delays up. On in iCub's mpc+velocity and mpc+position (its robot file, with the
+  // measurements; docs/pushes.md, session 9 "double support left in the MPC architectures"). Why: after a push to
+  // the left in double support (mpc+velocity, 7 N s, seed 0) the DCM sits 4-17 mm inside the ZMP the adapter holds
+  // on the left sole's edge, the right step is at width_min, and a later touchdown is the only variable left that
+  // reduces the lateral offset residual (by that distance times the change of tau): six retargets delayed the
+  // touchdown by 0.22 s in all, the DCM ran on forward meanwhile, the foot landed 24 cm ahead of the left one and
+  // the robot fell; with the delays bounded in all it lands 0.09 s late, 16 cm ahead, and walks on.
+  bool delay_from_first_plan = false;  ///< delay_max counts from the swing's touchdown as planned at its lift-off
   // Level landing (WalkingController::levelLanding, controller/level_landing.hpp; position-controlled IK only,
   // whether or not `enabled`). Measured on one build (iCub, nominal, `dcmwalk pushes --arch mpc+position --arch
   // instantaneous+position --phase single_support --phase double_support --seeds 2`, off -> on with deadband 0.3
@@ -253,6 +262,10 @@ struct StepAdjustmentParams {
     v.num("outward_cone_deg", outward_cone_deg, "deg", closed(1.0, 90.0),
           "outward_only: a retarget goes ahead only when its displacement points within this angle of the outward "
           "lateral direction (in the stance sole's frame; 90: any with an outward part of at least replan_distance)");
+    v.flag("delay_from_first_plan", delay_from_first_plan,
+           "Walking: a retarget's touchdown comes at most delay_max after the swing's touchdown as planned when its "
+           "single support began (off: after the touchdown of the plan in force, so that successive retargets can "
+           "delay it by more than delay_max in all)");
     v.flag("level_landing", level_landing,
            "Position-controlled IK, walking: the swing (then landing) foot's reference is rotated about the stance "
            "sole by the inverse of the stance foot's estimated tilt, so that a foot lands on the floor while the stance "

@@ -169,6 +169,22 @@ architectures:
     # 0.90 / 0.69 m without the toe-down and walks with it (5 cm too).
     planner:
       swing_pitch_ratio: 0.5
+    # A touchdown delayed by delay_max at most in all (step_adjustment.delay_from_first_plan, session 9; off:
+    # --set step_adjustment.delay_from_first_plan=false). Why: after a push to the left in double support the DCM sits
+    # just inside the left sole's edge through the next swing, the right step is at the no-crossing bound
+    # (width_min), and each retarget buys a little of the lateral DCM offset it cannot reach with a later touchdown,
+    # counted from the plan in force: 7 N s, seed 0, the right foot landed 0.22 s late and 24 cm ahead of the left
+    # foot and the robot fell (mpc+position, 8.5 N s: 0.145 s late, 19 cm ahead). Measured on one build (e17a7c3 +
+    # this, nominal; `dcmwalk pushes --arch mpc+position --arch mpc+velocity --seeds 2 --jobs 2`, off -> on, N s
+    # forward / backward / left / right; runs in docs/pushes.md, session 9 "double support left in the MPC
+    # architectures"): standing unchanged; single support mpc+position 10.0 / 15.0 / 13.0 / 6.0 -> 10.0 / 15.0 /
+    # 13.0 / 6.5, mpc+velocity 11.5 / 13.5 / 11.5 / 7.0 -> 11.5 / 13.5 / 11.5 / 7.5; double support mpc+position
+    # 11.0 / 13.0 / 8.0 / 14.0 -> 11.5 / 13.0 / 8.0 / 14.0, mpc+velocity 13.5 / 16.0 / 6.5 / 14.5 -> 13.5 / 16.0 /
+    # 8.0 / 14.5 (4 cells gain, none loses). Plain walks (2 m and 10 m at 0.2 m/s, seeds 0-1): no step adjusted,
+    # log.csv byte-identical. Robustness (`dcmwalk robustness --arch A --jobs 1`): 0 of 84 not as expected in both.
+    # Table I (fast_gait: step adjustment off, the flag not read) 0.553 / 0.569 m/s as before. Not measured on Talos.
+    step_adjustment:
+      delay_from_first_plan: true
   instantaneous_velocity:
     # Measured on one build (build/hrobustwt, HEAD effd96b + 9eb4d66, iCub, nominal), HEAD's data -> these settings:
     #   dcmwalk robustness --jobs 2 (seeds 0-1; runs/robustness_s5_before, runs/robustness_s5_after): this
@@ -342,6 +358,9 @@ architectures:
     step_timing:
       enabled: true
       inward_only: true
+    # The touchdown delay bounded in all, as in mpc_velocity above (with the measurements of both).
+    step_adjustment:
+      delay_from_first_plan: true
   instantaneous_position:
     # Step adjustment for outward steps only (step_adjustment.outward_only; session 8, docs/pushes.md; off:
     # step_adjustment.enabled=false): the swing retargets only when the adapter moves it out towards its own side,
