@@ -151,13 +151,14 @@ struct StepAdjustmentParams {
   // sooner; 12.5 N s to the left in single support, seed 0, footsteps.csv), inside 45 deg.
   double outward_cone_deg = 90.0;  ///< [deg] outward_only: the retarget within this angle of the outward direction
   // Off by default: delay_max then bounds each retarget's touchdown against the plan in force, and successive
-  // retargets can add their delays up. On in iCub's mpc+velocity and mpc+position (its robot file, with the
-  // measurements; docs/pushes.md, session 9 "double support left in the MPC architectures"). Why: after a push to
-  // the left in double support (mpc+velocity, 7 N s, seed 0) the DCM sits 4-17 mm inside the ZMP the adapter holds
-  // on the left sole's edge, the right step is at width_min, and a later touchdown is the only variable left that
-  // reduces the lateral offset residual (by that distance times the change of tau): six retargets delayed the
-  // touchdown by 0.22 s in all, the DCM ran on forward meanwhile, the foot landed 24 cm ahead of the left one and
-  // the robot fell; with the delays bounded in all it lands 0.09 s late, 16 cm ahead, and walks on.
+  // retargets can add their delays up. On in iCub's mpc+velocity (its robot file, with the measurements; not in
+  // mpc+position, where it lost a cell; docs/pushes.md, session 9 "double support left in the MPC architectures").
+  // Why: after a push to the left in double support (mpc+velocity, 7 N s, seed 0) the DCM sits 4-17 mm inside the
+  // ZMP the adapter holds on the left sole's edge, the right step is at width_min, and a later touchdown is the only
+  // variable left that reduces the lateral offset residual (by that distance times the change of tau): six
+  // retargets delayed the touchdown by 0.22 s in all, the DCM ran on forward meanwhile, the foot landed 24 cm ahead
+  // of the left one and the robot fell; with the delays bounded in all it lands 0.09 s late, 16 cm ahead, and walks
+  // on.
   bool delay_from_first_plan = false;  ///< delay_max counts from the swing's touchdown as planned at its lift-off
   // Level landing (WalkingController::levelLanding, controller/level_landing.hpp; position-controlled IK only,
   // whether or not `enabled`). Measured on one build (iCub, nominal, `dcmwalk pushes --arch mpc+position --arch

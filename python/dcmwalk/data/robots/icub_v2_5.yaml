@@ -174,15 +174,15 @@ architectures:
     # just inside the left sole's edge through the next swing, the right step is at the no-crossing bound
     # (width_min), and each retarget buys a little of the lateral DCM offset it cannot reach with a later touchdown,
     # counted from the plan in force: 7 N s, seed 0, the right foot landed 0.22 s late and 24 cm ahead of the left
-    # foot and the robot fell (mpc+position, 8.5 N s: 0.145 s late, 19 cm ahead). Measured on one build (e17a7c3 +
-    # this, nominal; `dcmwalk pushes --arch mpc+position --arch mpc+velocity --seeds 2 --jobs 2`, off -> on, N s
-    # forward / backward / left / right; runs in docs/pushes.md, session 9 "double support left in the MPC
-    # architectures"): standing unchanged; single support mpc+position 10.0 / 15.0 / 13.0 / 6.0 -> 10.0 / 15.0 /
-    # 13.0 / 6.5, mpc+velocity 11.5 / 13.5 / 11.5 / 7.0 -> 11.5 / 13.5 / 11.5 / 7.5; double support mpc+position
-    # 11.0 / 13.0 / 8.0 / 14.0 -> 11.5 / 13.0 / 8.0 / 14.0, mpc+velocity 13.5 / 16.0 / 6.5 / 14.5 -> 13.5 / 16.0 /
-    # 8.0 / 14.5 (4 cells gain, none loses). Plain walks (2 m and 10 m at 0.2 m/s, seeds 0-1): no step adjusted,
-    # log.csv byte-identical. Robustness (`dcmwalk robustness --arch A --jobs 1`): 0 of 84 not as expected in both.
-    # Table I (fast_gait: step adjustment off, the flag not read) 0.553 / 0.569 m/s as before. Not measured on Talos.
+    # foot and the robot fell; with the bound 0.09 s late, 16 cm ahead, and it walks on. Measured on one build
+    # (ff3e0d4 + this, nominal; `dcmwalk pushes --arch mpc+velocity --seeds 2 --jobs 2`, off -> on, N s forward /
+    # backward / left / right; runs/pushes_s9_mpc_ds_left, docs/pushes.md session 9 "double support left in the MPC
+    # architectures"): standing 13.0 / 12.5 / 18.0 / 19.0 either way; single support 11.5 / 13.5 / 16.0 / 6.5 ->
+    # 11.5 / 14.0 / 16.0 / 7.5; double support 13.5 / 16.0 / 6.5 / 14.5 -> 13.5 / 16.0 / 8.0 / 14.5 (3 cells gain,
+    # none loses; on e17a7c3 + this: single support right 7.0 -> 7.5, double support left 6.5 -> 8.0, none lost).
+    # Plain walks (2 m and 10 m at 0.2 m/s, seeds 0-1): no step adjusted, log.csv byte-identical. Robustness
+    # (`dcmwalk robustness --arch mpc+velocity --jobs 1`): 0 of 84 not as expected. Table I (fast_gait: step
+    # adjustment off, the flag not read) 0.553 m/s as before. Not in mpc_position (below). Not measured on Talos.
     step_adjustment:
       delay_from_first_plan: true
   instantaneous_velocity:
@@ -358,9 +358,13 @@ architectures:
     step_timing:
       enabled: true
       inward_only: true
-    # The touchdown delay bounded in all, as in mpc_velocity above (with the measurements of both).
-    step_adjustment:
-      delay_from_first_plan: true
+    # Not step_adjustment.delay_from_first_plan (on in mpc_velocity above): here its double support left cell stays
+    # at 8.0 N s (the step, delayed 0.10 s in all instead of 0.145, still lands 16.5 cm ahead of the left foot and the
+    # DCM ends outside the next double-support polygon), and on ff3e0d4 + it (`dcmwalk pushes --arch mpc+position
+    # --seeds 2 --jobs 2`, off -> on) single support went 10.0 / 15.0 / 12.0 / 6.0 -> 10.0 / 13.5 / 13.5 / 6.5 (backward
+    # loses 1.5), standing and double support unchanged (on e17a7c3 + it: single support right 6.0 -> 6.5, double
+    # support forward 11.0 -> 11.5, none lost). docs/pushes.md, session 9 "double support left in the MPC
+    # architectures".
   instantaneous_position:
     # Step adjustment for outward steps only (step_adjustment.outward_only; session 8, docs/pushes.md; off:
     # step_adjustment.enabled=false): the swing retargets only when the adapter moves it out towards its own side,
