@@ -152,3 +152,29 @@ def test_a_fault_that_topples_the_robot_ends_the_run_as_a_clean_failure_saying_w
     assert s["fell"] is True and s["fall_reason"] and s["fall_time_s"] > 4.0
     assert s["faults"]["outcome"] == "fell" and "ik_fail at 4.00 s for 50 ticks" in s["faults"]["injected"]
     assert s["faults"]["reaction"]["ik_fallback_ticks"] >= 50
+
+
+def test_an_imu_tilt_bias_that_steps_in_single_support_is_removed_there_from_the_stance_sole(tmp_path):
+    # estimation.tilt_correction_single_share: the 2 deg roll bias steps at 4 s in right single support (3.81-4.21 s
+    # in instantaneous+position, seed 1), a fifth of a second before the next double support. Cross-checked two ways
+    # against ground truth late in that single support (4.15-4.21 s): the estimated tilt against the true one, and
+    # the estimated CoM (the biased tilt swings it about the stance foot) against the true CoM; measured 0.24 deg and
+    # 0.4 cm. With the single-support correction off (the session-8 estimator) both stay (1.26 deg, 1.7 cm) until the
+    # double support, and this walk stopped safely at 0.47 m.
+    sets = ["scenario.faults.imu_bias_step_time=4"]
+    errors = {}
+    for share in ("0.5", "0"):
+        out = tmp_path / share
+        p, s = walk(out, IP, 1, sets + ["estimation.tilt_correction_single_share=" + share])
+        assert p.returncode == 0, p.stderr
+        lines = open(out / "log.csv").read().splitlines()
+        head = lines[0].split(",")
+        rows = [dict(zip(head, map(float, ln.split(",")))) for ln in lines[1:]]
+        ss = [r for r in rows if 4.15 <= r["t"] <= 4.21]
+        assert ss and all(r["phase"] == 2 for r in ss)  # the plan still in right stance (planner Phase::RightStance)
+        errors[share] = (max(abs(r["base_tilt_est_deg"] - r["base_tilt_true_deg"]) for r in ss),
+                         max(abs(r["com_y_meas"] - r["com_y_true"]) for r in ss), s["faults"]["outcome"])
+    tilt_on, com_on, outcome_on = errors["0.5"]
+    tilt_off, com_off, _ = errors["0"]
+    assert tilt_on < 0.4 and com_on < 0.008 and outcome_on == WALKED, errors
+    assert tilt_off > 1.0 and com_off > 0.012, errors

@@ -47,8 +47,9 @@ void StateEstimator::initialize(const EstimatorParams& p, const model::RobotMode
   out_.s_dot = Eigen::VectorXd::Zero(n);
   s_dot_filt_ = Eigen::VectorXd::Zero(n);
   J_ = Eigen::MatrixXd::Zero(6, 6 + n);
-  tilt_.initialize(p.tilt_correction_hz, p.tilt_correction_min_share, dt);
-  tilt_edge_.initialize(p.tilt_correction_hz, p.tilt_correction_min_share, dt);
+  const double single_load = p.tilt_correction_single_share * m.totalMass() * 9.81;
+  tilt_.initialize(p.tilt_correction_hz, p.tilt_correction_min_share, dt, single_load);
+  tilt_edge_.initialize(p.tilt_correction_hz, p.tilt_correction_min_share, dt, single_load);
   monitor_.initialize(p.sensor_monitor, p.min_normal_force, m.totalMass() * 9.81, n);
   Jcom_ = Eigen::MatrixXd::Zero(3, 6 + n);
 }
@@ -174,8 +175,13 @@ void StateEstimator::advance() {
   const Eigen::Matrix3d W_R_imu_f = imuOrientation(in);
   const Eigen::Matrix3d B_R_L = model::framePose(m, d, m.leftSoleFrame()).R;
   const Eigen::Matrix3d B_R_R = model::framePose(m, d, m.rightSoleFrame()).R;
+  // A sole whose CoP is at its edge is not flat (single-support tilt correction, edge-aware correction).
+  const bool single = p_.tilt_correction_single_share > 0.0;
+  const bool flat_L = !single || !copAtSoleEdge(out_.L_wrench, m.config(), 1.0, p_.tilt_edge_margin);
+  const bool flat_R = !single || !copAtSoleEdge(out_.R_wrench, m.config(), -1.0, p_.tilt_edge_margin);
   const Eigen::Matrix3d W_R_imu =
-      tilt_.enabled() ? tilt_.apply(W_R_imu_f, B_H_imu.R, B_R_L, B_R_R, fz_tilt_L, fz_tilt_R) : W_R_imu_f;
+      tilt_.enabled() ? tilt_.apply(W_R_imu_f, B_H_imu.R, B_R_L, B_R_R, fz_tilt_L, fz_tilt_R, flat_L, flat_R)
+                      : W_R_imu_f;
   // The edge-aware correction: a foot whose CoP is at its sole's edge counts as unloaded (not flat).
   const auto flatShare = [&](const model::Vector6d& w, double fz, double sign_y) {
     return copAtSoleEdge(w, m.config(), sign_y, p_.tilt_edge_margin) ? 0.0 : fz;

@@ -2,7 +2,8 @@
 //
 //   base orientation  W_R_B = W_R_imu * R_c * (B_R_imu)^T       (IMU orientation, kinematics B_R_imu(s); R_c the
 //                                                                tilt correction from the soles while both feet
-//                                                                are loaded, tilt_correction.hpp; I when off)
+//                                                                are loaded, or from the stance sole alone while
+//                                                                it is flat and loaded; tilt_correction.hpp; I off)
 //   base position     W_p_B = W_p_A - W_R_B B_p_A(s)            (leg odometry: the anchor foot A, the stance
 //                                                                foot, is held fixed in the world)
 //   base velocity     W_omega_B = W_R_imu imu_omega             (gyro)
@@ -75,7 +76,8 @@ struct EstimatorParams {
   /// it walks for seeds 0-2 (DCM max 3.5-4.2 cm), and the 10 m walks of all four architectures, seeds 0-2, walk
   /// with estimator-frame DCM max 1.6-3.4 cm (unfiltered 1.9-3.9 cm).
   double imu_orientation_cutoff_hz = 2.0;
-  /// Tilt correction of the IMU orientation from leg kinematics in double support [Hz], 0 = off (tilt_correction.hpp).
+  /// Tilt correction of the IMU orientation from leg kinematics in double support (and, tilt_correction_single_share,
+  /// single support) [Hz], 0 = off (tilt_correction.hpp).
   /// Measured (2 m at 0.2 m/s, nominal, seed 0, a 2 deg IMU roll bias step at 4 s): off, every architecture fell
   /// (6.6-7.0 s); 0.5 Hz: mpc+velocity and instantaneous+velocity walk on; 2 Hz: instantaneous+position too;
   /// mpc+position fell at 6.5 s either way on that build; on 6c7d744 (after the ZMP-CoM loop's redesign) it walks
@@ -84,6 +86,13 @@ struct EstimatorParams {
   /// cm).
   double tilt_correction_hz = 2.0;
   double tilt_correction_min_share = 0.1;  ///< share of the total normal force each foot needs for it
+  /// The tilt correction also in single support, from the stance sole alone while it carries at least this share of
+  /// the weight and its CoP is more than tilt_edge_margin from its sole's edge (0 = double support only). On (0.5)
+  /// in instantaneous+position only (architectures/instantaneous_position.yaml, what was measured there): for all
+  /// four it removed the 2 deg IMU bias within single support, but in mpc+velocity Table I fell from 0.553 to
+  /// 0.537 m/s with it (seed 0 at 0.553 m/s fell at 9.4 m of 10, the estimated tilt 1-3.5 deg above the true one
+  /// while both feet rolled 1-2.6 deg with their CoP off the edge margin).
+  double tilt_correction_single_share = 0.0;
   /// The edge-aware DCM (EstimatedState::W_xi_edge) keeps a second tilt correction that does not run while a
   /// foot's CoP (its F/T wrench) is within this distance of its sole rectangle's edge [m]: a foot that rotates
   /// about an edge is not flat. Only the standing recovery trigger reads it (step_adjustment.recovery_dcm).
@@ -108,6 +117,9 @@ struct EstimatorParams {
           "Cut-off of the IMU tilt correction from leg kinematics while both feet are loaded (0 = off)");
     v.num("tilt_correction_min_share", tilt_correction_min_share, "-", closed(0.0, 0.5),
           "Share of the total normal force each foot needs for the tilt correction to run");
+    v.num("tilt_correction_single_share", tilt_correction_single_share, "-", closed(0.0, 2.0),
+          "Tilt correction in single support from the stance sole while it carries this share of the weight and its "
+          "CoP is off its edge by tilt_edge_margin (0 = double support only)");
     v.num("tilt_edge_margin", tilt_edge_margin, "m", closed(0.0, 0.05),
           "Edge-aware DCM: its tilt correction pauses while a foot's CoP is this close to its sole's edge");
     v.choice("anchor", anchor, {"planned", "odometry", "reanchor"},

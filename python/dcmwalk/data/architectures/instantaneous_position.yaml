@@ -10,6 +10,19 @@
 #   0.8/1.5/1.1 cm. For this architecture the file now buys a lower CoM error, not the walk itself.
 estimation:
   joint_velocity_cutoff_hz: 7
+  # The IMU tilt correction also in single support, from the flat, loaded stance sole (estimator default 0: double
+  # support only). Why: the 2 deg IMU roll bias step at 4 s falls in right single support (3.81-4.21 s); without it
+  # the biased tilt (1.2-1.6 deg estimated, the true one 0.1-0.4) stayed until the 0.1 s double support, the
+  # estimated CoM 1.7 cm off the true one, and after the left touchdown the desired ZMP went onto the left sole's
+  # outer edge: seed 1 rolled 0.85 deg onto it, its right sole lifted 3-4 mm while the plan held it in stance
+  # (3 lift-off delays), and the sensor monitor's 'R_wrench unloaded in stance' stopped it safely at 0.47 m.
+  # Measured on one build (2 m at 0.2 m/s, nominal, seeds 0/1, --set scenario.faults.imu_bias_step_time=4),
+  # 0 -> 0.5: stopped at 0.47 m (4 lift-off delays in seed 0) -> both walk the 2 m with 0 delays, estimator-frame
+  # DCM max 3.67 / 3.74 -> 1.35 / 1.41 cm, the estimated tilt within 0.25 deg of the true one from 4.15 s (0.3 and
+  # 0.7: the same runs). Plain 2 m / 10 m walks, seeds 0/1: DCM max estimator frame 1.44 / 1.48 -> 1.34 / 1.41 cm
+  # and 1.44 / 1.48 -> 1.34 / 1.41 cm, ground truth 2.50 / 2.54 -> 2.54 / 2.53 cm and 10.81 / 10.95 -> 11.08 /
+  # 10.96 cm; dcmwalk robustness: 0 of 84 not as expected; Table I 0.522 -> 0.522 m/s.
+  tilt_correction_single_share: 0.5
 zmp_com:
   walking:
     k_zmp: [0.6, 0.6]

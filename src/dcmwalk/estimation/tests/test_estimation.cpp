@@ -176,6 +176,7 @@ TEST_F(Fixture, TiltCorrectionRemovesAnImuTiltBiasWhileBothFeetAreLoadedAndKeeps
   auto tiltAfter = [&](double cutoff_hz, double fz_right, int ticks) {
     EstimatorParams p;
     p.tilt_correction_hz = cutoff_hz;
+    p.tilt_correction_single_share = 0.0;  // double support only (the single-support update: the next test)
     StateEstimator est;
     est.initialize(p, m, 4.3, 0.01);
     est.reset(Anchor::left, L0);
@@ -200,6 +201,54 @@ TEST_F(Fixture, TiltCorrectionRemovesAnImuTiltBiasWhileBothFeetAreLoadedAndKeeps
   EXPECT_LT(tiltAfter(0.5, 160.0, 400), 0.01);
   EXPECT_NEAR(tiltAfter(0.5, 2.0, 400), 2.0, 1e-6);   // single support: not observed, left as it is
   EXPECT_NEAR(tiltAfter(0.0, 160.0, 400), 2.0, 1e-6);  // off
+}
+
+// estimation.tilt_correction_single_share: in single support the stance sole alone gives the vertical, so a 2 deg
+// roll bias that appears while one foot carries the weight (seed 1 of instantaneous+position stopped safely on the
+// biased estimate before the next double support) is removed there too. Cross-checked two ways: the angle left
+// after 20 ticks is the first-order 2 exp(-2 pi f_c t) of the double-support update, and tick for tick equal to the
+// double-support correction of the same flat feet; with the stance CoP at its sole's edge (a foot that may be
+// rolling), with the stance foot carrying less than the share, or with the share 0, the bias stays.
+TEST_F(Fixture, TiltCorrectionInSingleSupportRemovesAnImuTiltBiasFromAFlatLoadedStanceSoleOnly) {
+  model::update(m, d, model::Pose::identity(), m.homePosture());
+  const model::Pose L0 = model::framePose(m, d, m.leftSoleFrame());
+  const Eigen::Matrix3d R_true = rotZ(0.3) * L0.R.transpose();
+  const Eigen::Matrix3d bias = model::expSO3(Eigen::Vector3d(2.0 * M_PI / 180.0, 0.0, 0.0));
+  const double weight = m.totalMass() * 9.81;
+  // fz_L, fz_R [N]; cop_y: the left CoP's lateral offset in the sole frame [m]
+  auto tiltAfter = [&](double share, double fz_L, double fz_R, double cop_y, int ticks) {
+    EstimatorParams p;
+    p.tilt_correction_hz = 2.0;
+    p.tilt_correction_single_share = share;
+    StateEstimator est;
+    est.initialize(p, m, 4.3, 0.01);
+    est.reset(Anchor::left, L0);
+    SensorInput in;
+    in.s = m.homePosture();
+    in.s_dot = Eigen::VectorXd::Zero(n);
+    in.W_R_imu = R_true * bias;
+    in.L_wrench[2] = fz_L;
+    in.L_wrench[3] = fz_L * cop_y;  // tau_x = f_z p_y about the sole origin
+    in.L_wrench[4] = -fz_L * m.config().foot_offset_x;  // tau_y = -f_z p_x: the CoP mid-sole
+    in.R_wrench[2] = fz_R;
+    for (int k = 0; k < ticks; ++k) {
+      est.setInput(in);
+      est.advance();
+    }
+    const Eigen::Matrix3d& R = est.output().W_H_B.R;
+    EXPECT_NEAR(yawOf(R), yawOf(R_true), 1e-3) << share << " " << fz_L << " " << fz_R;
+    const Eigen::Vector3d up = R.transpose().col(2), up_true = R_true.transpose().col(2);
+    return std::atan2(up.cross(up_true).norm(), up.dot(up_true)) * 180.0 / M_PI;
+  };
+  const double cop_mid = m.config().foot_offset_y;  // the sole rectangle's centre line (left foot)
+  // 2 Hz: a = 1 - exp(-4 pi 0.01) per tick; after 0.2 s exp(-0.8 pi) = 8.1 % of the bias is left.
+  const double single = tiltAfter(0.5, weight, 0.0, cop_mid, 20);
+  EXPECT_NEAR(single, 2.0 * std::exp(-0.8 * M_PI), 0.02);
+  // = double support, to the 0.0007 deg by which the two soles' verticals differ in the home posture
+  EXPECT_NEAR(single, tiltAfter(0.5, 0.5 * weight, 0.5 * weight, cop_mid, 20), 2e-3);
+  EXPECT_NEAR(tiltAfter(0.5, weight, 0.0, cop_mid + 0.5 * m.config().foot_width, 20), 2.0, 1e-6);  // at the edge
+  EXPECT_NEAR(tiltAfter(0.5, 0.4 * weight, 0.0, cop_mid, 20), 2.0, 1e-6);  // not loaded enough
+  EXPECT_NEAR(tiltAfter(0.0, weight, 0.0, cop_mid, 20), 2.0, 1e-6);        // off
 }
 
 TEST(CopAtSoleEdge, IsTrueWithinTheMarginOfTheRectanglesEdgeOrOutsideAndFalseInsideOrUnloaded) {
