@@ -90,8 +90,8 @@ struct EstimatorParams {
   /// the weight and its CoP is more than tilt_edge_margin from its sole's edge (0 = double support only). On (0.5)
   /// in instantaneous+position only (architectures/instantaneous_position.yaml, what was measured there): for all
   /// four it removed the 2 deg IMU bias within single support, but in mpc+velocity Table I fell from 0.553 to
-  /// 0.537 m/s with it (seed 0 at 0.553 m/s fell at 9.4 m of 10, the estimated tilt 1-3.5 deg above the true one
-  /// while both feet rolled 1-2.6 deg with their CoP off the edge margin).
+  /// 0.537 m/s with it (seed 0 at 0.553 m/s fell at 9.4 m of 10, the estimated tilt up to 3.5 deg off the true
+  /// one over its last 2 s while the true soles rolled 1-2.6 deg: a rolled sole's vertical is not the world's).
   double tilt_correction_single_share = 0.0;
   /// The edge-aware DCM (EstimatedState::W_xi_edge) keeps a second tilt correction that does not run while a
   /// foot's CoP (its F/T wrench) is within this distance of its sole rectangle's edge [m]: a foot that rotates
