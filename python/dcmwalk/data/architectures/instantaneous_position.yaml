@@ -16,13 +16,15 @@ estimation:
   # estimated CoM 1.7 cm off the true one, and after the left touchdown the desired ZMP went onto the left sole's
   # outer edge: seed 1 rolled 0.85 deg onto it, its right sole lifted 3-4 mm while the plan held it in stance
   # (3 lift-off delays), and the sensor monitor's 'R_wrench unloaded in stance' stopped it safely at 0.47 m.
-  # Measured on one build (2 m at 0.2 m/s, nominal, seeds 0/1, --set scenario.faults.imu_bias_step_time=4),
-  # 0 -> 0.5: seed 0 walked with 4 lift-off delays, seed 1 stopped at 0.47 m -> both walk the 2 m with 0 delays,
-  # estimator-frame DCM max 3.67 / 3.74 -> 1.35 / 1.41 cm, the estimated tilt within 0.25 deg of the true one from
-  # 4.15 s (0.3 and 0.7: the same runs). Plain walks, seeds 0/1: estimator-frame DCM max 1.44 / 1.48 -> 1.34 / 1.41
-  # cm (2 m and 10 m alike), ground truth 2.50 / 2.54 -> 2.54 / 2.53 cm (2 m) and 10.81 / 10.95 -> 11.08 / 10.96 cm
-  # (10 m); dcmwalk robustness: 0 of 84 not as expected; Table I 0.537 -> 0.537 m/s (on 123905a + this change,
-  # the same walks before it on e17a7c3; Table I there 0.522 -> 0.522).
+  # Measured on one build (e17a7c3 + this change; 2 m at 0.2 m/s, nominal, seeds 0/1, --set
+  # scenario.faults.imu_bias_step_time=4), 0 -> 0.5: seed 0 walked with 4 lift-off delays, seed 1 stopped at 0.47 m
+  # -> both walk the 2 m with 0 delays, estimator-frame DCM max 3.67 / 3.74 -> 1.35 / 1.41 cm, the estimated tilt
+  # within 0.25 deg of the true one from 4.15 s (0.3 and 0.7: the same runs). On ff3e0d4 + this change (the IK's
+  # heading frame) seed 1 walks without it too, with 3 lift-off delays (seed 0: 5), DCM max 3.92 / 3.47 -> 1.36 /
+  # 1.41 cm, 0 delays with it. Plain walks there, seeds 0/1: estimator-frame DCM max 1.44 / 1.48 -> 1.34 / 1.41 cm
+  # (2 m and 10 m alike), ground truth 2.50 / 2.48 -> 2.54 / 2.53 cm (2 m) and 10.83 / 10.90 -> 11.04 / 11.06 cm
+  # (10 m); dcmwalk robustness: 0 of 84 not as expected (e17a7c3, 123905a, ff3e0d4, each + this change); Table I
+  # 0.506 -> 0.522 m/s on ff3e0d4, 0.537 -> 0.537 on 123905a, 0.522 -> 0.522 on e17a7c3.
   tilt_correction_single_share: 0.5
 zmp_com:
   walking:
