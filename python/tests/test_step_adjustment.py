@@ -39,24 +39,29 @@ def test_a_lateral_push_in_single_support_is_survived_with_step_adjustment_and_f
 
 
 @pytest.mark.parametrize("seed", SEEDS)
-def test_a_6_Ns_push_towards_the_swing_foot_is_survived_with_the_level_landing_and_falls_without(seed):
+def test_the_level_landing_puts_the_landing_foot_on_the_floor_after_a_6_Ns_push_towards_the_swing_foot(seed):
     """step_adjustment.level_landing (controller/level_landing.hpp, on by default): mpc+position, 6 N s to the left
-    in single support. Without it the stance foot rolls on its edge, the next landing foot hovers above the floor
-    through the double support and the robot falls (docs/pushes.md, session 6); with it the foot lands. Without the
-    pitch angular momentum task (its preset before session 7): with it, seed 1 survives without the level landing
-    too. And with session 7's touchdown-time weight (step_adjustment.weight_time 0.1): with the default 0.0003 the
-    foot lands sooner and narrower, and seed 0 walks without the level landing too (docs/pushes.md, session 8). And
-    without step_adjustment.swing_unloaded_share (session 8): with it the swing is not retargeted while the push
-    still holds the robot on the swing foot, and seed 0 survives without the level landing too. And without step
-    timing (step_timing, on in iCub's mpc+position since session 8): with it seed 0 walks without the level landing
-    too (the next lift-off waits while the DCM is off the next stance sole)."""
+    in single support, today's defaults. The stance foot rolls on its edge under the push; without the level landing
+    the next landing foot is placed for the rolled stance foot and hovers above the floor through the early double
+    support (docs/pushes.md, session 6). Checked two ways in the first 0.02-0.16 s after the planned touchdown: the
+    landing sole's true height (ground truth) and the plant's contact flag. Measured (session 9, seeds 0 / 1, one
+    build): with it 1.0 / 1.0 mm at most and in contact on 67 % of those ticks; without it 4.1 / 3.7 mm and 13 / 20 %
+    (4 and 8 N s alike: 0.6-1.6 mm, 47-100 % against 3.1-4.6 mm, 0-33 %). Until session 8 the hover also decided
+    survival (the robot fell without the level landing); with session 8's step adjustment and step timing it walks
+    on either way at 4-8 N s, so survival no longer tells the switch apart."""
+    import numpy as np
     force = 6.0 / pushes.PUSH_DURATION_S
-    am_off = ["wholebody.angular_momentum_weight=0", "step_adjustment.weight_time=0.1",
-              "step_adjustment.swing_unloaded_share=0", "step_timing.enabled=false"]
-    on = _push_run("mpc+position", force, seed, am_off)
-    off = _push_run("mpc+position", force, seed, am_off + ["step_adjustment.level_landing=false"])
-    assert not on["fell"], on.get("fall_reason")
-    assert off["fell"]
+    seen = {}
+    for ll in (True, False):
+        s, log, sched = single_support_push("mpc+position", "left", force, seed,
+                                            [f"step_adjustment.level_landing={str(ll).lower()}"])
+        t = log["t"]
+        k = np.where((t > sched["push_time_s"]) & (log["lfoot_z_des"] < 1e-4))[0][0]  # the planned touchdown
+        early = (t >= t[k] + 0.02) & (t <= t[k] + 0.16)
+        seen[ll] = (s["fell"], 1000.0 * np.max(log["lfoot_z_true"][early]), np.mean(log["contact_left"][early] > 0.5))
+    assert not seen[True][0]
+    assert seen[True][1] < 2.0 and seen[True][2] > 0.4, seen  # [mm], share of ticks in contact
+    assert seen[False][1] > 3.0 and seen[False][2] < 0.35, seen
 
 
 def test_with_the_gyro_filtered_like_the_joints_a_plain_walk_adjusts_no_step_on_instantaneous_velocity(tmp_path):
