@@ -300,36 +300,18 @@ def test_a_push_towards_the_swing_foot_is_caught_by_landing_sooner(tmp_path):
     assert swings[None] < 0.32 and swings["0.1"] > swings[None] + 0.04, swings
 
 
-def test_outward_only_step_adjustment_catches_a_push_towards_the_swing_foot_on_instantaneous_position(tmp_path):
-    """10 N s to the left in single support (instantaneous+position, seed 0; docs/pushes.md session 8): iCub's robot
-    file turns step adjustment on in instantaneous+position for outward steps only
-    (step_adjustment.outward_only): the left foot lands sooner and further out than planned and the robot walks
-    on; with step adjustment off the plan's step lands where planned and the robot falls. Checked two ways: the
-    fall detector, and the left foot's landing in the log (its reference back on the floor) against the plan's."""
+@pytest.mark.parametrize("arch", ["instantaneous+position", "instantaneous+velocity"])
+def test_outward_step_adjustment_catches_a_push_towards_the_swing_foot_on_the_instantaneous_architectures(
+        arch, tmp_path):
+    """10 N s to the left in single support (seed 0; docs/pushes.md sessions 8 and 9): iCub's robot file turns step
+    adjustment on in both instantaneous architectures for outward steps only (step_adjustment.outward_only;
+    instantaneous+velocity with its gyro filtered like the joint velocities, estimation.joint_velocity_cutoff_gyro):
+    the left foot lands sooner and further out than planned and the robot walks on; with step adjustment off the
+    plan's step lands where planned and the robot falls. Checked two ways: the fall detector, and the left foot's
+    landing in the log (its reference back on the floor) against the plan's."""
     landing = {}
     for enabled, fell in (("true", False), ("false", True)):
-        s, d, t_push = _walking_run("instantaneous+position", "single_support", "left", 10.0, 0, tmp_path / enabled,
-                                    [f"step_adjustment.enabled={enabled}"])
-        t_liftoff = t_push - pushes.PHASE_MARGIN_S
-        td = (d["t"] > t_liftoff + 0.05) & (d["lfoot_z_des"] < 1e-4)
-        i = td.nonzero()[0][0]
-        landing[enabled] = (d["t"][i] - t_liftoff, d["lfoot_y_des"][i])
-        assert s["fell"] == fell, (enabled, s["fall_reason"])
-        assert (s["step_adjustments"] > 0) == (enabled == "true"), s["step_adjustments"]
-    (sw_on, y_on), (sw_off, y_off) = landing["true"], landing["false"]
-    assert y_on > y_off + 0.02 and sw_on < sw_off - 0.05, landing
-
-
-def test_outward_step_adjustment_catches_a_push_towards_the_swing_foot_on_instantaneous_velocity(tmp_path):
-    """10 N s to the left in single support (instantaneous+velocity, seed 0; docs/pushes.md session 9): iCub's robot
-    file turns outward-only step adjustment on in instantaneous+velocity too, with the gyro filtered like the joint
-    velocities (estimation.joint_velocity_cutoff_gyro): the left foot lands sooner and further out than planned and
-    the robot walks on; with step adjustment off the plan's step lands where planned and the robot falls. Checked two
-    ways: the fall detector, and the left foot's landing in the log (its reference back on the floor) against the
-    plan's."""
-    landing = {}
-    for enabled, fell in (("true", False), ("false", True)):
-        s, d, t_push = _walking_run("instantaneous+velocity", "single_support", "left", 10.0, 0, tmp_path / enabled,
+        s, d, t_push = _walking_run(arch, "single_support", "left", 10.0, 0, tmp_path / enabled,
                                     [f"step_adjustment.enabled={enabled}"])
         t_liftoff = t_push - pushes.PHASE_MARGIN_S
         td = (d["t"] > t_liftoff + 0.05) & (d["lfoot_z_des"] < 1e-4)

@@ -12,6 +12,31 @@ struct Fixture : ::testing::Test {
   model::RobotModel m{model::RobotConfig::load("icub_v2_5")};
   model::RobotData d{m};
   int n = m.nJoints();
+
+  /// The estimated tilt [deg] (the angle between the estimated and the true vertical in the base frame) after
+  /// `ticks` of the robot still at home on the left sole L0, its IMU reading R_true * bias, with these foot wrenches;
+  /// the estimated heading is checked to stay the IMU's.
+  double tiltAfter(const EstimatorParams& p, const model::Pose& L0, const Eigen::Matrix3d& R_true,
+                   const Eigen::Matrix3d& bias, const model::Vector6d& L_wrench, const model::Vector6d& R_wrench,
+                   int ticks) {
+    StateEstimator est;
+    est.initialize(p, m, 4.3, 0.01);
+    est.reset(Anchor::left, L0);
+    SensorInput in;
+    in.s = m.homePosture();
+    in.s_dot = Eigen::VectorXd::Zero(n);
+    in.W_R_imu = R_true * bias;
+    in.L_wrench = L_wrench;
+    in.R_wrench = R_wrench;
+    for (int k = 0; k < ticks; ++k) {
+      est.setInput(in);
+      est.advance();
+    }
+    const Eigen::Matrix3d& R = est.output().W_H_B.R;
+    EXPECT_NEAR(yawOf(R), yawOf(R_true), 1e-3) << "L f_z " << L_wrench[2] << " N, R f_z " << R_wrench[2] << " N";
+    const Eigen::Vector3d up = R.transpose().col(2), up_true = R_true.transpose().col(2);
+    return std::atan2(up.cross(up_true).norm(), up.dot(up_true)) * 180.0 / M_PI;
+  }
 };
 }  // namespace
 
@@ -177,24 +202,10 @@ TEST_F(Fixture, TiltCorrectionRemovesAnImuTiltBiasWhileBothFeetAreLoadedAndKeeps
     EstimatorParams p;
     p.tilt_correction_hz = cutoff_hz;
     p.tilt_correction_single_share = 0.0;  // double support only (the single-support update: the next test)
-    StateEstimator est;
-    est.initialize(p, m, 4.3, 0.01);
-    est.reset(Anchor::left, L0);
-    SensorInput in;
-    in.s = m.homePosture();
-    in.s_dot = Eigen::VectorXd::Zero(n);
-    in.W_R_imu = R_true * bias;
-    in.L_wrench[2] = 160.0;
-    in.R_wrench[2] = fz_right;
-    for (int k = 0; k < ticks; ++k) {
-      est.setInput(in);
-      est.advance();
-    }
-    const Eigen::Matrix3d& R = est.output().W_H_B.R;
-    EXPECT_NEAR(yawOf(R), yawOf(R_true), 1e-3) << cutoff_hz << " Hz, right foot " << fz_right << " N";
-    // tilt: the angle between the estimated and the true vertical in the base frame [deg]
-    const Eigen::Vector3d up = R.transpose().col(2), up_true = R_true.transpose().col(2);
-    return std::atan2(up.cross(up_true).norm(), up.dot(up_true)) * 180.0 / M_PI;
+    model::Vector6d L = model::Vector6d::Zero(), R = model::Vector6d::Zero();
+    L[2] = 160.0;
+    R[2] = fz_right;
+    return Fixture::tiltAfter(p, L0, R_true, bias, L, R, ticks);
   };
   // 0.5 Hz: a = 1 - exp(-pi 0.01) = 0.031 per tick; after 1 s (100 ticks) exp(-pi) = 4.3 % of the bias is left.
   EXPECT_NEAR(tiltAfter(0.5, 160.0, 100), 2.0 * std::exp(-M_PI), 0.02);
@@ -220,25 +231,12 @@ TEST_F(Fixture, TiltCorrectionInSingleSupportRemovesAnImuTiltBiasFromAFlatLoaded
     EstimatorParams p;
     p.tilt_correction_hz = 2.0;
     p.tilt_correction_single_share = share;
-    StateEstimator est;
-    est.initialize(p, m, 4.3, 0.01);
-    est.reset(Anchor::left, L0);
-    SensorInput in;
-    in.s = m.homePosture();
-    in.s_dot = Eigen::VectorXd::Zero(n);
-    in.W_R_imu = R_true * bias;
-    in.L_wrench[2] = fz_L;
-    in.L_wrench[3] = fz_L * cop_y;  // tau_x = f_z p_y about the sole origin
-    in.L_wrench[4] = -fz_L * m.config().foot_offset_x;  // tau_y = -f_z p_x: the CoP mid-sole
-    in.R_wrench[2] = fz_R;
-    for (int k = 0; k < ticks; ++k) {
-      est.setInput(in);
-      est.advance();
-    }
-    const Eigen::Matrix3d& R = est.output().W_H_B.R;
-    EXPECT_NEAR(yawOf(R), yawOf(R_true), 1e-3) << share << " " << fz_L << " " << fz_R;
-    const Eigen::Vector3d up = R.transpose().col(2), up_true = R_true.transpose().col(2);
-    return std::atan2(up.cross(up_true).norm(), up.dot(up_true)) * 180.0 / M_PI;
+    model::Vector6d L = model::Vector6d::Zero(), R = model::Vector6d::Zero();
+    L[2] = fz_L;
+    L[3] = fz_L * cop_y;                           // tau_x = f_z p_y about the sole origin
+    L[4] = -fz_L * m.config().foot_offset_x;       // tau_y = -f_z p_x: the CoP mid-sole
+    R[2] = fz_R;
+    return Fixture::tiltAfter(p, L0, R_true, bias, L, R, ticks);
   };
   const double cop_mid = m.config().foot_offset_y;  // the sole rectangle's centre line (left foot)
   // 2 Hz: a = 1 - exp(-4 pi 0.01) per tick; after 0.2 s exp(-0.8 pi) = 8.1 % of the bias is left.
