@@ -90,13 +90,13 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   tip_.initialize(p_.tip_hold);
   p_.wholebody.dt = p_.dt;
   ik_.initialize(p_.wholebody, model);
-  fcop_.initialize(p_.foot_cop, footGeometryOf(model.config()), p_.dt);
+  foot_geom_ = footGeometryOf(model.config());
+  fcop_.initialize(p_.foot_cop, foot_geom_, p_.dt);
   validateParams(p_.swing_zmp, "swing_zmp");
   validateParams(p_.step_timing, "step_timing");
   hip_standing_only_ = p_.wholebody.angular_momentum_dcm_phases == "standing";
   hip_lateral_edge_ = p_.wholebody.angular_momentum_dcm_lateral_walking == "edge" &&
                       p_.wholebody.angular_momentum_dcm_lateral_gain > 0.0;
-  foot_geom_ = footGeometryOf(model.config());
   swing_zmp_.initialize(p_.swing_zmp, p_.dt);
   torso_frame_ = p_.wholebody.torso_frame.empty()
                      ? model.torsoFrame()

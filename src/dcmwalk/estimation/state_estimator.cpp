@@ -176,18 +176,16 @@ void StateEstimator::advance() {
   const Eigen::Matrix3d B_R_L = model::framePose(m, d, m.leftSoleFrame()).R;
   const Eigen::Matrix3d B_R_R = model::framePose(m, d, m.rightSoleFrame()).R;
   // A sole whose CoP is at its edge is not flat (single-support tilt correction, edge-aware correction).
+  const bool edge_L = copAtSoleEdge(out_.L_wrench, m.config(), 1.0, p_.tilt_edge_margin);
+  const bool edge_R = copAtSoleEdge(out_.R_wrench, m.config(), -1.0, p_.tilt_edge_margin);
   const bool single = p_.tilt_correction_single_share > 0.0;
-  const bool flat_L = !single || !copAtSoleEdge(out_.L_wrench, m.config(), 1.0, p_.tilt_edge_margin);
-  const bool flat_R = !single || !copAtSoleEdge(out_.R_wrench, m.config(), -1.0, p_.tilt_edge_margin);
+  const bool flat_L = !single || !edge_L, flat_R = !single || !edge_R;
   const Eigen::Matrix3d W_R_imu =
       tilt_.enabled() ? tilt_.apply(W_R_imu_f, B_H_imu.R, B_R_L, B_R_R, fz_tilt_L, fz_tilt_R, flat_L, flat_R)
                       : W_R_imu_f;
   // The edge-aware correction: a foot whose CoP is at its sole's edge counts as unloaded (not flat).
-  const auto flatShare = [&](const model::Vector6d& w, double fz, double sign_y) {
-    return copAtSoleEdge(w, m.config(), sign_y, p_.tilt_edge_margin) ? 0.0 : fz;
-  };
-  const double fz_edge_L = flatShare(out_.L_wrench, fz_tilt_L, 1.0);
-  const double fz_edge_R = flatShare(out_.R_wrench, fz_tilt_R, -1.0);
+  const double fz_edge_L = edge_L ? 0.0 : fz_tilt_L;
+  const double fz_edge_R = edge_R ? 0.0 : fz_tilt_R;
   const Eigen::Matrix3d W_R_imu_edge =
       tilt_edge_.enabled() ? tilt_edge_.apply(W_R_imu_f, B_H_imu.R, B_R_L, B_R_R, fz_edge_L, fz_edge_R) : W_R_imu_f;
   B.R = (use_edge_ ? W_R_imu_edge : W_R_imu) * B_H_imu.R.transpose();

@@ -158,6 +158,46 @@ void WholeBodyIk::setInput(const WholeBodyIn& in) {
               in.W_R_T_ref.allFinite();
 }
 
+// The hip strategies (header): k_h from the DCM error in the heading frame R_h_ (set by prepare), into k* (k_ref_),
+// the lateral burst's roll factor into `axes` and its torso roll row into the QP `p`.
+void WholeBodyIk::hipStrategy(Eigen::Vector3d& axes, qp::QpProblem& p) {
+  const double G = params_.angular_momentum_dcm_gain, G_lat = params_.angular_momentum_dcm_lateral_gain;
+  const double ch = R_h_(0, 0), sh = R_h_(1, 0), wT = params_.torso_weight;
+  const double d = params_.angular_momentum_dcm_deadband, kmax = params_.angular_momentum_dcm_max;
+  auto excess = [d](double e) { return std::copysign(std::max(std::abs(e) - d, 0.0), e); };
+  const Eigen::Vector2d e_h(ch * in_.W_xi_error.x() + sh * in_.W_xi_error.y(),
+                            -sh * in_.W_xi_error.x() + ch * in_.W_xi_error.y());
+  const double g_roll = G_lat > 0.0 ? G_lat : G;  // G alone: both axes, as before the lateral gain
+  Eigen::Vector3d rate(-mass_ * 9.81 * g_roll * excess(e_h.y()), mass_ * 9.81 * G * excess(e_h.x()), 0.0);
+  Eigen::Vector3d decay = k_hip_ / params_.angular_momentum_dcm_decay;
+  const double B = params_.angular_momentum_dcm_lateral_budget;
+  if (G_lat > 0.0 && B > 0.0) {  // the lateral burst's budget (header)
+    if (k_hip_.x() != 0.0 && !lat_spent_) {
+      lat_q_ += R_h_.col(0).dot(out_.W_k_com) * dt_;  // the previous solution's roll momentum
+      if (lat_q_ * std::copysign(1.0, k_hip_.x()) >= B) lat_spent_ = true;
+    }
+    if (lat_spent_) rate.x() = 0.0, decay.x() = k_hip_.x() / kLateralStopTau;
+  }
+  k_hip_ += dt_ * (rate - decay);
+  k_hip_ = k_hip_.cwiseMax(-kmax).cwiseMin(kmax);
+  if (G_lat > 0.0 && std::abs(k_hip_.x()) < 1e-9) {  // decayed: the burst is over
+    k_hip_.x() = 0.0;
+    lat_q_ = 0.0;
+    if (std::abs(e_h.y()) <= d) lat_spent_ = false;  // re-armed once the error is back
+  }
+  k_ref_.noalias() += R_h_ * k_hip_;
+  const double ramp = std::min(1.0, std::abs(k_hip_.x()) / (0.1 * kmax));
+  if (G_lat > 0.0 && params_.angular_momentum_dcm_lateral_weight > 0.0 && k_hip_.x() != 0.0)
+    axes.x() += params_.angular_momentum_dcm_lateral_weight * ramp;
+  const double f_T = params_.angular_momentum_dcm_lateral_torso_factor;
+  if (G_lat > 0.0 && f_T > 0.0 && k_hip_.x() != 0.0) {  // the torso frame's roll held level (header)
+    const double c = wT * f_T * ramp;  // the roll row about the heading's x axis
+    J_roll_.noalias() = ch * J_T_.row(3) + sh * J_T_.row(4);
+    p.H.noalias() += c * J_roll_.transpose() * J_roll_;
+    p.g.noalias() -= (c * (ch * v_T_.x() + sh * v_T_.y())) * J_roll_.transpose();
+  }
+}
+
 void WholeBodyIk::prepare() {
   const model::RobotModel& m = *model_;
   model::RobotData& d = *data_;
@@ -216,42 +256,8 @@ void WholeBodyIk::prepare() {
     R_h_ << ch, -sh, 0.0, sh, ch, 0.0, 0.0, 0.0, 1.0;
     Eigen::Vector3d axes(params_.angular_momentum_axes[0], params_.angular_momentum_axes[1],
                          params_.angular_momentum_axes[2]);
-    const double G = params_.angular_momentum_dcm_gain, G_lat = params_.angular_momentum_dcm_lateral_gain;
-    if (G > 0.0 || G_lat > 0.0) {  // hip strategy (header)
-      const double d = params_.angular_momentum_dcm_deadband, kmax = params_.angular_momentum_dcm_max;
-      auto excess = [d](double e) { return std::copysign(std::max(std::abs(e) - d, 0.0), e); };
-      const Eigen::Vector2d e_h(ch * in_.W_xi_error.x() + sh * in_.W_xi_error.y(),
-                                -sh * in_.W_xi_error.x() + ch * in_.W_xi_error.y());
-      const double g_roll = G_lat > 0.0 ? G_lat : G;  // G alone: both axes, as before the lateral gain
-      Eigen::Vector3d rate(-mass_ * 9.81 * g_roll * excess(e_h.y()), mass_ * 9.81 * G * excess(e_h.x()), 0.0);
-      Eigen::Vector3d decay = k_hip_ / params_.angular_momentum_dcm_decay;
-      const double B = params_.angular_momentum_dcm_lateral_budget;
-      if (G_lat > 0.0 && B > 0.0) {  // the lateral burst's budget (header)
-        if (k_hip_.x() != 0.0 && !lat_spent_) {
-          lat_q_ += R_h_.col(0).dot(out_.W_k_com) * dt_;  // the previous solution's roll momentum
-          if (lat_q_ * std::copysign(1.0, k_hip_.x()) >= B) lat_spent_ = true;
-        }
-        if (lat_spent_) rate.x() = 0.0, decay.x() = k_hip_.x() / kLateralStopTau;
-      }
-      k_hip_ += dt_ * (rate - decay);
-      k_hip_ = k_hip_.cwiseMax(-kmax).cwiseMin(kmax);
-      if (G_lat > 0.0 && std::abs(k_hip_.x()) < 1e-9) {  // decayed: the burst is over
-        k_hip_.x() = 0.0;
-        lat_q_ = 0.0;
-        if (std::abs(e_h.y()) <= d) lat_spent_ = false;  // re-armed once the error is back
-      }
-      k_ref_.noalias() += R_h_ * k_hip_;
-      const double ramp = std::min(1.0, std::abs(k_hip_.x()) / (0.1 * kmax));
-      if (G_lat > 0.0 && params_.angular_momentum_dcm_lateral_weight > 0.0 && k_hip_.x() != 0.0)
-        axes.x() += params_.angular_momentum_dcm_lateral_weight * ramp;
-      const double f_T = params_.angular_momentum_dcm_lateral_torso_factor;
-      if (G_lat > 0.0 && f_T > 0.0 && k_hip_.x() != 0.0) {  // the torso frame's roll held level (header)
-        const double c = wT * f_T * ramp;  // the roll row about the heading's x axis
-        J_roll_.noalias() = ch * J_T_.row(3) + sh * J_T_.row(4);
-        p.H.noalias() += c * J_roll_.transpose() * J_roll_;
-        p.g.noalias() -= (c * (ch * v_T_.x() + sh * v_T_.y())) * J_roll_.transpose();
-      }
-    }
+    if (params_.angular_momentum_dcm_gain > 0.0 || params_.angular_momentum_dcm_lateral_gain > 0.0)
+      hipStrategy(axes, p);  // header
     D_k_.noalias() = R_h_ * axes.asDiagonal() * R_h_.transpose();
     DA_k_.noalias() = D_k_ * A_G_.bottomRows<3>();
     out_.W_k_hip.noalias() = R_h_ * k_hip_;

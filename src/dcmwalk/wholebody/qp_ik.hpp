@@ -293,6 +293,9 @@ class WholeBodyIk {
 
  private:
   void solveAndPost();
+  /// prepare()'s hip strategies (qp_ik.cpp): k_h into k*, the lateral burst's roll factor into `axes` and its torso
+  /// roll row into `p`.
+  void hipStrategy(Eigen::Vector3d& axes, qp::QpProblem& p);
   WholeBodyParams params_;
   const model::RobotModel* model_ = nullptr;
   std::unique_ptr<model::RobotData> data_;
