@@ -316,21 +316,25 @@ class Osqp(Adapter):
 
 class ProxDense(Adapter):
     name = "proxqp dense"
+    backend = "dense"
 
     def setup(self, pr):
         import proxsuite
         self.px = proxsuite.proxqp
         n = len(pr.q)
         G, h = _padded_G(pr, n, self.S, self.col0)
-        neq = 0 if pr.A is None or pr.A.ndim == 0 else pr.A.shape[0]
-        self.neq = neq
-        self.qp = self.px.dense.QP(n, neq, len(h))
+        self.neq = 0 if pr.A is None or pr.A.ndim == 0 else pr.A.shape[0]
+        self.qp = getattr(self.px, self.backend).QP(n, self.neq, len(h))
         st = self.qp.settings
         st.eps_abs, st.eps_rel, st.max_iter, st.verbose = self.eps, 0.0, 100000, False
         st.initial_guess = self.px.InitialGuess.WARM_START_WITH_PREVIOUS_RESULT
         self.l = np.full(len(h), -BIG)
-        self.qp.init(pr.P, pr.q, pr.A if neq else None, pr.b if neq else None, G, self.l, h)
+        self._init(pr, G, h)
         self.first = True
+
+    def _init(self, pr, G, h):
+        """Initializes the QP with the first problem (after its settings)."""
+        self.qp.init(pr.P, pr.q, pr.A if self.neq else None, pr.b if self.neq else None, G, self.l, h)
 
     def step(self, pr):
         n = len(pr.q)
@@ -348,23 +352,12 @@ class ProxDense(Adapter):
 
 class ProxSparse(ProxDense):
     name = "proxqp sparse"
+    backend = "sparse"
 
-    def setup(self, pr):
-        import proxsuite
-        self.px = proxsuite.proxqp
-        n = len(pr.q)
-        G, h = _padded_G(pr, n, self.S, self.col0)
-        neq = 0 if pr.A is None or pr.A.ndim == 0 else pr.A.shape[0]
-        self.neq = neq
-        self.qp = self.px.sparse.QP(n, neq, len(h))
-        st = self.qp.settings
-        st.eps_abs, st.eps_rel, st.max_iter, st.verbose = self.eps, 0.0, 100000, False
-        st.initial_guess = self.px.InitialGuess.WARM_START_WITH_PREVIOUS_RESULT
-        self.l = np.full(len(h), -BIG)
+    def _init(self, pr, G, h):
         self.C = _pattern_csc(G, self.S, self.col0)
-        self.qp.init(sp.csc_matrix(pr.P), pr.q, sp.csc_matrix(pr.A) if neq else None, pr.b if neq else None, self.C,
-                     self.l, h)
-        self.first = True
+        self.qp.init(sp.csc_matrix(pr.P), pr.q, sp.csc_matrix(pr.A) if self.neq else None,
+                     pr.b if self.neq else None, self.C, self.l, h)
 
     def step(self, pr):
         n = len(pr.q)
