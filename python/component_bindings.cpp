@@ -217,6 +217,10 @@ class PyWalkingController {
     d["dcm_status"] = simplified::toString(o.dcm_status);
     d["ik_status"] = wholebody::toString(o.ik_status);
     d["ik_warning"] = o.ik_warning;
+    d["force_difference_active"] = o.foot_cop.force_difference_active;  // foot_cop.hpp, force-difference control
+    d["force_difference_dz"] = o.foot_cop.dz;                           // z_L - z_R offset [m]
+    d["force_difference_des"] = o.foot_cop.df_des;                      // desired f_L - f_R [N]
+    d["force_difference_meas"] = o.foot_cop.df_meas;                    // measured f_L - f_R [N]
     nb::dict times;
     times["estimation"] = o.times.estimation;
     times["previews"] = o.times.previews;

@@ -625,7 +625,7 @@ double WalkingController::lateralEdgeError(const Eigen::Vector2d& y_h) const {
 // Foot CoP control (wholebody/foot_cop.hpp): the stance soles' references turned so that each foot's measured
 // CoP follows its share of the desired ZMP. Off (foot_cop.enabled = false): the plan's references unchanged.
 void WalkingController::runFootCop() {
-  if (!p_.foot_cop.enabled) return;
+  if (!p_.foot_cop.enabled && !p_.foot_cop.force_difference) return;
   const auto& es = out_.estimate;
   fcop_in_.L_wrench = es.L_wrench;  // a faulty sensor's: zero (sensor_monitor.hpp)
   fcop_in_.R_wrench = es.R_wrench;
@@ -642,6 +642,13 @@ void WalkingController::runFootCop() {
   fcop_.apply(1, wb_in_.W_H_R_ref.R, w_R, out_.position_mode);
   wb_in_.W_v_L_ref.tail<3>() = w_L;
   wb_in_.W_v_R_ref.tail<3>() = w_R;
+  if (!p_.foot_cop.force_difference) return;
+  // force-difference control (foot_cop.hpp): the feet's height references apart by dz; velocity IK: the rate only
+  Eigen::Vector3d v_L = wb_in_.W_v_L_ref.head<3>(), v_R = wb_in_.W_v_R_ref.head<3>();
+  fcop_.applyHeight(0, wb_in_.W_H_L_ref.p, v_L, out_.position_mode);
+  fcop_.applyHeight(1, wb_in_.W_H_R_ref.p, v_R, out_.position_mode);
+  wb_in_.W_v_L_ref.head<3>() = v_L;
+  wb_in_.W_v_R_ref.head<3>() = v_R;
 }
 
 // Level landing (step_adjustment.level_landing: position-controlled IK; velocity IK only with

@@ -84,8 +84,23 @@ void FootCop::initialize(const FootCopParams& p, const planner::FootGeometry& g,
       throw ConfigError(expectedGot("foot_cop.admittance", w.str(), p.admittance));
     }
   }
+  if (p.force_difference) {
+    const double m = footCopLoopGainMargin(p.force_difference_gain, dt, p.force_difference_plant_stiffness,
+                                           p.force_difference_plant_delay_ticks, p.force_difference_leak_time);
+    if (m < 1.0) {
+      std::ostringstream w;
+      w.precision(3);
+      w << "at most " << m * p.force_difference_gain << " m/(N s): with force_difference_plant_stiffness = "
+        << p.force_difference_plant_stiffness << " N/m, force_difference_plant_delay_ticks = "
+        << p.force_difference_plant_delay_ticks
+        << ", force_difference_leak_time = " << p.force_difference_leak_time << " s and dt = " << dt
+        << " s the force-difference loop is unstable above it (gain margin " << m << " < 1; see foot_cop.hpp)";
+      throw ConfigError(expectedGot("foot_cop.force_difference_gain", w.str(), p.force_difference_gain));
+    }
+  }
   p_ = p;
   dt_ = dt;
+  ffd_decay_ = std::exp(-dt / p.swing_leak_time);
   box_[0] = soleBox(g, planner::Foot::Left, p.margin);
   box_[1] = soleBox(g, planner::Foot::Right, p.margin);
   beta_ = p.cutoff_hz > 0 ? lowPassAlpha(p.cutoff_hz, dt) : 1.0;
@@ -99,14 +114,17 @@ void FootCop::advance() {
   const model::Vector6d* w[2] = {&in_.L_wrench, &in_.R_wrench};
   const model::Pose W_H[2] = {in_.W_H_L, in_.W_H_R};
   const bool stance[2] = {in_.L_stance, in_.R_stance};
-  bool active[2];
+  bool active[2], loaded[2];
   double f_z[2];
   for (int i = 0; i < 2; ++i) {
     f_z[i] = (*w[i])(2);
-    active[i] = p_.enabled && stance[i] && f_z[i] >= p_.min_normal_force && w[i]->allFinite();
+    loaded[i] = stance[i] && f_z[i] >= p_.min_normal_force && w[i]->allFinite();
+    active[i] = p_.enabled && loaded[i];
   }
+  double f_share[2] = {f_z[0], f_z[1]};  // the forces the CoP distribution assumes
+  forceDifference(loaded, f_z, f_share);
   Eigen::Vector2d cop_des[2];
-  distributeZmp(in_.W_zmp_des, W_H, box_, active, f_z, cop_des);
+  distributeZmp(in_.W_zmp_des, W_H, box_, active, f_share, cop_des);
   for (int i = 0; i < 2; ++i) {
     FootCopFoot& o = out_.foot[i];
     o.active = active[i];
@@ -126,6 +144,35 @@ void FootCop::advance() {
     if (!o.theta.allFinite()) o.theta.setZero();
     o.theta_dot = (o.theta - theta0) / dt_;
   }
+}
+
+void FootCop::forceDifference(const bool loaded[2], const double f_z[2], double f_share[2]) {
+  const double dz0 = out_.dz;
+  out_.force_difference_active = p_.force_difference && loaded[0] && loaded[1] && in_.W_zmp_des.allFinite();
+  out_.df_meas = f_z[0] - f_z[1];
+  if (out_.force_difference_active) {
+    const Eigen::Vector2d a0 = toWorld(in_.W_H_L, box_[0].centre()), a1 = toWorld(in_.W_H_R, box_[1].centre());
+    const Eigen::Vector2d d = a0 - a1;
+    const double dd = d.squaredNorm(), s = p_.force_difference_min_share;
+    const double alpha = dd > 1e-9 ? std::clamp(d.dot(in_.W_zmp_des - a1) / dd, s, 1.0 - s) : 0.5;
+    const double F = f_z[0] + f_z[1];
+    f_share[0] = alpha * F;
+    f_share[1] = (1.0 - alpha) * F;
+    out_.df_des = f_share[0] - f_share[1];
+    const double rate = p_.force_difference_gain * (out_.df_meas - out_.df_des) - dz0 / p_.force_difference_leak_time;
+    out_.dz = std::clamp(dz0 + dt_ * rate, -p_.force_difference_max, p_.force_difference_max);
+  } else {  // not both feet loaded: exact exponential return to zero
+    out_.df_des = 0.0;
+    out_.dz = dz0 * ffd_decay_;
+  }
+  if (!std::isfinite(out_.dz)) out_.dz = 0.0;
+  out_.dz_dot = (out_.dz - dz0) / dt_;
+}
+
+void FootCop::applyHeight(int i, Eigen::Vector3d& W_p_ref, Eigen::Vector3d& W_v_ref, bool move_reference) const {
+  const double s = i == 0 ? 0.5 : -0.5;
+  W_v_ref.z() += s * out_.dz_dot;
+  if (move_reference) W_p_ref.z() += s * out_.dz;
 }
 
 void FootCop::apply(int i, Eigen::Matrix3d& W_R_ref, Eigen::Vector3d& W_omega_ref, bool turn_reference) const {

@@ -112,6 +112,18 @@ struct FootCopParams {
   /// d of the loop model: the tick in which an ankle command first shows in the sole torque. 2 under `nominal` and
   /// `harsh` (their one-tick actuation delay), 1 under `ideal`: measured by test_foot_cop_plant.py's +2 mrad step.
   int plant_delay_ticks = 2;
+  // Foot force-difference control (double support; see the block comment above FootCopOut).
+  bool force_difference = false;          ///< off: the feet's height references are the plan's
+  /// K_f [m/(N s)]: gain margin ~2 against the closed-loop onset at ~6e-6 (measured, docs/pushes.md session 10)
+  double force_difference_gain = 3.0e-6;
+  double force_difference_leak_time = 0.5;  ///< [s] return of the offset to zero while both feet are loaded
+  double force_difference_max = 0.005;      ///< [m] bound of |dz|
+  double force_difference_min_share = 0.05; ///< [-] each foot's desired share of the total normal force, at least
+  /// [N/m] k_z of the loop model: the largest change of f_L - f_R per m of dz in the ticks after an open-loop step
+  /// (iCub standing, nominal: 3.41e6 in the third tick; 4.45e6 in the second under `ideal`)
+  double force_difference_plant_stiffness = 3.4e6;
+  /// d of the force-difference loop model: the tick of that largest answer (3 under `nominal`, 2 under `ideal`)
+  int force_difference_plant_delay_ticks = 3;
 
   template <class V>
   void visit(V& v) {
@@ -128,6 +140,20 @@ struct FootCopParams {
           "Loop model: sole torque per rad of ankle command in the first tick (the gain margin check)");
     v.num("plant_delay_ticks", plant_delay_ticks, "", closed(1, 8),
           "Loop model: ticks from an ankle command to the sole torque it causes (the gain margin check)");
+    v.flag("force_difference", force_difference,
+           "Foot force-difference control in double support: a vertical offset between the feet's height references "
+           "(Kajita et al. 2010, Caron et al. 2019)");
+    v.num("force_difference_gain", force_difference_gain, "m/(N s)", ge(0.0),
+          "Offset rate per N of error of the measured against the desired f_L - f_R");
+    v.num("force_difference_leak_time", force_difference_leak_time, "s", gt(0.0),
+          "Time constant of the offset's return to zero while both feet are loaded");
+    v.num("force_difference_max", force_difference_max, "m", closed(0.0, 0.02), "Bound of the offset |z_L - z_R|");
+    v.num("force_difference_min_share", force_difference_min_share, "", closed(0.0, 0.5),
+          "Least share of the total normal force each foot is asked to carry");
+    v.num("force_difference_plant_stiffness", force_difference_plant_stiffness, "N/m", gt(0.0),
+          "Loop model: largest change of f_L - f_R per m of offset after a step (the gain margin check)");
+    v.num("force_difference_plant_delay_ticks", force_difference_plant_delay_ticks, "", closed(1, 8),
+          "Loop model: ticks from an offset command to the force difference it causes (the gain margin check)");
   }
 };
 
@@ -148,8 +174,32 @@ struct FootCopFoot {
   bool active = false;
 };
 
+// Foot force-difference control (force_difference; Kajita et al. 2010, "Biped walking stabilization based on linear
+// inverted pendulum tracking", IROS; the "foot force difference control" of Caron et al. 2019). In double support
+// the ankle admittance above moves each foot's CoP but keeps the measured split of the normal forces; this loop
+// controls the split. Both feet planned in contact and loaded (f_z >= min_normal_force):
+//   desired split   alpha = clamp(((r - a_R) . (a_L - a_R)) / |a_L - a_R|^2, s_min, 1 - s_min)  (r the desired ZMP,
+//                   a_i the sole rectangles' centres in W, s_min = force_difference_min_share),
+//                   f_L,d = alpha F, f_R,d = (1 - alpha) F, F = f_L + f_R (measured); the CoP distribution above
+//                   then uses these desired forces instead of the measured ones;
+//   error           e = (f_L - f_R) - (f_L,d - f_R,d)   [N]
+//   law             dzdot = K_f e - dz / force_difference_leak_time,   dz <- clamp(dz + dt dzdot, +-force_difference_max)
+//   applied         z*_L = z_L,plan + dz / 2,  z*_R = z_R,plan - dz / 2 (and the rates; applyHeight()): the foot
+//                   that must carry more is pressed into the floor. Not both loaded: dz -> 0 with swing_leak_time.
+// Sign: too much force on the left (e > 0) raises the left reference and lowers the right one.
+// Discrete loop: the plant answers an offset dz in the d-th tick (d = force_difference_plant_delay_ticks) with
+// d(f_L - f_R) = -k_z dz, k_z = force_difference_plant_stiffness, so dz_{k+1} = a dz_k - K_f dt k_z dz_{k+1-d},
+// a = 1 - dt / leak_time: the same characteristic polynomial z^d - a z^(d-1) + L as the admittance loop, with
+// L = K_f dt k_z (footCopLoopGainMargin). initialize() refuses a gain whose margin is below 1 (naming
+// foot_cop.force_difference_gain and the largest stable value). The plant's k_z and the choice of K_f: see the
+// measurements in docs/pushes.md (session 10).
 struct FootCopOut {
   FootCopFoot foot[2];  ///< [0] left, [1] right
+  double dz = 0.0;       ///< force-difference offset z_L - z_R added to the references [m]
+  double dz_dot = 0.0;   ///< its rate this tick [m/s]
+  double df_des = 0.0;   ///< desired f_L - f_R [N] (force-difference control active only)
+  double df_meas = 0.0;  ///< measured f_L - f_R [N]
+  bool force_difference_active = false;
 };
 
 using planner::SoleBox;  // the sole rectangle, shrunk by a margin: planner/planner_params.hpp
@@ -179,12 +229,18 @@ class FootCop {
   /// Foot i's offset on its planned sole reference, in place (see the header): omega (W) gets the offset's rate;
   /// R is turned by the offset when `turn_reference` (the position-controlled IK), else left as planned.
   void apply(int i, Eigen::Matrix3d& W_R_ref, Eigen::Vector3d& W_omega_ref, bool turn_reference = true) const;
+  /// Foot i's share of the force-difference offset on its planned sole reference, in place: +dz/2 (left) or -dz/2
+  /// (right) on W_p's z, the rate on W_v's z when `move_reference` (position IK), else the rate only (velocity IK,
+  /// as apply()).
+  void applyHeight(int i, Eigen::Vector3d& W_p_ref, Eigen::Vector3d& W_v_ref, bool move_reference = true) const;
   const FootCopParams& params() const { return p_; }
 
  private:
+  /// The force-difference law of the block comment above FootCopOut; f_share gets the desired forces when active.
+  void forceDifference(const bool loaded[2], const double f_z[2], double f_share[2]);
   FootCopParams p_;
   SoleBox box_[2];
-  double dt_ = 0.01, beta_ = 1.0, max_angle_ = 0.0;
+  double dt_ = 0.01, beta_ = 1.0, max_angle_ = 0.0, ffd_decay_ = 1.0;
   FootCopIn in_;
   FootCopOut out_;
 };
