@@ -14,8 +14,8 @@
 //               rectangle centres a_i (W),
 //                   min  sum_i f_i |c_i - a_i|^2   s.t.  sum_i f_i c_i = (f_L + f_R) r
 //                   =>   c_i = a_i + delta,   delta = r - (f_L a_L + f_R a_R) / (f_L + f_R),
-//               each then clamped into its shrunk rectangle (the measured force split is not changed: no
-//               vertical force-difference control)
+//               each then clamped into its shrunk rectangle; f_i the measured normal forces (the split is not
+//               changed), or with force_difference on the desired ones of that loop (below FootCopParams)
 //   desired torque  tau_d = (c_y f_z, -c_x f_z)  (the measured f_z: only the CoP is controlled)
 //   error       e = tau_m - tau_d = f_z (CoP_m,y - c_y, -(CoP_m,x - c_x))              [N m], then low-passed:
 //               e_f += beta (e - e_f),  beta = 1 - exp(-2 pi cutoff_hz dt)  (beta = 1 when cutoff_hz = 0)
@@ -120,9 +120,9 @@ struct FootCopParams {
   double force_difference_max = 0.005;      ///< [m] bound of |dz|
   double force_difference_min_share = 0.05; ///< [-] each foot's desired share of the total normal force, at least
   /// [N/m] k_z of the loop model: the largest change of f_L - f_R per m of dz in the ticks after an open-loop step
-  /// (iCub standing, nominal: 3.41e6 in the third tick; 4.45e6 in the second under `ideal`)
+  /// (iCub standing, nominal: 3.41e6 in the fourth tick; 4.45e6 in the second under `ideal`)
   double force_difference_plant_stiffness = 3.4e6;
-  /// d of the force-difference loop model: the tick of that largest answer (3 under `nominal`, 2 under `ideal`)
+  /// d of the force-difference loop model: the first tick whose answer reaches half of k_z (3 nominal, 2 ideal)
   int force_difference_plant_delay_ticks = 3;
 
   template <class V>
@@ -191,8 +191,23 @@ struct FootCopFoot {
 // d(f_L - f_R) = -k_z dz, k_z = force_difference_plant_stiffness, so dz_{k+1} = a dz_k - K_f dt k_z dz_{k+1-d},
 // a = 1 - dt / leak_time: the same characteristic polynomial z^d - a z^(d-1) + L as the admittance loop, with
 // L = K_f dt k_z (footCopLoopGainMargin). initialize() refuses a gain whose margin is below 1 (naming
-// foot_cop.force_difference_gain and the largest stable value). The plant's k_z and the choice of K_f: see the
-// measurements in docs/pushes.md (session 10).
+// foot_cop.force_difference_gain and the largest stable value).
+// Plant, measured (python/tests/test_foot_cop_plant.py): the standing iCub held by the controller with this loop off,
+// a 20 um offset added to its joint command along the IK's own joint direction of dz (mostly the ankle and hip rolls,
+// -82 / +75 rad/m and +11 / -10 rad/m left / right), against the same run without it (same seed): f_L - f_R moves
+// by -0.42, -2.45, -3.41, -1.58, -0.41, -1.32, -2.09 ... -> -1.38 (x 1e6 N/m) in ticks 2, 3, 4, ... under nominal
+// (-0.39, -4.45, -1.41 ... -> -1.68 in ticks 1, 2, 3, ... under ideal): k_z = 3.4e6 (the largest answer) and d = 3
+// (nominal: the first tick with half of it; a pure delay of 3 ticks and k_z bound the FIR). The FIR closes
+// unstable at K_f = 2.4e-5 (nominal) / 2.1e-5 (ideal); the model (d = 3) at 1.8e-5. In the walk the onset comes
+// sooner: the standing buzz check (dcmwalk walk --goal 0 0 0 --set scenario.stand_before=4, mpc+position, nominal,
+// seed 0, true-CoP y peak-to-peak from t = 1 s) 1.50 cm off, 1.57 / 2.00 / 3.04 / 10.2 cm at K_f 3e-6 / 5e-6 / 7e-6
+// / 1e-5, the growth setting in when the walking gains take over at 4 s. Default K_f = 3e-6: gain margin ~2 against
+// that onset, 6.1 on the model; per-tick loop gain 0.10, a time constant of ~0.1 s.
+// What it does to the net CoP: the same step moves the ZMP of the two sole wrenches by +2.9, -1.2, -2.7, +0.1, +1.0 cm (ticks 2-6)
+// per 20 um, the ankle rolls' torque first, against the split's sign; the sum over the first 10 ticks has the sign
+// opposite to the split's, and the steady shift (+0.06 cm) is the CoM's (statics: a split changed at a fixed CoM
+// is a self-equilibrated internal load, the foot CoPs move against it). So it moves no net CoP towards the loaded
+// foot faster than the CoM does. Measured on the pushes (docs/pushes.md, session 10): no cell gains; off by default.
 struct FootCopOut {
   FootCopFoot foot[2];  ///< [0] left, [1] right
   double dz = 0.0;       ///< force-difference offset z_L - z_R added to the references [m]
