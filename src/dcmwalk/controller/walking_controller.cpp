@@ -824,6 +824,12 @@ void WalkingController::delayLiftoff() {
   timing_in_.swing_left = step.foot == planner::Foot::Left;
   timing_in_.support = ps.support.halfPlanes();
   timing_in_.delayed = ds_delayed_;
+  {  // the next stance foot's share of the measured normal force (step_timing.load_share); 1 when not trusted
+    const auto& e = out_.estimate;
+    const Eigen::Vector2d fz = normalForces();
+    const bool trusted = e.ft_fault[0] == estimation::FtFault::none && e.ft_fault[1] == estimation::FtFault::none;
+    timing_in_.stance_load_share = trusted && fz.sum() > 1e-6 ? fz[st] / fz.sum() : 1.0;
+  }
   if (!simplified::liftoffTiming(p, omega_, timing_in_).delay) return;
   try {
     installPlan(planner::delayLiftoff(plan_, tp, p.delay_step));

@@ -30,8 +30,22 @@ LiftoffTimingOut liftoffTiming(const StepTimingParams& p, double omega, const Li
     const Eigen::Vector2d ey(-std::sin(in.stance_yaw), std::cos(in.stance_yaw));
     inward = (in.swing_left ? 1.0 : -1.0) * ey.dot(o.W_r_req - in.W_c_stance) > 0.0;
   }
-  o.delay = p.enabled && !o.capturable && inward && !(o.support_violation > 0.0) &&
-            in.delayed + p.delay_step <= p.delay_max + 1e-9;
+  // The inner edge: the half-plane of the next stance sole whose outward normal is nearest to the swing side.
+  const Eigen::Vector2d ey_in =
+      (in.swing_left ? 1.0 : -1.0) * Eigen::Vector2d(-std::sin(in.stance_yaw), std::cos(in.stance_yaw));
+  int i_in = 0;
+  for (int i = 1; i < in.next_stance.n; ++i)
+    if (in.next_stance.A.row(i).dot(ey_in) > in.next_stance.A.row(i_in).dot(ey_in)) i_in = i;
+  if (in.next_stance.n > 0) {
+    const Eigen::Vector2d a = in.next_stance.A.row(i_in).transpose();
+    o.dcm_inside = (in.next_stance.b[i_in] - a.dot(in.W_xi)) / a.norm();
+  }
+  const bool hold = !p.hold_after_delay || in.delayed > 0.0;
+  o.margin_short = hold && p.capture_margin > 0.0 && o.dcm_inside < p.capture_margin;
+  o.unloaded = hold && p.load_share > 0.0 && in.stance_load_share < p.load_share;
+  const bool budget = in.delayed + p.delay_step <= p.delay_max + 1e-9;
+  const bool in_polygon = !(o.support_violation > 0.0);
+  o.delay = p.enabled && budget && ((((!o.capturable && inward) || o.margin_short) && in_polygon) || o.unloaded);
   return o;
 }
 

@@ -13,6 +13,14 @@
 // its own state now (planner::delayLiftoff: the same DCM, DCM velocity, CoM and feet, so no reference jumps) with
 // the double support longer and every later phase shifted by the same time. The test is repeated on the new last
 // tick. A walk whose DCM stays capturable at every lift-off never regenerates its plan.
+// Two further reasons to wait (each off at 0; session 10, docs/pushes.md "Session 10: a lift-off that waits"):
+// - capture_margin c_m: the measured DCM is less than c_m inside the next stance sole's inner edge (the edge on the
+//   swing foot's side), measured across the sole: d_in = b_in - a_in' xi < c_m, with (a_in, b_in) the half-plane of
+//   that edge (its outward normal the one nearest to the swing side's lateral axis). Like the capture test, it delays
+//   only while the DCM is inside the double-support polygon shrunk by dcm_margin.
+// - load_share s_L: the next stance foot carries less than s_L of the measured total normal force (F/T; given by the
+//   caller, 1 when the sensors are not trusted): lifting the other foot would leave the robot on a foot that does not
+//   yet hold it. This one waits whatever the DCM (delay_max bounds it).
 //
 // Units SI; points [m] in the world frame W (ground plane); times [s].
 #pragma once
@@ -45,6 +53,11 @@ struct StepTimingParams {
   /// going out over the next stance sole) needs it off (8.0 -> 7.0 N s with it, seeds 0-1); on in iCub's
   /// mpc+position (icub_v2_5.yaml, with the measurements).
   bool inward_only = false;
+  double capture_margin = 0.0;  ///< [m] also wait while the DCM is less than this inside the next stance sole (0: off)
+  double load_share = 0.0;      ///< also wait while the next stance foot carries less than this share (0: off)
+  /// capture_margin and load_share only keep waiting a lift-off that the capture test has delayed already in this
+  /// double support (so a walk whose capture test never fires never reads them); false: they delay on their own.
+  bool hold_after_delay = true;
   template <class V>
   void visit(V& v) {
     v.flag("enabled", enabled,
@@ -62,6 +75,15 @@ struct StepTimingParams {
     v.flag("inward_only", inward_only,
            "With axes lateral: a delay only while the capture test's ZMP is off the next stance sole on the swing "
            "foot's side (the double support cannot bring back a DCM beyond the stance sole's outer edge)");
+    v.num("capture_margin", capture_margin, "m", closed(0.0, 0.05),
+          "Also wait while the measured DCM is less than this far inside the next stance sole's inner edge (the swing "
+          "foot's side), across the sole, and inside the double-support polygon (0: no such test)");
+    v.num("load_share", load_share, "", closed(0.0, 0.9),
+          "Also wait while the next stance foot carries less than this share of the measured total normal force (F/T, "
+          "both sensors trusted), whatever the DCM, up to delay_max (0: no such test)");
+    v.flag("hold_after_delay", hold_after_delay,
+           "capture_margin and load_share only keep waiting a lift-off the capture test has already delayed in this "
+           "double support (false: they delay on their own)");
     v.num("lead", lead, "s", closed(0.0, 0.5),
           "The test runs on the first tick this close to the planned lift-off (at least the last tick before it); "
           "the extended double support's DCM is a cubic over lead + delay_step");
@@ -78,6 +100,7 @@ struct LiftoffTimingIn {
   bool swing_left = false;  ///< the foot that lifts next is the left one (on the stance sole's +y side)
   planner::HalfPlanes support;      ///< the double-support polygon in W
   double delayed = 0.0;            ///< [s] this double support's extension so far
+  double stance_load_share = 1.0;  ///< the next stance foot's share of the measured total normal force (1: unknown)
 };
 
 struct LiftoffTimingOut {
@@ -85,6 +108,9 @@ struct LiftoffTimingOut {
   Eigen::Vector2d W_r_req = Eigen::Vector2d::Zero();  ///< [m]
   double stance_violation = 0.0;   ///< [m] distance of r_req outside the shrunk stance foot (<= 0 inside)
   double support_violation = 0.0;  ///< [m] distance of the DCM outside the polygon shrunk by dcm_margin
+  double dcm_inside = 0.0;  ///< [m] the DCM's distance inside the next stance sole's inner edge (< 0 beyond it)
+  bool margin_short = false;  ///< capture_margin > 0 and dcm_inside < capture_margin
+  bool unloaded = false;      ///< load_share > 0 and stance_load_share < load_share
   bool delay = false;              ///< extend the double support by delay_step
 };
 

@@ -489,6 +489,13 @@ TEST(WalkingController, StepAdjustmentAllocatesOnlyOnTheTicksThatAdjustAndRetarg
   }
 }
 
+// In a double support before a footstep whose lift-off is more than 0.12 s away (the step timing tests start there).
+static bool doubleSupportAhead(const WalkingController& c) {
+  const auto& fs = c.plan().footsteps();
+  return c.output().ref.phase == planner::Phase::DoubleSupport && c.output().ref.step_index < (int)fs.size() &&
+         fs[c.output().ref.step_index].t_liftoff - c.output().plan_time > 0.12;
+}
+
 // Step timing on (step_timing.enabled, simplified/liftoff_timing.hpp): a walk whose DCM is capturable at every
 // lift-off never delays one, so advance() never allocates; a lateral DCM error in double support (both ankle rolls'
 // velocity readings offset by 3 rad/s: the estimated body rolls about the ankles) delays the next lift-off, with
@@ -506,11 +513,7 @@ TEST(WalkingController, StepTimingDelaysTheLiftoffOnlyWhenTheDcmIsNotCapturableA
       EXPECT_EQ(allocs, 0) << dcm;
       EXPECT_EQ(c.liftoffDelays(), 0) << dcm;
       // Run to the start of a double support before a footstep, then offset the ankle roll readings.
-      const auto stepAhead = [&] {
-        const auto& fs = c.plan().footsteps();
-        return c.output().ref.phase == planner::Phase::DoubleSupport && c.output().ref.step_index < (int)fs.size() &&
-               fs[c.output().ref.step_index].t_liftoff - c.output().plan_time > 0.12;
-      };
+      const auto stepAhead = [&] { return doubleSupportAhead(c); };
       for (int k = 0; k < 200 && !stepAhead(); ++k) run(c, robot, t, 1);
       ASSERT_TRUE(stepAhead()) << dcm;
       const auto& names = icub().jointNames();
@@ -576,5 +579,51 @@ TEST(WalkingController, ASwingWhoseFootStillCarriesTheRobotIsNotAdjusted) {
       robot.follow(c.output(), weight);
     }
     EXPECT_EQ(c.stepAdjustments() > 0, k.adjusts) << "share " << k.share << ", swing foot load " << k.swing_load;
+  }
+}
+
+// step_timing.load_share (hold_after_delay off, so that the share alone decides): a plain walk's double support whose
+// next stance foot's sensor reads less than the share holds the lift-off, one delay_step at a time up to delay_max;
+// reading more, or with the share at 0, the foot lifts as planned. Cross-checked two ways: the controller's count of
+// delays, and the lift-off time in its plan (moved by the count times delay_step).
+TEST(WalkingController, StepTimingLoadShareHoldsTheLiftoffWhileTheNextStanceFootCarriesLessThanItsShare) {
+  struct Case {
+    double share, stance_load;
+    bool delays;
+  };
+  for (const Case k : {Case{0.5, 0.2, true}, Case{0.5, 0.8, false}, Case{0.0, 0.2, false}}) {
+    ControllerParams p = paramsFor("mpc", "position");
+    p.step_timing.enabled = true;
+    p.step_timing.load_share = k.share;
+    p.step_timing.hold_after_delay = false;
+    WalkingController c;
+    KinematicRobot robot(icub());
+    double t = 0.0;
+    startWalking(c, p, robot, t);
+    const auto stepAhead = [&] { return doubleSupportAhead(c); };
+    for (int i = 0; i < 200 && !stepAhead(); ++i) run(c, robot, t, 1);
+    ASSERT_TRUE(stepAhead());
+    const int k0 = c.output().ref.step_index;
+    const planner::Footstep step = c.plan().footsteps()[k0];
+    const int stance = 1 - static_cast<int>(step.foot);
+    const double t_lo = c.plan().footsteps()[k0].t_liftoff - c.output().plan_time + t;  // caller's time
+    const double weight = icub().totalMass() * 9.81;
+    double t_lifted = -1.0;  // the first tick whose reference is no longer in the double support
+    for (int tick = 0; tick < 60 && t_lifted < 0.0; ++tick, t += c.params().dt) {
+      (stance == 0 ? robot.in.L_wrench : robot.in.R_wrench)[2] = k.stance_load * weight;
+      (stance == 0 ? robot.in.R_wrench : robot.in.L_wrench)[2] = (1.0 - k.stance_load) * weight;
+      c.setInput(robot.in, t);
+      ASSERT_TRUE(c.advance());
+      robot.follow(c.output(), weight);
+      if (c.output().ref.phase != planner::Phase::DoubleSupport) t_lifted = t;
+    }
+    ASSERT_GT(t_lifted, 0.0);
+    const int n = c.liftoffDelays();
+    EXPECT_EQ(n > 0, k.delays) << "share " << k.share << ", stance load " << k.stance_load;
+    EXPECT_LE(n * p.step_timing.delay_step, p.step_timing.delay_max + 1e-9);
+    if (k.delays) {
+      EXPECT_EQ(n, static_cast<int>(std::floor(p.step_timing.delay_max / p.step_timing.delay_step + 1e-9)));
+    }
+    EXPECT_NEAR(t_lifted - t_lo, n * p.step_timing.delay_step, 1.5 * c.params().dt);
   }
 }

@@ -104,3 +104,83 @@ TEST(LiftoffTiming, DelaysWhileTheDcmIsNotCapturableByTheNextStanceFootAndStillI
   no_swing.T = 0.0;
   EXPECT_THROW(liftoffTiming(p, kOmega, no_swing), std::logic_error);
 }
+
+// capture_margin: the DCM's distance inside the next stance sole's inner edge, from the sole's half-planes, equals
+// the lateral distance computed directly from the rectangle (centre, yaw, half width), for an axis-aligned and a
+// turned sole; a delay while it is short of the margin (inside the polygon only), none at 0; with hold_after_delay
+// only once the capture test has delayed this double support.
+TEST(LiftoffTiming, CaptureMarginWaitsWhileTheDcmIsLessThanTheMarginInsideTheNextStanceSolesInnerEdge) {
+  StepTimingParams p;
+  p.enabled = true;
+  // Axis-aligned: the right sole's inner edge at y = -0.027 (the left foot swings next).
+  for (double y : {-0.06, -0.03, -0.02, 0.01}) {
+    const LiftoffTimingOut o = liftoffTiming(p, kOmega, input(y));
+    EXPECT_NEAR(o.dcm_inside, -0.027 - y, 1e-12) << y;
+    EXPECT_FALSE(o.margin_short);
+  }
+  // Turned by 0.3 rad: the rectangle's vertices about its centre, half width 0.0365, half length 0.06.
+  const double yaw = 0.3, hw = 0.0365, hl = 0.06;
+  const Vector2d c(0.01, -0.0635), ex(std::cos(yaw), std::sin(yaw)), ey(-std::sin(yaw), std::cos(yaw));
+  const Vector2d v[4] = {c + hl * ex + hw * ey, c - hl * ex + hw * ey, c - hl * ex - hw * ey, c + hl * ex - hw * ey};
+  LiftoffTimingIn turned = input(0.0);
+  turned.next_stance = planner::HalfPlanes::fromVertices(v, 4, "test");
+  turned.W_c_stance = c;
+  turned.stance_yaw = yaw;
+  for (double s : {-0.02, 0.0, 0.01, 0.03}) {
+    turned.W_xi = c + 0.015 * ex + (hw - s) * ey;  // s inside the inner (+ey) edge
+    EXPECT_NEAR(liftoffTiming(p, kOmega, turned).dcm_inside, s, 1e-12) << s;
+  }
+  // The margin: -0.03 is 0.3 cm inside the inner edge, capturable by the capture test, short of a 1 cm margin.
+  // hold_after_delay (the default): it only keeps waiting a lift-off already delayed in this double support.
+  p.capture_margin = 0.01;
+  LiftoffTimingIn held = input(-0.03);
+  EXPECT_FALSE(liftoffTiming(p, kOmega, held).delay);
+  held.delayed = p.delay_step;
+  EXPECT_TRUE(liftoffTiming(p, kOmega, held).delay);
+  p.hold_after_delay = false;
+  LiftoffTimingOut o = liftoffTiming(p, kOmega, input(-0.03));
+  EXPECT_TRUE(o.capturable);
+  EXPECT_TRUE(o.margin_short);
+  EXPECT_TRUE(o.delay);
+  o = liftoffTiming(p, kOmega, input(-0.045));  // 1.8 cm inside
+  EXPECT_FALSE(o.margin_short);
+  EXPECT_FALSE(o.delay);
+  LiftoffTimingIn beyond = input(0.12);  // beyond the polygon: waiting cannot help
+  beyond.W_xi_td_nom.y() = 0.12;
+  EXPECT_TRUE(liftoffTiming(p, kOmega, beyond).margin_short);
+  EXPECT_FALSE(liftoffTiming(p, kOmega, beyond).delay);
+  LiftoffTimingIn spent = input(-0.03);
+  spent.delayed = p.delay_max;
+  EXPECT_FALSE(liftoffTiming(p, kOmega, spent).delay);
+}
+
+// load_share: a delay while the next stance foot's share of the normal force is below it, whatever the DCM (even
+// beyond the polygon), within the budget; at 0 (off) the share is not read; with hold_after_delay only once the
+// capture test has delayed this double support.
+TEST(LiftoffTiming, LoadShareWaitsWhileTheNextStanceFootCarriesLessThanItsShareWhateverTheDcm) {
+  StepTimingParams p;
+  p.enabled = true;
+  LiftoffTimingIn in = input(-0.045);  // capturable, 1.8 cm inside the inner edge
+  in.stance_load_share = 0.1;
+  EXPECT_FALSE(liftoffTiming(p, kOmega, in).unloaded);
+  EXPECT_FALSE(liftoffTiming(p, kOmega, in).delay);
+  p.load_share = 0.5;
+  EXPECT_FALSE(liftoffTiming(p, kOmega, in).delay);  // hold_after_delay: not before a first delay
+  in.delayed = p.delay_step;
+  EXPECT_TRUE(liftoffTiming(p, kOmega, in).delay);
+  in.delayed = 0.0;
+  p.hold_after_delay = false;
+  EXPECT_TRUE(liftoffTiming(p, kOmega, in).unloaded);
+  EXPECT_TRUE(liftoffTiming(p, kOmega, in).delay);
+  in.stance_load_share = 0.5;
+  EXPECT_FALSE(liftoffTiming(p, kOmega, in).delay);
+  LiftoffTimingIn beyond = input(0.12);
+  beyond.W_xi_td_nom.y() = 0.12;
+  beyond.stance_load_share = 0.0;
+  EXPECT_GT(liftoffTiming(p, kOmega, beyond).support_violation, 0.0);
+  EXPECT_TRUE(liftoffTiming(p, kOmega, beyond).delay);
+  beyond.delayed = p.delay_max;
+  EXPECT_FALSE(liftoffTiming(p, kOmega, beyond).delay);
+  p.enabled = false;
+  EXPECT_FALSE(liftoffTiming(p, kOmega, input(-0.045)).delay);
+}
