@@ -185,6 +185,16 @@ architectures:
     # adjustment off, the flag not read) 0.553 m/s as before. Not in mpc_position (below). Not measured on Talos.
     step_adjustment:
       delay_from_first_plan: true
+    # Not step timing (step_timing.enabled stays false here): re-measured in session 10 with inward_only (which
+    # kept mpc+position's backward cells), on one build (47eca1b + session 10's lift-off fields, off; `dcmwalk pushes
+    # --arch mpc+velocity --arch instantaneous+velocity --phase single_support --phase double_support --seeds 2 --jobs
+    # 1`, off -> `--set step_timing.enabled=true --set step_timing.inward_only=true`, N s forward / backward / left /
+    # right): single support 11.5 / 14.0 / 16.0 / 7.5 -> 11.5 / 13.5 / 11.5 / 7.0, double support 13.5 / 16.0 / 8.0
+    # / 14.5 -> 13.0 / 16.0 / 8.0 / 14.0 (5 cells lose, none gains); single support right on seeds 0-3 (6.5-9.0 N s,
+    # 24 runs) 12 -> 8 survived. Why (8.0 N s right in single support, seed 0, log.csv): the estimate the capture test
+    # reads drifts by +3.4 cm through the double support (the anchor on the landed left foot, rolled 3.5 deg), so the
+    # right foot lifts with the true DCM 1.8 cm outside the left sole that the estimate has 0.8 cm inside
+    # (docs/pushes.md, session 10).
   instantaneous_velocity:
     # Measured on one build (build/hrobustwt, HEAD effd96b + 9eb4d66, iCub, nominal), HEAD's data -> these settings:
     #   dcmwalk robustness --jobs 2 (seeds 0-1; runs/robustness_s5_before, runs/robustness_s5_after): this
@@ -267,6 +277,9 @@ architectures:
       outward_only: true
       outward_cone_deg: 45
       standing_recovery: false
+    # Not step timing (off here): re-measured in session 10 as in mpc_velocity above (inward_only, the same build
+    # and command): single support 13.0 / 12.5 / 12.5 / 8.0 either way, double support 12.5 / 16.0 / 8.0 / 16.0 ->
+    # 12.5 / 16.0 / 8.0 / 14.5 (right loses 1.5); single support right on seeds 0-3 (7.0-9.5 N s) 11 of 24 either way.
   # The position-controlled architectures: the same task on the pitch axis alone (session 7; the off switch:
   # wholebody.angular_momentum_weight=0; presets/fast_gait.yaml, hence Table I, had it already). Why: a forward push
   # in single support puts the stance foot on its toe. Log of mpc+position, 5 N s forward in single support, seed 0
