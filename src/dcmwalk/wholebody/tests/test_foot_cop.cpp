@@ -322,23 +322,28 @@ TEST(FootCop, ParamsOutOfRangeNameTheField) {
 
 TEST(FootCop, AdvanceAndApplyDoNotAllocate) {
   FootCop fc;
-  fc.initialize(onParams(), icubFoot(), 0.01);
+  FootCopParams p = onParams();
+  p.force_difference = true;  // the force-difference loop too (both feet in stance below)
+  fc.initialize(p, icubFoot(), 0.01);
   FootCopIn in;
   in.W_H_L = sole(0, 0.07, 0);
   in.W_H_R = sole(0, -0.07, 0);
   in.L_wrench = wrenchAt(300, Eigen::Vector2d(0.09, 0.03));
   in.R_wrench = wrenchAt(200, Eigen::Vector2d(-0.02, 0.01));
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d w = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w = Eigen::Vector3d::Zero(), pz = Eigen::Vector3d::Zero(), vz = Eigen::Vector3d::Zero();
   dcmwalk::testing::g_allocs = 0;
   dcmwalk::testing::g_count_allocs = true;
   for (int k = 0; k < 20; ++k) {
     fc.setInput(in);
     fc.advance();
     fc.apply(0, R, w);
+    fc.applyHeight(0, pz, vz);
   }
   dcmwalk::testing::g_count_allocs = false;
   EXPECT_EQ(dcmwalk::testing::g_allocs, 0);
+  EXPECT_TRUE(fc.output().force_difference_active);
+  EXPECT_NE(fc.output().dz, 0.0);
 }
 
 TEST(FootCop, VelocityIkGetsTheRateOnlyPositionIkAlsoTheTurnedReference) {
