@@ -204,10 +204,11 @@ struct FootCopFoot {
 // / 1e-5, the growth setting in when the walking gains take over at 4 s. Default K_f = 3e-6: gain margin ~2 against
 // that onset, 6.1 on the model; per-tick loop gain 0.10, a time constant of ~0.1 s.
 // What it does to the net CoP: the same step moves the ZMP of the two sole wrenches by +2.9, -1.2, -2.7, +0.1, +1.0 cm (ticks 2-6)
-// per 20 um, the ankle rolls' torque first, against the split's sign; the sum over the first 10 ticks has the sign
-// opposite to the split's, and the steady shift (+0.06 cm) is the CoM's (statics: a split changed at a fixed CoM
-// is a self-equilibrated internal load, the foot CoPs move against it). So it moves no net CoP towards the loaded
-// foot faster than the CoM does. Measured on the pushes (docs/pushes.md, session 10): no cell gains; off by default.
+// per 20 um, the ankle rolls' torque first, against the split's sign; its mean over the first 10 ticks is -0.09 cm
+// (the split's sign, a seventh of the -0.67 cm that the split alone, 0.08 m x -27.6 N / 330 N, would give with the
+// foot CoPs fixed), and the steady shift (+0.06 cm) has the other sign: the CoM's (statics: a split changed at a
+// fixed CoM is a self-equilibrated internal load, the foot CoPs move against it). So it moves no net CoP towards the
+// loaded foot faster than the CoM does. Measured on the pushes (docs/pushes.md, session 10): no cell gains; off by default.
 struct FootCopOut {
   FootCopFoot foot[2];  ///< [0] left, [1] right
   double dz = 0.0;       ///< force-difference offset z_L - z_R added to the references [m]
