@@ -95,8 +95,14 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   validateParams(p_.swing_zmp, "swing_zmp");
   validateParams(p_.step_timing, "step_timing");
   hip_standing_only_ = p_.wholebody.angular_momentum_dcm_phases == "standing";
-  hip_lateral_edge_ = p_.wholebody.angular_momentum_dcm_lateral_walking == "edge" &&
-                      p_.wholebody.angular_momentum_dcm_lateral_gain > 0.0;
+  const bool lat_on = p_.wholebody.angular_momentum_dcm_lateral_gain > 0.0;
+  const std::string& lw = p_.wholebody.angular_momentum_dcm_lateral_walking;
+  hip_lateral_mode_ = !lat_on || lw == "phases" ? LateralHip::phases
+                      : lw == "edge"            ? LateralHip::edge
+                      : lw == "first_plan"      ? LateralHip::first_plan
+                      : lw == "cmp"             ? LateralHip::cmp
+                                                : LateralHip::capture;
+  hip_lateral_ds_ = p_.wholebody.angular_momentum_dcm_lateral_double_support && lat_on;
   swing_zmp_.initialize(p_.swing_zmp, p_.dt);
   torso_frame_ = p_.wholebody.torso_frame.empty()
                      ? model.torsoFrame()
@@ -127,6 +133,7 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   reanchors_ = 0;
   adjustments_ = recoveries_ = 0;
   swing_seen_ = false;
+  first_seen_ = false;
   liftoff_delays_ = 0;
   ds_delayed_ = 0.0;
   recovering_ = recovery_swung_ = recovery_plan_ = false;
@@ -492,6 +499,28 @@ void WalkingController::sampleReferences() {
   } else {
     mpc_in_.support[0] = out_.ref.support.halfPlanes();
   }
+  widenForHip(mpc_in_.support[0]);
+}
+
+// angular_momentum_dcm_lateral_cmp_margin m (with the lateral hip strategy's edge, first_plan or capture gate): in
+// single support the stance polygon of the MPC and of the step adapter reaches m beyond the stance sole's outer edge
+// (each half-plane moved by max(0, a_i' w), w = m along the sole's outward axis: the polygon swept by w), so that
+// their ZMP, a centroidal moment pivot, may use the hip strategy's offset past the CoP: a plan the step adapter
+// installs then counts on it, and the estimate falls behind that plan, which opens the edge gate. Without it the
+// replans plan the DCM's return with the CoP on the edge alone, and the MPC, tracking them, moves its ZMP inward as
+// the strategy pulls the DCM back (session 10, docs/pushes.md).
+// With angular_momentum_dcm_lateral_double_support also in double support, beyond the outer edge of the foot on the
+// DCM's side (lateralSide).
+void WalkingController::widenForHip(planner::HalfPlanes& hp) const {
+  const double m = p_.wholebody.angular_momentum_dcm_lateral_cmp_margin;
+  const auto& ps = out_.ref;
+  const bool ds = ps.feet[0].in_contact == ps.feet[1].in_contact;
+  if (m <= 0.0 || hip_lateral_mode_ == LateralHip::phases || (ds && !(hip_lateral_ds_ && ps.feet[0].in_contact)))
+    return;
+  const bool l = ds ? lateralSide() : ps.feet[0].in_contact;
+  const model::Pose& st = l ? out_.estimate.W_H_L : out_.estimate.W_H_R;
+  const Eigen::Vector2d w = m * (l ? 1.0 : -1.0) * st.R.col(1).head<2>().normalized();
+  for (int i = 0; i < hp.n; ++i) hp.b[i] += std::max(0.0, hp.A.row(i).dot(w));
 }
 
 void WalkingController::runDcmController() {
@@ -583,9 +612,9 @@ void WalkingController::runWholeBody() {
   else
     wb_in_.W_xi_error = es.W_xi - ps.W_xi;
   wb_in_.heading = ps.heading;  // the frame of the IK's momentum axes and hip strategies (qp_ik.hpp)
-  if (hip_lateral_edge_ && out_.walking) {  // the error's lateral part (heading y) replaced by the gated one
+  if (hip_lateral_mode_ != LateralHip::phases && out_.walking) {  // the lateral part (heading y): the gated one
     const Eigen::Vector2d y_h(-std::sin(ps.heading), std::cos(ps.heading));
-    wb_in_.W_xi_error += y_h * (lateralEdgeError(y_h) - y_h.dot(wb_in_.W_xi_error));
+    wb_in_.W_xi_error += y_h * (lateralHipError(y_h) - y_h.dot(wb_in_.W_xi_error));
   }
   ik_.setInput(wb_in_);
   out_.ik_status = ik_.advance();
@@ -596,30 +625,127 @@ void WalkingController::runWholeBody() {
   out_.s_dot_des = io.s_dot_cmd;
 }
 
-// The lateral hip strategy's error while a plan runs with angular_momentum_dcm_lateral_walking = edge: the
-// estimate's lateral DCM error against the plan along y_h (the heading's left axis), only while the ankle has no more to
-// give sideways: single support, the desired ZMP or the measured CoP (low-passed, es.W_zmp) within kEdge of the
-// stance sole's outer edge or beyond it (in the sole's own lateral axis), and the error pointing out over that edge;
-// zero otherwise, so that the IK's momentum decays with its tau. Why: a push out over the stance foot holds the CoP
-// on that edge for the whole single support (session 9, docs/pushes.md), while plain walks never open the gate, and
-// acting in every phase the strategy fell in the robustness grid (session 8: planner.com_height 0.55).
-double WalkingController::lateralEdgeError(const Eigen::Vector2d& y_h) const {
-  constexpr double kEdge = 0.005;  // [m]
-  const auto& es = out_.estimate;
+// The lateral hip strategy's error while a plan runs (angular_momentum_dcm_lateral_walking edge, first_plan or
+// capture): the lateral part (along y_h, the heading's left axis) of the error the IK's hip strategy gets.
+double WalkingController::lateralHipError(const Eigen::Vector2d& y_h) {
   const auto& ps = out_.ref;
   const bool l = ps.feet[0].in_contact, r = ps.feet[1].in_contact;
-  if (l == r) return 0.0;
-  const planner::Foot f = l ? planner::Foot::Left : planner::Foot::Right;
+  if (l != r) trackFirstPlan();
+  else first_seen_ = false;
+  if (l == r) return l && hip_lateral_ds_ ? lateralDoubleSupportError(y_h) : 0.0;
+  if (hip_lateral_mode_ == LateralHip::capture) return lateralCaptureError(y_h);
+  if (hip_lateral_mode_ == LateralHip::cmp) return lateralCmpError(y_h);
+  return lateralEdgeError(y_h, hip_lateral_mode_ == LateralHip::first_plan ? firstPlanDcm() : ps.W_xi);
+}
+
+// The plan in force on the single support's first tick: its DCM and ZMP now, its touchdown DCM and footstep and
+// the touchdown's time, kept through the step adapter's replans of that single support (which restart the plan's
+// DCM from the estimate).
+void WalkingController::trackFirstPlan() {
+  const auto& ps = out_.ref;
+  const auto& steps = plan_.footsteps();
+  if (first_seen_ || ps.step_index < 0 || ps.step_index >= static_cast<int>(steps.size())) return;
+  const planner::Footstep& step = steps[ps.step_index];
+  Eigen::Vector2d xid_td;
+  plan_.dcmAt(step.t_touchdown, first_xi_td_, xid_td);
+  first_u_ = step.pose.W_p.head<2>();
+  first_r_ = ps.W_zmp;
+  first_t_td_ = t_ + step.t_touchdown - out_.plan_time;
+  first_seen_ = true;
+}
+
+// first_plan: the first plan's DCM now by the LIP (its ZMP held), xi = r + (xi_td - r) exp(-omega (t_td - t)),
+// the touchdown DCM once its time has passed (a delayed touchdown).
+Eigen::Vector2d WalkingController::firstPlanDcm() const {
+  if (!first_seen_) return out_.ref.W_xi;
+  return first_r_ + (first_xi_td_ - first_r_) * std::exp(-omega_ * std::max(0.0, first_t_td_ - t_));
+}
+
+// edge (and first_plan): the estimate's lateral DCM error against the reference xi_ref (the plan's DCM; first_plan:
+// firstPlanDcm) along y_h, only while the ankle has no more to give sideways: single support, the desired ZMP or the
+// measured CoP (low-passed, es.W_zmp) within kEdge of the stance sole's outer edge or beyond it (in the sole's own
+// lateral axis), and the error pointing out over that edge; zero otherwise, so that the IK's momentum decays with its
+// tau. Why: a push out over the stance foot holds the CoP on that edge for the whole single support (session 9,
+// docs/pushes.md), while plain walks never open the gate, and acting in every phase the strategy fell in the
+// robustness grid (session 8: planner.com_height 0.55).
+double WalkingController::lateralEdgeError(const Eigen::Vector2d& y_h, const Eigen::Vector2d& xi_ref) const {
+  constexpr double kEdge = 0.005;  // [m]
+  const auto& es = out_.estimate;
+  const bool l = out_.ref.feet[0].in_contact;
   const model::Pose& st = l ? es.W_H_L : es.W_H_R;
-  const planner::SoleBox b = planner::soleBox(foot_geom_, f, 0.0);
-  const double out = l ? 1.0 : -1.0;  // the outer side along the sole's y axis
-  const Eigen::Vector2d ys = st.R.col(1).head<2>().normalized();
-  const auto outward = [&](const Eigen::Vector2d& p) { return out * ys.dot(p - st.p.head<2>()); };
+  const planner::SoleBox b = planner::soleBox(foot_geom_, l ? planner::Foot::Left : planner::Foot::Right, 0.0);
+  const Eigen::Vector2d out = (l ? 1.0 : -1.0) * st.R.col(1).head<2>().normalized();  // the outward axis
   const double edge = (l ? b.hi.y() : -b.lo.y()) - kEdge;
+  const auto outward = [&](const Eigen::Vector2d& p) { return out.dot(p - st.p.head<2>()); };
   // the desired ZMP, or the measured CoP (the desired ZMP of a clamped controller stays inside the edge)
   const bool at_edge = outward(out_.W_zmp_des) >= edge || (es.zmp_valid && outward(es.W_zmp) >= edge);
-  const double e = y_h.dot(es.W_xi - ps.W_xi);
-  return at_edge && out * ys.dot(y_h) * e > 0.0 ? e : 0.0;  // the error pointing out over the stance edge
+  const double e = y_h.dot(es.W_xi - xi_ref);
+  return at_edge && out.dot(y_h) * e > 0.0 ? e : 0.0;  // the error pointing out over the stance edge
+}
+
+// capture: an error from a capture test that the step adapter's replans do not reset. With the CoP held on the
+// stance sole's outer edge c (the LIP, step_adapter.hpp eq. 1) the DCM xi reaches the swing's target u + b by the
+// touchdown T ahead only if, along the sole's outward axis, xi <= xi* = c + (u + b - c) / tau, tau = exp(omega T);
+// u the plan's footstep now (adjusted or not), b the DCM offset at touchdown of the first plan (trackFirstPlan). The
+// error is the deficit xi - xi* where positive, plus angular_momentum_dcm_lateral_capture_lead (a deficit is past
+// what the ankle can give: with the lead at the deadband it acts from its first mm), along y_h; 0 otherwise.
+double WalkingController::lateralCaptureError(const Eigen::Vector2d& y_h) const {
+  const auto& es = out_.estimate;
+  const auto& ps = out_.ref;
+  const auto& steps = plan_.footsteps();
+  if (!first_seen_ || ps.step_index < 0 || ps.step_index >= static_cast<int>(steps.size())) return 0.0;
+  const planner::Footstep& step = steps[ps.step_index];
+  const bool l = ps.feet[0].in_contact;
+  const model::Pose& st = l ? es.W_H_L : es.W_H_R;
+  const planner::SoleBox b = planner::soleBox(foot_geom_, l ? planner::Foot::Left : planner::Foot::Right, 0.0);
+  const Eigen::Vector2d out = (l ? 1.0 : -1.0) * st.R.col(1).head<2>().normalized();
+  const double c = l ? b.hi.y() : -b.lo.y();
+  const double tau = std::exp(omega_ * std::max(0.0, step.t_touchdown - out_.plan_time));
+  const double target = out.dot(step.pose.W_p.head<2>() + first_xi_td_ - first_u_ - st.p.head<2>());
+  const double deficit = out.dot(es.W_xi - st.p.head<2>()) - (c + (target - c) / tau);
+  if (deficit <= 0.0) return 0.0;
+  return (deficit + p_.wholebody.angular_momentum_dcm_lateral_capture_lead) * out.dot(y_h);
+}
+
+// cmp: the desired ZMP's reach beyond the stance sole's outer edge (along its outward axis), which the MPC and the
+// step adapter plan with angular_momentum_dcm_lateral_cmp_margin (widenForHip): a centroidal moment pivot the CoP
+// cannot give, so the hip strategy has to; plus angular_momentum_dcm_lateral_capture_lead, along y_h; 0 inside.
+double WalkingController::lateralCmpError(const Eigen::Vector2d& y_h) const {
+  const auto& es = out_.estimate;
+  const bool l = out_.ref.feet[0].in_contact == out_.ref.feet[1].in_contact ? lateralSide() : out_.ref.feet[0].in_contact;
+  const model::Pose& st = l ? es.W_H_L : es.W_H_R;
+  const planner::SoleBox b = planner::soleBox(foot_geom_, l ? planner::Foot::Left : planner::Foot::Right, 0.0);
+  const Eigen::Vector2d out = (l ? 1.0 : -1.0) * st.R.col(1).head<2>().normalized();
+  const double beyond = out.dot(out_.W_zmp_des - st.p.head<2>()) - (l ? b.hi.y() : -b.lo.y());
+  if (beyond <= 0.0) return 0.0;
+  return (beyond + p_.wholebody.angular_momentum_dcm_lateral_capture_lead) * out.dot(y_h);
+}
+
+// In double support: the DCM is on the left foot's side of the feet's midpoint, along the heading's left axis.
+bool WalkingController::lateralSide() const {
+  const auto& es = out_.estimate;
+  const Eigen::Vector2d y_h(-std::sin(out_.ref.heading), std::cos(out_.ref.heading));
+  return y_h.dot(es.W_xi - 0.5 * (es.W_H_L.p + es.W_H_R.p).head<2>()) >= 0.0;
+}
+
+// angular_momentum_dcm_lateral_double_support: in double support, the DCM beyond the support polygon's outer edge
+// sideways, i.e. the outer sole edge (its own lateral axis) of the foot on the DCM's side (y_h from the feet's
+// midpoint), where the ankles cannot capture it. edge / first_plan: the estimate's lateral error against the plan
+// when it points out over that edge; capture: the DCM's offset beyond the edge plus the lead (as lateralCaptureError).
+// cmp: as lateralCmpError on that foot.
+double WalkingController::lateralDoubleSupportError(const Eigen::Vector2d& y_h) const {
+  if (hip_lateral_mode_ == LateralHip::cmp) return lateralCmpError(y_h);
+  const auto& es = out_.estimate;
+  const bool l = lateralSide();
+  const model::Pose& f = l ? es.W_H_L : es.W_H_R;
+  const planner::SoleBox b = planner::soleBox(foot_geom_, l ? planner::Foot::Left : planner::Foot::Right, 0.0);
+  const Eigen::Vector2d out = (l ? 1.0 : -1.0) * f.R.col(1).head<2>().normalized();
+  const double beyond = out.dot(es.W_xi - f.p.head<2>()) - (l ? b.hi.y() : -b.lo.y());
+  if (beyond < 0.0) return 0.0;
+  if (hip_lateral_mode_ == LateralHip::capture)
+    return (beyond + p_.wholebody.angular_momentum_dcm_lateral_capture_lead) * out.dot(y_h);
+  const double e = y_h.dot(es.W_xi - out_.ref.W_xi);
+  return out.dot(y_h) * e > 0.0 ? e : 0.0;
 }
 
 // Foot CoP control (wholebody/foot_cop.hpp): the stance soles' references turned so that each foot's measured
@@ -750,6 +876,7 @@ void WalkingController::adjustSwing() {
   adapter_in_.stance_yaw = ps.feet[st].yaw;
   adapter_in_.swing_left = step.foot == planner::Foot::Left;
   adapter_in_.stance_foot = ps.support.halfPlanes();
+  widenForHip(adapter_in_.stance_foot);
   adapter_in_.T_nom = T_nom;
   adapter_in_.T_min = std::min(T_nom, std::max(sa.remaining_min, sa.swing_min - (tp - step.t_liftoff)));
   adapter_in_.T_max = T_nom + sa.delay_max;

@@ -360,6 +360,25 @@ architectures:
       angular_momentum_dcm_phases: standing
       angular_momentum_dcm_lateral_gain: 3
       angular_momentum_dcm_lateral_weight: 4
+      # The lateral hip strategy while walking, on the centroidal moment pivot planned past the stance edge (session
+      # 10, docs/pushes.md "Session 10: the lateral hip strategy in the MPC architectures"; off:
+      # wholebody.angular_momentum_dcm_lateral_walking=phases, standing only as before): in single support the stance
+      # polygon of the DCM MPC and of the step adapter reaches angular_momentum_dcm_lateral_cmp_margin 0.03 m past the
+      # stance sole's outer edge, and the strategy gets the desired ZMP's reach past that edge plus the lead 0.02 m.
+      # Why: the edge gate of instantaneous+position gained nothing here, because the step adapter's replans restart
+      # the plan's DCM from the estimate (its error stays ~0) and the MPC, tracking a plan that counts on the CoP alone,
+      # moved its ZMP inward as the strategy pulled the DCM back (a first-plan reference or a LIP capture deficit as
+      # the trigger gained nothing either, same section). Measured on one build (47eca1b + this, iCub, nominal,
+      # ground truth; off = walking phases): `dcmwalk pushes --arch mpc+position --seeds 2`, N s forward / backward /
+      # left / right: standing 13.5 / 13.0 / 19.5 / 19.0 either way; single support 10.0 / 15.0 / 12.0 / 6.0 -> 10.0 /
+      # 15.0 / 12.5 / 7.5; double support 11.5 / 13.0 / 8.0 / 14.0 -> 11.5 / 12.0 / 9.0 / 14.0 (backward loses 1.0,
+      # on seeds 0-3 too); single support right on seeds 0-3 (survival grid 6.0-9.0 N s): see the section; plain walks
+      # (0.2 m/s, 2 m and 10 m, seeds 0-1): log.csv byte-identical; robustness and Table I: see the section. The torso
+      # factor 3 (as instantaneous+position) gave the same walking cells but lost 0.5 standing left and right. Not in
+      # mpc+velocity: its single support right did not gain (seeds 0-1: 8 of 16 runs survived off, 4-7 with it).
+      angular_momentum_dcm_lateral_walking: cmp
+      angular_momentum_dcm_lateral_cmp_margin: 0.03
+      angular_momentum_dcm_lateral_capture_lead: 0.02
     # Step timing with inward_only (simplified/liftoff_timing.hpp; off: step_timing.enabled=false): the next lift-off
     # waits while the measured DCM is off the next stance sole sideways towards the swing foot. Measured on one build
     # (2194d87 + this, iCub, nominal; `dcmwalk pushes --phase single_support --phase double_support --seeds 2`, off

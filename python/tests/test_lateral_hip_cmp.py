@@ -1,0 +1,59 @@
+"""The lateral hip strategy on the centroidal moment pivot the MPC plans beyond the stance edge
+(wholebody.angular_momentum_dcm_lateral_walking = cmp with angular_momentum_dcm_lateral_cmp_margin; session 10,
+docs/pushes.md "Session 10: the lateral hip strategy in the MPC architectures"). In single support the stance polygon
+of the DCM MPC and of the step adapter reaches the margin beyond the stance sole's outer edge, and the strategy gets
+the desired ZMP's reach beyond that edge (replan-invariant: the step adapter's replans reset the plan's DCM to the
+estimate, which left the edge gate's plan error at ~0 in the MPC architectures). Checked two ways on mpc+position
+with the settings iCub's robot file gives it (gain 3, weight 4, cmp, margin 0.03 m, lead 0.02 m, no torso factor):
+- a push out over the stance foot (`dcmwalk pushes` protocol, single support, right, 7.0 N s: 0.2 s on the chest 20
+  ms after the left foot's lift-off, nominal realism) is survived with it and falls with the strategy's walking
+  gate back at `phases` (mpc+position's session-9 default: standing only); on the same run the desired ZMP goes more
+  than 2 cm beyond the right sole's outer edge (measured 3.0) and the torso roll joint leans into the push (below -10
+  deg before the touchdown; measured -30, its limit; the pelvis rolls up to 9.4 deg, 4.4 with torso factor 3);
+- a plain walk (2 m at 0.2 m/s) never reaches the widened edge: log.csv is the same byte for byte as with `phases`.
+Seed 0 by default; seeds 0-1 with DCMWALK_LONG_TESTS=1."""
+import filecmp
+import json
+import os
+
+import numpy as np
+import pytest
+
+from dcmwalk import _core, cli, pushes
+from push_runs import single_support_push
+
+LONG = os.environ.get("DCMWALK_LONG_TESTS") == "1"
+SEEDS = [0, 1] if LONG else [0]
+ARCH = "mpc+position"
+IMPULSE_NS = 7.0
+OFF = ["wholebody.angular_momentum_dcm_lateral_walking=phases"]
+SOLE_HALF_WIDTH = 0.036  # [m] iCub's sole: its outer edge 3.6 cm from the sole frame's origin (docs/pushes.md)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_a_push_out_over_the_stance_foot_is_survived_with_the_mpc_planning_past_the_edge_the_trunk_leaning(seed):
+    on, log, sched = single_support_push(ARCH, "right", IMPULSE_NS / pushes.PUSH_DURATION_S, seed)
+    off, _, _ = single_support_push(ARCH, "right", IMPULSE_NS / pushes.PUSH_DURATION_S, seed, OFF)
+    assert not on["fell"], on.get("fall_reason")
+    assert off["fell"]
+    t0 = sched["push_time_s"]
+    m = (log["t"] >= t0) & (log["t"] <= t0 - pushes.PHASE_MARGIN_S + 0.42)  # to the planned touchdown
+    edge = np.mean(log["rfoot_y_meas"][m]) - SOLE_HALF_WIDTH
+    assert np.min(log["zmp_y_des"][m]) < edge - 0.02  # the MPC's ZMP (a CMP) past the right sole's outer edge
+    assert np.degrees(np.min(log["s_torso_roll_meas"][m])) < -10.0  # the trunk leans into the push
+
+
+def _plain_walk(out, extra):
+    defaults = cli._command_defaults()
+    dcm, wb = ARCH.split("+")
+    o = [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "scenario.mode=velocity", "scenario.speed=0.2",
+         "scenario.distance=2", "scenario.seed=0"] + extra
+    s = json.loads(_core.walk_json([], o, str(out), None, defaults))
+    return s, os.path.join(str(out), "log.csv")
+
+
+def test_a_plain_walk_never_reaches_the_widened_edge(tmp_path):
+    s_on, log_on = _plain_walk(tmp_path / "on", [])
+    s_off, log_off = _plain_walk(tmp_path / "off", OFF)
+    assert not s_on["fell"] and not s_off["fell"]
+    assert filecmp.cmp(log_on, log_off, shallow=False)
