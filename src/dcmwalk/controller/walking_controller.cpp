@@ -75,6 +75,7 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   anchor_mode_ = p_.estimation.anchor == "odometry"   ? AnchorMode::odometry
                  : p_.estimation.anchor == "reanchor" ? AnchorMode::reanchor
                                                       : AnchorMode::planned;
+  anchor_on_load_ = anchor_mode_ == AnchorMode::reanchor && p_.estimation.anchor_switch == "load";
   inst_.initialize(p_.dcm_controller.instantaneous, omega_);
   if (use_mpc_) {
     mpc_.initialize(p_.dcm_controller.mpc);
@@ -131,6 +132,8 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   input_ok_ = false;
   replans_ = 0;
   reanchors_ = 0;
+  foot_load_.reset();
+  anchor_due_ = NAN;
   adjustments_ = recoveries_ = 0;
   swing_seen_ = false;
   first_seen_ = false;
@@ -416,12 +419,8 @@ void WalkingController::estimate() {
   plan_.sample(out_.plan_time, out_.ref);
   com_height_.apply(t_, out_.ref.W_p_com.z(), out_.ref.W_v_com.z());
   const auto& ps = out_.ref;
-  estimation::Anchor landed;
   if (anchor_mode_ == AnchorMode::reanchor) {
-    if (landedFoot(ps, landed) && landed != est_.output().anchor) {
-      est_.setAnchor(landed);
-      reanchorPlan(landed);
-    }
+    switchAnchor(ps);
   } else if (ps.phase != planner::Phase::DoubleSupport) {
     const auto a = ps.phase == planner::Phase::LeftStance ? estimation::Anchor::left : estimation::Anchor::right;
     if (anchor_mode_ == AnchorMode::planned) est_.setAnchor(a, poseOf(ps.feet[a == estimation::Anchor::left ? 0 : 1]));
@@ -451,6 +450,41 @@ bool WalkingController::landedFoot(const planner::PlanSample& ps, estimation::An
   if (ps.t < std::max(t_td + std::min(0.1, 0.5 * ds), t_td + ds - p_.estimation.anchor_switch_lead)) return false;
   a = steps[k].foot == planner::Foot::Left ? estimation::Anchor::left : estimation::Anchor::right;
   return true;
+}
+
+// estimation.anchor = reanchor: the landed foot (landedFoot) becomes the anchor when it is due, and the plan moves
+// onto it (reanchorPlan). With estimation.anchor_switch = load the plan still moves when the switch is due (the
+// references as with planned), but the estimator's anchor moves only once the landed foot carries load (FootLoad on
+// the previous estimate's F/T normal forces, anchor_load_on / _off), anchor_load_wait_max after it came due at the
+// latest, and at once while an F/T sensor is faulty (its force is a substitute). Measured: moving the plan at the
+// late switch instead jumped the desired DCM by 1.2-5.5 cm (instantaneous+velocity, 7.5-8.0 N s out over the
+// stance foot, seeds 0-1), against 0.2-0.4 cm at the planned time.
+void WalkingController::switchAnchor(const planner::PlanSample& ps) {
+  if (anchor_on_load_) {
+    const Eigen::Vector2d f = normalForces();
+    const auto& e = p_.estimation;
+    foot_load_.update(f(0), f(1), e.anchor_load_on, e.anchor_load_off, e.min_normal_force);
+  }
+  estimation::Anchor landed;
+  if (!landedFoot(ps, landed) || landed == est_.output().anchor) {
+    anchor_due_ = NAN;
+    return;
+  }
+  if (!anchor_on_load_) {
+    est_.setAnchor(landed);
+    reanchorPlan(landed);
+    return;
+  }
+  const int f = landed == estimation::Anchor::left ? 0 : 1;
+  if (!std::isfinite(anchor_due_)) {  // due: the plan moves onto the landed foot now, as with planned
+    anchor_due_ = t_;
+    reanchorPlan(landed);
+  }
+  const auto& es = out_.estimate;
+  const bool faulty = es.ft_fault[0] != estimation::FtFault::none || es.ft_fault[1] != estimation::FtFault::none;
+  if (!foot_load_.loaded[f] && !faulty && t_ - anchor_due_ < p_.estimation.anchor_load_wait_max) return;
+  anchor_due_ = NAN;
+  est_.setAnchor(landed);
 }
 
 // Re-anchoring (estimation.anchor = reanchor): the new stance foot `a` has entered the leg odometry at its estimated

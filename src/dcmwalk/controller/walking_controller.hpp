@@ -186,6 +186,7 @@ class WalkingController {
   void estimate();
   void reanchorPlan(estimation::Anchor a);
   bool landedFoot(const planner::PlanSample& ps, estimation::Anchor& a) const;
+  void switchAnchor(const planner::PlanSample& ps);
   double lateralHipError(const Eigen::Vector2d& y_h);
   void trackFirstPlan();
   Eigen::Vector2d firstPlanDcm() const;
@@ -280,6 +281,9 @@ class WalkingController {
   int replans_ = 0;
   int reanchors_ = 0;
   enum class AnchorMode { planned, odometry, reanchor } anchor_mode_ = AnchorMode::reanchor;  ///< estimation.anchor
+  bool anchor_on_load_ = false;     ///< estimation.anchor_switch = load
+  estimation::FootLoad foot_load_;  ///< which feet carry load (anchor_switch = load)
+  double anchor_due_ = NAN;         ///< [s] when the planned switch to the landed foot came due (NaN: none pending)
   Eigen::Matrix3d F_R_T_ = Eigen::Matrix3d::Identity();  ///< torso orientation in the feet heading frame
   Eigen::Vector2d zmp_des_prev_ = Eigen::Vector2d::Zero();
   SwingZmp swing_zmp_;       ///< the swing leg's expected CoP offset (swing_zmp.hpp)

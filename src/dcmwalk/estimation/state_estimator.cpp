@@ -3,6 +3,7 @@
 #include "dcmwalk/common/low_pass.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "dcmwalk/common/so3.hpp"
@@ -29,6 +30,27 @@ bool zmpFromWrenches(const Pose& W_H_L, const model::Vector6d& L_wrench, const P
   if (!z.allFinite()) return false;
   W_zmp = z;
   return true;
+}
+
+void EstimatorParams::check() const {
+  if (!(anchor_load_off <= anchor_load_on))
+    throw ConfigError(expectedGot("estimation.anchor_load_off",
+                                  "<= estimation.anchor_load_on (" + std::to_string(anchor_load_on) + ")",
+                                  anchor_load_off));
+}
+
+void FootLoad::update(double fz_L, double fz_R, double on, double off, double min_total) {
+  const double f[2] = {std::max(fz_L, 0.0), std::max(fz_R, 0.0)};
+  const double total = f[0] + f[1];
+  for (int i = 0; i < 2; ++i) {
+    if (!(total > min_total)) {
+      loaded[i] = false;
+      continue;
+    }
+    const double share = f[i] / total;
+    if (share >= on) loaded[i] = true;
+    else if (share < off) loaded[i] = false;
+  }
 }
 
 void StateEstimator::initialize(const EstimatorParams& p, const model::RobotModel& m, double omega, double dt) {

@@ -63,6 +63,21 @@ struct EstimatorParams {
   /// 1.3-2.1 cm; in the middle of the double support 1.2-2.7 cm (the front foot slides while the rear one pushes
   /// off).
   double anchor_switch_lead = 0.03;
+  /// With anchor = reanchor, when the landed foot becomes the odometry's anchor: "planned" (at anchor_switch_lead
+  /// before the other foot's planned lift-off, loaded or not) or "load": the plan still moves onto the landed foot
+  /// at that planned time (WalkingController::reanchorPlan, the references as with planned), but the estimator keeps
+  /// the old anchor until the landed foot carries load: its share of the two feet's normal force (the estimate's
+  /// F/T wrenches, FootLoad) has reached anchor_load_on and not fallen below anchor_load_off since (hysteresis); at
+  /// the latest anchor_load_wait_max after the planned time, and at the planned time while an F/T sensor is faulty.
+  /// Off (planned) everywhere: measured (docs/pushes.md, session 10; instantaneous+velocity, the push out over the
+  /// stance foot, 7.0-9.0 N s, seeds 0-3) the foot that still carries the load is being lifted, rolling on its
+  /// edge, and moves more than the hovering landed foot: the estimate's lateral DCM error (ground truth, the frame
+  /// offset removed) in the 8 runs that survive either way 0.83 -> 1.85 cm RMS, 3.5 -> 8.5 cm max; survived 11 ->
+  /// 10 of 20; the other architectures within a run of each other.
+  std::string anchor_switch = "planned";
+  double anchor_load_on = 0.5;     ///< anchor_switch = load: share of the normal force that loads a foot [-]
+  double anchor_load_off = 0.3;    ///< anchor_switch = load: share below which a loaded foot is unloaded again [-]
+  double anchor_load_wait_max = 0.3;  ///< anchor_switch = load: the longest wait past the planned switch [s]
   /// First-order low-pass on the estimate's measured ZMP W_zmp [Hz], 0 = off: what the logs and the user see.
   /// The ZMP-CoM controller no longer takes it: it filters the raw ZMP (W_zmp_raw) itself, with a cutoff chosen
   /// from the analysis of its loop (zmp_com.zmp_cutoff_hz, simplified/zmp_com.hpp). 10 Hz was that loop's filter
@@ -100,6 +115,7 @@ struct EstimatorParams {
   /// of the true DCM over the 0.1 s after the push, and equal to W_xi to 6 um while the feet stand flat.
   double tilt_edge_margin = 0.01;
   SensorMonitorParams sensor_monitor;      ///< F/T fault detection (section estimation.sensor_monitor)
+  void check() const;
   template <class V>
   void visit(V& v) {
     v.num("min_normal_force", min_normal_force, "N", gt(0.0), "Normal force below which a foot is ignored");
@@ -127,6 +143,15 @@ struct EstimatorParams {
              "estimate with the remaining plan moved onto it");
     v.num("anchor_switch_lead", anchor_switch_lead, "s", ge(0.0),
           "anchor = reanchor: the foot that landed becomes the anchor this long before the other lifts off");
+    v.choice("anchor_switch", anchor_switch, {"planned", "load"},
+             "anchor = reanchor: the landed foot becomes the odometry's anchor at the planned time (planned), or the "
+             "plan moves onto it then and the anchor only once it carries anchor_load_on of the normal force (load)");
+    v.num("anchor_load_on", anchor_load_on, "-", leftOpen(0.0, 1.0),
+          "anchor_switch = load: share of the two feet's normal force at which a foot counts as loaded");
+    v.num("anchor_load_off", anchor_load_off, "-", closed(0.0, 1.0),
+          "anchor_switch = load: share below which a loaded foot counts as unloaded again (<= anchor_load_on)");
+    v.num("anchor_load_wait_max", anchor_load_wait_max, "s", ge(0.0),
+          "anchor_switch = load: the longest the switch waits for the load past its planned time");
     v.section("sensor_monitor", sensor_monitor);
   }
 };
@@ -161,6 +186,16 @@ bool zmpFromWrenches(const model::Pose& W_H_L, const model::Vector6d& L_wrench, 
 bool copAtSoleEdge(const model::Vector6d& w, const model::RobotConfig& rc, double sign_y, double margin);
 
 enum class Anchor { left, right };
+
+/// Which feet carry load, for the odometry's anchor switch (estimation.anchor_switch = load): a foot becomes loaded
+/// when its share of the two feet's normal force f_z,F / (f_z,L + f_z,R) (negative readings as 0) reaches `on`, and
+/// unloaded when the share falls below `off` (off <= on: hysteresis), or when the two carry no more than min_total
+/// [N] together (nothing carries the robot). No heap allocation.
+struct FootLoad {
+  bool loaded[2] = {false, false};  ///< left (0), right (1)
+  void update(double fz_L, double fz_R, double on, double off, double min_total);
+  void reset() { loaded[0] = loaded[1] = false; }
+};
 
 struct EstimatedState {
   model::Pose W_H_B;

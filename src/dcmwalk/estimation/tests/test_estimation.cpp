@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <vector>
+
 #include "dcmwalk/common/low_pass.hpp"
 #include "dcmwalk/common/so3.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
@@ -113,6 +117,63 @@ TEST(EstimatorParams, NegativeMinimumForceIsRejectedNamingTheField) {
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("estimation.min_normal_force"), std::string::npos);
+  }
+}
+
+TEST(EstimatorParams, AnAnchorUnloadShareAboveTheLoadShareIsRejectedNamingTheFields) {
+  EstimatorParams p;
+  p.anchor_load_on = 0.4;
+  p.anchor_load_off = 0.5;
+  try {
+    validateParams(p, "estimation");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("estimation.anchor_load_off"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("estimation.anchor_load_on"), std::string::npos);
+  }
+  p.anchor_load_off = 0.4;  // equal: no hysteresis, admitted
+  EXPECT_NO_THROW(validateParams(p, "estimation"));
+}
+
+// FootLoad is a hysteresis on each foot's share of the normal force: checked (1) on a ramp of the load from one foot
+// to the other and back, where the flag must flip exactly at the first tick at `on` going up and at the first below
+// `off` coming down, and (2) on a random sequence against its definition by the last crossings: a foot is loaded iff
+// its last tick at or above `on` is later than its last tick below `off` or with the feet carrying no more than
+// min_total.
+TEST(FootLoad, IsLoadedFromTheShareReachingOnUntilItFallsBelowOffOrNothingCarriesTheRobot) {
+  const double on = 0.5, off = 0.3, min_total = 5.0, W = 300.0;
+  FootLoad fl;
+  // (1) the left foot's force 0 -> W -> 0 in steps of W / 20 (the right foot carries the rest)
+  std::vector<int> steps;
+  for (int i = 0; i <= 20; ++i) steps.push_back(i);
+  for (int i = 19; i >= 0; --i) steps.push_back(i);
+  bool up = true;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    if (k > 0 && steps[k] < steps[k - 1]) up = false;
+    const double fL = 15.0 * steps[k], fR = W - fL;
+    fl.update(fL, fR, on, off, min_total);
+    const double sL = fL / (fL + fR), sR = fR / (fL + fR);
+    const bool expect_L = up ? sL >= on : sL >= off;  // the left rises (on) then falls (off)
+    const bool expect_R = up ? sR >= off : sR >= on;  // the right falls then rises
+    EXPECT_EQ(fl.loaded[0], expect_L) << "tick " << k << " share " << sL;
+    EXPECT_EQ(fl.loaded[1], expect_R) << "tick " << k << " share " << sR;
+  }
+  // (2) random forces (some ticks with both feet unloaded, some negative readings) against the last crossings
+  fl.reset();
+  std::srand(7);
+  int last_on[2] = {-1, -1}, last_off[2] = {-1, -1};
+  for (int k = 0; k < 2000; ++k) {
+    const double a = (std::rand() % 1000) / 1000.0;
+    const double fL = k % 97 == 0 ? 1.0 : (std::rand() % 10 == 0 ? -3.0 : a * W);
+    const double fR = k % 97 == 0 ? 1.0 : (1.0 - a) * W;
+    fl.update(fL, fR, on, off, min_total);
+    const double L = std::max(fL, 0.0), R = std::max(fR, 0.0), tot = L + R;
+    const double sh[2] = {L / tot, R / tot};
+    for (int i = 0; i < 2; ++i) {
+      if (!(tot > min_total) || sh[i] < off) last_off[i] = k;
+      else if (sh[i] >= on) last_on[i] = k;
+      EXPECT_EQ(fl.loaded[i], last_on[i] > last_off[i]) << "tick " << k << " foot " << i;
+    }
   }
 }
 
