@@ -457,8 +457,8 @@ bool WalkingController::landedFoot(const planner::PlanSample& ps, estimation::An
 // references as with planned), but the estimator's anchor moves only once the landed foot carries load (FootLoad on
 // the previous estimate's F/T normal forces, anchor_load_on / _off), anchor_load_wait_max after it came due at the
 // latest, and at once while an F/T sensor is faulty (its force is a substitute). Measured: moving the plan at the
-// late switch instead jumped the desired DCM by 1.2-5.5 cm (instantaneous+velocity, 7.5-8.0 N s out over the
-// stance foot, seeds 0-1), against 0.2-0.4 cm at the planned time.
+// late switch instead changed the desired DCM by 0.7-5.5 cm in one tick (instantaneous+velocity, 7.5-8.0 N s out
+// over the stance foot, seeds 0-1), against 0.24-0.40 cm at the planned time (0.27 cm a tick anyway).
 void WalkingController::switchAnchor(const planner::PlanSample& ps) {
   if (anchor_on_load_) {
     const Eigen::Vector2d f = normalForces();
