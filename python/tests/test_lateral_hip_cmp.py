@@ -4,12 +4,14 @@ docs/pushes.md "Session 10: the lateral hip strategy in the MPC architectures").
 of the DCM MPC and of the step adapter reaches the margin beyond the stance sole's outer edge, and the strategy gets
 the desired ZMP's reach beyond that edge (replan-invariant: the step adapter's replans reset the plan's DCM to the
 estimate, which left the edge gate's plan error at ~0 in the MPC architectures). Checked two ways on mpc+position
-with the settings iCub's robot file gives it (gain 3, weight 4, cmp, margin 0.03 m, lead 0.02 m, no torso factor):
+with the settings iCub's robot file gives it (gain 3, weight 4, cmp, margin 0.03 m while the DCM is outward of the
+stance sole, lead 0.02 m, no torso factor):
 - a push out over the stance foot (`dcmwalk pushes` protocol, single support, right, 7.0 N s: 0.2 s on the chest 20
   ms after the left foot's lift-off, nominal realism) is survived with it and falls with the strategy's walking
   gate back at `phases` (mpc+position's session-9 default: standing only); on the same run the desired ZMP goes more
   than 2 cm beyond the right sole's outer edge (measured 3.0) and the torso roll joint leans into the push (below -10
-  deg before the touchdown; measured -30, its limit; the pelvis rolls up to 9.4 deg, 4.4 with torso factor 3);
+  deg before the touchdown; measured -26) while the pelvis stays within 8 deg of level (measured 3.0; 9.4 with the
+  margin in every single support, cmp_outward false);
 - a plain walk (2 m at 0.2 m/s) never reaches the widened edge: log.csv is the same byte for byte as with `phases`.
 Seed 0 by default; seeds 0-1 with DCMWALK_LONG_TESTS=1."""
 import filecmp
@@ -31,7 +33,7 @@ SOLE_HALF_WIDTH = 0.036  # [m] iCub's sole: its outer edge 3.6 cm from the sole 
 
 
 @pytest.mark.parametrize("seed", SEEDS)
-def test_a_push_out_over_the_stance_foot_is_survived_with_the_mpc_planning_past_the_edge_the_trunk_leaning(seed):
+def test_a_push_out_over_the_stance_foot_is_survived_with_the_mpc_planning_past_the_edge_and_the_trunk_leaning(seed):
     on, log, sched = single_support_push(ARCH, "right", IMPULSE_NS / pushes.PUSH_DURATION_S, seed)
     off, _, _ = single_support_push(ARCH, "right", IMPULSE_NS / pushes.PUSH_DURATION_S, seed, OFF)
     assert not on["fell"], on.get("fall_reason")
@@ -41,6 +43,7 @@ def test_a_push_out_over_the_stance_foot_is_survived_with_the_mpc_planning_past_
     edge = np.mean(log["rfoot_y_meas"][m]) - SOLE_HALF_WIDTH
     assert np.min(log["zmp_y_des"][m]) < edge - 0.02  # the MPC's ZMP (a CMP) past the right sole's outer edge
     assert np.degrees(np.min(log["s_torso_roll_meas"][m])) < -10.0  # the trunk leans into the push
+    assert np.max(np.abs(log["base_roll_true_deg"][m])) < 8.0  # the pelvis stays near level
 
 
 def _plain_walk(out, extra):

@@ -554,6 +554,11 @@ void WalkingController::widenForHip(planner::HalfPlanes& hp) const {
   const bool l = ds ? lateralSide() : ps.feet[0].in_contact;
   const model::Pose& st = l ? out_.estimate.W_H_L : out_.estimate.W_H_R;
   const Eigen::Vector2d w = m * (l ? 1.0 : -1.0) * st.R.col(1).head<2>().normalized();
+  // angular_momentum_dcm_lateral_cmp_outward: only while the DCM is outward of the sole's origin (without it a push
+  // that does not go out over the stance foot got the widened polygon too: mpc+position double support backward
+  // 13.0 -> 11.0 N s, seeds 0-3; 14.0 with it; docs/pushes.md session 10)
+  const bool outward = w.dot(out_.estimate.W_xi - st.p.head<2>()) > 0.0;
+  if (p_.wholebody.angular_momentum_dcm_lateral_cmp_outward && !outward) return;
   for (int i = 0; i < hp.n; ++i) hp.b[i] += std::max(0.0, hp.A.row(i).dot(w));
 }
 

@@ -146,6 +146,7 @@ struct WholeBodyParams {
   /// [m] single support: the MPC's and step adapter's stance polygon this far beyond the outer edge (read by the
   /// walking controller, WalkingController::widenForHip; 0: none)
   double angular_momentum_dcm_lateral_cmp_margin = 0.0;
+  bool angular_momentum_dcm_lateral_cmp_outward = false;  ///< the margin only while the DCM is outward of the sole
   int max_iter = 1000;                  ///< QP iteration cap
   double eps_abs = 1e-9;                ///< QP absolute tolerance
   /// Velocity mode: the kinematics at the measured configuration are taken from the estimator's pass at the
@@ -234,6 +235,9 @@ struct WholeBodyParams {
           "Lateral hip strategy with walking edge, first_plan, capture or cmp: in single support the stance polygon of "
           "the DCM MPC and of the step adapter reaches this far beyond the stance sole's outer edge, the offset of "
           "the centroidal moment pivot the strategy is counted on for (0: none)");
+    v.flag("angular_momentum_dcm_lateral_cmp_outward", angular_momentum_dcm_lateral_cmp_outward,
+           "Lateral hip strategy: angular_momentum_dcm_lateral_cmp_margin only while the estimated DCM is outward of "
+           "the stance sole's origin (along its outward axis)");
     v.num("max_iter", max_iter, "-", ge(1.0), "QP iteration cap");
     v.num("eps_abs", eps_abs, "-", gt(0.0), "QP absolute tolerance");
     v.flag("share_kinematics", share_kinematics,

@@ -376,9 +376,18 @@ architectures:
       # (0.2 m/s, 2 m and 10 m, seeds 0-1): log.csv byte-identical; robustness and Table I: see the section. The torso
       # factor 3 (as instantaneous+position) gave the same walking cells but lost 0.5 standing left and right. Not in
       # mpc+velocity: its single support right did not gain (seeds 0-1: 8 of 16 runs survived off, 4-7 with it).
+      # angular_momentum_dcm_lateral_cmp_outward: the margin only while the DCM is outward of the stance sole (off:
+      # =false): without it double support backward lost 13.0 -> 11.0 N s (seeds 0-3). On one build (7ed9d96's main
+      # + the flag; off = walking phases / the flag false / true), `dcmwalk pushes --arch mpc+position --seeds 2`:
+      # standing 13.5 / 13.0 / 19.5 / 19.0 in all three; single support 10.0 / 15.0 / 12.0 / 6.0, 10.0 / 15.0 / 12.5
+      # / 7.5, 10.5 / 15.0 / 13.5 / 7.0; double support 11.5 / 13.0 / 8.0 / 14.0, 11.5 / 12.0 / 9.0 / 14.0, 11.5 /
+      # 14.0 / 9.0 / 14.0; seeds 0-3: double support backward 13.0 / 11.0 / 14.0, left 8.0 / 9.0 / 9.0, single
+      # support right grid (6.0-9.0 N s) 4 / 16 / 12 of 28 survived (7.0 / 7.0 / 7.0 for all four seeds); plain walks
+      # byte-identical to off, robustness 0 of 84 not as expected with the flag.
       angular_momentum_dcm_lateral_walking: cmp
       angular_momentum_dcm_lateral_cmp_margin: 0.03
       angular_momentum_dcm_lateral_capture_lead: 0.02
+      angular_momentum_dcm_lateral_cmp_outward: true
     # Step timing with inward_only (simplified/liftoff_timing.hpp; off: step_timing.enabled=false): the next lift-off
     # waits while the measured DCM is off the next stance sole sideways towards the swing foot. Measured on one build
     # (2194d87 + this, iCub, nominal; `dcmwalk pushes --phase single_support --phase double_support --seeds 2`, off
