@@ -12,7 +12,8 @@ stance sole, lead 0.02 m, no torso factor):
   than 2 cm beyond the right sole's outer edge (measured 3.0) and the torso roll joint leans into the push (below -10
   deg before the touchdown; measured -26) while the pelvis stays within 8 deg of level (measured 3.0; 9.4 with the
   margin in every single support, cmp_outward false);
-- a plain walk (2 m at 0.2 m/s) never reaches the widened edge: log.csv is the same byte for byte as with `phases`.
+- a plain walk (2 m at 0.2 m/s) never reaches the widened edge: log.csv is the same byte for byte as with `phases`,
+  in mpc+velocity too (the robot file's same settings there, with the lateral gain 3).
 Seed 0 by default; seeds 0-1 with DCMWALK_LONG_TESTS=1."""
 import filecmp
 import json
@@ -46,17 +47,18 @@ def test_a_push_out_over_the_stance_foot_is_survived_with_the_mpc_planning_past_
     assert np.max(np.abs(log["base_roll_true_deg"][m])) < 8.0  # the pelvis stays near level
 
 
-def _plain_walk(out, extra):
+def _plain_walk(out, extra, arch=ARCH):
     defaults = cli._command_defaults()
-    dcm, wb = ARCH.split("+")
+    dcm, wb = arch.split("+")
     o = [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "scenario.mode=velocity", "scenario.speed=0.2",
          "scenario.distance=2", "scenario.seed=0"] + extra
     s = json.loads(_core.walk_json([], o, str(out), None, defaults))
     return s, os.path.join(str(out), "log.csv")
 
 
-def test_a_plain_walk_never_reaches_the_widened_edge(tmp_path):
-    s_on, log_on = _plain_walk(tmp_path / "on", [])
-    s_off, log_off = _plain_walk(tmp_path / "off", OFF)
+@pytest.mark.parametrize("arch", ["mpc+position", "mpc+velocity"])
+def test_a_plain_walk_never_reaches_the_widened_edge(tmp_path, arch):
+    s_on, log_on = _plain_walk(tmp_path / "on", [], arch)
+    s_off, log_off = _plain_walk(tmp_path / "off", OFF, arch)
     assert not s_on["fell"] and not s_off["fell"]
     assert filecmp.cmp(log_on, log_off, shallow=False)

@@ -163,6 +163,21 @@ architectures:
       angular_momentum_dcm_gain: 3
       angular_momentum_dcm_phases: standing
       angular_momentum_dcm_decay: 0.15
+      # The lateral hip strategy while walking on the pivot the MPC plans past the stance edge, as in mpc_position
+      # below (cmp, margin 0.03 m while the DCM is outward of the stance sole, lead 0.02 m; session 10, docs/pushes.md;
+      # off: wholebody.angular_momentum_dcm_lateral_gain=0). The lateral gain 3 equals the gain above, so standing is
+      # unchanged. Measured on one build (5760358, iCub, nominal, ground truth; off = these four lines out),
+      # `dcmwalk pushes --arch mpc+velocity --seeds 2`, N s forward / backward / left / right: standing 13.0 / 12.5 /
+      # 18.0 / 19.0 either way; single support 11.5 / 14.0 / 16.0 / 7.5 -> 11.5 / 14.0 / 14.5 / 8.0 (left with
+      # `--seeds 4`: 11.5 -> 14.5, the 2-seed 16.0 is scatter); double support 13.5 / 16.0 / 8.0 / 14.5 -> 13.5 / 16.0
+      # / 9.0 / 14.5 (left with `--seeds 4`: 8.0 -> 9.0); single support right with `--seeds 4` 7.5 either way; plain
+      # walks (0.2 m/s, 2 m and 10 m, seeds 0-1) log.csv byte-identical; robustness 0 of 84 not as expected; Table I
+      # 0.553 m/s as before.
+      angular_momentum_dcm_lateral_gain: 3
+      angular_momentum_dcm_lateral_walking: cmp
+      angular_momentum_dcm_lateral_cmp_margin: 0.03
+      angular_momentum_dcm_lateral_capture_lead: 0.02
+      angular_momentum_dcm_lateral_cmp_outward: true
     # Toe-down pitch of the rising swing foot, as in the position-controlled presets (planner.swing_pitch_ratio; off:
     # 0): it relieves the trailing ankle at lift-off. Without the task above it made this architecture fall more often
     # (see data/architectures/mpc_position.yaml); with it, a 4 cm swing (2 m at 0.2 m/s, seeds 0-1) fell at
@@ -374,8 +389,9 @@ architectures:
       # 15.0 / 12.5 / 7.5; double support 11.5 / 13.0 / 8.0 / 14.0 -> 11.5 / 12.0 / 9.0 / 14.0 (backward loses 1.0,
       # on seeds 0-3 too); single support right on seeds 0-3 (survival grid 6.0-9.0 N s): see the section; plain walks
       # (0.2 m/s, 2 m and 10 m, seeds 0-1): log.csv byte-identical; robustness and Table I: see the section. The torso
-      # factor 3 (as instantaneous+position) gave the same walking cells but lost 0.5 standing left and right. Not in
-      # mpc+velocity: its single support right did not gain (seeds 0-1: 8 of 16 runs survived off, 4-7 with it).
+      # factor 3 (as instantaneous+position) gave the same walking cells but lost 0.5 standing left and right.
+      # mpc+velocity without the outward flag below did not gain (single support right, seeds 0-1: 8 of 16 runs
+      # survived off, 4-7 with it).
       # angular_momentum_dcm_lateral_cmp_outward: the margin only while the DCM is outward of the stance sole (off:
       # =false): without it double support backward lost 13.0 -> 11.0 N s (seeds 0-3). On one build (7ed9d96's main
       # + the flag; off = walking phases / the flag false / true), `dcmwalk pushes --arch mpc+position --seeds 2`:
