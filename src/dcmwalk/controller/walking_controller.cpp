@@ -100,9 +100,7 @@ void WalkingController::initialize(const ControllerParams& params, const model::
   const std::string& lw = p_.wholebody.angular_momentum_dcm_lateral_walking;
   hip_lateral_mode_ = !lat_on || lw == "phases" ? LateralHip::phases
                       : lw == "edge"            ? LateralHip::edge
-                      : lw == "first_plan"      ? LateralHip::first_plan
-                      : lw == "cmp"             ? LateralHip::cmp
-                                                : LateralHip::capture;
+                                                : LateralHip::cmp;
   hip_lateral_ds_ = p_.wholebody.angular_momentum_dcm_lateral_double_support && lat_on;
   swing_zmp_.initialize(p_.swing_zmp, p_.dt);
   torso_frame_ = p_.wholebody.torso_frame.empty()
@@ -136,7 +134,6 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   anchor_due_ = NAN;
   adjustments_ = recoveries_ = 0;
   swing_seen_ = false;
-  first_seen_ = false;
   liftoff_delays_ = 0;
   ds_delayed_ = 0.0;
   recovering_ = recovery_swung_ = recovery_plan_ = false;
@@ -536,7 +533,7 @@ void WalkingController::sampleReferences() {
   widenForHip(mpc_in_.support[0]);
 }
 
-// angular_momentum_dcm_lateral_cmp_margin m (with the lateral hip strategy's edge, first_plan or capture gate): in
+// angular_momentum_dcm_lateral_cmp_margin m (with the lateral hip strategy's edge or cmp gate): in
 // single support the stance polygon of the MPC and of the step adapter reaches m beyond the stance sole's outer edge
 // (each half-plane moved by max(0, a_i' w), w = m along the sole's outward axis: the polygon swept by w), so that
 // their ZMP, a centroidal moment pivot, may use the hip strategy's offset past the CoP: a plan the step adapter
@@ -664,50 +661,23 @@ void WalkingController::runWholeBody() {
   out_.s_dot_des = io.s_dot_cmd;
 }
 
-// The lateral hip strategy's error while a plan runs (angular_momentum_dcm_lateral_walking edge, first_plan or
-// capture): the lateral part (along y_h, the heading's left axis) of the error the IK's hip strategy gets.
-double WalkingController::lateralHipError(const Eigen::Vector2d& y_h) {
+// The lateral hip strategy's error while a plan runs (angular_momentum_dcm_lateral_walking edge or cmp): the
+// lateral part (along y_h, the heading's left axis) of the error the IK's hip strategy gets.
+double WalkingController::lateralHipError(const Eigen::Vector2d& y_h) const {
   const auto& ps = out_.ref;
   const bool l = ps.feet[0].in_contact, r = ps.feet[1].in_contact;
-  if (l != r) trackFirstPlan();
-  else first_seen_ = false;
   if (l == r) return l && hip_lateral_ds_ ? lateralDoubleSupportError(y_h) : 0.0;
-  if (hip_lateral_mode_ == LateralHip::capture) return lateralCaptureError(y_h);
   if (hip_lateral_mode_ == LateralHip::cmp) return lateralCmpError(y_h);
-  return lateralEdgeError(y_h, hip_lateral_mode_ == LateralHip::first_plan ? firstPlanDcm() : ps.W_xi);
+  return lateralEdgeError(y_h);
 }
 
-// The plan in force on the single support's first tick: its DCM and ZMP now, its touchdown DCM and footstep and
-// the touchdown's time, kept through the step adapter's replans of that single support (which restart the plan's
-// DCM from the estimate).
-void WalkingController::trackFirstPlan() {
-  const auto& ps = out_.ref;
-  const auto& steps = plan_.footsteps();
-  if (first_seen_ || ps.step_index < 0 || ps.step_index >= static_cast<int>(steps.size())) return;
-  const planner::Footstep& step = steps[ps.step_index];
-  Eigen::Vector2d xid_td;
-  plan_.dcmAt(step.t_touchdown, first_xi_td_, xid_td);
-  first_u_ = step.pose.W_p.head<2>();
-  first_r_ = ps.W_zmp;
-  first_t_td_ = t_ + step.t_touchdown - out_.plan_time;
-  first_seen_ = true;
-}
-
-// first_plan: the first plan's DCM now by the LIP (its ZMP held), xi = r + (xi_td - r) exp(-omega (t_td - t)),
-// the touchdown DCM once its time has passed (a delayed touchdown).
-Eigen::Vector2d WalkingController::firstPlanDcm() const {
-  if (!first_seen_) return out_.ref.W_xi;
-  return first_r_ + (first_xi_td_ - first_r_) * std::exp(-omega_ * std::max(0.0, first_t_td_ - t_));
-}
-
-// edge (and first_plan): the estimate's lateral DCM error against the reference xi_ref (the plan's DCM; first_plan:
-// firstPlanDcm) along y_h, only while the ankle has no more to give sideways: single support, the desired ZMP or the
-// measured CoP (low-passed, es.W_zmp) within kEdge of the stance sole's outer edge or beyond it (in the sole's own
+// edge: the estimate's lateral DCM error against the plan along y_h, only while the ankle has no more to give
+// sideways: single support, the desired ZMP or the measured CoP (low-passed, es.W_zmp) within kEdge of the stance sole's outer edge or beyond it (in the sole's own
 // lateral axis), and the error pointing out over that edge; zero otherwise, so that the IK's momentum decays with its
 // tau. Why: a push out over the stance foot holds the CoP on that edge for the whole single support (session 9,
 // docs/pushes.md), while plain walks never open the gate, and acting in every phase the strategy fell in the
 // robustness grid (session 8: planner.com_height 0.55).
-double WalkingController::lateralEdgeError(const Eigen::Vector2d& y_h, const Eigen::Vector2d& xi_ref) const {
+double WalkingController::lateralEdgeError(const Eigen::Vector2d& y_h) const {
   constexpr double kEdge = 0.005;  // [m]
   const auto& es = out_.estimate;
   const bool l = out_.ref.feet[0].in_contact;
@@ -718,32 +688,8 @@ double WalkingController::lateralEdgeError(const Eigen::Vector2d& y_h, const Eig
   const auto outward = [&](const Eigen::Vector2d& p) { return out.dot(p - st.p.head<2>()); };
   // the desired ZMP, or the measured CoP (the desired ZMP of a clamped controller stays inside the edge)
   const bool at_edge = outward(out_.W_zmp_des) >= edge || (es.zmp_valid && outward(es.W_zmp) >= edge);
-  const double e = y_h.dot(es.W_xi - xi_ref);
+  const double e = y_h.dot(es.W_xi - out_.ref.W_xi);
   return at_edge && out.dot(y_h) * e > 0.0 ? e : 0.0;  // the error pointing out over the stance edge
-}
-
-// capture: an error from a capture test that the step adapter's replans do not reset. With the CoP held on the
-// stance sole's outer edge c (the LIP, step_adapter.hpp eq. 1) the DCM xi reaches the swing's target u + b by the
-// touchdown T ahead only if, along the sole's outward axis, xi <= xi* = c + (u + b - c) / tau, tau = exp(omega T);
-// u the plan's footstep now (adjusted or not), b the DCM offset at touchdown of the first plan (trackFirstPlan). The
-// error is the deficit xi - xi* where positive, plus angular_momentum_dcm_lateral_capture_lead (a deficit is past
-// what the ankle can give: with the lead at the deadband it acts from its first mm), along y_h; 0 otherwise.
-double WalkingController::lateralCaptureError(const Eigen::Vector2d& y_h) const {
-  const auto& es = out_.estimate;
-  const auto& ps = out_.ref;
-  const auto& steps = plan_.footsteps();
-  if (!first_seen_ || ps.step_index < 0 || ps.step_index >= static_cast<int>(steps.size())) return 0.0;
-  const planner::Footstep& step = steps[ps.step_index];
-  const bool l = ps.feet[0].in_contact;
-  const model::Pose& st = l ? es.W_H_L : es.W_H_R;
-  const planner::SoleBox b = planner::soleBox(foot_geom_, l ? planner::Foot::Left : planner::Foot::Right, 0.0);
-  const Eigen::Vector2d out = (l ? 1.0 : -1.0) * st.R.col(1).head<2>().normalized();
-  const double c = l ? b.hi.y() : -b.lo.y();
-  const double tau = std::exp(omega_ * std::max(0.0, step.t_touchdown - out_.plan_time));
-  const double target = out.dot(step.pose.W_p.head<2>() + first_xi_td_ - first_u_ - st.p.head<2>());
-  const double deficit = out.dot(es.W_xi - st.p.head<2>()) - (c + (target - c) / tau);
-  if (deficit <= 0.0) return 0.0;
-  return (deficit + p_.wholebody.angular_momentum_dcm_lateral_capture_lead) * out.dot(y_h);
 }
 
 // cmp: the desired ZMP's reach beyond the stance sole's outer edge (along its outward axis), which the MPC and the
@@ -769,9 +715,8 @@ bool WalkingController::lateralSide() const {
 
 // angular_momentum_dcm_lateral_double_support: in double support, the DCM beyond the support polygon's outer edge
 // sideways, i.e. the outer sole edge (its own lateral axis) of the foot on the DCM's side (y_h from the feet's
-// midpoint), where the ankles cannot capture it. edge / first_plan: the estimate's lateral error against the plan
-// when it points out over that edge; capture: the DCM's offset beyond the edge plus the lead (as lateralCaptureError).
-// cmp: as lateralCmpError on that foot.
+// midpoint), where the ankles cannot capture it. edge: the estimate's lateral error against the plan when it points
+// out over that edge; cmp: as lateralCmpError on that foot.
 double WalkingController::lateralDoubleSupportError(const Eigen::Vector2d& y_h) const {
   if (hip_lateral_mode_ == LateralHip::cmp) return lateralCmpError(y_h);
   const auto& es = out_.estimate;
@@ -781,8 +726,6 @@ double WalkingController::lateralDoubleSupportError(const Eigen::Vector2d& y_h) 
   const Eigen::Vector2d out = (l ? 1.0 : -1.0) * f.R.col(1).head<2>().normalized();
   const double beyond = out.dot(es.W_xi - f.p.head<2>()) - (l ? b.hi.y() : -b.lo.y());
   if (beyond < 0.0) return 0.0;
-  if (hip_lateral_mode_ == LateralHip::capture)
-    return (beyond + p_.wholebody.angular_momentum_dcm_lateral_capture_lead) * out.dot(y_h);
   const double e = y_h.dot(es.W_xi - out_.ref.W_xi);
   return out.dot(y_h) * e > 0.0 ? e : 0.0;
 }

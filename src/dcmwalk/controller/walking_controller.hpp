@@ -187,11 +187,8 @@ class WalkingController {
   void reanchorPlan(estimation::Anchor a);
   bool landedFoot(const planner::PlanSample& ps, estimation::Anchor& a) const;
   void switchAnchor(const planner::PlanSample& ps);
-  double lateralHipError(const Eigen::Vector2d& y_h);
-  void trackFirstPlan();
-  Eigen::Vector2d firstPlanDcm() const;
-  double lateralEdgeError(const Eigen::Vector2d& y_h, const Eigen::Vector2d& xi_ref) const;
-  double lateralCaptureError(const Eigen::Vector2d& y_h) const;
+  double lateralHipError(const Eigen::Vector2d& y_h) const;
+  double lateralEdgeError(const Eigen::Vector2d& y_h) const;
   double lateralCmpError(const Eigen::Vector2d& y_h) const;
   double lateralDoubleSupportError(const Eigen::Vector2d& y_h) const;
   void widenForHip(planner::HalfPlanes& hp) const;
@@ -250,13 +247,8 @@ class WalkingController {
   bool recovery_swung_ = false;  ///< the recovery step's swing has started
   bool hip_standing_only_ = false;  ///< wholebody.angular_momentum_dcm_phases == standing (set by initialize)
   /// wholebody.angular_momentum_dcm_lateral_walking (phases also when the lateral gain is 0; set by initialize)
-  enum class LateralHip { phases, edge, first_plan, capture, cmp } hip_lateral_mode_ = LateralHip::phases;
+  enum class LateralHip { phases, edge, cmp } hip_lateral_mode_ = LateralHip::phases;
   bool hip_lateral_ds_ = false;     ///< wholebody.angular_momentum_dcm_lateral_double_support (set by initialize)
-  // trackFirstPlan: the plan in force on the single support's first tick (first_seen_ false outside single support)
-  bool first_seen_ = false;
-  Eigen::Vector2d first_xi_td_ = Eigen::Vector2d::Zero(), first_u_ = Eigen::Vector2d::Zero();  ///< [m]
-  Eigen::Vector2d first_r_ = Eigen::Vector2d::Zero();  ///< [m] its ZMP reference on that tick
-  double first_t_td_ = 0.0;  ///< [s] caller's time: its touchdown
   planner::FootGeometry foot_geom_;  ///< the robot's soles (set by initialize)
   bool recovery_plan_ = false;   ///< a standing recovery plan is in force (no CoM command bound, zmp_com.hpp)
   bool recovering_ = false;      ///< a recovery plan (recovery_dcm = edge) runs: no swing adjustment

@@ -56,9 +56,10 @@
 // landing foot hovered; docs/pushes.md, session 9). Which error the walking controller passes while a plan runs:
 // angular_momentum_dcm_lateral_walking (phases: as angular_momentum_dcm_phases; edge: only in single support with
 // the desired ZMP or the measured CoP at the stance sole's outer edge, WalkingController::lateralEdgeError;
-// first_plan, capture, cmp: replan-invariant signals for the MPC architectures, WalkingController::lateralHipError,
-// of which cmp, the desired ZMP's reach past the stance edge with angular_momentum_dcm_lateral_cmp_margin widening
-// the MPC's and the step adapter's stance polygon, is the one that gained; session 10).
+// cmp: for the MPC architectures, whose step adapter's replans reset the plan error, the desired ZMP's reach past
+// the stance edge with angular_momentum_dcm_lateral_cmp_margin widening the MPC's and the step adapter's stance
+// polygon, WalkingController::lateralCmpError; session 10, where two other replan-invariant triggers, the first
+// plan's DCM and a LIP capture deficit, gained nothing and were removed; docs/pushes.md).
 //
 // Fallbacks (never a NaN to the joints): if the QP fails, the hard tasks are relaxed into soft ones of weight
 // `relaxed_task_weight` (status relaxed, warning set); if that fails too, the same relaxed problem without its
@@ -134,15 +135,13 @@ struct WholeBodyParams {
   /// While a plan runs, which lateral error the lateral hip strategy gets (read by the walking controller):
   /// "phases" as angular_momentum_dcm_phases says; "edge" only in single support while the desired ZMP or the
   /// measured CoP is at or beyond the stance sole's outer edge and the error points out over that edge (session 9,
-  /// docs/pushes.md).
-  /// "first_plan": as edge against the DCM of the plan in force when the single support began; "capture": from a
-  /// capture test (the DCM beyond what the stance sole's outer edge brings to the swing's target by the touchdown);
-  /// neither is reset by the step adapter's replans (WalkingController::lateralHipError; session 10).
+  /// docs/pushes.md); "cmp" on the desired ZMP's reach past the stance sole's outer edge, which
+  /// angular_momentum_dcm_lateral_cmp_margin lets the MPC and the step adapter plan (session 10).
   std::string angular_momentum_dcm_lateral_walking = "phases";
-  /// With edge, first_plan, capture or cmp: in double support too, while the DCM is beyond the support polygon's outer edge sideways
+  /// With edge or cmp: in double support too, while the DCM is beyond the support polygon's outer edge sideways
   /// (WalkingController::lateralDoubleSupportError; session 10).
   bool angular_momentum_dcm_lateral_double_support = false;
-  double angular_momentum_dcm_lateral_capture_lead = 0.0;  ///< [m] added to a capture or cmp error (walking)
+  double angular_momentum_dcm_lateral_capture_lead = 0.0;  ///< [m] added to a cmp error (walking)
   /// [m] single support: the MPC's and step adapter's stance polygon this far beyond the outer edge (read by the
   /// walking controller, WalkingController::widenForHip; 0: none)
   double angular_momentum_dcm_lateral_cmp_margin = 0.0;
@@ -213,26 +212,22 @@ struct WholeBodyParams {
           "pelvis) kept level, so that the trunk and the arms give the roll momentum and the swing leg still "
           "reaches the floor");
     v.choice("angular_momentum_dcm_lateral_walking", angular_momentum_dcm_lateral_walking,
-             {"phases", "edge", "first_plan", "capture", "cmp"},
+             {"phases", "edge", "cmp"},
              "Lateral hip strategy while a plan runs: on the lateral error angular_momentum_dcm_phases gives "
              "(phases), or on the estimate's lateral DCM error only in single support while the desired ZMP or the "
              "measured CoP is within 5 mm of the stance sole's outer edge or beyond it and the error points out "
-             "over that edge, zero otherwise so that its momentum decays (edge); as edge against the DCM of the plan "
-             "in force when the single support began (by the LIP from its touchdown DCM), which the step adapter's "
-             "replans do not reset (first_plan); or, in single support, on the DCM's excess over what the stance "
-             "sole's outer edge brings to the swing's target by the touchdown, a capture test that the replans do "
-             "not reset either (capture); or on the desired ZMP's reach beyond the stance sole's outer edge, which "
+             "over that edge, zero otherwise so that its momentum decays (edge); or on the desired ZMP's reach beyond the stance sole's outer edge, which "
              "angular_momentum_dcm_lateral_cmp_margin lets the MPC and the step adapter plan (cmp)");
     v.flag("angular_momentum_dcm_lateral_double_support", angular_momentum_dcm_lateral_double_support,
-           "Lateral hip strategy with walking edge, first_plan, capture or cmp: in double support too, while the DCM is beyond the "
-           "support polygon's outer edge sideways (edge: the plan error pointing out; capture: the DCM's offset "
-           "beyond the edge; cmp: the desired ZMP's reach beyond it, the margin widening the MPC's polygon there)");
+           "Lateral hip strategy with walking edge or cmp: in double support too, while the DCM is beyond the support "
+           "polygon's outer edge sideways (edge: the plan error pointing out; cmp: the desired ZMP's reach beyond "
+           "it, the margin widening the MPC's polygon there)");
     v.num("angular_momentum_dcm_lateral_capture_lead", angular_momentum_dcm_lateral_capture_lead, "m",
           closed(0.0, 0.1),
-          "Lateral hip strategy with walking capture or cmp: added to a positive capture deficit or desired-ZMP reach "
+          "Lateral hip strategy with walking cmp: added to a positive desired-ZMP reach "
           "before the deadband (at the deadband the strategy acts from the first mm; 0: only past the deadband)");
     v.num("angular_momentum_dcm_lateral_cmp_margin", angular_momentum_dcm_lateral_cmp_margin, "m", closed(0.0, 0.05),
-          "Lateral hip strategy with walking edge, first_plan, capture or cmp: in single support the stance polygon of "
+          "Lateral hip strategy with walking edge or cmp: in single support the stance polygon of "
           "the DCM MPC and of the step adapter reaches this far beyond the stance sole's outer edge, the offset of "
           "the centroidal moment pivot the strategy is counted on for (0: none)");
     v.flag("angular_momentum_dcm_lateral_cmp_outward", angular_momentum_dcm_lateral_cmp_outward,
