@@ -33,6 +33,20 @@ def _trial_walk(arch, speed, args, out, seed):
     return os.path.abspath(os.path.join(out, "trials", f"{dcm}-{wb}-{speed:.3f}-s{seed}-{h}")), config, overrides
 
 
+def _why_not_walked(status, s, distance):
+    """Why a trial's walk does not count, for the progress line and table1.md: the fall's reason, the safe stop's
+    (a walk that stopped itself safely, e.g. on an F/T reading it took for a fault), or the distance short of the
+    walk's."""
+    if s.get("fall_reason"):
+        return s["fall_reason"]
+    if status != "ok":
+        return status
+    if s.get("safe_stop"):
+        return (f"safe stop at {s.get('safe_stop_time_s', float('nan')):.2f} s ({s.get('safe_stop_reason', '')}) "
+                f"after {s.get('distance_m', 0.0):.2f} m")
+    return f"walked {s.get('distance_m', 0.0):.2f} m of {distance:g} m"
+
+
 def _trial(arch, speed, args, out, client):
     """A speed counts as walked when the walk succeeds for every seed of --seed .. --seed + --seeds - 1; the seeds
     run as parallel tasks, and the first one that fails cancels the others."""
@@ -61,7 +75,7 @@ def _trial(arch, speed, args, out, client):
         if not ok:
             for g in futs:
                 g.cancel()
-            return False, dict(s, fall_reason=f"seed {seed}: {s.get('fall_reason') or rec['status']}"), \
+            return False, dict(s, fall_reason=f"seed {seed}: {_why_not_walked(rec['status'], s, args.distance)}"), \
                 time.time() - t0
         summaries[seed] = s
     return True, summaries[seeds[-1]], time.time() - t0  # the errors reported: those of the last seed

@@ -166,3 +166,14 @@ def test_benchmark_bisects_on_the_dask_engine_with_its_seeds_as_parallel_walks(t
     for t in trials:
         s = json.load(open(out / "trials" / t / "summary.json"))
         assert s["fell"] is False and s["realism"] == "nominal"
+
+
+def test_a_table1_trial_that_does_not_count_says_why_a_fall_a_safe_stop_or_a_short_walk():
+    from dcmwalk.table1 import _why_not_walked
+    assert _why_not_walked("ok", {"fell": True, "fall_reason": "base tilt 47 deg above 45 deg"}, 10.0) == \
+        "base tilt 47 deg above 45 deg"
+    stopped = {"fell": False, "fall_reason": "", "distance_m": 2.527, "safe_stop": True, "safe_stop_time_s": 7.06,
+               "safe_stop_reason": "L_wrench unloaded in stance"}
+    assert _why_not_walked("ok", stopped, 10.0) == "safe stop at 7.06 s (L_wrench unloaded in stance) after 2.53 m"
+    assert _why_not_walked("ok", {"fell": False, "distance_m": 9.0}, 10.0) == "walked 9.00 m of 10 m"
+    assert _why_not_walked("crashed", {"fall_reason": ""}, 10.0) == "crashed"
