@@ -352,12 +352,15 @@ def test_successive_retargets_delay_a_touchdown_by_delay_max_at_most_with_delay_
     right foot lands more than delay_max (0.1 s) after its planned touchdown, more than 20 cm ahead of the left foot,
     and the robot falls; on (the MPC presets) the delays add up to delay_max at most, and it walks on. Checked two
     ways: the fall detector, and the landed footsteps (footsteps.csv; the planned touchdown is the previous one plus
-    the step period of the steps before the push)."""
+    the step period of the steps before the push). With session 10's lateral hip strategy on the MPC's pivot past the
+    stance edge (on in mpc+velocity since) this push walks either way, so both runs have it off (walking `phases`,
+    session 9's default there): the delay bound is checked alone."""
     import numpy as np
     late = {}
     for flag, fell in (("true", False), ("false", True)):
         s, _, t_push = _walking_run("mpc+velocity", "double_support", "left", 7.0, 0, tmp_path / flag,
-                                    [f"step_adjustment.delay_from_first_plan={flag}"])
+                                    [f"step_adjustment.delay_from_first_plan={flag}",
+                                     "wholebody.angular_momentum_dcm_lateral_walking=phases"])
         assert s["fell"] == fell, (flag, s["fall_reason"])
         f = np.genfromtxt(tmp_path / flag / "footsteps.csv", delimiter=",", names=True, dtype=None, encoding=None)
         k = int(np.argmax(f["t_touchdown"] > t_push - pushes.STAND_BEFORE_S))  # the first landing after the push
