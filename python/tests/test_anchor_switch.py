@@ -11,14 +11,13 @@ the switch times against planned's on the same run:
 - a plain walk (2 m at 0.2 m/s): every switch is at the planned tick or later by at most anchor_load_wait_max, onto
   a foot in contact, and the plan moves as often.
 Seed 0 by default; seeds 0-1 with DCMWALK_LONG_TESTS=1."""
-import json
 import os
 
 import numpy as np
 import pytest
 
-from dcmwalk import _core, cli, pushes
-from push_runs import single_support_push
+from dcmwalk import pushes
+from push_runs import plain_walk, single_support_push
 
 LONG = os.environ.get("DCMWALK_LONG_TESTS") == "1"
 SEEDS = [0, 1] if LONG else [0]
@@ -61,12 +60,8 @@ def test_on_load_the_anchor_waits_for_a_hovering_landed_foot_and_the_plan_still_
 
 
 def _plain_walk(out, extra, seed):
-    defaults = cli._command_defaults()
-    dcm, wb = ARCH.split("+")
-    o = [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "scenario.mode=velocity", "scenario.speed=0.2",
-         "scenario.distance=2", f"scenario.seed={seed}"] + extra
-    s = json.loads(_core.walk_json([], o, str(out), None, defaults))
-    return s, np.genfromtxt(os.path.join(str(out), "log.csv"), delimiter=",", names=True)
+    s, log = plain_walk(out, ARCH, extra, seed)
+    return s, np.genfromtxt(log, delimiter=",", names=True)
 
 
 @pytest.mark.parametrize("seed", SEEDS)

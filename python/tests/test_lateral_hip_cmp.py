@@ -16,14 +16,13 @@ stance sole, lead 0.02 m, no torso factor):
   in mpc+velocity too (the robot file's same settings there, with the lateral gain 3).
 Seed 0 by default; seeds 0-1 with DCMWALK_LONG_TESTS=1."""
 import filecmp
-import json
 import os
 
 import numpy as np
 import pytest
 
-from dcmwalk import _core, cli, pushes
-from push_runs import single_support_push
+from dcmwalk import pushes
+from push_runs import plain_walk, single_support_push
 
 LONG = os.environ.get("DCMWALK_LONG_TESTS") == "1"
 SEEDS = [0, 1] if LONG else [0]
@@ -47,18 +46,9 @@ def test_a_push_out_over_the_stance_foot_is_survived_with_the_mpc_planning_past_
     assert np.max(np.abs(log["base_roll_true_deg"][m])) < 8.0  # the pelvis stays near level
 
 
-def _plain_walk(out, extra, arch=ARCH):
-    defaults = cli._command_defaults()
-    dcm, wb = arch.split("+")
-    o = [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "scenario.mode=velocity", "scenario.speed=0.2",
-         "scenario.distance=2", "scenario.seed=0"] + extra
-    s = json.loads(_core.walk_json([], o, str(out), None, defaults))
-    return s, os.path.join(str(out), "log.csv")
-
-
 @pytest.mark.parametrize("arch", ["mpc+position", "mpc+velocity"])
 def test_a_plain_walk_never_reaches_the_widened_edge(tmp_path, arch):
-    s_on, log_on = _plain_walk(tmp_path / "on", [], arch)
-    s_off, log_off = _plain_walk(tmp_path / "off", OFF, arch)
+    s_on, log_on = plain_walk(tmp_path / "on", arch)
+    s_off, log_off = plain_walk(tmp_path / "off", arch, OFF)
     assert not s_on["fell"] and not s_off["fell"]
     assert filecmp.cmp(log_on, log_off, shallow=False)

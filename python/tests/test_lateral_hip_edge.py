@@ -11,14 +11,13 @@ instantaneous+position with the settings iCub's robot file gives it (gain 3, wei
 - a plain walk (2 m at 0.2 m/s) never opens the gate: log.csv is the same byte for byte as with the gain at 0.
 Seed 0 by default; seeds 0-1 with DCMWALK_LONG_TESTS=1."""
 import filecmp
-import json
 import os
 
 import numpy as np
 import pytest
 
-from dcmwalk import _core, cli, pushes
-from push_runs import single_support_push
+from dcmwalk import pushes
+from push_runs import plain_walk, single_support_push
 
 LONG = os.environ.get("DCMWALK_LONG_TESTS") == "1"
 SEEDS = [0, 1] if LONG else [0]
@@ -40,17 +39,8 @@ def test_a_push_out_over_the_stance_foot_is_survived_with_the_edge_gated_strateg
     assert np.max(np.abs(log["base_roll_true_deg"][m])) < 8.0  # the pelvis stays near level
 
 
-def _plain_walk(out, extra):
-    defaults = cli._command_defaults()
-    dcm, wb = ARCH.split("+")
-    o = [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "scenario.mode=velocity", "scenario.speed=0.2",
-         "scenario.distance=2", "scenario.seed=0"] + extra
-    s = json.loads(_core.walk_json([], o, str(out), None, defaults))
-    return s, os.path.join(str(out), "log.csv")
-
-
 def test_a_plain_walk_never_opens_the_edge_gate(tmp_path):
-    s_on, log_on = _plain_walk(tmp_path / "on", [])
-    s_off, log_off = _plain_walk(tmp_path / "off", OFF)
+    s_on, log_on = plain_walk(tmp_path / "on", ARCH)
+    s_off, log_off = plain_walk(tmp_path / "off", ARCH, OFF)
     assert not s_on["fell"] and not s_off["fell"]
     assert filecmp.cmp(log_on, log_off, shallow=False)
