@@ -477,9 +477,7 @@ void WalkingController::switchAnchor(const planner::PlanSample& ps) {
     anchor_due_ = t_;
     reanchorPlan(landed);
   }
-  const auto& es = out_.estimate;
-  const bool faulty = es.ft_fault[0] != estimation::FtFault::none || es.ft_fault[1] != estimation::FtFault::none;
-  if (!foot_load_.loaded[f] && !faulty && t_ - anchor_due_ < p_.estimation.anchor_load_wait_max) return;
+  if (!foot_load_.loaded[f] && ftTrusted() && t_ - anchor_due_ < p_.estimation.anchor_load_wait_max) return;
   anchor_due_ = NAN;
   est_.setAnchor(landed);
 }
@@ -548,13 +546,12 @@ void WalkingController::widenForHip(planner::HalfPlanes& hp) const {
   const bool ds = ps.feet[0].in_contact == ps.feet[1].in_contact;
   if (m <= 0.0 || hip_lateral_mode_ == LateralHip::phases || (ds && !(hip_lateral_ds_ && ps.feet[0].in_contact)))
     return;
-  const bool l = ds ? lateralSide() : ps.feet[0].in_contact;
-  const model::Pose& st = l ? out_.estimate.W_H_L : out_.estimate.W_H_R;
-  const Eigen::Vector2d w = m * (l ? 1.0 : -1.0) * st.R.col(1).head<2>().normalized();
+  const OuterEdge st = outerEdge(ds ? lateralSide() : ps.feet[0].in_contact);
+  const Eigen::Vector2d w = m * st.out;
   // angular_momentum_dcm_lateral_cmp_outward: only while the DCM is outward of the sole's origin (without it a push
   // that does not go out over the stance foot got the widened polygon too: mpc+position double support backward
   // 13.0 -> 11.0 N s, seeds 0-3; 14.0 with it; docs/pushes.md session 10)
-  const bool outward = w.dot(out_.estimate.W_xi - st.p.head<2>()) > 0.0;
+  const bool outward = w.dot(out_.estimate.W_xi - st.origin) > 0.0;
   if (p_.wholebody.angular_momentum_dcm_lateral_cmp_outward && !outward) return;
   for (int i = 0; i < hp.n; ++i) hp.b[i] += std::max(0.0, hp.A.row(i).dot(w));
 }
@@ -672,38 +669,37 @@ double WalkingController::lateralHipError(const Eigen::Vector2d& y_h) const {
 }
 
 // edge: the estimate's lateral DCM error against the plan along y_h, only while the ankle has no more to give
-// sideways: single support, the desired ZMP or the measured CoP (low-passed, es.W_zmp) within kEdge of the stance sole's outer edge or beyond it (in the sole's own
-// lateral axis), and the error pointing out over that edge; zero otherwise, so that the IK's momentum decays with its
-// tau. Why: a push out over the stance foot holds the CoP on that edge for the whole single support (session 9,
+// sideways: single support, the desired ZMP or the measured CoP (low-passed, es.W_zmp) within kEdge of the stance
+// sole's outer edge or beyond it (outerEdge: in the sole's own lateral axis), and the error pointing out over that
+// edge; zero otherwise, so that the IK's momentum decays with its tau. Why: a push out over the stance foot holds the CoP on that edge for the whole single support (session 9,
 // docs/pushes.md), while plain walks never open the gate, and acting in every phase the strategy fell in the
 // robustness grid (session 8: planner.com_height 0.55).
 double WalkingController::lateralEdgeError(const Eigen::Vector2d& y_h) const {
   constexpr double kEdge = 0.005;  // [m]
   const auto& es = out_.estimate;
-  const bool l = out_.ref.feet[0].in_contact;
-  const model::Pose& st = l ? es.W_H_L : es.W_H_R;
-  const planner::SoleBox b = planner::soleBox(foot_geom_, l ? planner::Foot::Left : planner::Foot::Right, 0.0);
-  const Eigen::Vector2d out = (l ? 1.0 : -1.0) * st.R.col(1).head<2>().normalized();  // the outward axis
-  const double edge = (l ? b.hi.y() : -b.lo.y()) - kEdge;
-  const auto outward = [&](const Eigen::Vector2d& p) { return out.dot(p - st.p.head<2>()); };
+  const OuterEdge st = outerEdge(out_.ref.feet[0].in_contact);
+  const double edge = st.dist - kEdge;
   // the desired ZMP, or the measured CoP (the desired ZMP of a clamped controller stays inside the edge)
-  const bool at_edge = outward(out_.W_zmp_des) >= edge || (es.zmp_valid && outward(es.W_zmp) >= edge);
+  const bool at_edge = st.outward(out_.W_zmp_des) >= edge || (es.zmp_valid && st.outward(es.W_zmp) >= edge);
   const double e = y_h.dot(es.W_xi - out_.ref.W_xi);
-  return at_edge && out.dot(y_h) * e > 0.0 ? e : 0.0;  // the error pointing out over the stance edge
+  return at_edge && st.out.dot(y_h) * e > 0.0 ? e : 0.0;  // the error pointing out over the stance edge
 }
 
 // cmp: the desired ZMP's reach beyond the stance sole's outer edge (along its outward axis), which the MPC and the
 // step adapter plan with angular_momentum_dcm_lateral_cmp_margin (widenForHip): a centroidal moment pivot the CoP
 // cannot give, so the hip strategy has to; plus angular_momentum_dcm_lateral_capture_lead, along y_h; 0 inside.
 double WalkingController::lateralCmpError(const Eigen::Vector2d& y_h) const {
-  const auto& es = out_.estimate;
-  const bool l = out_.ref.feet[0].in_contact == out_.ref.feet[1].in_contact ? lateralSide() : out_.ref.feet[0].in_contact;
-  const model::Pose& st = l ? es.W_H_L : es.W_H_R;
-  const planner::SoleBox b = planner::soleBox(foot_geom_, l ? planner::Foot::Left : planner::Foot::Right, 0.0);
-  const Eigen::Vector2d out = (l ? 1.0 : -1.0) * st.R.col(1).head<2>().normalized();
-  const double beyond = out.dot(out_.W_zmp_des - st.p.head<2>()) - (l ? b.hi.y() : -b.lo.y());
+  const auto& ps = out_.ref;
+  const OuterEdge st = outerEdge(ps.feet[0].in_contact == ps.feet[1].in_contact ? lateralSide() : ps.feet[0].in_contact);
+  const double beyond = st.outward(out_.W_zmp_des) - st.dist;
   if (beyond <= 0.0) return 0.0;
-  return (beyond + p_.wholebody.angular_momentum_dcm_lateral_capture_lead) * out.dot(y_h);
+  return (beyond + p_.wholebody.angular_momentum_dcm_lateral_capture_lead) * st.out.dot(y_h);
+}
+
+WalkingController::OuterEdge WalkingController::outerEdge(bool left) const {
+  const model::Pose& f = left ? out_.estimate.W_H_L : out_.estimate.W_H_R;
+  const planner::SoleBox b = planner::soleBox(foot_geom_, left ? planner::Foot::Left : planner::Foot::Right, 0.0);
+  return {f.p.head<2>(), (left ? 1.0 : -1.0) * f.R.col(1).head<2>().normalized(), left ? b.hi.y() : -b.lo.y()};
 }
 
 // In double support: the DCM is on the left foot's side of the feet's midpoint, along the heading's left axis.
@@ -720,14 +716,10 @@ bool WalkingController::lateralSide() const {
 double WalkingController::lateralDoubleSupportError(const Eigen::Vector2d& y_h) const {
   if (hip_lateral_mode_ == LateralHip::cmp) return lateralCmpError(y_h);
   const auto& es = out_.estimate;
-  const bool l = lateralSide();
-  const model::Pose& f = l ? es.W_H_L : es.W_H_R;
-  const planner::SoleBox b = planner::soleBox(foot_geom_, l ? planner::Foot::Left : planner::Foot::Right, 0.0);
-  const Eigen::Vector2d out = (l ? 1.0 : -1.0) * f.R.col(1).head<2>().normalized();
-  const double beyond = out.dot(es.W_xi - f.p.head<2>()) - (l ? b.hi.y() : -b.lo.y());
-  if (beyond < 0.0) return 0.0;
+  const OuterEdge f = outerEdge(lateralSide());
+  if (f.outward(es.W_xi) - f.dist < 0.0) return 0.0;
   const double e = y_h.dot(es.W_xi - out_.ref.W_xi);
-  return out.dot(y_h) * e > 0.0 ? e : 0.0;
+  return f.out.dot(y_h) * e > 0.0 ? e : 0.0;
 }
 
 // Foot CoP control (wholebody/foot_cop.hpp): the stance soles' references turned so that each foot's measured
@@ -845,10 +837,8 @@ void WalkingController::adjustSwing() {
   // Not while the swing foot still carries the robot (step_adjustment.swing_unloaded_share; both F/T sensors
   // trusted): the adapter's law has the stance foot's CoP alone drive the DCM from now on, and the plan it installs
   // runs the DCM away from that CoP, which the DCM controller then enforces.
-  const auto& e = out_.estimate;
   const Eigen::Vector2d fz = normalForces();
-  const bool trusted = e.ft_fault[0] == estimation::FtFault::none && e.ft_fault[1] == estimation::FtFault::none;
-  if (sa.swing_unloaded_share > 0.0 && trusted && fz[1 - st] > sa.swing_unloaded_share * fz.sum()) return;
+  if (sa.swing_unloaded_share > 0.0 && ftTrusted() && fz[1 - st] > sa.swing_unloaded_share * fz.sum()) return;
   Eigen::Vector2d xi_td, xid_td;
   plan_.dcmAt(step.t_touchdown, xi_td, xid_td);
   adapter_in_.W_xi = out_.estimate.W_xi;
@@ -933,12 +923,8 @@ void WalkingController::delayLiftoff() {
   timing_in_.swing_left = step.foot == planner::Foot::Left;
   timing_in_.support = ps.support.halfPlanes();
   timing_in_.delayed = ds_delayed_;
-  {  // the next stance foot's share of the measured normal force (step_timing.load_share); 1 when not trusted
-    const auto& e = out_.estimate;
-    const Eigen::Vector2d fz = normalForces();
-    const bool trusted = e.ft_fault[0] == estimation::FtFault::none && e.ft_fault[1] == estimation::FtFault::none;
-    timing_in_.stance_load_share = trusted && fz.sum() > 1e-6 ? fz[st] / fz.sum() : 1.0;
-  }
+  const Eigen::Vector2d fz = normalForces();  // the next stance foot's share (step_timing.load_share); 1 untrusted
+  timing_in_.stance_load_share = ftTrusted() && fz.sum() > 1e-6 ? fz[st] / fz.sum() : 1.0;
   if (!simplified::liftoffTiming(p, omega_, timing_in_).delay) return;
   try {
     installPlan(planner::delayLiftoff(plan_, tp, p.delay_step));

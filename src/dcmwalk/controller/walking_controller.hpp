@@ -203,6 +203,20 @@ class WalkingController {
   Eigen::Vector2d normalForces() const {
     return {std::max(out_.estimate.L_wrench(2), 0.0), std::max(out_.estimate.R_wrench(2), 0.0)};
   }
+  /// Both F/T sensors are trusted (no fault flagged by the sensor monitor), so normalForces() is measured.
+  bool ftTrusted() const {
+    return out_.estimate.ft_fault[0] == estimation::FtFault::none &&
+           out_.estimate.ft_fault[1] == estimation::FtFault::none;
+  }
+  /// A sole's outer edge sideways, for the lateral hip strategy's gates: the sole frame's origin and outward lateral
+  /// axis (its own y axis, pointing away from the other foot; W, unit) at the estimated pose, and the edge's distance
+  /// from the origin along that axis [m].
+  struct OuterEdge {
+    Eigen::Vector2d origin, out;
+    double dist;
+    double outward(const Eigen::Vector2d& p) const { return out.dot(p - origin); }  ///< [m] along `out`
+  };
+  OuterEdge outerEdge(bool left) const;
   void recoverStanding();
   void installPlan(planner::WalkingPlan&& next);
   void runDcmController();
