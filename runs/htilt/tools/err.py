@@ -15,6 +15,7 @@ for d in args:
     S = json.load(open(d + "/summary.json"))
     tf = S.get("fall_time_s") or 1e9
     m = (t >= t0) & (t <= min(t0 + dt, tf - 0.1))
+    m[:3] = False; m[-3:] = False  # the log's first and last ticks: the true DCM's derivative is one-sided there
     o = {"run": d.rstrip("/").split("/")[-1], "fell": bool(S.get("fell"))}
     A = L["anchor"]
     for ax in "xy":

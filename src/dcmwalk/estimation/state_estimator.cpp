@@ -33,6 +33,10 @@ bool zmpFromWrenches(const Pose& W_H_L, const model::Vector6d& L_wrench, const P
 }
 
 void EstimatorParams::check() const {
+  if (anchor_unloaded_share > 0.0 && !(anchor_reloaded_share >= anchor_unloaded_share))
+    throw ConfigError(expectedGot("estimation.anchor_reloaded_share",
+                                  ">= estimation.anchor_unloaded_share (" + std::to_string(anchor_unloaded_share) + ")",
+                                  anchor_reloaded_share));
   if (!(anchor_load_off <= anchor_load_on))
     throw ConfigError(expectedGot("estimation.anchor_load_off",
                                   "<= estimation.anchor_load_on (" + std::to_string(anchor_load_on) + ")",
@@ -77,7 +81,8 @@ void StateEstimator::initialize(const EstimatorParams& p, const model::RobotMode
 }
 
 void StateEstimator::reset(Anchor anchor, const Pose& W_H_anchor) {
-  out_.anchor = anchor;
+  out_.anchor = out_.odometry_foot = anchor;
+  estimated_ = false;
   W_H_anchor_ = W_H_anchor;
   filt_init_ = false;
   zmp_filt_init_ = false;
@@ -92,13 +97,18 @@ void StateEstimator::reset(Anchor anchor, const Pose& W_H_anchor) {
   contact_.sole_height[0] = contact_.sole_height[1] = 0.0;  // on the ground until the first estimate
 }
 
-void StateEstimator::setAnchor(Anchor a) {
-  if (a == out_.anchor) return;
+Pose StateEstimator::groundPose(Anchor a) const {
   Pose P = a == Anchor::left ? out_.W_H_L : out_.W_H_R;
   P.p.z() = 0.0;
   P.R = rotZ(yawOf(P.R));  // flat on the ground
-  out_.anchor = a;
-  W_H_anchor_ = P;
+  return P;
+}
+
+void StateEstimator::setAnchor(Anchor a) {
+  if (a == out_.anchor) return;
+  // A foot the odometry already holds (anchor_unloaded_share: the old anchor carried nothing) keeps its pose.
+  if (out_.odometry_foot != a) W_H_anchor_ = groundPose(a);
+  out_.anchor = out_.odometry_foot = a;
 }
 
 void StateEstimator::setAnchor(Anchor a, const Pose& W_H_anchor) {
@@ -106,8 +116,27 @@ void StateEstimator::setAnchor(Anchor a, const Pose& W_H_anchor) {
   Pose P = W_H_anchor;
   P.p.z() = 0.0;
   P.R = rotZ(yawOf(P.R));
-  out_.anchor = a;
+  out_.anchor = out_.odometry_foot = a;
   W_H_anchor_ = P;
+}
+
+void StateEstimator::holdLoadedFoot() {
+  if (!(p_.anchor_unloaded_share > 0.0) || !estimated_) return;
+  const Anchor other = out_.anchor == Anchor::left ? Anchor::right : Anchor::left;
+  const double f[2] = {std::max(out_.L_wrench[2], 0.0), std::max(out_.R_wrench[2], 0.0)};
+  const double total = f[0] + f[1];
+  Anchor held = out_.odometry_foot;
+  if (monitor_.faulty(0) || monitor_.faulty(1)) {
+    held = out_.anchor;  // a substitute's share says nothing
+  } else if (total > p_.min_normal_force) {
+    const double share = f[out_.anchor == Anchor::left ? 0 : 1] / total;
+    if (share < p_.anchor_unloaded_share) held = other;
+    else if (share >= p_.anchor_reloaded_share) held = out_.anchor;
+  }
+  if (held == out_.odometry_foot) return;
+  // The previous tick's estimate of that foot as it is (not put on the ground): no jump in the base position.
+  W_H_anchor_ = held == Anchor::left ? out_.W_H_L : out_.W_H_R;
+  out_.odometry_foot = held;
 }
 
 bool copAtSoleEdge(const model::Vector6d& w, const model::RobotConfig& rc, double sign_y, double margin) {
@@ -184,10 +213,11 @@ void StateEstimator::advance() {
   const bool hold = monitor_.substitutes();  // no tilt correction on a substitute
   const double fz_tilt_L = hold && monitor_.faulty(0) ? 0.0 : out_.L_wrench[2];
   const double fz_tilt_R = hold && monitor_.faulty(1) ? 0.0 : out_.R_wrench[2];
+  holdLoadedFoot();  // the foot leg odometry holds this tick (anchor_unloaded_share)
 
   // 1) The tick's one kinematics pass, at the identity base (B coordinates): B_R_imu and B_H_anchor.
   model::update(m, d, Pose::identity(), out_.s);
-  const int anchor_frame = out_.anchor == Anchor::left ? m.leftSoleFrame() : m.rightSoleFrame();
+  const int anchor_frame = out_.odometry_foot == Anchor::left ? m.leftSoleFrame() : m.rightSoleFrame();
   const Pose B_H_imu = model::framePose(m, d, imu_frame_);
   const Pose B_H_A = model::framePose(m, d, anchor_frame);
 
@@ -202,12 +232,15 @@ void StateEstimator::advance() {
   const bool edge_R = copAtSoleEdge(out_.R_wrench, m.config(), -1.0, p_.tilt_edge_margin);
   const bool single = p_.tilt_correction_single_share > 0.0;
   const bool flat_L = !single || !edge_L, flat_R = !single || !edge_R;
-  const Eigen::Matrix3d W_R_imu =
-      tilt_.enabled() ? tilt_.apply(W_R_imu_f, B_H_imu.R, B_R_L, B_R_R, fz_tilt_L, fz_tilt_R, flat_L, flat_R)
-                      : W_R_imu_f;
-  // The edge-aware correction: a foot whose CoP is at its sole's edge counts as unloaded (not flat).
+  // The edge-aware correction: a foot whose CoP is at its sole's edge counts as unloaded (not flat); with
+  // tilt_correction_edge the main correction takes the same rule.
   const double fz_edge_L = edge_L ? 0.0 : fz_tilt_L;
   const double fz_edge_R = edge_R ? 0.0 : fz_tilt_R;
+  const bool te = p_.tilt_correction_edge;
+  const Eigen::Matrix3d W_R_imu =
+      tilt_.enabled() ? tilt_.apply(W_R_imu_f, B_H_imu.R, B_R_L, B_R_R, te ? fz_edge_L : fz_tilt_L,
+                                    te ? fz_edge_R : fz_tilt_R, flat_L, flat_R)
+                      : W_R_imu_f;
   const Eigen::Matrix3d W_R_imu_edge =
       tilt_edge_.enabled() ? tilt_edge_.apply(W_R_imu_f, B_H_imu.R, B_R_L, B_R_R, fz_edge_L, fz_edge_R) : W_R_imu_f;
   B.R = (use_edge_ ? W_R_imu_edge : W_R_imu) * B_H_imu.R.transpose();
@@ -259,6 +292,7 @@ void StateEstimator::advance() {
   };
   out_.W_H_L = atBase(model::framePose(m, d, m.leftSoleFrame()));
   out_.W_H_R = atBase(model::framePose(m, d, m.rightSoleFrame()));
+  estimated_ = true;
   contact_.sole_height[0] = out_.W_H_L.p.z();  // for the next tick's contact tests
   contact_.sole_height[1] = out_.W_H_R.p.z();
 

@@ -19,7 +19,11 @@
 //                     (single_support_zmp = lip: W_p_com,xy - a_com / omega^2, a_com the CoM velocity's
 //                     difference low-passed at lip_cutoff_hz) or none.
 // The anchor switches when the caller says the other foot became the stance foot; its pose is then taken
-// from the current estimate, projected on the ground (z = 0, flat), so the estimate has no jump.
+// from the current estimate, projected on the ground (z = 0, flat), so the estimate has no horizontal jump. With
+// anchor_unloaded_share > 0 the odometry holds the other foot (at its estimated pose, no jump) while the anchor's
+// share of the two F/T normal forces f_z,A / (f_z,L + f_z,R) is below it, and the anchor again once its share reaches
+// anchor_reloaded_share (hysteresis); no change while the total is below min_normal_force or a sensor is faulty
+// (the anchor is then held).
 #pragma once
 
 #include <Eigen/Core>
@@ -114,6 +118,35 @@ struct EstimatorParams {
   /// 0.01 (the one value tried): at 13 N s forward standing (mpc+position, seed 0) W_xi_edge stays within 2.3 mm
   /// of the true DCM over the 0.1 s after the push, and equal to W_xi to 6 um while the feet stand flat.
   double tilt_edge_margin = 0.01;
+  /// The tilt correction (double and single support) leaves out a foot whose CoP is within tilt_edge_margin of its
+  /// sole's edge, as the edge-aware one does (W_xi = W_xi_edge then): a foot that rolls about an edge, or that its
+  /// leg lifts while an edge still carries it, is not flat. Off (false): every loaded foot counts as flat.
+  /// Measured (docs/pushes.md, session 11; single support right, mpc+velocity 8.0 N s, seed 0, ground truth): after
+  /// the push both F/T CoPs sit on the soles' edges through the double support and the late lift-off while the true
+  /// soles roll 1.4-2.6 deg, and the correction makes a 1.5 deg base roll error (0.1 deg before) that the next
+  /// single support keeps: the estimated CoM 1.6-2.2 cm off relative to the anchor sole. Off everywhere: with it
+  /// the base roll error in those runs falls 0.50 -> 0.11 deg RMS (mpc+position) and 1.02 -> 0.16 (mpc+velocity), but
+  /// the lateral DCM error does not (its larger part is the anchor in the air, below), and the cell loses 0.5 N s in
+  /// both (seeds 0-3: 7.0 -> 6.5, 7.5 -> 7.0); the plain walks move by at most 0.15 cm (ground truth).
+  bool tilt_correction_edge = false;
+  /// The odometry's anchor foot when it carries nothing (0 = off): while the anchor foot (the caller's: the plan's
+  /// stance foot, or the landed one after the switch) carries less than this share of the two feet's F/T normal
+  /// force, the two together more than min_normal_force and both sensors trusted, leg odometry holds the other
+  /// foot still instead (at its current estimated pose, not put on the ground: no jump in the base position); it
+  /// goes back to the anchor foot once that one carries anchor_reloaded_share (at its estimated pose too). The
+  /// caller's anchor and the plan do not change (EstimatedState::anchor; the foot held is odometry_foot).
+  /// Why: leg odometry takes the anchor as still (J_A nu = 0), so while the anchor is in the air the base velocity
+  /// is minus that foot's true velocity. Measured (docs/pushes.md, session 11; single support right, mpc+position and
+  /// mpc+velocity, seeds 0-3, ground truth): the lateral DCM errors above 3 cm come mostly with the plan's stance
+  /// foot out of contact while the swing foot, landed early on its edge, carries the robot (7.6-47 cm). With 0.02
+  /// the estimate's lateral DCM error there (relative to the anchor sole, the runs that survive either way) falls
+  /// 1.02 -> 0.66 cm RMS and 7.7 -> 4.8 cm max (mpc+position), 1.12 -> 0.85 and 7.4 -> 5.4 (mpc+velocity), and the
+  /// MPC architectures' plain walks are byte-identical (it never fires there; 0.05 fires in double supports where a
+  /// foot reads 9-16 N); but no push survives more: the cell is 7.0 / 7.5 N s on seeds 0-3 either way and the
+  /// survived runs of an 8-seed grid fall 13 -> 10 (mpc+position) and 15 -> 14 (mpc+velocity), the falls moving to
+  /// the rebound towards the left foot. Off everywhere.
+  double anchor_unloaded_share = 0.0;
+  double anchor_reloaded_share = 0.2;  ///< anchor_unloaded_share > 0: share that gives the anchor back [-]
   SensorMonitorParams sensor_monitor;      ///< F/T fault detection (section estimation.sensor_monitor)
   void check() const;
   template <class V>
@@ -138,6 +171,13 @@ struct EstimatorParams {
           "CoP is off its edge by tilt_edge_margin (0 = double support only)");
     v.num("tilt_edge_margin", tilt_edge_margin, "m", closed(0.0, 0.05),
           "Edge-aware DCM: its tilt correction pauses while a foot's CoP is this close to its sole's edge");
+    v.flag("tilt_correction_edge", tilt_correction_edge,
+           "The tilt correction leaves out a foot whose CoP is within tilt_edge_margin of its sole's edge (not flat)");
+    v.num("anchor_unloaded_share", anchor_unloaded_share, "-", closed(0.0, 0.5),
+          "Leg odometry holds the other foot while the anchor foot carries less than this share of the two feet's "
+          "normal force (0 = off)");
+    v.num("anchor_reloaded_share", anchor_reloaded_share, "-", closed(0.0, 1.0),
+          "anchor_unloaded_share > 0: the share at which the anchor foot is held again (>= anchor_unloaded_share)");
     v.choice("anchor", anchor, {"planned", "odometry", "reanchor"},
              "Pose of a new stance foot in leg odometry: its planned footstep, its current estimate, or its current "
              "estimate with the remaining plan moved onto it");
@@ -215,6 +255,9 @@ struct EstimatedState {
   bool zmp_valid = false;
   model::Pose W_H_L, W_H_R;  ///< estimated sole poses
   Anchor anchor = Anchor::left;
+  /// The foot leg odometry holds still this tick: the anchor, or the other foot while the anchor carries nothing
+  /// (estimation.anchor_unloaded_share).
+  Anchor odometry_foot = Anchor::left;
   /// The F/T faults of the left (0) and right (1) sensor this tick (sensor_monitor.hpp); none: trusted.
   FtFault ft_fault[2] = {FtFault::none, FtFault::none};
   /// The wrenches the estimate used (a faulty sensor's: zero), sole coordinates.
@@ -284,6 +327,11 @@ class StateEstimator {
   Eigen::Matrix3d W_R_imu_filt_ = Eigen::Matrix3d::Identity();
   TiltCorrection tilt_, tilt_edge_;
   bool use_edge_ = false;
+  /// anchor_unloaded_share: moves the odometry onto the loaded foot while the anchor carries nothing, and back.
+  void holdLoadedFoot();
+  /// The pose of foot a from the current estimate, flat on the ground (z = 0, the yaw only): an anchor's.
+  model::Pose groundPose(Anchor a) const;
+  bool estimated_ = false;  ///< an estimate exists since reset() (groundPose needs one)
   SensorMonitor monitor_;
   ContactExpectation contact_;
   Eigen::Matrix3d imuOrientation(const SensorInput& in);

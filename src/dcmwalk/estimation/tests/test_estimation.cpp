@@ -393,3 +393,162 @@ TEST_F(Fixture, WithTheGyroFilteredLikeTheJointsTheComVelocityIsTheLowPassOfTheT
   run(false, dir_still, err, vmax);
   EXPECT_GT(vmax, 0.01);  // raw gyro against lagged joints: the CoM seems to move
 }
+
+// estimation.tilt_correction_edge: the double support's tilt correction leaves out a foot whose CoP is at its sole's
+// edge (a foot that rolls about the edge, or that its leg lifts while the edge still carries it, is not flat).
+// Cross-checked two ways: with the left CoP on its inner edge the 2 deg roll bias stays whole with the flag (only
+// the right foot counts as flat, and one foot alone is no double support) and goes with the first-order law without
+// it; with both CoPs inside the sole the flag changes nothing; and with the flag the estimate's DCM is the
+// edge-aware one (W_xi = W_xi_edge) tick for tick.
+TEST_F(Fixture, TiltCorrectionWithTheEdgeFlagLeavesOutAFootWhoseCopIsAtItsSolesEdge) {
+  model::update(m, d, model::Pose::identity(), m.homePosture());
+  const model::Pose L0 = model::framePose(m, d, m.leftSoleFrame());
+  const Eigen::Matrix3d R_true = rotZ(0.3) * L0.R.transpose();
+  const Eigen::Matrix3d bias = model::expSO3(Eigen::Vector3d(2.0 * M_PI / 180.0, 0.0, 0.0));
+  const double mid = m.config().foot_offset_y, inner = mid - 0.5 * m.config().foot_width + 0.002;
+  auto wrenches = [&](double cop_y_L, model::Vector6d& L, model::Vector6d& R) {
+    L.setZero(), R.setZero();
+    L[2] = R[2] = 160.0;
+    L[3] = 160.0 * cop_y_L;                        // tau_x = f_z p_y: the left CoP's lateral offset
+    L[4] = R[4] = -160.0 * m.config().foot_offset_x;  // tau_y = -f_z p_x: mid-sole
+    R[3] = -160.0 * mid;                           // the right sole's centre line
+  };
+  auto tiltAfter = [&](bool edge, double cop_y_L, int ticks) {
+    EstimatorParams p;
+    p.tilt_correction_hz = 2.0;
+    p.tilt_correction_edge = edge;
+    model::Vector6d L, R;
+    wrenches(cop_y_L, L, R);
+    return Fixture::tiltAfter(p, L0, R_true, bias, L, R, ticks);
+  };
+  EXPECT_NEAR(tiltAfter(true, inner, 40), 2.0, 1e-6);                           // the rolled foot left out
+  EXPECT_NEAR(tiltAfter(false, inner, 20), 2.0 * std::exp(-0.8 * M_PI), 0.02);  // taken for flat
+  EXPECT_NEAR(tiltAfter(true, mid, 20), tiltAfter(false, mid, 20), 1e-12);      // inside: the same
+  // W_xi = W_xi_edge with the flag, on a moving configuration with the edge CoP on every other tick.
+  std::srand(5);
+  EstimatorParams p;
+  p.tilt_correction_edge = true;
+  StateEstimator est;
+  est.initialize(p, m, 4.3, 0.01);
+  est.reset(Anchor::left, L0);
+  SensorInput in;
+  in.W_R_imu = R_true * bias;
+  for (int k = 0; k < 50; ++k) {
+    in.s = m.homePosture() + 0.01 * Eigen::VectorXd::Random(n);
+    in.s_dot = 0.2 * Eigen::VectorXd::Random(n);
+    in.imu_omega = 0.05 * Eigen::Vector3d::Random();
+    wrenches(k % 2 ? inner : mid, in.L_wrench, in.R_wrench);
+    est.setInput(in);
+    est.advance();
+    EXPECT_LT((est.output().W_xi - est.output().W_xi_edge).norm(), 1e-12) << k;
+  }
+}
+
+// estimation.anchor_unloaded_share: while the anchor foot carries (almost) nothing and the other foot the robot,
+// leg odometry holds the other foot still. The robot turns about the right sole (J_R nu = 0, random joint
+// velocities) with the left sole, the caller's anchor, in the air; the F/T readings put the load on the right foot.
+// Cross-checked two ways: the estimated base twist and CoM velocity equal the true ones (the right sole still) with
+// the hold, and without it they are off by the left sole's true velocity; at the hold's start and end the base pose
+// does not jump (a still configuration gives the same estimate before and after); the caller's anchor stays left,
+// and the anchor is held again only once its share reaches anchor_reloaded_share (hysteresis).
+TEST_F(Fixture, AnUnloadedAnchorHandsTheOdometryToTheLoadedFootWithoutAJumpAndBackAtTheReloadedShare) {
+  std::srand(7);
+  model::Pose B;
+  B.p = {0.1, 0.05, 0.55};
+  B.R = model::expSO3(Eigen::Vector3d(0.04, -0.03, 0.4));
+  const Eigen::VectorXd s = m.homePosture() + 0.05 * Eigen::VectorXd::Random(n);
+  const Eigen::VectorXd s_dot = 0.3 * Eigen::VectorXd::Random(n);
+  model::update(m, d, B, s);
+  Eigen::MatrixXd JR(6, 6 + n), JL(6, 6 + n);
+  model::frameJacobian(m, d, m.rightSoleFrame(), JR);
+  model::frameJacobian(m, d, m.leftSoleFrame(), JL);
+  Eigen::VectorXd nu(6 + n);
+  nu.tail(n) = s_dot;
+  nu.head<6>() = JR.leftCols<6>().fullPivLu().solve(-JR.rightCols(n) * s_dot);  // the right sole still
+  const Eigen::Vector3d v_L = (JL * nu).head<3>();                             // the left sole's true velocity
+  ASSERT_GT(v_L.norm(), 0.05);
+  const model::Pose L = model::framePose(m, d, m.leftSoleFrame());
+  auto input = [&](double fz_L, double fz_R, bool moving) {
+    SensorInput in;
+    in.s = s;
+    in.s_dot = moving ? s_dot : Eigen::VectorXd::Zero(n);
+    in.W_R_imu = B.R;
+    in.imu_omega = moving ? Eigen::Vector3d(B.R.transpose() * nu.segment<3>(3)) : Eigen::Vector3d::Zero();
+    in.L_wrench[2] = fz_L;
+    in.R_wrench[2] = fz_R;
+    return in;
+  };
+  for (const double share : {0.0, 0.05}) {
+    EstimatorParams p;
+    p.tilt_correction_hz = 0.0;  // the orientation is the IMU's: the test is about the position
+    p.imu_orientation_cutoff_hz = 0.0;
+    p.anchor_unloaded_share = share;
+    StateEstimator est;
+    est.initialize(p, m, 4.3, 0.01);
+    est.reset(Anchor::left, L);
+    SensorInput in = input(150.0, 150.0, false);  // both loaded, still
+    est.setInput(in);
+    est.advance();
+    const Eigen::Vector3d p0 = est.output().W_H_B.p;
+    EXPECT_LT((p0 - B.p).norm(), 1e-9);
+    in = input(2.0, 300.0, false);  // the left foot unloaded: the hold starts, still no motion
+    est.setInput(in);
+    est.advance();
+    EXPECT_LT((est.output().W_H_B.p - p0).norm(), 1e-9) << share;  // no jump
+    EXPECT_EQ(est.output().anchor, Anchor::left);
+    EXPECT_EQ(est.output().odometry_foot, share > 0 ? Anchor::right : Anchor::left);
+    in = input(2.0, 300.0, true);  // moving about the right sole
+    est.setInput(in);
+    est.advance();
+    const auto& o = est.output();
+    const double err = (o.nu.head<3>() - nu.head<3>()).norm();
+    if (share > 0) {
+      EXPECT_LT(err, 1e-8);
+      Eigen::MatrixXd Jc(3, 6 + n);
+      model::comJacobian(m, d, Jc);
+      EXPECT_LT((o.W_v_com - Jc * nu).norm(), 1e-8);
+    } else {
+      EXPECT_NEAR(err, v_L.norm(), 1e-8);  // the base velocity that holds the flying left sole still
+    }
+    if (share == 0) continue;
+    // Hysteresis: a share between unloaded and reloaded keeps the right foot, the reloaded share gives it back,
+    // with no jump (still configuration).
+    in = input(30.0, 270.0, false);  // 0.1
+    est.setInput(in);
+    est.advance();
+    EXPECT_EQ(est.output().odometry_foot, Anchor::right);
+    const Eigen::Vector3d p1 = est.output().W_H_B.p;
+    in = input(90.0, 210.0, false);  // 0.3 >= 0.2
+    est.setInput(in);
+    est.advance();
+    EXPECT_EQ(est.output().odometry_foot, Anchor::left);
+    EXPECT_LT((est.output().W_H_B.p - p1).norm(), 1e-9);
+    // The caller makes the held foot the anchor: its pose is kept (no jump either).
+    in = input(2.0, 300.0, false);
+    est.setInput(in);
+    est.advance();
+    EXPECT_EQ(est.output().odometry_foot, Anchor::right);
+    const Eigen::Vector3d p2 = est.output().W_H_B.p;
+    est.setAnchor(Anchor::right);
+    est.setInput(in);
+    est.advance();
+    EXPECT_EQ(est.output().anchor, Anchor::right);
+    EXPECT_EQ(est.output().odometry_foot, Anchor::right);
+    EXPECT_LT((est.output().W_H_B.p - p2).norm(), 1e-9);
+  }
+}
+
+TEST(EstimatorParams, AReloadedShareBelowTheUnloadedShareIsRejectedNamingTheFields) {
+  EstimatorParams p;
+  p.anchor_unloaded_share = 0.1;
+  p.anchor_reloaded_share = 0.05;
+  try {
+    validateParams(p, "estimation");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("estimation.anchor_reloaded_share"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("estimation.anchor_unloaded_share"), std::string::npos);
+  }
+  p.anchor_unloaded_share = 0.0;  // off: the other field is not read
+  EXPECT_NO_THROW(validateParams(p, "estimation"));
+}
