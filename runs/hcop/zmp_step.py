@@ -9,6 +9,7 @@ without and with the step, same seed, and takes the difference of the logged sig
 the step response of the true contact CoP to the desired ZMP, with the DCM layer's own reaction (zmp_des) shown.
 
 usage: zmp_step.py OUTDIR [--arch A ...] [--phase ds|ss ...] [--profile P ...] [--step M] [--dur S] [--seed N]
+                      [--set KEY=VALUE ...] [--trace]
 """
 import argparse, csv, json, os, subprocess, sys
 
@@ -18,7 +19,7 @@ ARCH = {"mp": ("mpc", "position"), "mv": ("mpc", "velocity"), "ip": ("instantane
         "iv": ("instantaneous", "velocity")}
 
 
-def run(out, arch, profile, seed, env_step, pkg):
+def run(out, arch, profile, seed, env_step, pkg, extra=()):
     dcm, wb = ARCH[arch]
     if os.path.exists(os.path.join(out, "log.csv")):
         return
@@ -33,7 +34,7 @@ def run(out, arch, profile, seed, env_step, pkg):
         env["DCMWALK_ZMPSTEP"] = env_step
     sets = [f"dcm_controller.type={dcm}", f"wholebody.mode={wb}", "scenario.log_joints=false",
             "scenario.mode=velocity", "scenario.speed=0.2", "scenario.distance=0", "scenario.duration=6.5",
-            "scenario.stand_before=1.0", "scenario.stand_after=0", f"scenario.seed={seed}", f"sim.profile={prof}"]
+            "scenario.stand_before=1.0", "scenario.stand_after=0", f"scenario.seed={seed}", f"sim.profile={prof}"] + list(extra)
     cmd = [PY, "-c", "import sys; from dcmwalk.cli import main; sys.exit(main())", "walk", "--out", out,
            "--no-figures", "--quiet"] + sum([["--set", s] for s in sets], [])
     subprocess.run(cmd, env=env, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -86,6 +87,7 @@ def main():
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--pkg", default="/tmp/hcoppkg")
     ap.add_argument("--trace", action="store_true", help="print the per-tick differences")
+    ap.add_argument("--set", action="append", default=[], help="a config override for both runs (KEY=VALUE)")
     a = ap.parse_args()
     res_all = []
     for arch in a.arch or list(ARCH):
@@ -93,8 +95,8 @@ def main():
             t0, sgn = PHASES[ph]
             for prof in a.profile or ["ideal", "nominal"]:
                 d = os.path.join(a.out, f"{arch}_{ph}_{prof}_s{a.seed}")
-                run(os.path.join(d, "base"), arch, prof, a.seed, None, a.pkg)
-                run(os.path.join(d, "step"), arch, prof, a.seed, f"{t0} {a.dur} 0 {sgn * a.step}", a.pkg)
+                run(os.path.join(d, "base"), arch, prof, a.seed, None, a.pkg, a.set)
+                run(os.path.join(d, "step"), arch, prof, a.seed, f"{t0} {a.dur} 0 {sgn * a.step}", a.pkg, a.set)
                 try:
                     b, s = load(os.path.join(d, "base", "log.csv")), load(os.path.join(d, "step", "log.csv"))
                 except FileNotFoundError:

@@ -1,11 +1,11 @@
 #include "dcmwalk/simplified/zmp_com.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "dcmwalk/common/error.hpp"
+#include "dcmwalk/common/loop_margin.hpp"
 #include "dcmwalk/common/low_pass.hpp"
 
 namespace dcmwalk::simplified {
@@ -22,22 +22,12 @@ double zmpLoopSpectralRadius(double k_zmp, double omega, double dt, double cutof
   c[1] += -(1.0 - alpha);
   c[1 + delay_ticks] += a * alpha;
   c[2 + delay_ticks] += -a * alpha;
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(N, N);  // companion matrix
-  for (int j = 0; j < N; ++j) C(0, j) = -c[j + 1];
-  for (int i = 1; i < N; ++i) C(i, i - 1) = 1.0;
-  return Eigen::EigenSolver<Eigen::MatrixXd>(C, false).eigenvalues().cwiseAbs().maxCoeff();
+  return monicSpectralRadius(c);
 }
 
 double zmpLoopGainMargin(double k_zmp, double omega, double dt, double cutoff_hz, int delay_ticks) {
-  auto stable = [&](double m) { return zmpLoopSpectralRadius(m * k_zmp, omega, dt, cutoff_hz, delay_ticks) < 1.0; };
-  if (!stable(1e-9)) return 0.0;
-  if (stable(100.0)) return 100.0;
-  double lo = 1e-9, hi = 100.0;
-  while (hi - lo > 1e-6 * hi) {
-    const double m = 0.5 * (lo + hi);
-    (stable(m) ? lo : hi) = m;
-  }
-  return lo;
+  return gainMarginByBisection(
+      [&](double m) { return zmpLoopSpectralRadius(m * k_zmp, omega, dt, cutoff_hz, delay_ticks) < 1.0; });
 }
 
 double zmpCutoffForMargin(double k_zmp, double omega, double dt, double margin, int delay_ticks) {

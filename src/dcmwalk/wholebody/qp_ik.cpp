@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
+#include "dcmwalk/common/loop_margin.hpp"
 #include "dcmwalk/common/so3.hpp"
 
 namespace dcmwalk::wholebody {
@@ -26,10 +28,43 @@ const char* toString(IkStatus s) {
   return "unknown";
 }
 
+double ikTaskLoopSpectralRadius(double gain, double dt, int delay_ticks, int predict_ticks) {
+  DCMWALK_CHECK(gain >= 0 && dt > 0 && delay_ticks >= 0 && delay_ticks <= 8 && (predict_ticks == 0 || predict_ticks == 1),
+                "ikTaskLoopSpectralRadius: arguments out of range");
+  const double a = gain * dt, ap = a * predict_ticks;
+  // (z - 1)(z + a p) z^n + a z: monic of degree N = n + 2; c[i] the coefficient of z^(N - i).
+  const int N = delay_ticks + 2;
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(N + 1);
+  c[0] = 1.0;
+  c[1] = ap - 1.0;
+  c[2] = -ap;
+  c[N - 1] += a;
+  return monicSpectralRadius(c);
+}
+
+double ikTaskLoopGainMargin(double gain, double dt, int delay_ticks, int predict_ticks) {
+  return gainMarginByBisection(
+      [&](double m) { return ikTaskLoopSpectralRadius(m * gain, dt, delay_ticks, predict_ticks) < 1.0; });
+}
+
 void WholeBodyParams::check() const {
   if (relaxed_task_weight < torso_weight)
     throw ConfigError("wholebody.relaxed_task_weight: expected >= wholebody.torso_weight (" +
                       std::to_string(torso_weight) + "), got " + std::to_string(relaxed_task_weight));
+  if (mode == "velocity" && predict_ticks > 0) {  // the predictor's loop on a plant without delay (header)
+    const std::pair<const char*, double> gains[] = {{"foot_kp", foot_kp}, {"foot_ko", foot_ko}, {"com_kp", com_kp},
+                                                    {"torso_ko", torso_ko}, {"posture_gain", posture_gain}};
+    for (const auto& [name, k] : gains) {
+      if (ikTaskLoopGainMargin(k, dt, 0, predict_ticks) >= 1.0) continue;
+      throw ConfigError(expectedGot("wholebody.predict_ticks",
+                                    "0 with wholebody." + std::string(name) + " = " + std::to_string(k) +
+                                        " 1/s: with the predictor a task gain of 2 / (3 dt) = " +
+                                        std::to_string(2.0 / (3.0 * dt)) +
+                                        " 1/s or more is unstable on a plant without actuation delay (qp_ik.hpp); "
+                                        "or a lower wholebody." + name,
+                                    predict_ticks));
+    }
+  }
 }
 
 void WholeBodyParams::check(const model::RobotModel& m) const {
@@ -121,6 +156,7 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
 
 void WholeBodyIk::reset() {
   have_state_ = false;
+  have_prev_nu_ = false;
   box_.resetActiveSet();
   int_k_.setZero();
   k_hip_.setZero();
@@ -206,6 +242,8 @@ void WholeBodyIk::prepare() {
     W_H_B_eval_ = in_.W_H_B;
     s_eval_ = in_.s;
     have_state_ = true;
+    if (velocity_mode_ && params_.predict_ticks > 0 && have_prev_nu_)  // the delay predictor (header)
+      model::integrate(W_H_B_eval_, s_eval_, prev_nu_, params_.predict_ticks * dt);
   }
   out_.kinematics_shared = velocity_mode_ && params_.share_kinematics && in_.B_kinematics &&
                            model::updateFromIdentityBase(m, d, *in_.B_kinematics, W_H_B_eval_, s_eval_);
@@ -375,6 +413,7 @@ void WholeBodyIk::solveAndPost() {
   }
   prev_sdot_ = out_.s_dot_cmd;
   prev_nu_ = out_.nu;
+  have_prev_nu_ = true;
   if (params_.angular_momentum_weight > 0.0) {
     out_.W_k_com.noalias() = A_G_.bottomRows<3>() * out_.nu;
     int_k_ += out_.W_k_com * dt_;

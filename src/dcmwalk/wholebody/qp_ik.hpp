@@ -69,6 +69,24 @@
 // joints) at 0.9 of its speed per held tick, velocity mode repeats the previous s_dot_cmd clipped to this
 // tick's bounds.
 //
+// Delay prediction (velocity mode, predict_ticks p > 0; not in the paper): the QP's state is the measured one moved on
+// by the previous solution, (W_H_B, s) <- integrate((W_H_B, s), nu_{k-1}, p dt) (model::integrate, the exact one
+// of position mode), so that its task errors are those of the state the new command starts from on a plant with p
+// ticks of actuation delay; the kinematics are then computed at that state (share_kinematics does not apply).
+// The first tick after reset() has no solution to move on with and uses the measured state.
+// Its loop (ikTaskLoopSpectralRadius below): a task of gain K (foot_kp, foot_ko, com_kp, torso_ko, posture_gain) on the
+// kinematic plant, e_{k+1} = e_k + dt v_{k-n} (n ticks of actuation delay), v_k = -K (e_k + p dt v_{k-1}), has the
+// characteristic polynomial (z - 1)(z + a p) z^n + a z with a = K dt. Its gain margins (on a = 0.3: K = 30 1/s at
+// 100 Hz, the defaults of com_kp and foot_kp): n = 0, p = 0: 2/a (6.7); n = 1, p = 0: 1/a (3.3, the plant of `nominal`
+// as the IK sees it without the predictor); n = 1, p = 1: 2/a again (6.7: the delay compensated exactly); n = 0, p = 1:
+// 2/(3a) (2.2, the predictor on a plant without delay, `ideal`). WholeBodyParams::check refuses p = 1 with a task
+// gain whose margin on the plant without delay is below 1 (K >= 2 / (3 dt)), naming the field.
+// Off by default (measured, iCub, nominal, docs/pushes.md "Session 11: the path from the desired ZMP to the true CoP"):
+// on, the plain walks' ZMP error RMS drops by a third in both velocity architectures (2 m: 2.9 -> 2.0 cm, 10 m: 3.5 ->
+// 2.4 cm, seeds 0-1) and double support left goes 9.0 -> 10.5 / 8.0 -> 9.0 N s (mpc+velocity /
+// instantaneous+velocity, seeds 0-3), but mpc+velocity's double support right falls from 14.5 to 10.5 N s (grid 10-15
+// N s, seeds 0-3: 20 -> 7 of 24 survived) and instantaneous+velocity's single support right from 7.5 to 6.5 (seeds 0-3).
+//
 // Backends: "ours" (default) solves (19) by the active-set method of box_eq_qp.hpp, which exploits its structure
 // (equalities (16), bounds (18) on s_dot only, few active) and verifies the KKT conditions; when it cannot (a
 // factorisation fails, the active set does not settle, the check fails) the tick falls back to ProxQP (and to the
@@ -152,6 +170,11 @@ struct WholeBodyParams {
   /// identity base (WholeBodyIn::B_kinematics, moved rigidly to the measured base: model::updateFromIdentityBase)
   /// instead of a forward pass of their own; the same values to rounding (tested to 1e-12).
   bool share_kinematics = true;
+  /// Velocity mode: the QP is evaluated at the measured state moved on by the last solution nu over this many
+  /// ticks (0: at the measured state), a Smith predictor of the actuation delay: a command computed at tick k
+  /// starts to act one tick later on a plant with a one-tick delay (`nominal`, `harsh`), from the state the
+  /// previous command has moved it to by then (0 or 1). See "Delay prediction" in the header.
+  int predict_ticks = 0;
 
   template <class V>
   void visit(V& v) {
@@ -237,11 +260,21 @@ struct WholeBodyParams {
     v.num("eps_abs", eps_abs, "-", gt(0.0), "QP absolute tolerance");
     v.flag("share_kinematics", share_kinematics,
            "Velocity mode: reuse the estimator's kinematics pass (moved to the measured base) instead of a new one");
+    v.num("predict_ticks", predict_ticks, "-", closed(0, 1),
+          "Velocity mode: evaluate the QP at the measured state moved on by the last solution over this many ticks "
+          "(a predictor of the actuation delay; 0: at the measured state)");
   }
   void check() const;
   /// Checks that need the robot: posture sizes, torso frame. Throws ConfigError naming "wholebody.<field>".
   void check(const model::RobotModel& m) const;
 };
+
+/// Spectral radius of a velocity-IK task loop on the kinematic plant (header, "Delay prediction"): gain [1/s] K >= 0,
+/// dt [s] > 0, delay_ticks n in [0, 8], predict_ticks p in {0, 1}.
+double ikTaskLoopSpectralRadius(double gain, double dt, int delay_ticks, int predict_ticks);
+/// The largest factor m on the gain for which that loop is stable (radius < 1), searched in [0, 100] to 1e-6
+/// relative.
+double ikTaskLoopGainMargin(double gain, double dt, int delay_ticks, int predict_ticks);
 
 struct WholeBodyIn {
   // Measured state.
@@ -337,6 +370,7 @@ class WholeBodyIk {
   WholeBodyOut out_;
   bool velocity_mode_ = false;
   bool have_state_ = false;
+  bool have_prev_nu_ = false;  ///< prev_nu_ is a solution since the last reset (predict_ticks)
   bool input_ok_ = false;
   int inject_failures_ = 0;
   double dt_ = 0.01;

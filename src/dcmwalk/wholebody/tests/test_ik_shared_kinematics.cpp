@@ -9,10 +9,7 @@ using namespace dcmwalk;
 using namespace dcmwalk::wholebody;
 
 namespace {
-const model::RobotModel& icubModel() {
-  static model::RobotModel m(model::RobotConfig::load("icub_v2_5"));
-  return m;
-}
+using walkref::icubModel;
 double relDiff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return ((a - b).array().abs() / (1.0 + b.array().abs())).maxCoeff();
 }

@@ -11,6 +11,12 @@
 
 namespace dcmwalk::wholebody::walkref {
 
+/// iCub's model, loaded once per test binary.
+inline const model::RobotModel& icubModel() {
+  static model::RobotModel m(model::RobotConfig::load("icub_v2_5"));
+  return m;
+}
+
 struct Standing {
   model::Pose W_H_B;
   Eigen::VectorXd s;
