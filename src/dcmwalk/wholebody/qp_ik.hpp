@@ -85,7 +85,9 @@
 // on, the plain walks' ZMP error RMS drops by a third in both velocity architectures (2 m: 2.9 -> 2.0 cm, 10 m: 3.5 ->
 // 2.4 cm, seeds 0-1) and double support left goes 9.0 -> 10.5 / 8.0 -> 9.0 N s (mpc+velocity /
 // instantaneous+velocity, seeds 0-3), but mpc+velocity's double support right falls from 14.5 to 10.5 N s (grid 10-15
-// N s, seeds 0-3: 20 -> 7 of 24 survived) and instantaneous+velocity's single support right from 7.5 to 6.5 (seeds 0-3).
+// N s, seeds 0-3: 20 -> 7 of 24 survived; the plant without its delay gives the same 10.5), instantaneous+velocity's
+// single support right from 7.5 to 6.5 (seeds 0-3), and mpc+velocity's standing recovery step without the hip
+// strategy (backward 12-14 N s, seeds 0-3) from 11 to 7 of 20; Table I 0.553 -> 0.584 / 0.522 -> 0.553 m/s.
 //
 // Backends: "ours" (default) solves (19) by the active-set method of box_eq_qp.hpp, which exploits its structure
 // (equalities (16), bounds (18) on s_dot only, few active) and verifies the KKT conditions; when it cannot (a
