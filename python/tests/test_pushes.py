@@ -354,13 +354,15 @@ def test_successive_retargets_delay_a_touchdown_by_delay_max_at_most_with_delay_
     ways: the fall detector, and the landed footsteps (footsteps.csv; the planned touchdown is the previous one plus
     the step period of the steps before the push). With session 10's lateral hip strategy on the MPC's pivot past the
     stance edge (on in mpc+velocity since) this push walks either way, so both runs have it off (walking `phases`,
-    session 9's default there): the delay bound is checked alone."""
+    session 9's default there), and without session 11's delay predictor (wholebody.predict_ticks, on in mpc+velocity
+    since, which saves this push with the flag off too): the delay bound is checked alone."""
     import numpy as np
     late = {}
     for flag, fell in (("true", False), ("false", True)):
         s, _, t_push = _walking_run("mpc+velocity", "double_support", "left", 7.0, 0, tmp_path / flag,
                                     [f"step_adjustment.delay_from_first_plan={flag}",
-                                     "wholebody.angular_momentum_dcm_lateral_walking=phases"])
+                                     "wholebody.angular_momentum_dcm_lateral_walking=phases",
+                                     "wholebody.predict_ticks=0"])
         assert s["fell"] == fell, (flag, s["fall_reason"])
         f = np.genfromtxt(tmp_path / flag / "footsteps.csv", delimiter=",", names=True, dtype=None, encoding=None)
         k = int(np.argmax(f["t_touchdown"] > t_push - pushes.STAND_BEFORE_S))  # the first landing after the push

@@ -119,9 +119,13 @@ def test_a_backward_push_beyond_the_ankles_is_survived_with_one_recovery_step_an
     along x (ground truth); the run's closing walk command (pushes.run_overrides) then brings the feet side by side
     (within 5 cm along x at the end). With the planner's recovery plan (recovery_plan = replan, the off switch)
     seed 0 falls. The MPC architectures' standing hip strategy (session 8) takes these pushes without a step: it is
-    off here (NO_HIP), so that the test checks the recovery step alone."""
+    off here (NO_HIP), so that the test checks the recovery step alone, and so is mpc+velocity's delay predictor
+    (session 11, wholebody.predict_ticks): with it this architecture's recovery step alone saves fewer of these pushes
+    (12-14 N s backward, seeds 0-3: 11 -> 7 of 20 survived; docs/pushes.md "Session 11: the path from the desired ZMP
+    to the true CoP"), while the defaults' hip strategy takes them without a step."""
+    no_hip = NO_HIP + ["wholebody.predict_ticks=0"]
     for seed in (0, 1):
-        cell, s, d = _run_backward(tmp_path / f"{arch}_{seed}", arch, impulse, seed, NO_HIP)
+        cell, s, d = _run_backward(tmp_path / f"{arch}_{seed}", arch, impulse, seed, no_hip)
         assert impulse > cell["bound"][0]["J_max_Ns"] + 0.5  # beyond the ankles (11.5 N s)
         assert not s["fell"] and not s["failed"], (seed, s.get("fall_reason"), s.get("failure"))
         assert s["recovery_steps"] == 1
@@ -132,7 +136,7 @@ def test_a_backward_push_beyond_the_ankles_is_survived_with_one_recovery_step_an
         gap = np.abs(d["lfoot_x_true"][w] - d["rfoot_x_true"][w])
         assert np.all((0.10 < gap) & (gap < 0.30)), (gap.min(), gap.max())
         assert abs(d["lfoot_x_true"][-1] - d["rfoot_x_true"][-1]) < 0.05
-    off = ["step_adjustment.recovery_plan=replan"] + NO_HIP
+    off = ["step_adjustment.recovery_plan=replan"] + no_hip
     _, s, _ = _run_backward(tmp_path / f"{arch}_off", arch, impulse, 0, off)
     assert s["fell"]
 

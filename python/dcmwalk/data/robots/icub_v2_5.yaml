@@ -178,6 +178,23 @@ architectures:
       angular_momentum_dcm_lateral_cmp_margin: 0.03
       angular_momentum_dcm_lateral_capture_lead: 0.02
       angular_momentum_dcm_lateral_cmp_outward: true
+      # The IK evaluated at the measured state moved on by its last solution over one tick, a predictor of the plant's
+      # one-tick actuation delay (wholebody.predict_ticks, session 11, qp_ik.hpp "Delay prediction"; off:
+      # --set wholebody.predict_ticks=0). Measured on one build (622957a + 71ea2b5's predictor, iCub, nominal, ground
+      # truth; docs/pushes.md "Session 11: the path from the desired ZMP to the true CoP"), off -> on: `dcmwalk pushes
+      # --arch mpc+velocity --seeds 2`, N s forward / backward / left / right: standing 13.0 / 12.5 / 18.0 / 19.0 ->
+      # 13.0 / 13.0 / 19.5 / 19.5; single support 11.5 / 14.0 / 14.5 / 8.0 -> 12.5 / 15.5 / 16.5 / 8.0; double support
+      # 13.5 / 16.0 / 9.0 / 14.5 -> 14.5 / 16.0 / 10.5 / 10.5 (8 cells up, 1 down; walking cells at 10 N s or more 6 ->
+      # 7 of 8; double support left with --seeds 4 9.0 -> 10.5). The loss, double support right 14.5 -> 10.5, is real
+      # (10-15 N s, seeds 0-3: 20 -> 7 of 24 survived) and is this architecture's without the delay (the plant's delay
+      # off, predictor off: 10.5 too); the standing recovery step without the hip strategy (backward 12-14 N s, seeds
+      # 0-3) saves 11 -> 7 of 20. Plain walks (0.2 m/s, seeds 0-1): ZMP error RMS (estimator frame) 2.9 -> 2.0 cm (2 m)
+      # and 3.5 -> 2.4 cm (10 m); 10 m, seeds 0 / 1 (the lead, on a build of 8389e2e): DCM error max, estimator frame
+      # 1.56 / 1.46 -> 1.22 / 1.20 cm, ground truth 5.98 / 6.01 -> 5.69 / 5.48, against the true stance foot 1.50 /
+      # 1.44 -> 1.16 / 1.11; CoM error max, estimator frame 0.42 / 0.41 -> 0.55 / 0.55, ground truth 5.16 / 5.12 ->
+      # 5.32 / 5.12; drift 4.85 / 4.88 -> 4.96 / 4.83. Robustness 0 of 84 not as expected; Table I 0.553 -> 0.584 m/s. Not in instantaneous_velocity (6 cells up, 3 down there, single support
+      # right 7.5 -> 6.5 on seeds 0-3); not measured on Talos.
+      predict_ticks: 1
     # Toe-down pitch of the rising swing foot, as in the position-controlled presets (planner.swing_pitch_ratio; off:
     # 0): it relieves the trailing ankle at lift-off. Without the task above it made this architecture fall more often
     # (see data/architectures/mpc_position.yaml); with it, a 4 cm swing (2 m at 0.2 m/s, seeds 0-1) fell at
