@@ -6,6 +6,7 @@
 
 #include "dcmwalk/common/low_pass.hpp"
 #include "dcmwalk/common/so3.hpp"
+#include "dcmwalk/common/test_support.hpp"
 #include "dcmwalk/estimation/state_estimator.hpp"
 
 using namespace dcmwalk;
@@ -112,25 +113,17 @@ TEST_F(Fixture, ZmpFromWrenchesEqualsKnownCentreOfPressure) {
 TEST(EstimatorParams, NegativeMinimumForceIsRejectedNamingTheField) {
   EstimatorParams p;
   p.min_normal_force = -1;
-  try {
-    validateParams(p, "estimation");
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("estimation.min_normal_force"), std::string::npos);
-  }
+  const std::string msg = dcmwalk::testing::configErrorOf([&] { validateParams(p, "estimation"); });
+  EXPECT_NE(msg.find("estimation.min_normal_force"), std::string::npos) << msg;
 }
 
 TEST(EstimatorParams, AnAnchorUnloadShareAboveTheLoadShareIsRejectedNamingTheFields) {
   EstimatorParams p;
   p.anchor_load_on = 0.4;
   p.anchor_load_off = 0.5;
-  try {
-    validateParams(p, "estimation");
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("estimation.anchor_load_off"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("estimation.anchor_load_on"), std::string::npos);
-  }
+  const std::string msg = dcmwalk::testing::configErrorOf([&] { validateParams(p, "estimation"); });
+  EXPECT_NE(msg.find("estimation.anchor_load_off"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("estimation.anchor_load_on"), std::string::npos) << msg;
   p.anchor_load_off = 0.4;  // equal: no hysteresis, admitted
   EXPECT_NO_THROW(validateParams(p, "estimation"));
 }
@@ -542,13 +535,9 @@ TEST(EstimatorParams, AReloadedShareBelowTheUnloadedShareIsRejectedNamingTheFiel
   EstimatorParams p;
   p.anchor_unloaded_share = 0.1;
   p.anchor_reloaded_share = 0.05;
-  try {
-    validateParams(p, "estimation");
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("estimation.anchor_reloaded_share"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("estimation.anchor_unloaded_share"), std::string::npos);
-  }
+  const std::string msg = dcmwalk::testing::configErrorOf([&] { validateParams(p, "estimation"); });
+  EXPECT_NE(msg.find("estimation.anchor_reloaded_share"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("estimation.anchor_unloaded_share"), std::string::npos) << msg;
   p.anchor_unloaded_share = 0.0;  // off: the other field is not read
   EXPECT_NO_THROW(validateParams(p, "estimation"));
 }
