@@ -469,7 +469,9 @@ def make_cells(archs, phases, dirs, files=(), overrides=(), robot=None, seeds=(0
     from .robots import robot_override
     defaults = _command_defaults() if defaults is None else defaults
     files = [os.path.abspath(c) if os.path.exists(c) else c for c in files]
-    scratch = scratch or tempfile.mkdtemp(prefix="dcmwalk-pushes-plan-")
+    if scratch is None:  # the plan's files are only read here: a folder of our own, removed on return
+        with tempfile.TemporaryDirectory(prefix="dcmwalk-pushes-plan-") as tmp:
+            return make_cells(archs, phases, dirs, files, overrides, robot, seeds, tol, force_max, defaults, tmp)
     os.makedirs(scratch, exist_ok=True)
     cells = []
     for arch in archs:

@@ -94,6 +94,20 @@ def test_walking_push_times_are_at_the_planned_liftoff_and_touchdown(tmp_path):
         assert sc["heading_rad"] == pytest.approx(0.0, abs=1e-9)
 
 
+def test_cells_planned_without_a_scratch_folder_leave_no_folder_behind(tmp_path, monkeypatch):
+    """make_cells plans the walk in a folder of its own when the caller gives none and removes it on return (sessions
+    up to 11 left one dcmwalk-pushes-plan-* folder in /tmp per call); the schedule is the same as with a folder the
+    caller keeps."""
+    import tempfile
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))
+    os.makedirs(tmp_path / "tmp")
+    own, = pushes.make_cells(["mpc+position"], ["single_support"], ["left"])
+    assert os.listdir(tmp_path / "tmp") == []
+    kept, = pushes.make_cells(["mpc+position"], ["single_support"], ["left"], scratch=str(tmp_path / "kept"))
+    assert (tmp_path / "kept" / "trajectory.csv").exists()
+    assert own["schedule"] == kept["schedule"]
+
+
 def test_lip_bound_of_a_standing_push_is_the_ankle_bound_computed_from_the_robot_geometry(tmp_path):
     """The cell's LIP capture bound (simplified/capture_bound.hpp) against a hand computation from the robot file's
     foot rectangle and eq. 2: standing, both feet side by side at home, the DCM over the middle of the rectangles;
