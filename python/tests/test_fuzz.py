@@ -19,6 +19,7 @@ import re
 import selectors
 import subprocess
 import sys
+import tempfile
 import time
 
 import pytest
@@ -303,15 +304,18 @@ DUMP = _core.resolve_config([], [], [])
 
 # ------------------------------------------------------------------------------------------------ running
 class Driver:
-    """fuzz_driver.py in a subprocess; restarted after a crash or a hang."""
+    """fuzz_driver.py in a subprocess; restarted after a crash or a hang. Its temporary folders go under tmp (the
+    caller's, removed by it), so that a driver killed on a hang or at the end leaves nothing in the system's /tmp."""
 
-    def __init__(self):
+    def __init__(self, tmp):
         self.p = None
+        self.tmp = tmp
 
     def start(self):
         env = dict(os.environ)
         env.pop("DCMWALK_TRACEBACK", None)
         env.pop("DCMWALK_TEST_RAISE", None)
+        env["TMPDIR"] = self.tmp
         self.p = subprocess.Popen([sys.executable, DRIVER], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                   stderr=subprocess.DEVNULL, text=True, bufsize=1, env=env)
         self.sel = selectors.DefaultSelector()
@@ -373,7 +377,11 @@ def judge(c, res):
 
 
 def run_cases(n, n_walks, seed):
-    d = Driver()
+    with tempfile.TemporaryDirectory(prefix="dcmwalk_fuzz_") as tmp:
+        return _run_cases(n, n_walks, seed, Driver(tmp))
+
+
+def _run_cases(n, n_walks, seed, d):
     failures, stats = [], {"cases": 0, "status": {}, "walks": 0, "walk_rows": 0}
     t0 = time.time()
     try:
