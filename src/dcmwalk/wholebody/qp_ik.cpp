@@ -139,6 +139,19 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
   k_hip_.setZero();
   lat_q_ = 0.0;
   lat_spent_ = false;
+  lat_return_ = false;
+  // The joints that move neither sole: zero columns of both sole Jacobians (at the home posture; a joint of the
+  // tree above the pelvis has none in any posture).
+  upper_.setZero(n_);
+  {
+    model::update(model, *data_, model::Pose(), model.homePosture());
+    model::frameJacobian(model, *data_, model.leftSoleFrame(), J_L_);
+    model::frameJacobian(model, *data_, model.rightSoleFrame(), J_R_);
+    for (int i = 0; i < n_; ++i)
+      upper_[i] = J_L_.col(6 + i).isZero(0.0) && J_R_.col(6 + i).isZero(0.0) ? 1 : 0;
+    J_L_.setZero();
+    J_R_.setZero();
+  }
   mass_ = model.totalMass();
   b_.setZero(15);
   in_.s.setZero(n_);
@@ -162,6 +175,7 @@ void WholeBodyIk::reset() {
   k_hip_.setZero();
   lat_q_ = 0.0;
   lat_spent_ = false;
+  lat_return_ = false;
   int_L_.setZero();
   int_R_.setZero();
   int_C_.setZero();
@@ -222,6 +236,7 @@ void WholeBodyIk::hipStrategy(Eigen::Vector3d& axes, qp::QpProblem& p) {
     if (std::abs(e_h.y()) <= d) lat_spent_ = false;  // re-armed once the error is back
   }
   k_ref_.noalias() += R_h_ * k_hip_;
+  if (G_lat > 0.0 && params_.angular_momentum_dcm_lateral_return_rate > 0.0 && k_hip_.x() != 0.0) lat_return_ = true;
   const double ramp = std::min(1.0, std::abs(k_hip_.x()) / (0.1 * kmax));
   if (G_lat > 0.0 && params_.angular_momentum_dcm_lateral_weight > 0.0 && k_hip_.x() != 0.0)
     axes.x() += params_.angular_momentum_dcm_lateral_weight * ramp;
@@ -278,11 +293,18 @@ void WholeBodyIk::prepare() {
   p.H.noalias() = wT * J_T_.bottomRows<3>().transpose() * J_T_.bottomRows<3>();
   p.g.noalias() = -wT * J_T_.bottomRows<3>().transpose() * v_T_;
   for (int i = 0; i < 6; ++i) p.H(i, i) += params_.base_regularization;
+  const double r_ret = params_.angular_momentum_dcm_lateral_return_rate;
+  bool clipped = false;
   for (int i = 0; i < n_; ++i) {
-    const double sdot_star = -params_.posture_gain * (s_eval_[i] - s_d_[i]);
+    double sdot_star = -params_.posture_gain * (s_eval_[i] - s_d_[i]);
+    if (lat_return_ && upper_[i] && std::abs(sdot_star) > r_ret) {  // the slow return (header)
+      sdot_star = std::copysign(r_ret, sdot_star);
+      clipped = true;
+    }
     p.H(6 + i, 6 + i) += lambda_[i];
     p.g[6 + i] -= lambda_[i] * sdot_star;
   }
+  if (lat_return_ && !clipped && k_hip_.x() == 0.0) lat_return_ = false;
   // Centroidal angular momentum task: H += w_k A_k^T D_k A_k, g -= w_k A_k^T D_k k*.
   if (params_.angular_momentum_weight > 0.0) {
     model::centroidalMomentumMatrix(m, d, A_G_);

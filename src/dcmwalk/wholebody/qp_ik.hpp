@@ -167,6 +167,11 @@ struct WholeBodyParams {
   /// walking controller, WalkingController::widenForHip; 0: none)
   double angular_momentum_dcm_lateral_cmp_margin = 0.0;
   bool angular_momentum_dcm_lateral_cmp_outward = false;  ///< the margin only while the DCM is outward of the sole
+  /// [rad/s] once the lateral hip strategy has acted (its roll momentum not 0), the posture task's velocity
+  /// K_s (s_d - s) of the joints that move neither sole (the trunk, the arms) is clipped to this, until none of
+  /// them is clipped any more with the strategy's momentum back at 0: the trunk returns from its roll no faster than
+  /// this, so the momentum it hands back comes slowly (session 12, docs/pushes.md; 0: off).
+  double angular_momentum_dcm_lateral_return_rate = 0.0;
   int max_iter = 1000;                  ///< QP iteration cap
   double eps_abs = 1e-9;                ///< QP absolute tolerance
   /// Velocity mode: the kinematics at the measured configuration are taken from the estimator's pass at the
@@ -259,6 +264,10 @@ struct WholeBodyParams {
     v.flag("angular_momentum_dcm_lateral_cmp_outward", angular_momentum_dcm_lateral_cmp_outward,
            "Lateral hip strategy: angular_momentum_dcm_lateral_cmp_margin only while the estimated DCM is outward of "
            "the stance sole's origin (along its outward axis)");
+    v.num("angular_momentum_dcm_lateral_return_rate", angular_momentum_dcm_lateral_return_rate, "rad/s", ge(0.0),
+          "Lateral hip strategy: once it has acted, the posture task's joint velocity of the joints that move neither "
+          "sole (trunk, arms) is clipped to this until none is clipped with its momentum back at 0, so that the trunk "
+          "returns from its roll slowly (0: off)");
     v.num("max_iter", max_iter, "-", ge(1.0), "QP iteration cap");
     v.num("eps_abs", eps_abs, "-", gt(0.0), "QP absolute tolerance");
     v.flag("share_kinematics", share_kinematics,
@@ -334,6 +343,8 @@ class WholeBodyIk {
   /// One tick: model update, tasks, QP update and solve, integration. No heap allocation in our code.
   IkStatus advance();
   const WholeBodyOut& output() const { return out_; }
+  /// The joints that move neither sole (1; angular_momentum_dcm_lateral_return_rate clips their posture return).
+  const Eigen::VectorXi& upperBodyJoints() const { return upper_; }
   /// Position mode: the next advance() restarts the integrated state from the measured one.
   void reset();
   /// Position mode: moves the integrated state's world by the rigid motion T (W' = T W): the desired base pose
@@ -392,6 +403,10 @@ class WholeBodyIk {
   Eigen::Vector3d k_hip_ = Eigen::Vector3d::Zero();  ///< hip strategy's momentum k_h, heading frame [kg m^2/s]
   double lat_q_ = 0.0;       ///< the lateral burst's integral of the solution's roll momentum [kg m^2]
   bool lat_spent_ = false;   ///< the lateral burst has used its budget (k_h,x returns to 0)
+  /// angular_momentum_dcm_lateral_return_rate: the joints that move neither sole (1), and whether the posture
+  /// task's return of them is being clipped (set when k_h,x is not 0, cleared once nothing is clipped with it at 0)
+  Eigen::VectorXi upper_;
+  bool lat_return_ = false;
   double mass_ = 0.0;  ///< total mass [kg]
 };
 

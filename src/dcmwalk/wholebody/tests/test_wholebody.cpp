@@ -437,6 +437,75 @@ TEST(WholeBodyIk, LateralTorsoFactorKeepsTheTorsoFrameLevelWhileTheTrunkGivesThe
   for (size_t i = 0; i < off_plain.size(); ++i) EXPECT_EQ(off_plain[i], off_factor[i]) << i;
 }
 
+// The lateral hip strategy's return rate (angular_momentum_dcm_lateral_return_rate, qp_ik.hpp): standing at home in
+// position mode with the position presets' pitch-only task, a lateral DCM error of 5 cm to the right held 0.3 s
+// (the trunk rolls to its -30 deg limit), then none for 1.5 s (the posture task brings it back). With the rate
+// (0.1 rad/s) the torso roll joint moves back no faster than the rate after the burst (without it up to 0.72
+// rad/s), and it is still further from home at the end than without (two views of the slower return: the joint's
+// speed and its position). The joints it acts
+// on, those whose columns are zero in both sole Jacobians, are iCub's torso and arm joints by name. Without a
+// burst (the error within the deadband) the rate leaves the solution bit for bit.
+TEST(WholeBodyIk, LateralReturnRateSlowsTheTrunksReturnAfterABurstAndLeavesASolutionWithoutOneBitForBit) {
+  const RobotModel& m = icub();
+  const Standing st = walkref::standingAtHome(m);
+  auto params = [](double rate) {
+    WholeBodyParams p;
+    p.angular_momentum_weight = 50.0;
+    p.angular_momentum_axes = {0.0, 1.0, 0.0};
+    p.angular_momentum_dcm_lateral_gain = 3.0;
+    p.angular_momentum_dcm_lateral_weight = 4.0;
+    p.angular_momentum_dcm_lateral_return_rate = rate;
+    return p;
+  };
+  const double rate = 0.1;  // [rad/s]
+  const auto& names = m.jointNames();
+  const int torso_roll = static_cast<int>(std::find(names.begin(), names.end(), "torso_roll") - names.begin());
+  ASSERT_LT(torso_roll, static_cast<int>(names.size()));
+  {
+    WholeBodyIk ik;
+    ik.initialize(params(rate), m);
+    for (int i = 0; i < m.nJoints(); ++i) {
+      const std::string& j = names[i];
+      const bool upper_by_name = j.find("torso") != std::string::npos || j.find("shoulder") != std::string::npos ||
+                                 j.find("elbow") != std::string::npos || j.find("wrist") != std::string::npos ||
+                                 j.find("neck") != std::string::npos;
+      EXPECT_EQ(ik.upperBodyJoints()[i] == 1, upper_by_name) << j;
+    }
+  }
+  struct Run { double speed_max = 0, roll_end_deg = 0, roll_peak_deg = 0; std::vector<Eigen::VectorXd> nus; };
+  auto run = [&](double r, double e) {
+    WholeBodyIk ik;
+    ik.initialize(params(r), m);
+    WholeBodyIn in = standingInput(st);
+    Run out;
+    double prev = st.s[torso_roll];
+    for (int n = 1; n <= 180; ++n) {
+      in.W_xi_error = Eigen::Vector2d(0.0, n <= 30 ? -e : 0.0);
+      ik.setInput(in);
+      EXPECT_EQ(ik.advance(), IkStatus::ok) << n;
+      const WholeBodyOut& o = ik.output();
+      out.nus.push_back(o.nu);
+      const double s = o.s_des[torso_roll];
+      if (n > 30)  // the return
+        out.speed_max = std::max(out.speed_max, std::abs(s - prev) / 0.01);
+      out.roll_peak_deg = std::max(out.roll_peak_deg, std::abs(s - st.s[torso_roll]) * 180.0 / M_PI);
+      out.roll_end_deg = std::abs(s - st.s[torso_roll]) * 180.0 / M_PI;
+      prev = s;
+    }
+    return out;
+  };
+  const Run off = run(0.0, 0.05), on = run(rate, 0.05);
+  std::printf("[lateral return rate %.2f rad/s] torso roll peak %.2f / %.2f deg, at 1.8 s %.2f / %.2f deg, return "
+              "speed at most %.3f / %.3f rad/s (off / on)\n", rate, off.roll_peak_deg,
+              on.roll_peak_deg, off.roll_end_deg, on.roll_end_deg, off.speed_max, on.speed_max);
+  EXPECT_GT(off.roll_peak_deg, 2.0);  // the burst rolls the trunk
+  EXPECT_GT(off.speed_max, 1.5 * rate);  // without the rate it comes back faster than the rate
+  EXPECT_LE(on.speed_max, rate * 1.05);
+  EXPECT_GT(on.roll_end_deg, off.roll_end_deg + 1.0);
+  const Run off_within = run(0.0, 0.019), on_within = run(rate, 0.019);  // within the deadband: no burst
+  for (size_t i = 0; i < off_within.nus.size(); ++i) EXPECT_EQ(off_within.nus[i], on_within.nus[i]) << i;
+}
+
 TEST(WholeBodyIk, PostureTaskBringsJointsToHomeWithFeetFixed) {
   const RobotModel& m = icub();
   const Standing st = walkref::standingAtHome(m);
