@@ -195,6 +195,21 @@ architectures:
       # 5.32 / 5.12; drift 4.85 / 4.88 -> 4.96 / 4.83. Robustness 0 of 84 not as expected; Table I 0.553 -> 0.584 m/s. Not in instantaneous_velocity (6 cells up, 3 down there, single support
       # right 7.5 -> 6.5 on seeds 0-3); not measured on Talos.
       predict_ticks: 1
+      # Once the lateral hip strategy has acted, the posture task brings the trunk and arms back at 0.5 rad/s at most
+      # (wholebody.angular_momentum_dcm_lateral_return_rate, session 12, docs/pushes.md "Session 12: the rebound
+      # after a push out over the stance foot"; off: --set wholebody.angular_momentum_dcm_lateral_return_rate=0):
+      # after a push out over the stance foot the trunk's return from its -30 deg roll at the posture gain (2.5
+      # rad/s) handed its momentum back while the retargeted swing landed, and the robot rebounded over the left
+      # foot. Measured on one build (ea49f94, iCub, nominal, ground truth), off -> on: single support right, seeds
+      # 0-7, 40 / 41.25 / 42.5 / 45 N x 0.2 s survived 8 / 0 / 0 / 0 -> 8 / 4 / 5 / 0 of 8 (0.25 rad/s: 6 / 3 / 6 at
+      # the first three, 0.1: 8 / 2 / 4 / 0); the cell with `--seeds 4` and `--seeds 8` 8.0 either way (a seed falls
+      # at 41.25 N); `dcmwalk pushes --arch mpc+velocity --seeds 2`, N s forward / backward / left / right: standing
+      # 13.0 / 13.0 / 19.5 / 19.5 -> 13.0 / 13.0 / 19.5 / 19.0 (right with `--seeds 4`: 19.0 either way); single
+      # support 12.5 / 15.5 / 16.5 / 8.0 -> 12.5 / 15.5 / 16.5 / 8.5; double support 14.5 / 16.0 / 10.5 / 10.5 ->
+      # 14.5 / 16.5 / 10.5 / 10.5 (backward with `--seeds 4`: 16.0 either way); plain walks (0.2 m/s, 2 m and 10 m,
+      # seeds 0-1) log.csv byte-identical (the strategy never acts); robustness 0 of 84 not as expected. No effect
+      # in mpc_position (the same grids survived run for run), not set there.
+      angular_momentum_dcm_lateral_return_rate: 0.5
     # Toe-down pitch of the rising swing foot, as in the position-controlled presets (planner.swing_pitch_ratio; off:
     # 0): it relieves the trailing ankle at lift-off. Without the task above it made this architecture fall more often
     # (see data/architectures/mpc_position.yaml); with it, a 4 cm swing (2 m at 0.2 m/s, seeds 0-1) fell at
