@@ -207,8 +207,8 @@ architectures:
       # 13.0 / 13.0 / 19.5 / 19.5 -> 13.0 / 13.0 / 19.5 / 19.0 (right with `--seeds 4`: 19.0 either way); single
       # support 12.5 / 15.5 / 16.5 / 8.0 -> 12.5 / 15.5 / 16.5 / 8.5; double support 14.5 / 16.0 / 10.5 / 10.5 ->
       # 14.5 / 16.5 / 10.5 / 10.5 (backward with `--seeds 4`: 16.0 either way); plain walks (0.2 m/s, 2 m and 10 m,
-      # seeds 0-1) log.csv byte-identical (the strategy never acts); robustness 0 of 84 not as expected. No effect
-      # in mpc_position (the same grids survived run for run), not set there.
+      # seeds 0-1) log.csv byte-identical (the strategy never acts); robustness 0 of 84 not as expected; Table I
+      # 0.584 m/s as before. Not set in mpc_position: seeds 0-7 at 35-40 N, 13 -> 14 of 40 survived (0.25, 0.5, 1.0).
       angular_momentum_dcm_lateral_return_rate: 0.5
     # Toe-down pitch of the rising swing foot, as in the position-controlled presets (planner.swing_pitch_ratio; off:
     # 0): it relieves the trailing ankle at lift-off. Without the task above it made this architecture fall more often
