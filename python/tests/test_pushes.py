@@ -385,3 +385,28 @@ def test_successive_retargets_delay_a_touchdown_by_delay_max_at_most_with_delay_
         late[flag] = (f["t_touchdown"][k] - (f["t_touchdown"][k - 1] + period), f["x"][k] - f["x"][k - 1])
     assert late["true"][0] <= 0.1 + 0.011 and late["false"][0] > 0.1 + 0.02, late
     assert late["false"][1] > 0.2 > late["true"][1], late
+
+
+def test_a_step_at_the_no_crossing_bound_lands_on_time_and_short_with_no_delay_at_width_min(tmp_path):
+    """9.5 N s to the left in double support (mpc+position, seed 1; docs/pushes.md session 12): in the next swing
+    the DCM sits on the left sole's outer edge, the right step is at the no-crossing bound (width_min) and, with
+    step_adjustment.no_delay_at_width_min off, each retarget trades a later touchdown for a lateral DCM offset the
+    step cannot take while the DCM runs on forward: the right foot lands more than 0.2 s late and more than 20 cm
+    ahead of the left one, the DCM ends ahead of the double-support polygon, no lift-off delay fires and the robot
+    falls. On (iCub's mpc+position) the foot lands at its planned touchdown 12 cm ahead, the step timing extends the
+    next double support while the DCM comes back over the right foot, and it walks on. Checked two ways: the fall
+    detector, and the landed footsteps (footsteps.csv: the planned touchdown is the previous one plus the step
+    period of the steps before the push)."""
+    import numpy as np
+    late = {}
+    for flag, fell in (("true", False), ("false", True)):
+        s, _, t_push = _walking_run("mpc+position", "double_support", "left", 9.5, 1, tmp_path / flag,
+                                    [f"step_adjustment.no_delay_at_width_min={flag}"])
+        assert s["fell"] == fell, (flag, s["fall_reason"])
+        f = np.genfromtxt(tmp_path / flag / "footsteps.csv", delimiter=",", names=True, dtype=None, encoding=None)
+        k = int(np.argmax(f["t_touchdown"] > t_push - pushes.STAND_BEFORE_S))  # the first landing after the push
+        assert f["foot"][k] == "right" and f["foot"][k - 1] == "left", f[k - 1:k + 1]
+        period = f["t_touchdown"][k - 1] - f["t_touchdown"][k - 2]
+        late[flag] = (f["t_touchdown"][k] - (f["t_touchdown"][k - 1] + period), f["x"][k] - f["x"][k - 1])
+    assert abs(late["true"][0]) <= 0.011 and late["false"][0] > 0.2, late
+    assert late["false"][1] > 0.2 and late["true"][1] < 0.13, late

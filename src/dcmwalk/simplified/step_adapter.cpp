@@ -141,6 +141,17 @@ const StepAdapterOut& StepAdapter::solve(const StepAdapterIn& in) {
     return Eigen::Vector2d(Pa * swingLegShift(omega_, p_.swing_leg_gain, D, p0, v0, zz.head<2>()));
   };
   Eigen::Vector2d S = Eigen::Vector2d::Zero();
+  // no_delay_at_width_min: a second pass with the touchdown no later than planned when the first ends at the
+  // no-crossing bound (the lateral variable at width_min) with a later touchdown.
+  const int lat_bound = side > 0 ? 0 : 1;  // lo (0) or hi (1) holds width_min on the swing's side
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      const double yb = lat_bound == 0 ? lo[1] : hi[1];
+      if (!p_.no_delay_at_width_min || !(std::abs(z[1] - yb) <= 1e-9) || !(z[2] > tau_nom)) break;
+      hi[2] = std::max(lo[2], tau_nom);
+      z = Eigen::Vector3d(u_nom.x(), u_nom.y(), tau_nom);
+      S.setZero();
+    }
   for (int it = 0; it < (leg ? 3 : 1); ++it) {
     if (leg) S = shift(z);
     // Residual b - b_nom = c + a tau - u with a = xi - r + S, c = r - b_nom.
@@ -155,6 +166,7 @@ const StepAdapterOut& StepAdapter::solve(const StepAdapterIn& in) {
     g[2] = 2.0 * (-wt * tau_nom + wb * a.dot(c));
     const bool ok = minimizeOverBox3(H, g, lo, hi, z);
     DCMWALK_CHECK(ok, "StepAdapter: empty box");
+  }
   }
   if (leg) S = shift(z);  // at the solution: W_b below is eq. (3)'s offset for the step returned
   const Eigen::Vector2d a = xi - r + S;

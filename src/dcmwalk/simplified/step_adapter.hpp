@@ -160,6 +160,14 @@ struct StepAdjustmentParams {
   // of the left one and the robot fell; with the delays bounded in all it lands 0.09 s late, 16 cm ahead, and walks
   // on.
   bool delay_from_first_plan = false;  ///< delay_max counts from the swing's touchdown as planned at its lift-off
+  // Off by default (session 12, docs/pushes.md "Session 12: double support left in the position architectures").
+  // Why: after a push to the left in double support (mpc+position, 9.5 N s, seed 1, ground truth) the right step
+  // sits at width_min and the DCM on the left sole's edge: the lateral residual is out of the step's reach, and the
+  // QP trades a later touchdown for it (each retarget up to delay_max against the plan in force); meanwhile the DCM
+  // runs on forward and the foot follows it: it landed 0.24 s late, 25 cm ahead of the left foot (0.12 planned),
+  // the DCM then ended ahead of the double-support polygon's front-left edge, the step timing did not wait, and the
+  // left step widened to 0.31 m and rolled.
+  bool no_delay_at_width_min = false;  ///< a retarget at the no-crossing bound keeps its planned touchdown (no later)
   // Level landing (WalkingController::levelLanding, controller/level_landing.hpp; position-controlled IK only,
   // whether or not `enabled`). Measured on one build (iCub, nominal, `dcmwalk pushes --arch mpc+position --arch
   // instantaneous+position --phase single_support --phase double_support --seeds 2`, off -> on with deadband 0.3
@@ -267,6 +275,10 @@ struct StepAdjustmentParams {
            "Walking: a retarget's touchdown comes at most delay_max after the swing's touchdown as planned when its "
            "single support began (off: after the touchdown of the plan in force, so that successive retargets can "
            "delay it by more than delay_max in all)");
+    v.flag("no_delay_at_width_min", no_delay_at_width_min,
+           "Walking: a retarget whose swing ends at the no-crossing bound (width_min) lands no later than the plan in "
+           "force (the QP is solved again with the touchdown at most the planned one): a later touchdown then only "
+           "buys a lateral DCM offset the step cannot take, and the step lengthens with the DCM's forward run");
     v.flag("level_landing", level_landing,
            "Position-controlled IK, walking: the swing (then landing) foot's reference is rotated about the stance "
            "sole by the inverse of the stance foot's estimated tilt, so that a foot lands on the floor while the stance "

@@ -454,6 +454,19 @@ architectures:
     # loses 1.5), standing and double support unchanged (on e17a7c3 + it: single support right 6.0 -> 6.5, double
     # support forward 11.0 -> 11.5, none lost). docs/pushes.md, session 9 "double support left in the MPC
     # architectures".
+    # A retarget at the no-crossing bound keeps its planned touchdown (step_adjustment.no_delay_at_width_min, session
+    # 12, docs/pushes.md "Session 12: double support left in the position architectures"; off: --set
+    # step_adjustment.no_delay_at_width_min=false). Why: after a push to the left in double support (9.5 N s, seed 1,
+    # ground truth) the right step sits at width_min with the DCM on the left sole's edge and the QP bought a lateral
+    # offset it cannot reach with a later touchdown: the foot landed 0.24 s late and 25 cm ahead of the left one, the
+    # DCM ended ahead of the double-support polygon, no lift-off delay fired and the robot fell; with it the foot
+    # lands on time 12 cm ahead, the step timing waits 0.3 s and it walks on. Measured on one build (ea49f94 + this,
+    # iCub, nominal, ground truth; off = the flag false): `dcmwalk pushes --arch mpc+position --seeds 2 --jobs 1`
+    # every cell the same except double support left 9.0 -> 9.5 N s; that cell's survived grid, seeds 0-7 at 9.0 /
+    # 9.5 / 10.0 / 10.5 N s: 8 / 4 / 0 / 0 -> 8 / 7 / 2 / 0 of 8; plain walks (0.2 m/s, 2 m and 10 m, seeds 0-1):
+    # log.csv byte-identical (no step is adjusted); robustness 0 of 84 not as expected; Table I: see the section.
+    step_adjustment:
+      no_delay_at_width_min: true
   instantaneous_position:
     # Step adjustment for outward steps only (step_adjustment.outward_only; session 8, docs/pushes.md; off:
     # step_adjustment.enabled=false): the swing retargets only when the adapter moves it out towards its own side,

@@ -346,3 +346,49 @@ TEST(StepAdapter, APushTowardsTheSwingSideLandsSoonerBeforeLandingWider) {
     EXPECT_NEAR((x - s->W_u - s->W_b).norm(), 0.0, 1e-9);
   }
 }
+
+// no_delay_at_width_min (session 12): a retarget that ends at the no-crossing bound with a later touchdown is solved
+// again with the touchdown no later than planned. Checked two ways on random pushes towards the stance side: that
+// solution against ProxQP on the same QP with T_max = T_nom, and every other retarget unchanged bit for bit.
+TEST(StepAdapter, ARetargetAtTheNoCrossingBoundLandsNoLaterThanPlannedWithNoDelayAtWidthMin) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  StepAdjustmentParams p_off, p_on;
+  p_on.no_delay_at_width_min = true;
+  StepAdapter a_off, a_on;
+  a_off.initialize(p_off, kOmega);
+  a_on.initialize(p_on, kOmega);
+  int at_bound_late = 0, other = 0;
+  for (int k = 0; k < 400; ++k) {
+    StepAdapterIn in = nominalStep(Vector2d(u(rng), u(rng)), M_PI * u(rng), 0.3 + 0.1 * (u(rng) + 1));
+    const double c = std::cos(in.stance_yaw), s = std::sin(in.stance_yaw);
+    const Vector2d fwd(c, s), left(-s, c);
+    // Right stance, the DCM pushed towards the stance side (to the right, up to its outer edge at -0.036 m) and
+    // forward or back: the left step is held at width_min and the lateral offset is out of its reach.
+    in.W_xi = in.W_p_stance + fwd * (0.03 + 0.04 * u(rng)) + left * (-0.034 + 0.03 * u(rng));
+    const StepAdapterOut o_off = a_off.solve(in);
+    const StepAdapterOut o_on = a_on.solve(in);
+    if (o_off.capturable) continue;
+    const Vector2d d = o_off.W_u - in.W_p_stance;
+    const bool at_bound = std::abs(left.dot(d) - p_off.width_min) < 1e-9;
+    if (at_bound && o_off.T > in.T_nom + 1e-9) {
+      ++at_bound_late;
+      EXPECT_LE(o_on.T, in.T_nom + 1e-12) << "case " << k;
+      StepAdapterIn in_nd = in;
+      in_nd.T_max = in.T_nom;
+      const Eigen::VectorXd x = proxqpSolution(p_off, in_nd, o_on);
+      EXPECT_NEAR((o_on.W_u - x.head<2>()).norm(), 0.0, 1e-6) << "case " << k;
+      EXPECT_NEAR(o_on.tau, x[2], 1e-6) << "case " << k;
+      EXPECT_NEAR((o_on.W_b - x.tail<2>()).norm(), 0.0, 1e-6) << "case " << k;
+      EXPECT_LE(o_on.W_u.dot(fwd) - in.W_p_stance.dot(fwd), o_off.W_u.dot(fwd) - in.W_p_stance.dot(fwd) + 1e-12)
+          << "case " << k << ": no later touchdown, no longer step";
+    } else {
+      ++other;
+      EXPECT_EQ(o_on.W_u, o_off.W_u) << "case " << k;
+      EXPECT_EQ(o_on.T, o_off.T) << "case " << k;
+      EXPECT_EQ(o_on.W_b, o_off.W_b) << "case " << k;
+    }
+  }
+  EXPECT_GT(at_bound_late, 20);  // the case the switch is for is exercised
+  EXPECT_GT(other, 20);          // and so is the rest
+}
