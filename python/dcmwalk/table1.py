@@ -11,6 +11,7 @@ import concurrent.futures as cf
 import csv
 import hashlib
 import json
+import math
 import os
 import sys
 import time
@@ -108,13 +109,29 @@ def _search(arch, args, out, log, client):
 
 
 FAST_GAIT = os.path.join(os.path.dirname(__file__), "data", "presets", "fast_gait.yaml")
+# The robots fast_gait.yaml was measured on (its comments): its 0.5 s steps and 0.34 m step length are iCub's. Talos
+# with it falls at 0.1 m/s in mpc+velocity (session 12, docs/pushes.md "Session 12: Talos ..."), so another robot's
+# Table I walks its own robot file's gait, up to that gait's speed limit.
+FAST_GAIT_ROBOTS = ("icub_v2_5",)
+
+
+def default_config(args):
+    """--config when none is given: fast_gait for the robots it was measured on; else none, with --v-max lowered to
+    the robot's own gait limit (to the 0.1 mm/s below), so that the search tries no speed the config check refuses."""
+    from .robustness import _limit, gait
+    robot = getattr(args, "robot", None)
+    if robot is None or os.path.splitext(os.path.basename(robot))[0] in FAST_GAIT_ROBOTS:
+        return [FAST_GAIT]
+    limit = math.floor(_limit(gait(robot)) * 1e4) / 1e4
+    args.v_max = min(args.v_max, limit)
+    return []
 
 
 def run(args):
     from .cli import ARCHS
     out = args.out
     if not args.config:  # planner limits that admit the whole speed range of the search (up to 0.6 m/s)
-        args.config = [FAST_GAIT]
+        args.config = default_config(args)
     os.makedirs(out, exist_ok=True)
     archs = [a for a in ARCHS if not args.arch or f"{a[0]}+{a[1]}" in args.arch]
     t0 = time.time()
@@ -175,7 +192,7 @@ def run(args):
     lines = [
         f"# Table I: maximum straight walking speed ({args.distance:g} m, nominal realism)", "",
         f"Bisection over the commanded speed in [{args.v_min}, {args.v_max}] m/s, resolution {args.tol} m/s, "
-        f"config {', '.join(os.path.basename(c) for c in args.config)}, "
+        f"config {', '.join(os.path.basename(c) for c in args.config) or 'none (the robot file gait)'}, "
         f"seeds {args.seed}..{args.seed + max(1, getattr(args, 'seeds', 1)) - 1} (all must walk); "
         f"tracking errors and cycle times at the highest speed walked: errors in the estimator frame (the "
         f"controller's estimate against its plan, as in the paper) and, marked true, against the simulator's ground "
