@@ -37,11 +37,11 @@ def _trial_walk(arch, speed, args, out, seed):
 def _why_not_walked(status, s, distance):
     """Why a trial's walk does not count, for the progress line and table1.md: the fall's reason, the safe stop's
     (a walk that stopped itself safely, e.g. on an F/T reading it took for a fault), or the distance short of the
-    walk's."""
+    walk's, or the failure's (a walk that could not go on, e.g. a replan the planner refused)."""
     if s.get("fall_reason"):
         return s["fall_reason"]
     if status != "ok":
-        return status
+        return f"{status}: {s['failure']}" if s.get("failure") else status
     if s.get("safe_stop"):
         return (f"safe stop at {s.get('safe_stop_time_s', float('nan')):.2f} s ({s.get('safe_stop_reason', '')}) "
                 f"after {s.get('distance_m', 0.0):.2f} m")
@@ -117,12 +117,14 @@ FAST_GAIT_ROBOTS = ("icub_v2_5",)
 
 def default_config(args):
     """--config when none is given: fast_gait for the robots it was measured on; else none, with --v-max lowered to
-    the robot's own gait limit (to the 0.1 mm/s below), so that the search tries no speed the config check refuses."""
+    99 % of the robot's own gait limit (to the 0.1 mm/s below), so that the search tries no speed the config check
+    refuses: at the limit itself the unicycle planner finds no admissible step (Talos, 0.353 m/s: "no admissible
+    impact time"), as `dcmwalk robustness` found, whose speed grid ends at 99 % of it too."""
     from .robustness import _limit, gait
     robot = getattr(args, "robot", None)
     if robot is None or os.path.splitext(os.path.basename(robot))[0] in FAST_GAIT_ROBOTS:
         return [FAST_GAIT]
-    limit = math.floor(_limit(gait(robot)) * 1e4) / 1e4
+    limit = math.floor(0.99 * _limit(gait(robot)) * 1e4) / 1e4
     args.v_max = min(args.v_max, limit)
     return []
 

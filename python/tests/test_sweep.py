@@ -177,12 +177,15 @@ def test_a_table1_trial_that_does_not_count_says_why_a_fall_a_safe_stop_or_a_sho
     assert _why_not_walked("ok", stopped, 10.0) == "safe stop at 7.06 s (L_wrench unloaded in stance) after 2.53 m"
     assert _why_not_walked("ok", {"fell": False, "distance_m": 9.0}, 10.0) == "walked 9.00 m of 10 m"
     assert _why_not_walked("crashed", {"fall_reason": ""}, 10.0) == "crashed"
+    assert _why_not_walked("failed", {"fell": False, "failed": True, "failure": "replan failed: no admissible impact "
+                                      "time"}, 10.0) == "failed: replan failed: no admissible impact time"
 
 
 def test_table1_walks_fast_gait_on_icub_and_another_robots_own_gait_up_to_its_speed_limit():
     """fast_gait.yaml was measured on iCub (Talos with it falls at 0.1 m/s in mpc+velocity, session 12): without
     --config the benchmark uses it for iCub only; Talos walks its robot file's gait, the search's top speed lowered
-    to that gait's limit, which the config check admits, while 0.2 mm/s more it refuses naming scenario.speed."""
+    to 99 % of that gait's limit (the config check admits it, and refuses the limit plus 0.2 mm/s, naming
+    scenario.speed)."""
     import argparse
     from dcmwalk import _core, table1
     from dcmwalk.cli import _command_defaults
@@ -192,8 +195,12 @@ def test_table1_walks_fast_gait_on_icub_and_another_robots_own_gait_up_to_its_sp
     a = argparse.Namespace(robot="talos", v_max=0.6)
     assert table1.default_config(a) == [] and 0.3 < a.v_max < 0.6
     at = ["robot=talos", "scenario.mode=velocity"]
+    from dcmwalk.robustness import _limit, gait
+    limit = _limit(gait("talos"))
+    assert a.v_max == pytest.approx(0.99 * limit, abs=1e-4)
     _core.resolve_config([], at + [f"scenario.speed={a.v_max}"], _command_defaults())
+    _core.resolve_config([], at + [f"scenario.speed={limit - 1e-5:.5f}"], _command_defaults())
     with pytest.raises(Exception, match="scenario.speed"):
-        _core.resolve_config([], at + [f"scenario.speed={a.v_max + 2e-4}"], _command_defaults())
+        _core.resolve_config([], at + [f"scenario.speed={limit + 2e-4}"], _command_defaults())
     a = argparse.Namespace(robot="talos", v_max=0.2)  # a lower --v-max stays
     assert table1.default_config(a) == [] and a.v_max == 0.2
