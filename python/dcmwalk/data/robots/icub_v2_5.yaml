@@ -195,9 +195,10 @@ architectures:
       # 5.32 / 5.12; drift 4.85 / 4.88 -> 4.96 / 4.83. Robustness 0 of 84 not as expected; Table I 0.553 -> 0.584 m/s. Not in instantaneous_velocity (6 cells up, 3 down there, single support
       # right 7.5 -> 6.5 on seeds 0-3); not measured on Talos.
       predict_ticks: 1
-      # Once the lateral hip strategy has acted, the posture task brings the trunk and arms back at 0.5 rad/s at most
+      # Left OFF (session 12's lead turned it back off after the measurement at the end of this comment): with it,
+      # once the lateral hip strategy has acted, the posture task brings the trunk and arms back at 0.5 rad/s at most
       # (wholebody.angular_momentum_dcm_lateral_return_rate, session 12, docs/pushes.md "Session 12: the rebound
-      # after a push out over the stance foot"; off: --set wholebody.angular_momentum_dcm_lateral_return_rate=0):
+      # after a push out over the stance foot"; on: --set wholebody.angular_momentum_dcm_lateral_return_rate=0.5):
       # after a push out over the stance foot the trunk's return from its -30 deg roll at the posture gain (2.5
       # rad/s) handed its momentum back while the retargeted swing landed, and the robot rebounded over the left
       # foot. Measured on one build (ea49f94, iCub, nominal, ground truth), off -> on: single support right, seeds
@@ -209,7 +210,12 @@ architectures:
       # 14.5 / 16.5 / 10.5 / 10.5 (backward with `--seeds 4`: 16.0 either way); plain walks (0.2 m/s, 2 m and 10 m,
       # seeds 0-1) log.csv byte-identical (the strategy never acts); robustness 0 of 84 not as expected; Table I
       # 0.584 m/s as before. Not set in mpc_position: seeds 0-7 at 35-40 N, 13 -> 14 of 40 survived (0.25, 0.5, 1.0).
-      angular_momentum_dcm_lateral_return_rate: 0.5
+      # Why off: it costs fast walking, where the lateral hip strategy acts. Table I seeds 2-3 (`dcmwalk benchmark
+      # --workers 1 --seeds 2 --seed 2 --v-min 0.35`, build of e7ed4ce) 0.600 -> 0.584 m/s: seed 3 at 0.600 m/s falls
+      # at 8.4 s (2.3 m) with it, walks the 10 m with it at 0; seeds 4-7 at 0.600 m/s (`dcmwalk walk --preset
+      # fast_gait --speed 0.6 --distance 10`) walk 3 of 4 at 0, 0 of 4 at 0.5 (falls at 2.5-3.2 m). The pushes
+      # gain is past the cell's limit (more seeds survive 41-43 N), not in the limit (8.0 on 4 and 8 seeds).
+      angular_momentum_dcm_lateral_return_rate: 0
     # Toe-down pitch of the rising swing foot, as in the position-controlled presets (planner.swing_pitch_ratio; off:
     # 0): it relieves the trailing ankle at lift-off. Without the task above it made this architecture fall more often
     # (see data/architectures/mpc_position.yaml); with it, a 4 cm swing (2 m at 0.2 m/s, seeds 0-1) fell at
