@@ -358,6 +358,18 @@ def test_an_outward_retarget_that_mostly_steps_back_is_not_taken(tmp_path):
                                                                                                     steps["90"][k])
 
 
+def _first_right_landing_after(run, t_push):
+    """The first landing after the push (footsteps.csv of a run folder; a right step after a left one): how late it
+    is against the touchdown planned before the push (the previous touchdown plus the step period of the steps
+    before) [s], and how far ahead of the left foot it lands [m]."""
+    import numpy as np
+    f = np.genfromtxt(run / "footsteps.csv", delimiter=",", names=True, dtype=None, encoding=None)
+    k = int(np.argmax(f["t_touchdown"] > t_push - pushes.STAND_BEFORE_S))
+    assert f["foot"][k] == "right" and f["foot"][k - 1] == "left", f[k - 1:k + 1]
+    period = f["t_touchdown"][k - 1] - f["t_touchdown"][k - 2]
+    return f["t_touchdown"][k] - (f["t_touchdown"][k - 1] + period), f["x"][k] - f["x"][k - 1]
+
+
 def test_successive_retargets_delay_a_touchdown_by_delay_max_at_most_with_delay_from_first_plan(tmp_path):
     """7 N s to the left in double support (mpc+velocity, seed 0; docs/pushes.md session 9, "double support left in
     the MPC architectures"): in the next swing the DCM sits just inside the left sole's edge, the step is at the
@@ -370,7 +382,6 @@ def test_successive_retargets_delay_a_touchdown_by_delay_max_at_most_with_delay_
     stance edge (on in mpc+velocity since) this push walks either way, so both runs have it off (walking `phases`,
     session 9's default there), and without session 11's delay predictor (wholebody.predict_ticks, on in mpc+velocity
     since, which saves this push with the flag off too): the delay bound is checked alone."""
-    import numpy as np
     late = {}
     for flag, fell in (("true", False), ("false", True)):
         s, _, t_push = _walking_run("mpc+velocity", "double_support", "left", 7.0, 0, tmp_path / flag,
@@ -378,11 +389,7 @@ def test_successive_retargets_delay_a_touchdown_by_delay_max_at_most_with_delay_
                                      "wholebody.angular_momentum_dcm_lateral_walking=phases",
                                      "wholebody.predict_ticks=0"])
         assert s["fell"] == fell, (flag, s["fall_reason"])
-        f = np.genfromtxt(tmp_path / flag / "footsteps.csv", delimiter=",", names=True, dtype=None, encoding=None)
-        k = int(np.argmax(f["t_touchdown"] > t_push - pushes.STAND_BEFORE_S))  # the first landing after the push
-        assert f["foot"][k] == "right" and f["foot"][k - 1] == "left", f[k - 1:k + 1]
-        period = f["t_touchdown"][k - 1] - f["t_touchdown"][k - 2]
-        late[flag] = (f["t_touchdown"][k] - (f["t_touchdown"][k - 1] + period), f["x"][k] - f["x"][k - 1])
+        late[flag] = _first_right_landing_after(tmp_path / flag, t_push)
     assert late["true"][0] <= 0.1 + 0.011 and late["false"][0] > 0.1 + 0.02, late
     assert late["false"][1] > 0.2 > late["true"][1], late
 
@@ -397,16 +404,11 @@ def test_a_step_at_the_no_crossing_bound_lands_on_time_and_short_with_no_delay_a
     next double support while the DCM comes back over the right foot, and it walks on. Checked two ways: the fall
     detector, and the landed footsteps (footsteps.csv: the planned touchdown is the previous one plus the step
     period of the steps before the push)."""
-    import numpy as np
     late = {}
     for flag, fell in (("true", False), ("false", True)):
         s, _, t_push = _walking_run("mpc+position", "double_support", "left", 9.5, 1, tmp_path / flag,
                                     [f"step_adjustment.no_delay_at_width_min={flag}"])
         assert s["fell"] == fell, (flag, s["fall_reason"])
-        f = np.genfromtxt(tmp_path / flag / "footsteps.csv", delimiter=",", names=True, dtype=None, encoding=None)
-        k = int(np.argmax(f["t_touchdown"] > t_push - pushes.STAND_BEFORE_S))  # the first landing after the push
-        assert f["foot"][k] == "right" and f["foot"][k - 1] == "left", f[k - 1:k + 1]
-        period = f["t_touchdown"][k - 1] - f["t_touchdown"][k - 2]
-        late[flag] = (f["t_touchdown"][k] - (f["t_touchdown"][k - 1] + period), f["x"][k] - f["x"][k - 1])
+        late[flag] = _first_right_landing_after(tmp_path / flag, t_push)
     assert abs(late["true"][0]) <= 0.011 and late["false"][0] > 0.2, late
     assert late["false"][1] > 0.2 and late["true"][1] < 0.13, late
