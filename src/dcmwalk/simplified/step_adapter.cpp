@@ -141,32 +141,34 @@ const StepAdapterOut& StepAdapter::solve(const StepAdapterIn& in) {
     return Eigen::Vector2d(Pa * swingLegShift(omega_, p_.swing_leg_gain, D, p0, v0, zz.head<2>()));
   };
   Eigen::Vector2d S = Eigen::Vector2d::Zero();
-  // no_delay_at_width_min: a second pass with the touchdown no later than planned when the first ends at the
-  // no-crossing bound (the lateral variable at width_min) with a later touchdown.
-  const int lat_bound = side > 0 ? 0 : 1;  // lo (0) or hi (1) holds width_min on the swing's side
-  for (int pass = 0; pass < 2; ++pass) {
-    if (pass == 1) {
-      const double yb = lat_bound == 0 ? lo[1] : hi[1];
-      if (!p_.no_delay_at_width_min || !(std::abs(z[1] - yb) <= 1e-9) || !(z[2] > tau_nom)) break;
-      hi[2] = std::max(lo[2], tau_nom);
-      z = Eigen::Vector3d(u_nom.x(), u_nom.y(), tau_nom);
-      S.setZero();
+  // The box QP in z = (u, tau), with eq. (3)'s leg term re-evaluated at the last solution (3 passes with it).
+  auto solveOnBox = [&] {
+    for (int it = 0; it < (leg ? 3 : 1); ++it) {
+      if (leg) S = shift(z);
+      // Residual b - b_nom = c + a tau - u with a = xi - r + S, c = r - b_nom.
+      const Eigen::Vector2d a = xi - r + S;
+      Eigen::Matrix3d H;
+      H.topLeftCorner<2, 2>() = 2.0 * (wu + wb) * Eigen::Matrix2d::Identity();
+      H.topRightCorner<2, 1>() = -2.0 * wb * a;
+      H.bottomLeftCorner<1, 2>() = -2.0 * wb * a.transpose();
+      H(2, 2) = 2.0 * (wt + wb * a.squaredNorm());
+      Eigen::Vector3d g;
+      g.head<2>() = -2.0 * (wu * u_nom + wb * c);
+      g[2] = 2.0 * (-wt * tau_nom + wb * a.dot(c));
+      const bool ok = minimizeOverBox3(H, g, lo, hi, z);
+      DCMWALK_CHECK(ok, "StepAdapter: empty box");
     }
-  for (int it = 0; it < (leg ? 3 : 1); ++it) {
-    if (leg) S = shift(z);
-    // Residual b - b_nom = c + a tau - u with a = xi - r + S, c = r - b_nom.
-    const Eigen::Vector2d a = xi - r + S;
-    Eigen::Matrix3d H;
-    H.topLeftCorner<2, 2>() = 2.0 * (wu + wb) * Eigen::Matrix2d::Identity();
-    H.topRightCorner<2, 1>() = -2.0 * wb * a;
-    H.bottomLeftCorner<1, 2>() = -2.0 * wb * a.transpose();
-    H(2, 2) = 2.0 * (wt + wb * a.squaredNorm());
-    Eigen::Vector3d g;
-    g.head<2>() = -2.0 * (wu * u_nom + wb * c);
-    g[2] = 2.0 * (-wt * tau_nom + wb * a.dot(c));
-    const bool ok = minimizeOverBox3(H, g, lo, hi, z);
-    DCMWALK_CHECK(ok, "StepAdapter: empty box");
-  }
+  };
+  solveOnBox();
+  // no_delay_at_width_min: solved again with the touchdown no later than planned when the solution ends at the
+  // no-crossing bound (the lateral variable at width_min: lo on the left swing's side, hi on the right's) with a
+  // later touchdown.
+  const double y_width_min = side > 0 ? lo[1] : hi[1];
+  if (p_.no_delay_at_width_min && std::abs(z[1] - y_width_min) <= 1e-9 && z[2] > tau_nom) {
+    hi[2] = std::max(lo[2], tau_nom);
+    z = Eigen::Vector3d(u_nom.x(), u_nom.y(), tau_nom);
+    S.setZero();
+    solveOnBox();
   }
   if (leg) S = shift(z);  // at the solution: W_b below is eq. (3)'s offset for the step returned
   const Eigen::Vector2d a = xi - r + S;
