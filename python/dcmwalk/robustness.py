@@ -151,8 +151,8 @@ def grid(g):
     [com_height_min, com_height_max], the middle of the home height and the top, and 2 % of the home height beyond
     each end, to the cm (no bounds: +-6 % of the home height); swing height 0.5-5 x the robot's; step duration the
     robot's -2 .. +4.5 half-widths of its [step_duration_min, step_duration_max] (min and max move with it);
-    double-support fraction 0.1-0.6; step width the robot's -6 .. +3 cm; speed 0 to 99 % of the gait limit (to
-    5 mm/s); yaw rate to step_yaw_max_deg / step_duration_min (at 0.2 m/s a robot's turn may end before it,
+    double-support fraction 0.1-0.6; step width the robot's -6 .. +3 cm; speed 0 to the gait limit (to the
+    5 mm/s below); yaw rate to step_yaw_max_deg / step_duration_min (at 0.2 m/s a robot's turn may end before it,
     yaw_limit_deg(): the points above are then expected refused)."""
     h0, hs, t0, w0 = g["com_height"], g["swing_height"], g["step_duration_nominal"], g["step_width_nominal"]
     bounded = g.get("com_height_min", 0.0) > 0.05 + 1e-9 or g.get("com_height_max", 3.0) < 3.0 - 1e-9
@@ -188,7 +188,7 @@ def grid(g):
                                        [_r(w0 + d) for d in (-0.06, -0.04, -0.02, 0, 0.02, 0.03)], width),
         "scenario.speed": (f"forward speed, 0 to the gait limit {v_max:.3f} m/s", "m/s",
                            sorted({v for v in (0.0, 0.05, 0.1, 0.15, 0.2) if v < v_max} |
-                                  {_r(math.floor(0.99 * v_max / 0.005) * 0.005)}), lambda v: _at_speed(_r(v, 1e-4))),
+                                  {_r(math.floor(v_max / 0.005 + 1e-9) * 0.005)}), lambda v: _at_speed(_r(v, 1e-4))),
         "scenario.yaw_rate_deg": (f"yaw rate at 0.2 m/s, up to the step yaw limit {yaw_max:.1f} deg/s (the turn's "
                                   f"limit at 0.2 m/s: {yaw_limit_deg(g, SPEED):.1f} deg/s)", "deg/s",
                                   sorted({y for y in (0, 5, 10, 15, 20) if y < yaw_max} | {math.floor(yaw_max)}),

@@ -117,14 +117,14 @@ FAST_GAIT_ROBOTS = ("icub_v2_5",)
 
 def default_config(args):
     """--config when none is given: fast_gait for the robots it was measured on; else none, with --v-max lowered to
-    99 % of the robot's own gait limit (to the 0.1 mm/s below), so that the search tries no speed the config check
-    refuses: at the limit itself the unicycle planner finds no admissible step (Talos, 0.353 m/s: "no admissible
-    impact time"), as `dcmwalk robustness` found, whose speed grid ends at 99 % of it too."""
+    the robot's own gait limit (to the 0.1 mm/s below), so that the search tries no speed the config check refuses.
+    The limit itself walks since session 13 (the planner pulls a step a few mm too long back to the limit; before,
+    the first replan at Talos's 0.3531 m/s found "no admissible impact time" and the search stopped at 99 %)."""
     from .robustness import _limit, gait
     robot = getattr(args, "robot", None)
     if robot is None or os.path.splitext(os.path.basename(robot))[0] in FAST_GAIT_ROBOTS:
         return [FAST_GAIT]
-    limit = math.floor(0.99 * _limit(gait(robot)) * 1e4) / 1e4
+    limit = math.floor(_limit(gait(robot)) * 1e4) / 1e4
     args.v_max = min(args.v_max, limit)
     return []
 

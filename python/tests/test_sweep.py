@@ -181,11 +181,12 @@ def test_a_table1_trial_that_does_not_count_says_why_a_fall_a_safe_stop_or_a_sho
                                       "time"}, 10.0) == "failed: replan failed: no admissible impact time"
 
 
-def test_table1_walks_fast_gait_on_icub_and_another_robots_own_gait_up_to_its_speed_limit():
+def test_table1_walks_fast_gait_on_icub_and_another_robots_own_gait_up_to_its_speed_limit(tmp_path):
     """fast_gait.yaml was measured on iCub (Talos with it falls at 0.1 m/s in mpc+velocity, session 12): without
     --config the benchmark uses it for iCub only; Talos walks its robot file's gait, the search's top speed lowered
-    to 99 % of that gait's limit (the config check admits it, and refuses the limit plus 0.2 mm/s, naming
-    scenario.speed)."""
+    to that gait's limit (the config check admits it, and refuses the limit plus 0.2 mm/s, naming scenario.speed);
+    a walk at that top speed passes the first replans, where it failed before session 13 ("no admissible impact
+    time" at 1.4 cm)."""
     import argparse
     from dcmwalk import _core, table1
     from dcmwalk.cli import _command_defaults
@@ -197,10 +198,13 @@ def test_table1_walks_fast_gait_on_icub_and_another_robots_own_gait_up_to_its_sp
     at = ["robot=talos", "scenario.mode=velocity"]
     from dcmwalk.robustness import _limit, gait
     limit = _limit(gait("talos"))
-    assert a.v_max == pytest.approx(0.99 * limit, abs=1e-4)
+    assert limit - 1e-4 <= a.v_max <= limit
     _core.resolve_config([], at + [f"scenario.speed={a.v_max}"], _command_defaults())
     _core.resolve_config([], at + [f"scenario.speed={limit - 1e-5:.5f}"], _command_defaults())
     with pytest.raises(Exception, match="scenario.speed"):
         _core.resolve_config([], at + [f"scenario.speed={limit + 2e-4}"], _command_defaults())
     a = argparse.Namespace(robot="talos", v_max=0.2)  # a lower --v-max stays
     assert table1.default_config(a) == [] and a.v_max == 0.2
+    s = json.loads(_core.walk_json([], at + [f"scenario.speed={a.v_max}", "scenario.distance=0.6"], str(tmp_path),
+                                   None, _command_defaults()))
+    assert not s["failed"] and not s["fell"] and s["distance_m"] > 0.5, s.get("failure")

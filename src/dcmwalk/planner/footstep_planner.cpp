@@ -194,11 +194,17 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
 
   // The best impact tick of foot s's step from the stance foot st after tick prev (cost: step duration and length
   // against their nominal values), -1 when none is admissible.
-  auto bestStep = [&](Foot s, const FootPose& st, int prev, FootPose& best_pose) {
+  // With pull_back, when every tick is admissible in width and yaw but too long, the shortest of those steps is
+  // taken, pulled back along the stance sole's x axis to the length limit (its width kept). A command within
+  // maxSpeed() never asks more than the limit from feet on the path, but a replan starts from the measured feet, a
+  // few mm off it: at the gait limit itself (Talos, 0.35312 m/s, 10 m) the first replan of every architecture found
+  // no step before this. The first-swing choice below asks for steps admissible as they are (no pull_back).
+  auto bestStep = [&](Foot s, const FootPose& st, int prev, FootPose& best_pose, bool pull_back) {
     const double side = s == Foot::Left ? 1.0 : -1.0;
     const double cs = std::cos(st.yaw), ss = std::sin(st.yaw);
-    double best = std::numeric_limits<double>::infinity();
-    int best_tick = -1;
+    double best = std::numeric_limits<double>::infinity(), shortest = best;
+    int best_tick = -1, short_tick = -1;
+    FootPose short_pose;
     for (int tick = prev + tmin; tick <= prev + tmax; ++tick) {
       const FootPose cand = footOnPath(U[std::min(tick, last)], s, w, z);
       const Eigen::Vector2d d = cand.W_p.head<2>() - st.W_p.head<2>();
@@ -207,7 +213,18 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
       const double forward = cs * d.x() + ss * d.y();  // < 0: a backward step
       const double L_max = forward < 0.0 ? p.step_length_backward_max : p.step_length_max;
       const double dyaw = std::abs(wrapAngle(cand.yaw - st.yaw));
-      if (L > L_max + 1e-12 || lateral < p.step_width_min - 1e-12 || dyaw > yaw_max + 1e-12) continue;
+      if (lateral < p.step_width_min - 1e-12 || dyaw > yaw_max + 1e-12) continue;
+      if (L > L_max + 1e-12) {
+        if (L - L_max < shortest && lateral < L_max) {
+          shortest = L - L_max;
+          short_tick = tick;
+          short_pose = cand;
+          const double fwd = std::copysign(std::sqrt(L_max * L_max - lateral * lateral), forward) * (1.0 - 1e-12);
+          short_pose.W_p.head<2>() = st.W_p.head<2>() + fwd * Eigen::Vector2d(cs, ss) +
+                                     side * lateral * Eigen::Vector2d(-ss, cs);
+        }
+        continue;
+      }
       const double et = (tick * dt - prev * dt - p.step_duration_nominal) / p.step_duration_nominal;
       const double ep = (L_max - L) / L_max;
       const double J = p.cost_weight_time * et * et + p.cost_weight_position * ep * ep;
@@ -216,6 +233,10 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
         best_tick = tick;
         best_pose = cand;
       }
+    }
+    if (best_tick < 0 && short_tick >= 0 && pull_back) {
+      best_pose = short_pose;
+      return short_tick;
     }
     return best_tick;
   };
@@ -232,8 +253,8 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
     // middle is a long backward one (0.197 m against step_length_backward_max 0.18 for iCub after a 0.23 m forward
     // stride) while the front foot's is a forward one within step_length_max.
     FootPose unused;
-    const bool s_ok = bestStep(s, feet[static_cast<int>(other(s))], 0, unused) >= 0;
-    const bool o_ok = !s_ok && bestStep(other(s), feet[static_cast<int>(s)], 0, unused) >= 0;
+    const bool s_ok = bestStep(s, feet[static_cast<int>(other(s))], 0, unused, false) >= 0;
+    const bool o_ok = !s_ok && bestStep(other(s), feet[static_cast<int>(s)], 0, unused, false) >= 0;
     if (o_ok) s = other(s);
     // Neither (a stride longer than either step to the middle: 0.25 m for iCub): a command that leaves the unicycle
     // where it is stands beside the front foot instead, the back foot stepping up to it (the safe stop's beside gait,
@@ -258,7 +279,7 @@ std::vector<Footstep> planFootsteps(const PlannerParams& p, const FootPose& left
   while (!(prev >= last && at_final(0) && at_final(1))) {
     if (steps.size() > 20000) throw PlanError("command: the walk needs more than 20000 footsteps");
     FootPose best_pose;
-    const int best_tick = bestStep(s, feet[static_cast<int>(other(s))], prev, best_pose);
+    const int best_tick = bestStep(s, feet[static_cast<int>(other(s))], prev, best_pose, true);
     if (best_tick < 0)
       throw PlanError("command: no admissible impact time for the " + std::string(footName(s)) + " footstep after t = " +
                       str(prev * dt) + " s of the unicycle path (it needs a step longer than planner.step_length_max, " +

@@ -563,12 +563,61 @@ TEST(Footsteps, ZeroSpeedFromARecoveryStrideEndsSideBySideWithinTheLimits) {
       if (stride < 0.24) {  // at the stride's middle, the front foot first
         EXPECT_EQ(steps.front().foot, front);
         EXPECT_NEAR(feet[0].W_p.x(), 0.5 * stride, 1e-6);
-        EXPECT_THROW(planFootsteps(p, left, right, stop, static_cast<int>(other(front))), PlanError);
+        // The back foot first (the controller's choice mid-walk): its step to the middle is 0.197 m backward, too
+        // long, so it is pulled back to step_length_backward_max and the front foot then steps beside it.
+        std::vector<Footstep> back_first;
+        ASSERT_NO_THROW(back_first = planFootsteps(p, left, right, stop, static_cast<int>(other(front))));
+        ASSERT_FALSE(back_first.empty());
+        EXPECT_EQ(back_first.front().foot, other(front));
+        const FootPose& b = back_first.front().pose;
+        const FootPose& f = front == Foot::Left ? left : right;
+        EXPECT_NEAR(std::hypot(b.W_p.x() - f.W_p.x(), b.W_p.y() - f.W_p.y()), p.step_length_backward_max, 1e-9);
       } else {  // beside the front foot, which does not move: one step
         EXPECT_EQ(steps.size(), 1u);
         EXPECT_EQ(steps.front().foot, other(front));
         EXPECT_NEAR(feet[0].W_p.x(), stride, 1e-6);
       }
     }
+  }
+}
+
+// A command at the gait limit itself (v = maxSpeed(): every step exactly step_length_max long from feet on the path)
+// from feet a few mm behind and outside the path: the steps that would be too long are pulled back to the limit
+// along the stance sole's x axis with their width kept, every limit holds, and the feet end side by side at the
+// path's end. From the feet on the path the same command gives steps of length maxSpeed() T_min to 1e-9 m.
+TEST(Footsteps, CommandAtTheGaitLimitFromFeetOffThePathIsPlannedWithinEveryLimit) {
+  PlannerParams p;  // Talos's gait: 0.30 m, 0.17 m wide, 0.7 s
+  p.step_length_max = 0.30;
+  p.step_width_nominal = 0.17;
+  p.step_width_min = 0.15;
+  p.step_duration_min = 0.7;
+  p.step_duration_nominal = 0.8;
+  p.step_duration_max = 1.0;
+  p.nominal_speed = 0.3;
+  const double v = p.maxSpeed();
+  const WalkCommand c = WalkCommand::velocity(v, 0.0, 6.0);
+  const FootPose on_l = pose(0, 0.085), on_r = pose(0, -0.085);
+  std::vector<Footstep> on;
+  ASSERT_NO_THROW(on = planFootsteps(p, on_l, on_r, c, 1));
+  ASSERT_GT(on.size(), 4u);
+  EXPECT_NEAR((on[1].pose.W_p - on[0].pose.W_p).head<2>().norm(), p.step_length_max, 1e-9);
+  for (const double off : {0.001, 0.003, 0.01}) {
+    const FootPose left = pose(-off, 0.085 + off), right = pose(-off, -0.085 - off);
+    std::vector<Footstep> steps;
+    ASSERT_NO_THROW(steps = planFootsteps(p, left, right, c, 1)) << "offset " << off;
+    ASSERT_FALSE(steps.empty());
+    FootPose feet[2] = {left, right};
+    double worst = 0.0;
+    for (const Footstep& s : steps) {
+      const FootPose& st = feet[static_cast<int>(other(s.foot))];
+      const Eigen::Vector2d d = s.pose.W_p.head<2>() - st.W_p.head<2>();
+      EXPECT_LE(d.norm(), p.step_length_max + 1e-9) << "offset " << off;
+      EXPECT_GE(std::abs(d.y()), p.step_width_min - 1e-9) << "offset " << off;
+      worst = std::max(worst, d.norm());
+      feet[static_cast<int>(s.foot)] = s.pose;
+    }
+    EXPECT_NEAR(worst, p.step_length_max, 1e-9);  // some step was pulled back to the limit
+    EXPECT_NEAR(feet[0].W_p.x(), feet[1].W_p.x(), 1e-6) << "offset " << off;  // side by side at the end
+    EXPECT_NEAR(feet[0].W_p.y() - feet[1].W_p.y(), p.step_width_nominal, 1e-6) << "offset " << off;
   }
 }
