@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "dcmwalk/common/so3.hpp"
 #include "dcmwalk/planner/walking_plan.hpp"
@@ -22,12 +25,25 @@ WalkingPlan plan(const WalkCommand& c, const PlannerParams& p = PlannerParams())
   return planWalk(p, FootGeometry(), pose(0, 0.08), pose(0, -0.08), c);
 }
 
-void expectStepsWithinLimits(const WalkingPlan& w, const FootPose& left = pose(0, 0.08),
-                             const FootPose& right = pose(0, -0.08)) {
-  const PlannerParams& p = w.params();
+/// A gait: step length limit, nominal and minimum width [m], shortest, nominal and longest step [s].
+PlannerParams gait(double length_max, double width_nominal, double width_min, double t_min, double t_nominal,
+                   double t_max) {
+  PlannerParams p;
+  p.step_length_max = length_max;
+  p.step_width_nominal = width_nominal;
+  p.step_width_min = width_min;
+  p.step_duration_min = t_min;
+  p.step_duration_nominal = t_nominal;
+  p.step_duration_max = t_max;
+  return p;
+}
+
+/// Checks every step of `steps` from the feet (left, right) against the planner's length, width and yaw limits;
+/// returns the feet (left, right) after the last step.
+std::pair<FootPose, FootPose> expectFootstepsWithinLimits(const PlannerParams& p, const std::vector<Footstep>& steps,
+                                                          const FootPose& left, const FootPose& right) {
   FootPose feet[2] = {left, right};
-  double t_prev_td = -1.0;
-  for (const Footstep& s : w.footsteps()) {
+  for (const Footstep& s : steps) {
     const FootPose& st = feet[static_cast<int>(other(s.foot))];
     const Eigen::Vector2d d = s.pose.W_p.head<2>() - st.W_p.head<2>();
     const double side = s.foot == Foot::Left ? 1.0 : -1.0;
@@ -36,14 +52,24 @@ void expectStepsWithinLimits(const WalkingPlan& w, const FootPose& left = pose(0
     EXPECT_LE(d.norm(), (forward < 0.0 ? p.step_length_backward_max : p.step_length_max) + 1e-9);
     EXPECT_GE(lateral, p.step_width_min - 1e-9);
     EXPECT_LE(std::abs(wrapAngle(s.pose.yaw - st.yaw)), p.stepYawMax() + 1e-9);
+    EXPECT_TRUE(s.pose.W_p.allFinite());
+    feet[static_cast<int>(s.foot)] = s.pose;
+  }
+  return {feet[0], feet[1]};
+}
+
+void expectStepsWithinLimits(const WalkingPlan& w, const FootPose& left = pose(0, 0.08),
+                             const FootPose& right = pose(0, -0.08)) {
+  const PlannerParams& p = w.params();
+  expectFootstepsWithinLimits(p, w.footsteps(), left, right);
+  double t_prev_td = -1.0;
+  for (const Footstep& s : w.footsteps()) {
     if (t_prev_td >= 0.0) {
       const double T = s.t_touchdown - t_prev_td;
       EXPECT_GE(T, p.step_duration_min - 1e-9);
       EXPECT_LE(T, p.step_duration_max + 1e-9);
     }
-    EXPECT_TRUE(s.pose.W_p.allFinite());
     t_prev_td = s.t_touchdown;
-    feet[static_cast<int>(s.foot)] = s.pose;
   }
 }
 
@@ -534,14 +560,8 @@ TEST(SoleBox, IsTheFootRectangleShrunkOnEverySideAndContainsItsBoundary) {
 // (0.20): the front foot steps first (the back foot first throws, as the automatic choice did before). A 0.25 m
 // stride: neither step to the middle is admissible (0.204 m): the back foot steps up beside the front one.
 TEST(Footsteps, ZeroSpeedFromARecoveryStrideEndsSideBySideWithinTheLimits) {
-  PlannerParams p;
-  p.step_length_max = 0.20;
+  PlannerParams p = gait(0.20, 0.16, 0.14, 0.55, 0.65, 0.75);
   p.step_length_backward_max = 0.18;
-  p.step_width_min = 0.14;
-  p.step_width_nominal = 0.16;
-  p.step_duration_min = 0.55;
-  p.step_duration_max = 0.75;
-  p.step_duration_nominal = 0.65;
   const WalkCommand stop = WalkCommand::velocity(0.0, 0.0, 0.1);
   for (const double sign : {1.0, -1.0}) {  // the left foot ahead, then the right one
     for (const double stride : {0.23, 0.25}) {
@@ -549,14 +569,8 @@ TEST(Footsteps, ZeroSpeedFromARecoveryStrideEndsSideBySideWithinTheLimits) {
       std::vector<Footstep> steps;
       ASSERT_NO_THROW(steps = planFootsteps(p, left, right, stop)) << "stride " << stride << " sign " << sign;
       ASSERT_FALSE(steps.empty());
-      FootPose feet[2] = {left, right};
-      for (const Footstep& s : steps) {
-        const FootPose& st = feet[static_cast<int>(other(s.foot))];
-        const Eigen::Vector2d d = s.pose.W_p.head<2>() - st.W_p.head<2>();
-        EXPECT_LE(d.norm(), (d.x() < 0.0 ? p.step_length_backward_max : p.step_length_max) + 1e-9);
-        EXPECT_GE(std::abs(d.y()), p.step_width_min - 1e-9);
-        feet[static_cast<int>(s.foot)] = s.pose;
-      }
+      const auto [end_l, end_r] = expectFootstepsWithinLimits(p, steps, left, right);
+      const FootPose feet[2] = {end_l, end_r};
       EXPECT_NEAR(feet[0].W_p.x(), feet[1].W_p.x(), 1e-6);  // side by side
       EXPECT_NEAR(feet[0].W_p.y() - feet[1].W_p.y(), p.step_width_nominal, 1e-6);
       const Foot front = sign > 0 ? Foot::Left : Foot::Right;
@@ -586,13 +600,7 @@ TEST(Footsteps, ZeroSpeedFromARecoveryStrideEndsSideBySideWithinTheLimits) {
 // along the stance sole's x axis with their width kept, every limit holds, and the feet end side by side at the
 // path's end. From the feet on the path the same command gives steps of length maxSpeed() T_min to 1e-9 m.
 TEST(Footsteps, CommandAtTheGaitLimitFromFeetOffThePathIsPlannedWithinEveryLimit) {
-  PlannerParams p;  // Talos's gait: 0.30 m, 0.17 m wide, 0.7 s
-  p.step_length_max = 0.30;
-  p.step_width_nominal = 0.17;
-  p.step_width_min = 0.15;
-  p.step_duration_min = 0.7;
-  p.step_duration_nominal = 0.8;
-  p.step_duration_max = 1.0;
+  PlannerParams p = gait(0.30, 0.17, 0.15, 0.7, 0.8, 1.0);  // Talos's: 0.30 m, 0.17 m wide, 0.7 s
   p.nominal_speed = 0.3;
   const double v = p.maxSpeed();
   const WalkCommand c = WalkCommand::velocity(v, 0.0, 6.0);
@@ -606,18 +614,12 @@ TEST(Footsteps, CommandAtTheGaitLimitFromFeetOffThePathIsPlannedWithinEveryLimit
     std::vector<Footstep> steps;
     ASSERT_NO_THROW(steps = planFootsteps(p, left, right, c, 1)) << "offset " << off;
     ASSERT_FALSE(steps.empty());
-    FootPose feet[2] = {left, right};
-    double worst = 0.0;
-    for (const Footstep& s : steps) {
-      const FootPose& st = feet[static_cast<int>(other(s.foot))];
-      const Eigen::Vector2d d = s.pose.W_p.head<2>() - st.W_p.head<2>();
-      EXPECT_LE(d.norm(), p.step_length_max + 1e-9) << "offset " << off;
-      EXPECT_GE(std::abs(d.y()), p.step_width_min - 1e-9) << "offset " << off;
-      worst = std::max(worst, d.norm());
-      feet[static_cast<int>(s.foot)] = s.pose;
-    }
-    EXPECT_NEAR(worst, p.step_length_max, 1e-9);  // some step was pulled back to the limit
-    EXPECT_NEAR(feet[0].W_p.x(), feet[1].W_p.x(), 1e-6) << "offset " << off;  // side by side at the end
-    EXPECT_NEAR(feet[0].W_p.y() - feet[1].W_p.y(), p.step_width_nominal, 1e-6) << "offset " << off;
+    SCOPED_TRACE("offset " + std::to_string(off));
+    const auto [end_l, end_r] = expectFootstepsWithinLimits(p, steps, left, right);
+    const FootPose feet[2] = {end_l, end_r};
+    // The first step (the right foot, from the left one) was pulled back to the limit.
+    EXPECT_NEAR((steps[0].pose.W_p - left.W_p).head<2>().norm(), p.step_length_max, 1e-9);
+    EXPECT_NEAR(feet[0].W_p.x(), feet[1].W_p.x(), 1e-6);  // side by side at the end
+    EXPECT_NEAR(feet[0].W_p.y() - feet[1].W_p.y(), p.step_width_nominal, 1e-6);
   }
 }
