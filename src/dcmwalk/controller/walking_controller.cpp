@@ -1037,6 +1037,7 @@ void WalkingController::recoverStanding() {
   rs.W_zmp = r;
   rs.double_support = sa.recovery_double_support;
   rs.swing_duration = sa.recovery_swing;
+  if (sa.recovery_final_double_support > 0.0) rs.final_double_support = sa.recovery_final_double_support;
   if (sa.recovery_com == "estimate") rs.W_com = out_.estimate.W_p_com.head<2>() + (xi - out_.estimate.W_xi);
   try {
     installPlan(planner::recoverySteps(plan_, out_.plan_time, rs));

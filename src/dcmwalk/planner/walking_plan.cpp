@@ -207,7 +207,9 @@ WalkingPlan WalkingPlan::buildFromSteps(const PlannerParams& p, const FootGeomet
     tu_prev = fs[k].t_touchdown;
   }
   const double t_last = ss.empty() ? 0.0 : ss.back().t1;
-  plan.t_end_ = t_last + p.final_double_support_duration;
+  const double final_ds = std::isfinite(start.final_ds_duration) ? start.final_ds_duration
+                                                                  : p.final_double_support_duration;
+  plan.t_end_ = t_last + final_ds;
   const Vec2 mid_final = 0.5 * (plan.rectangleCentre(Foot::Left, feet[0]) + plan.rectangleCentre(Foot::Right, feet[1]));
 
   // Backward recursion eq. (5) on the virtual steps (domain end s_j = middle of the next double support).
@@ -215,7 +217,7 @@ WalkingPlan WalkingPlan::buildFromSteps(const PlannerParams& p, const FootGeomet
   std::vector<Vec2> eos(M);
   std::vector<double> send(M);
   for (int j = 0; j < M; ++j)
-    send[j] = j + 1 < M ? 0.5 * (ss[j].t1 + ss[j + 1].t0) : ss[j].t1 + 0.5 * p.final_double_support_duration;
+    send[j] = j + 1 < M ? 0.5 * (ss[j].t1 + ss[j + 1].t0) : ss[j].t1 + 0.5 * final_ds;
   for (int j = M - 1; j >= 0; --j) {
     if (j == M - 1) {
       eos[j] = mid_final;
@@ -628,6 +630,7 @@ WalkingPlan recoverySteps(const WalkingPlan& cur, double t, const RecoveryStep& 
   }
   st.next_swing = f;
   st.first_ds_duration = r.double_support;
+  st.final_ds_duration = r.final_double_support;
   const double T = r.swing_duration / (1.0 - cur.params_.double_support_ratio);  // swing = (1 - ratio) T
   std::vector<Footstep> steps(2);
   steps[0].foot = r.swing;

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "dcmwalk/planner/footstep_planner.hpp"
@@ -85,6 +86,8 @@ struct PlanStart {
   Footstep swing;
   int next_swing = -1;          ///< the foot of the first new step (-1: chosen from the command)
   double first_ds_duration = 1.0;  ///< [s] double support before the first new lift-off (with a kept swing: min of it)
+  /// [s] double support from the last touchdown to rest (NaN: planner.final_double_support_duration)
+  double final_ds_duration = std::numeric_limits<double>::quiet_NaN();
   bool from_rest = false;       ///< planWalk: a walk from rest (a velocity command's speed ramp rises, speed_ramp.hpp)
   /// Step adjustment (adjustStep): the ZMP of the kept swing's single support [m] (NaN: the stance rectangle
   /// centre), and the swing foot retargeted in flight from its pose and velocity at plan time 0.
@@ -208,6 +211,7 @@ struct RecoveryStep {
   Foot swing = Foot::Left;
   Eigen::Vector2d W_u = Eigen::Vector2d::Zero(), W_xi = Eigen::Vector2d::Zero(), W_zmp = Eigen::Vector2d::Zero();
   double double_support = 0.1, swing_duration = 0.4;
+  double final_double_support = std::numeric_limits<double>::quiet_NaN();  ///< [s] (NaN: the planner's)
   Eigen::Vector2d W_com = Eigen::Vector2d::Constant(NAN);  ///< CoM the plan starts from (NaN: the current plan's)
   /// The ZMP held through the double support (W_zmp_ds) and the swing (W_zmp_swing) of the recovery step, the DCM
   /// run forward from W_xi (PlanStart::W_zmp_ds); NaN: the planner's DCM (the backward recursion, cubic double

@@ -133,6 +133,8 @@ struct StepAdjustmentParams {
   int recovery_steps = 2;
   double recovery_double_support = 0.10;  ///< [s] double support before a recovery step
   double recovery_swing = 0.40;           ///< [s] swing duration of a recovery step
+  /// [s] double support from a recovery step's last touchdown to rest (0: planner.final_double_support_duration)
+  double recovery_final_double_support = 0.0;
   // On: at 17.5 N s sideways standing the step fired 0.56 s after the push and lifted the foot the robot was tipped
   // onto; with the guard the pushes table is unchanged and plain walks byte-identical (docs/pushes.md, session 5).
   bool recovery_keeps_loaded_foot = true;  ///< no recovery step lifts the foot the robot has tipped onto
@@ -258,6 +260,9 @@ struct StepAdjustmentParams {
     v.num("recovery_double_support", recovery_double_support, "s", closed(0.02, 1.0),
           "Double support before a recovery step");
     v.num("recovery_swing", recovery_swing, "s", closed(0.1, 2.0), "Swing duration of a recovery step");
+    v.num("recovery_final_double_support", recovery_final_double_support, "s", closed(0.0, 20.0),
+          "Double support from a recovery step's last touchdown to rest: the time the DCM takes back to the middle of "
+          "the feet (0: planner.final_double_support_duration)");
     v.flag("recovery_keeps_loaded_foot", recovery_keeps_loaded_foot,
            "No recovery step when the other foot carries less than tip_hold.trigger_share of the normal force "
            "(the robot tipped onto the foot that would step)");

@@ -471,8 +471,20 @@ architectures:
     # every cell the same except double support left 9.0 -> 9.5 N s; that cell's survived grid, seeds 0-7 at 9.0 /
     # 9.5 / 10.0 / 10.5 N s: 8 / 4 / 0 / 0 -> 8 / 7 / 2 / 0 of 8; plain walks (0.2 m/s, 2 m and 10 m, seeds 0-1):
     # log.csv byte-identical (no step is adjusted); robustness 0 of 84 not as expected; Table I: see the section.
+    # A standing recovery step's final double support 0.6 s instead of the planner's 1 s
+    # (step_adjustment.recovery_final_double_support; session 13, docs/pushes.md; off: 0): the DCM reference returns
+    # from over the landed foot to the middle of the stride in 0.6 s. The recovery foot touches 0.09-0.10 s early
+    # (the stance foot 8-9 deg on its heel) and the robot stands on it with the other foot in the air; the longer the
+    # DCM stays back there, the longer the feet rock. Measured on one build, the long test's run (backward standing,
+    # hip strategy off, `DCMWALK_LONG_TESTS=1 pytest python/tests/test_standing_recovery.py -k "backward and 12.5"`,
+    # its check: survived with one step, both soles flat 2.5-3.5 s after the push), runs passing, 1 s -> 0.6 s:
+    # 12.5 N s seeds 0-7 5 -> 8 of 8, seeds 8-15 4 -> 5 of 8; 12 N s seeds 0-7 4 -> 7; 13 N s 2 -> 1 (survived 2 -> 2).
+    # Final double supports of 0.3 / 0.4 / 0.5 / 0.7 / 0.8 / 1.5 / 2 s pass 3 / 5 / 7 / 6 / 7 / 3 / 0 of seeds 0-7 at
+    # 12.5 N s. The standing row of `dcmwalk pushes` is unchanged (13.5 / 13.0 / 19.5 / 19.0 N s: the hip strategy
+    # takes those pushes without a step); no other plan uses it (plain walks byte-identical).
     step_adjustment:
       no_delay_at_width_min: true
+      recovery_final_double_support: 0.6
   instantaneous_position:
     # Step adjustment for outward steps only (step_adjustment.outward_only; session 8, docs/pushes.md; off:
     # step_adjustment.enabled=false): the swing retargets only when the adapter moves it out towards its own side,

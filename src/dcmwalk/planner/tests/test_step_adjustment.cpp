@@ -163,3 +163,37 @@ TEST(RecoverySteps, WithTheZmpHeldTheDcmRunsForwardAsTheLipWithThatZmpAndOneStep
   EXPECT_NEAR((b.feet[1].W_p.head<2>() - Vector2d(0.0, -0.08)).norm(), 0.0, 1e-12);
   EXPECT_NEAR(b.W_xi_dot.norm(), 0.0, 1e-12);
 }
+
+TEST(RecoverySteps, TheFinalDoubleSupportBringsTheDcmToRestInTheGivenTimeOrThePlannersWithout) {
+  // RecoveryStep::final_double_support (step_adjustment.recovery_final_double_support): the DCM comes to rest that
+  // long after the recovery foot's touchdown (the plan's last phase boundary), and is then at the middle of the foot
+  // rectangles with zero velocity, while halfway through it still moves; NaN: planner.final_double_support_duration.
+  PlanSample a;
+  const WalkingPlan w = standing(a);
+  RecoveryStep r;
+  r.swing = Foot::Left;
+  r.W_u = Vector2d(-0.15, 0.08);
+  r.W_xi = Vector2d(-0.04, 0.0);
+  r.W_zmp = Vector2d(-0.03, 0.0);
+  r.W_zmp_ds = Vector2d(-0.03, -0.02);
+  r.W_zmp_swing = Vector2d(-0.03, -0.05);
+  r.steps = 1;
+  const WalkingPlan v0 = recoverySteps(w, 0.5, r);
+  r.final_double_support = 0.6;
+  const WalkingPlan v = recoverySteps(w, 0.5, r);
+  const double td = r.double_support + r.swing_duration;
+  EXPECT_NEAR(v0.phaseStart(v0.numPhases()) - td, PlannerParams().final_double_support_duration, 1e-9);
+  EXPECT_NEAR(v.phaseStart(v.numPhases()) - td, 0.6, 1e-9);
+  PlanSample end;
+  v.sample(v.duration(), end);
+  const Vector2d mid = 0.5 * (v.rectangleCentre(Foot::Left, FootPose{end.feet[0].W_p, end.feet[0].yaw}) +
+                              v.rectangleCentre(Foot::Right, FootPose{end.feet[1].W_p, end.feet[1].yaw}));
+  Vector2d xi, xid;
+  v.dcmAt(td + 0.6, xi, xid);
+  EXPECT_NEAR((xi - mid).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(xid.norm(), 0.0, 1e-9);
+  v.dcmAt(td + 0.3, xi, xid);
+  EXPECT_GT(xid.norm(), 0.01);
+  v0.dcmAt(td + 0.6, xi, xid);  // the planner's 1 s: still on its way
+  EXPECT_GT((xi - mid).norm(), 1e-3);
+}
