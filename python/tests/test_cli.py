@@ -107,6 +107,10 @@ CASES = [
     # config runs the walk's cross-field checks.
     ("k_com_below_omega", ["config", "--set", "zmp_com.walking.k_com=[2,2]"], 2,
      ["zmp_com.walking.k_com: expected > omega = 4.3"]),
+    # A recovery plan's final double support: 0 (off) or a duration the planner takes.
+    ("recovery_final_ds_too_short", ["config", "--set", "step_adjustment.recovery_final_double_support=0.05"], 2,
+     ["step_adjustment.recovery_final_double_support: expected 0 (planner.final_double_support_duration) or >= 0.1 s",
+      "got 0.05"]),
     # Messages use the unit of the option typed.
     ("yaw_rate_in_deg", ["walk", "--speed", "0.1", "--yaw-rate", "40", "--out", "{tmp}/w"], 2,
      ["scenario.yaw_rate_deg (--yaw-rate): expected |yaw rate| <= ", " deg/s, got 40"]),

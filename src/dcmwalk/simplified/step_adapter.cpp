@@ -12,6 +12,11 @@ void StepAdjustmentParams::check() const {
   if (width_min > width_max)
     throw ConfigError(expectedGot("step_adjustment.width_min, step_adjustment.width_max", "width_min <= width_max",
                                   std::to_string(width_min) + " > " + std::to_string(width_max)));
+  // 0 is the off switch; any other value is a plan's final double support, which the planner takes from 0.1 s
+  // (planner.final_double_support_duration's range).
+  if (recovery_final_double_support != 0.0 && recovery_final_double_support < 0.1)
+    throw ConfigError(expectedGot("step_adjustment.recovery_final_double_support",
+                                  "0 (planner.final_double_support_duration) or >= 0.1 s", recovery_final_double_support));
 }
 
 bool minimizeOverBox3(const Eigen::Matrix3d& H, const Eigen::Vector3d& g, const Eigen::Vector3d& lo,
