@@ -136,6 +136,8 @@ void WalkingController::reset(const model::Pose& W_H_left) {
   swing_seen_ = false;
   liftoff_delays_ = 0;
   ds_delayed_ = 0.0;
+  ds_after_adjust_ = in_ss_ = false;
+  adj_seen_ = 0;
   recovering_ = recovery_swung_ = recovery_plan_ = false;
   tip_.reset();
   level_c_[0].setZero();
@@ -303,6 +305,7 @@ bool WalkingController::advance() {
   checkSafeStop();
   const auto t1 = Clock::now();
   adjustSteps();
+  trackAdjustedSwing();
   delayLiftoff();
   sampleReferences();
   if (poison_ == 1) out_.ref.W_xi.x() = NAN, poison_ = 0;  // injectNonFinite (tests)
@@ -529,6 +532,29 @@ void WalkingController::sampleReferences() {
     mpc_in_.support[0] = out_.ref.support.halfPlanes();
   }
   widenForHip(mpc_in_.support[0]);
+  holdSagittalZmp(mpc_in_.support[0]);
+}
+
+// step_adjustment.hold_lateral_error (step_adapter.hpp): in the double support after a retargeted swing, while the
+// measured DCM is off the plan sideways by more than that, the MPC's ZMP r_0 gets one more half-plane,
+// h' r >= min(h' xi - hold_behind, max over the polygon of h' v - 5 mm): no ZMP far behind the DCM along the heading
+// (which drives it forward), and the polygon non-empty. No-op when off, outside that double support, or when the
+// polygon has no free row (HalfPlanes::kMax).
+void WalkingController::holdSagittalZmp(planner::HalfPlanes& hp) const {
+  const auto& sa = p_.step_adjustment;
+  const auto& ps = out_.ref;
+  if (!(sa.hold_lateral_error > 0.0) || !ds_after_adjust_ || recovery_plan_ || !out_.walking ||
+      ps.phase != planner::Phase::DoubleSupport || hp.n >= planner::HalfPlanes::kMax)
+    return;
+  const Eigen::Vector2d h(std::cos(ps.heading), std::sin(ps.heading));
+  const Eigen::Vector2d lat(-h.y(), h.x());
+  const Eigen::Vector2d& xi = out_.estimate.W_xi;
+  if (std::abs(lat.dot(xi - ps.W_xi)) <= sa.hold_lateral_error) return;
+  double front = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < ps.support.n; ++i) front = std::max(front, h.dot(ps.support.W_v[i]));
+  hp.A.row(hp.n) = -h.transpose();
+  hp.b[hp.n] = -std::min(h.dot(xi) - sa.hold_behind, front - 0.005);
+  ++hp.n;
 }
 
 // angular_momentum_dcm_lateral_cmp_margin m (with the lateral hip strategy's edge or cmp gate): in
@@ -935,6 +961,18 @@ void WalkingController::delayLiftoff() {
   ++liftoff_delays_;
   out_.plan_time = 0.0;
   plan_.sample(0.0, out_.ref);
+}
+
+// Whether the double support in progress follows a single support whose swing was retargeted.
+void WalkingController::trackAdjustedSwing() {
+  const bool walking = planRunning();
+  if (!walking || out_.ref.phase != planner::Phase::DoubleSupport) {
+    if (!in_ss_) adj_seen_ = adjustments_;
+    in_ss_ = walking;
+    ds_after_adjust_ = walking && adjustments_ != adj_seen_;
+    return;
+  }
+  in_ss_ = false;
 }
 
 void WalkingController::recoverStanding() {

@@ -197,6 +197,8 @@ class WalkingController {
   void adjustSteps();
   void adjustSwing();
   void delayLiftoff();
+  void trackAdjustedSwing();
+  void holdSagittalZmp(planner::HalfPlanes& hp) const;
   /// A walk plan is running now (the robot is not at rest after it); computed afresh: a replan this tick moves it.
   bool planRunning() const { return !resting_ && t_ - t_plan0_ < plan_.duration(); }
   /// The estimate's normal forces of the left and right foot [N], negative readings as 0.
@@ -256,6 +258,9 @@ class WalkingController {
   double td_first_ = 0.0;        ///< [s] caller's time: that swing's touchdown as first seen
   int liftoff_delays_ = 0;
   double ds_delayed_ = 0.0;  ///< [s] the double support in progress extended so far (step_timing)
+  bool ds_after_adjust_ = false;  ///< the double support in progress follows a retargeted swing
+  int adj_seen_ = 0;         ///< adjustments_ at the start of the single support in progress
+  bool in_ss_ = false;       ///< the previous tick was a walking single support (trackAdjustedSwing)
   simplified::LiftoffTimingIn timing_in_;
   bool recovery_edge_ = false;  ///< step_adjustment.recovery_dcm == "edge"
   bool recovery_swung_ = false;  ///< the recovery step's swing has started

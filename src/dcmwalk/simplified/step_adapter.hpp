@@ -170,6 +170,18 @@ struct StepAdjustmentParams {
   // the DCM then ended ahead of the double-support polygon's front-left edge, the step timing did not wait, and the
   // left step widened to 0.31 m and rolled.
   bool no_delay_at_width_min = false;  ///< a retarget at the no-crossing bound keeps its planned touchdown (no later)
+  // Off by default, on in iCub's mpc_position (0.03 / -0.01, robot file, with the measurements; session 13,
+  // docs/pushes.md "Session 13: double support left in mpc+position"). The DCM MPC in the double support after a
+  // retargeted swing (WalkingController::holdSagittalZmp): while the measured DCM is more than hold_lateral_error [m]
+  // from the plan's DCM sideways (heading frame), the MPC's ZMP r_0 is also bounded to h' r >= h' xi - hold_behind
+  // (h the heading's unit vector, xi the measured DCM; the bound at most 5 mm inside the polygon's front, so the
+  // polygon stays non-empty). Why: after a push to the left in double support (mpc+position, 10 N s) the right step
+  // lands on time with the DCM 6-7 cm left of the plan's; the MPC put its ZMP on the trailing (left) sole's outer edge
+  // 5-8 cm behind the DCM, which drove the DCM forward out of the double-support polygon through its front-left edge
+  // before it came back sideways, and the step timing, which waits only inside that polygon, let the left foot lift.
+  // Instantaneous controller: not read.
+  double hold_lateral_error = 0.0;  ///< [m] the bound while the DCM is this far off the plan sideways (0: off)
+  double hold_behind = 0.0;          ///< [m] the ZMP at most this far behind the measured DCM along the heading
   // Level landing (WalkingController::levelLanding, controller/level_landing.hpp; position-controlled IK only,
   // whether or not `enabled`). Measured on one build (iCub, nominal, `dcmwalk pushes --arch mpc+position --arch
   // instantaneous+position --phase single_support --phase double_support --seeds 2`, off -> on with deadband 0.3
@@ -284,6 +296,12 @@ struct StepAdjustmentParams {
            "Walking: a retarget whose swing ends at the no-crossing bound (width_min) lands no later than the plan in "
            "force (the QP is solved again with the touchdown at most the planned one): a later touchdown then only "
            "buys a lateral DCM offset the step cannot take, and the step lengthens with the DCM's forward run");
+    v.num("hold_lateral_error", hold_lateral_error, "m", closed(0.0, 0.5),
+          "DCM MPC, the double support after a retargeted swing: while the measured DCM is more than this from the "
+          "plan's sideways (heading frame), its ZMP is kept at most hold_behind behind the measured DCM along the "
+          "heading (0: off)");
+    v.num("hold_behind", hold_behind, "m", closed(-0.05, 0.2),
+          "hold_lateral_error: the MPC's ZMP at most this far behind the measured DCM along the heading");
     v.flag("level_landing", level_landing,
            "Position-controlled IK, walking: the swing (then landing) foot's reference is rotated about the stance "
            "sole by the inverse of the stance foot's estimated tilt, so that a foot lands on the floor while the stance "
