@@ -675,6 +675,9 @@ void WalkingController::runWholeBody() {
     const Eigen::Vector2d y_h(-std::sin(ps.heading), std::cos(ps.heading));
     wb_in_.W_xi_error += y_h * (lateralHipError(y_h) - y_h.dot(wb_in_.W_xi_error));
   }
+  // wholebody.predict_phases walking_double_support: the velocity IK's delay predictor only while a plan runs with
+  // both feet in contact (qp_ik.hpp "Delay prediction"); ignored by the IK with predict_phases always.
+  wb_in_.predict = out_.walking && ps.feet[0].in_contact && ps.feet[1].in_contact;
   ik_.setInput(wb_in_);
   out_.ik_status = ik_.advance();
   const auto& io = ik_.output();

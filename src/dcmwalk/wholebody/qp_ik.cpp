@@ -93,6 +93,7 @@ void WholeBodyIk::initialize(const WholeBodyParams& params, const model::RobotMo
   n_ = model.nJoints();
   nv_ = model.nv();
   velocity_mode_ = params.mode == "velocity";
+  predict_gated_ = params.predict_phases == "walking_double_support";
   torso_frame_ = params.torso_frame.empty() ? model.torsoFrame() : model.frameIndex(params.torso_frame);
   data_ = std::make_unique<model::RobotData>(model);
 
@@ -201,6 +202,7 @@ void WholeBodyIk::setInput(const WholeBodyIn& in) {
   in_.W_xi_error = in.W_xi_error.allFinite() ? in.W_xi_error : Eigen::Vector2d::Zero();
   in_.heading = std::isfinite(in.heading) ? in.heading : 0.0;  // likewise the heading (a broken plan)
   in_.B_kinematics = in.B_kinematics;
+  in_.predict = in.predict;
   input_ok_ = in.W_H_B.p.allFinite() && in.W_H_B.R.allFinite() && in.W_v_B.allFinite() && in.s.allFinite() &&
               in.s_dot.allFinite() && in.W_H_L_ref.p.allFinite() && in.W_H_L_ref.R.allFinite() &&
               in.W_H_R_ref.p.allFinite() && in.W_H_R_ref.R.allFinite() && in.W_v_L_ref.allFinite() &&
@@ -257,7 +259,8 @@ void WholeBodyIk::prepare() {
     W_H_B_eval_ = in_.W_H_B;
     s_eval_ = in_.s;
     have_state_ = true;
-    if (velocity_mode_ && params_.predict_ticks > 0 && have_prev_nu_)  // the delay predictor (header)
+    const bool gate = !predict_gated_ || in_.predict;  // predict_phases (header)
+    if (velocity_mode_ && params_.predict_ticks > 0 && have_prev_nu_ && gate)  // the delay predictor (header)
       model::integrate(W_H_B_eval_, s_eval_, prev_nu_, params_.predict_ticks * dt);
   }
   out_.kinematics_shared = velocity_mode_ && params_.share_kinematics && in_.B_kinematics &&

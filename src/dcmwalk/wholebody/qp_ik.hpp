@@ -74,6 +74,14 @@
 // of position mode), so that its task errors are those of the state the new command starts from on a plant with p
 // ticks of actuation delay; the kinematics are then computed at that state (share_kinematics does not apply).
 // The first tick after reset() has no solution to move on with and uses the measured state.
+// predict_phases walking_double_support: the prediction only on the ticks the caller marks (WholeBodyIn::predict; the
+// controller marks those where a plan runs with both feet in contact: not standing), the others evaluated at the
+// measured state. Why (instantaneous+velocity, docs/pushes.md "Session 13: double support left in the instantaneous
+// architectures"): the predictor's gain in the push out over the next stance foot (double support left) is its action
+// in double support, and its action in single support costs the push out over the stance foot, which rolls on its
+// edge (single support right, seeds 0-7 at 6.5-8.5 N s: 30 of 40 survived off, 14 on every tick, 21 in double support
+// only, 32 with the edge-aware tilt correction as well). On a tick that switches it the QP's state moves by one tick
+// of the last solution.
 // Its loop (ikTaskLoopSpectralRadius below): a task of gain K (foot_kp, foot_ko, com_kp, torso_ko, posture_gain) on the
 // kinematic plant, e_{k+1} = e_k + dt v_{k-n} (n ticks of actuation delay), v_k = -K (e_k + p dt v_{k-1}), has the
 // characteristic polynomial (z - 1)(z + a p) z^n + a z with a = K dt. Its gain margins (on a = 0.3: K = 30 1/s at
@@ -81,7 +89,8 @@
 // as the IK sees it without the predictor); n = 1, p = 1: 2/a again (6.7: the delay compensated exactly); n = 0, p = 1:
 // 2/(3a) (2.2, the predictor on a plant without delay, `ideal`). WholeBodyParams::check refuses p = 1 with a task
 // gain whose margin on the plant without delay is below 1 (K >= 2 / (3 dt)), naming the field.
-// Off by default, on in iCub's mpc+velocity architecture (its robot file, with the lead's measurement; measured, iCub,
+// Off by default, on in iCub's mpc+velocity architecture on every tick and in its instantaneous+velocity one in walking
+// double support (its robot file, with the measurements; session 11's measurement, iCub,
 // nominal, docs/pushes.md "Session 11: the path from the desired ZMP to the true CoP"):
 // on, the plain walks' ZMP error RMS drops by a third in both velocity architectures (2 m: 2.9 -> 2.0 cm, 10 m: 3.5 ->
 // 2.4 cm, seeds 0-1) and double support left goes 9.0 -> 10.5 / 8.0 -> 9.0 N s (mpc+velocity /
@@ -183,6 +192,10 @@ struct WholeBodyParams {
   /// starts to act one tick later on a plant with a one-tick delay (`nominal`, `harsh`), from the state the
   /// previous command has moved it to by then (0 or 1). See "Delay prediction" in the header.
   int predict_ticks = 0;
+  /// Where the predictor acts (with predict_ticks > 0): "always", or "walking_double_support" (only on the ticks the
+  /// caller marks with WholeBodyIn::predict: the controller marks those where a plan runs with both feet in contact;
+  /// the other ticks are evaluated at the measured state). See "Delay prediction" in the header.
+  std::string predict_phases = "always";
 
   template <class V>
   void visit(V& v) {
@@ -275,6 +288,10 @@ struct WholeBodyParams {
     v.num("predict_ticks", predict_ticks, "-", closed(0, 1),
           "Velocity mode: evaluate the QP at the measured state moved on by the last solution over this many ticks "
           "(a predictor of the actuation delay; 0: at the measured state)");
+    v.choice("predict_phases", predict_phases, {"always", "walking_double_support"},
+             "Velocity mode, predict_ticks > 0: the predictor acts on every tick (always) or only while a plan runs "
+             "with both feet in contact (walking_double_support; the other ticks are evaluated at the measured "
+             "state)");
   }
   void check() const;
   /// Checks that need the robot: posture sizes, torso frame. Throws ConfigError naming "wholebody.<field>".
@@ -308,6 +325,9 @@ struct WholeBodyIn {
   /// Optional (velocity mode, share_kinematics): a kinematics pass at the identity base and joint positions s,
   /// valid until advance() returns (the estimator's, StateEstimator::kinematics()); null: the IK makes its own.
   const model::RobotData* B_kinematics = nullptr;
+  /// With predict_ticks > 0 and predict_phases walking_double_support: the delay predictor acts on this tick (false:
+  /// the QP is evaluated at the measured state). Ignored with predict_phases always.
+  bool predict = true;
 };
 
 enum class IkStatus { ok, relaxed, held, not_initialized, least_squares };
@@ -383,6 +403,7 @@ class WholeBodyIk {
   WholeBodyIn in_;
   WholeBodyOut out_;
   bool velocity_mode_ = false;
+  bool predict_gated_ = false;  ///< predict_phases walking_double_support: the predictor acts only where in_.predict
   bool have_state_ = false;
   bool have_prev_nu_ = false;  ///< prev_nu_ is a solution since the last reset (predict_ticks)
   bool input_ok_ = false;

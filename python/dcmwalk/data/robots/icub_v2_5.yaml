@@ -192,8 +192,9 @@ architectures:
       # and 3.5 -> 2.4 cm (10 m); 10 m, seeds 0 / 1 (the lead, on a build of 8389e2e): DCM error max, estimator frame
       # 1.56 / 1.46 -> 1.22 / 1.20 cm, ground truth 5.98 / 6.01 -> 5.69 / 5.48, against the true stance foot 1.50 /
       # 1.44 -> 1.16 / 1.11; CoM error max, estimator frame 0.42 / 0.41 -> 0.55 / 0.55, ground truth 5.16 / 5.12 ->
-      # 5.32 / 5.12; drift 4.85 / 4.88 -> 4.96 / 4.83. Robustness 0 of 84 not as expected; Table I 0.553 -> 0.584 m/s. Not in instantaneous_velocity (6 cells up, 3 down there, single support
-      # right 7.5 -> 6.5 on seeds 0-3); not measured on Talos.
+      # 5.32 / 5.12; drift 4.85 / 4.88 -> 4.96 / 4.83. Robustness 0 of 84 not as expected; Table I 0.553 -> 0.584 m/s. Not on every tick in instantaneous_velocity (6 cells up, 3 down there,
+      # single support right 7.5 -> 6.5 on seeds 0-3): there in walking double support only (below); not measured on
+      # Talos.
       predict_ticks: 1
       # Left OFF (session 12's lead turned it back off after the measurement at the end of this comment): with it,
       # once the lateral hip strategy has acted, the posture task brings the trunk and arms back at 0.5 rad/s at most
@@ -267,6 +268,31 @@ architectures:
     wholebody:
       angular_momentum_weight: 50
       angular_momentum_axes: [2, 1, 0]
+      # The IK's delay predictor (wholebody.predict_ticks, as in mpc_velocity above) only while a plan runs with both
+      # feet in contact (wholebody.predict_phases: walking_double_support; qp_ik.hpp "Delay prediction"), with the
+      # tilt correction leaving out a foot on its sole's edge (estimation.tilt_correction_edge, session 11). Session
+      # 13, docs/pushes.md "Session 13: double support left in the instantaneous architectures"; off: --set
+      # wholebody.predict_ticks=0 --set estimation.tilt_correction_edge=false. Why: the predictor everywhere took the
+      # push out over the next stance foot (double support left) up, but cost the push out over the stance foot
+      # (single support right); the part it buys is its action in double support, the part that costs is its action
+      # in single support and a tilt correction that takes the pushed, rolled feet for flat. Measured on one build
+      # (1e79918 + the gate, iCub, nominal, ground truth; survived of 8 seeds (0-7) at each impulse, 0.2 s push):
+      #   double support left 8 / 8.5 / 9 / 9.5 / 10 / 10.5 N s: off 8 / 6 / 1 / 0 / 0 / 0, predictor everywhere
+      #   8 / 8 / 8 / 2 / 0 / 0, this 8 / 8 / 8 / 7 / 6 / 0; single support right 6.5 / 7 / 7.5 / 8 / 8.5 N s: off
+      #   8 / 8 / 8 / 6 / 0, predictor everywhere 8 / 6 / 0 / 0 / 0, this 8 / 8 / 8 / 8 / 0.
+      #   `dcmwalk pushes --arch instantaneous+velocity --jobs 1`, N s forward / backward / left / right, off -> this:
+      #   standing 12.0 / 12.0 / 17.0 / 18.5 -> 11.5 / 11.5 / 18.5 / 18.0; single support 13.0 / 12.5 / 12.5 / 8.0 ->
+      #   12.0 / 12.5 / 16.0 / 8.0; double support 12.5 / 16.0 / 8.0 / 16.0 -> 13.0 / 14.5 / 9.0 / 18.0 (seeds 0-3:
+      #   double support left 8.0 -> 9.0, single support right 7.5 -> 8.0, standing forward / backward 12.0 / 12.0 ->
+      #   11.5 / 11.5; gated to the plan's double support standing too, 10.5 / 11.0). Plain walks (0.2 m/s, seeds
+      #   0-1, estimator frame): all walk, none adjusts a step; ZMP error RMS 2.76-2.77 -> 2.54-2.56 cm (2 m), 3.36-3.37
+      #   -> 3.09-3.11 cm (10 m); DCM error RMS 0.38 -> 0.45 cm (2 m), 0.46 -> 0.54-0.55 cm (10 m); DCM error max 1.30-
+      #   1.31 -> 1.30-1.35 cm; CoM error max 0.26-0.27 -> 0.32-0.34 cm; ground truth over 10 m: DCM error max 6.61 /
+      #   6.64 -> 6.77 / 6.26 cm, drift 5.88 / 5.89 -> 6.01 / 5.46 cm. `dcmwalk robustness --arch
+      #   instantaneous+velocity --jobs 1`: 0 of 84 not as expected. Table I (`dcmwalk benchmark --workers 1 --seeds 2
+      #   --v-min 0.35`): 0.522 m/s either way (seeds 2-3: 0.537 either way).
+      predict_ticks: 1
+      predict_phases: walking_double_support
     # Desired ZMP clamped into the support polygon, 2 cm inside its edges (dcm_controller.instantaneous.clamp_to_polygon
     # with the integral's anti-windup, swing_zmp.polygon_margin; the margin acts only through the clamp here, at most
     # half the centroid's distance to an edge, so 1.8 cm across iCub's 7.2 cm sole). Why: at the speed limit eq. 7's
@@ -325,6 +351,8 @@ architectures:
     # and the plain walks' ground-truth DCM max grew 1-4 mm (docs/pushes.md, session 9).
     estimation:
       joint_velocity_cutoff_gyro: true
+      # With the predictor in double support above (session 13; off: false): its measurement is with both.
+      tilt_correction_edge: true
     step_adjustment:
       enabled: true
       outward_only: true

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <deque>
+#include <functional>
 
 #include "dcmwalk/wholebody/qp_ik.hpp"
 #include "dcmwalk/wholebody/tests/walk_reference.hpp"
@@ -94,6 +95,74 @@ TEST(WholeBodyIkDelayPrediction, OnAOneTickDelayedPlantTheQpSeesTheStatesOfThePl
   // tick it is off by the tracking error plus one tick of the walk's motion)
   std::printf("CoM error max: no delay %.3g mm, delayed %.3g mm, delayed + predictor %.3g mm\n", 1e3 * err_ideal,
               1e3 * err_delayed, 1e3 * err_predicted);
+}
+
+namespace {
+/// The synthetic walk on the one-tick delayed kinematic plant with predict_ticks 1 and predict_phases `phases`, the
+/// tick k marked for the predictor (WholeBodyIn::predict) when marked(k). Per tick: the state the QP was evaluated at,
+/// and the same state computed here from the measured one and the previous solution where the tick is marked.
+struct GatedRun {
+  std::vector<Eigen::VectorXd> eval, expected;
+};
+GatedRun gatedStates(const std::string& phases, int predict, const std::function<bool(int)>& marked) {
+  const model::RobotModel& m = icubModel();
+  const walkref::Standing st = walkref::standingAtHome(m);
+  const walkref::WalkReference ref(st);
+  WholeBodyParams p = velocityIk(predict);
+  p.predict_phases = phases;
+  WholeBodyIk ik;
+  ik.initialize(p, m);
+  WholeBodyIn in;
+  in.s_dot = Eigen::VectorXd::Zero(m.nJoints());
+  DelayedPlant plant(st, 1);
+  GatedRun r;
+  Eigen::VectorXd nu_prev;
+  int k = 0;
+  for (double t = 0.0; t < ref.duration(); t += p.dt, ++k) {
+    in.W_H_B = plant.W_H_B;
+    in.s = plant.s;
+    in.predict = marked(k);
+    ref.fill(t, in);
+    ik.setInput(in);
+    EXPECT_EQ(ik.advance(), IkStatus::ok) << t;
+    Eigen::VectorXd e(3 + m.nJoints()), x(3 + m.nJoints());
+    e << ik.evalBasePose().p, ik.evalJoints();
+    model::Pose B = plant.W_H_B;
+    Eigen::VectorXd s = plant.s;
+    if (predict > 0 && k > 0 && (phases == "always" || in.predict)) model::integrate(B, s, nu_prev, p.dt);
+    x << B.p, s;
+    r.eval.push_back(e);
+    r.expected.push_back(x);
+    nu_prev = ik.output().nu;
+    plant.apply(nu_prev, p.dt);
+  }
+  return r;
+}
+}  // namespace
+
+TEST(WholeBodyIkDelayPrediction, GatedToWalkingDoubleSupportThePredictorActsOnlyOnTheMarkedTicks) {
+  // predict_phases walking_double_support: a marked tick is evaluated at the measured state moved on by the last
+  // solution, an unmarked one at the measured state; checked against that state computed here, on a gate that opens and closes
+  // every 10 ticks (so the walk's solutions differ from both ungated runs).
+  const auto blocks = [](int k) { return k % 20 < 10; };
+  const GatedRun g = gatedStates("walking_double_support", 1, blocks);
+  double worst = 0.0;
+  for (size_t k = 0; k < g.eval.size(); ++k) worst = std::max(worst, (g.eval[k] - g.expected[k]).cwiseAbs().maxCoeff());
+  EXPECT_LT(worst, 1e-12);
+  // The other way: never marked it is the IK without the predictor, always marked the ungated one (to the bit), and
+  // with predict_phases always the marks are ignored.
+  const auto never = gatedStates("walking_double_support", 1, [](int) { return false; });
+  const auto off = gatedStates("always", 0, blocks);
+  const auto every = gatedStates("walking_double_support", 1, [](int) { return true; });
+  const auto always = gatedStates("always", 1, blocks);
+  ASSERT_EQ(never.eval.size(), off.eval.size());
+  bool differs = false;
+  for (size_t k = 0; k < never.eval.size(); ++k) {
+    ASSERT_EQ(never.eval[k], off.eval[k]) << k;
+    ASSERT_EQ(every.eval[k], always.eval[k]) << k;
+    differs = differs || (g.eval[k] - always.eval[k]).cwiseAbs().maxCoeff() > 1e-6;
+  }
+  EXPECT_TRUE(differs);  // the gate changed the walk
 }
 
 TEST(WholeBodyIkDelayPrediction, WithoutADelayOrOffTheIkIsUnchanged) {
