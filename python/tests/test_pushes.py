@@ -425,14 +425,14 @@ def test_the_mpc_zmp_stays_ahead_of_the_dcm_in_the_double_support_after_a_latera
     """10 N s to the left in double support (mpc+position, seed 1; docs/pushes.md session 13): the right step lands on
     time at the no-crossing bound with the DCM still 6-7 cm left of the plan's. With step_adjustment.hold_lateral_error
     off the MPC's ZMP sits on the left (trailing) sole's outer edge 5-7 cm behind the DCM through that double support,
-    the DCM runs forward out of the polygon through its front-left edge and the robot falls; with it (0.03 m,
+    the DCM runs forward out of the polygon through its front-left edge and the robot falls; with it (0.04 m,
     hold_behind -0.01 m, iCub's mpc+position) the ZMP stays at least 1 cm ahead of the measured DCM along the heading
-    (or 5 mm inside the polygon's front) while the lateral error is over 3 cm, the lift-off waits and it walks on.
+    (or 5 mm inside the polygon's front) while the lateral error is over 4 cm, the lift-off waits and it walks on.
     Checked two ways: the fall detector, and the desired ZMP against the measured DCM in log.csv on every tick of
     that double support."""
     import numpy as np
     behind = {}
-    for hold, fell in ((0.03, False), (0.0, True)):
+    for hold, fell in ((0.04, False), (0.0, True)):
         s, d, t_push = _walking_run("mpc+position", "double_support", "left", 10.0, 1, tmp_path / str(hold),
                                     [f"step_adjustment.hold_lateral_error={hold}", "step_adjustment.hold_behind=-0.01"])
         assert s["fell"] == fell, (hold, s["fall_reason"])
@@ -445,9 +445,9 @@ def test_the_mpc_zmp_stays_ahead_of_the_dcm_in_the_double_support_after_a_latera
         h, lat = np.stack([np.cos(yaw), np.sin(yaw)]), np.stack([-np.sin(yaw), np.cos(yaw)])
         xi = np.stack([d["dcm_x_meas"][w], d["dcm_y_meas"][w]])
         r = np.stack([d["zmp_x_des"][w], d["zmp_y_des"][w]])
-        held = np.abs((lat * (xi - np.stack([d["dcm_x_des"][w], d["dcm_y_des"][w]]))).sum(0)) > 0.03
+        held = np.abs((lat * (xi - np.stack([d["dcm_x_des"][w], d["dcm_y_des"][w]]))).sum(0)) > 0.04
         assert held.sum() >= 5, (hold, held.sum())
         # The heading is within a degree of x here: the polygon's front is support_x_max.
         lo = np.minimum((h * xi).sum(0) + 0.01, d["support_x_max"][w] - 0.005)
         behind[hold] = np.max((lo - (h * r).sum(0))[held])
-    assert behind[0.03] <= 1e-3 and behind[0.0] > 0.03, behind
+    assert behind[0.04] <= 1e-3 and behind[0.0] > 0.03, behind

@@ -170,7 +170,7 @@ struct StepAdjustmentParams {
   // the DCM then ended ahead of the double-support polygon's front-left edge, the step timing did not wait, and the
   // left step widened to 0.31 m and rolled.
   bool no_delay_at_width_min = false;  ///< a retarget at the no-crossing bound keeps its planned touchdown (no later)
-  // Off by default, on in iCub's mpc_position (0.03 / -0.01, robot file, with the measurements; session 13,
+  // Off by default, on in iCub's mpc_position (0.04 / -0.01, robot file, with the measurements; session 13,
   // docs/pushes.md "Session 13: double support left in mpc+position"). The DCM MPC in the double support after a
   // retargeted swing (WalkingController::holdSagittalZmp): while the measured DCM is more than hold_lateral_error [m]
   // from the plan's DCM sideways (heading frame), the MPC's ZMP r_0 is also bounded to h' r >= h' xi - hold_behind

@@ -510,26 +510,27 @@ architectures:
     # Final double supports of 0.3 / 0.4 / 0.5 / 0.7 / 0.8 / 1.5 / 2 s pass 3 / 5 / 7 / 6 / 7 / 3 / 0 of seeds 0-7 at
     # 12.5 N s. The standing row of `dcmwalk pushes` is unchanged (13.5 / 13.0 / 19.5 / 19.0 N s: the hip strategy
     # takes those pushes without a step); no other plan uses it (plain walks byte-identical).
-    # In the double support after a retargeted swing, while the measured DCM is more than 3 cm off the plan's sideways,
+    # In the double support after a retargeted swing, while the measured DCM is more than 4 cm off the plan's sideways,
     # the DCM MPC's ZMP stays at least 1 cm ahead of the measured DCM along the heading (step_adjustment.
-    # hold_lateral_error 0.03, hold_behind -0.01; session 13, docs/pushes.md "Session 13: double support left in
+    # hold_lateral_error 0.04, hold_behind -0.01; session 13, docs/pushes.md "Session 13: double support left in
     # mpc+position"; off: --set step_adjustment.hold_lateral_error=0). Why: after a push to the left in double support
     # (10 N s, seeds 0-7, ground truth) the right step lands on time with the DCM still 6-7 cm left of the plan's; the
-    # MPC put its ZMP on the left (trailing) sole's outer edge 5-7 cm behind the DCM (the true CoP on that sole's heel),
-    # the DCM ran forward at 0.5 m/s and left the double-support polygon through its front-left edge before it came
+    # MPC put its ZMP on the left (trailing) sole's outer edge 5-8 cm behind the DCM (the true CoP on that sole's heel),
+    # the DCM ran forward at 0.44 m/s and left the double-support polygon through its front-left edge before it came
     # back sideways, so no lift-off delay fired. With it the lift-off waits up to delay_max while the DCM comes back
-    # over the right foot. Measured on one build (1e79918 + this, iCub, nominal, ground truth; off = 0): the cell's
-    # survived grid, seeds 0-7 at 9.5 / 10.0 / 10.5 N s: 7 / 2 / 0 -> 8 / 7 / 1 of 8 (hold_behind 0: 8 / 4 / 1, -0.02:
-    # 8 / 5 / 2); `dcmwalk pushes --arch mpc+position --jobs 1` (seeds 0-1), N s forward / backward / left / right:
-    # standing 13.5 / 13.0 / 19.5 / 19.0 either way, single support 10.5 / 15.0 / 13.5 / 7.0 -> 10.0 / 15.0 / 13.5 /
-    # 7.5, double support 11.5 / 14.0 / 9.5 / 14.0 -> 11.5 / 14.0 / 10.0 / 14.0 (single support forward loses 0.5,
-    # on seeds 0-3 too; double support left is 10.0 on seeds 0-3); plain walks (0.2 m/s, 2 m and 10 m, seeds 0-1):
-    # log.csv byte-identical (no step is adjusted); robustness 0 of 84 not as expected; Table I: fast_gait turns step
-    # adjustment off, so it is not read. Not in mpc_velocity: its row lost single support forward and right 0.5 each.
+    # over the right foot. Measured (iCub, nominal, ground truth; off = 0; survived of 8, seeds 0-7): the cell's grid
+    # at 9.5 / 10.0 / 10.5 N s 7 / 2 / 0 -> 8 / 6 / 0 (0.03: 8 / 7 / 1, 0.05: 8 / 4 / 1; hold_behind 0 with 0.03:
+    # 8 / 4 / 1); single support forward at 10.0 / 10.5 / 11.0 N s 8 / 8 / 3 either way (0.03: 8 / 7 / 3, the row's
+    # cell 10.5 -> 10.0). `dcmwalk pushes --arch mpc+position --jobs 1` (seeds 0-1, 91d4095 + this), N s forward /
+    # backward / left / right: standing 13.5 / 13.0 / 19.5 / 19.0 either way, single support 10.5 / 15.0 / 13.5 / 7.0
+    # -> 10.5 / 15.0 / 13.5 / 7.5, double support 11.5 / 14.0 / 9.5 / 14.0 -> 11.5 / 14.0 / 10.0 / 14.0 (double
+    # support left 10.0 on seeds 0-3 too); plain walks (0.2 m/s, 2 m and 10 m, seeds 0-1): log.csv byte-identical (no
+    # step is adjusted); robustness 0 of 84 not as expected; Table I 0.537 m/s as before (fast_gait turns step
+    # adjustment off). Not in mpc_velocity: with 0.03 its row lost single support forward and right 0.5 each.
     step_adjustment:
       no_delay_at_width_min: true
       recovery_final_double_support: 0.6
-      hold_lateral_error: 0.03
+      hold_lateral_error: 0.04
       hold_behind: -0.01
   instantaneous_position:
     # Step adjustment for outward steps only (step_adjustment.outward_only; session 8, docs/pushes.md; off:
