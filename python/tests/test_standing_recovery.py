@@ -49,10 +49,15 @@ SESSION6 = ["step_adjustment.recovery_dcm=estimate", "step_adjustment.recovery_p
 NO_HIP = ["wholebody.angular_momentum_dcm_gain=0"]
 
 
+# The flat-foot tilt correction whose lag the edge-aware DCM removes: instantaneous+velocity's defaults have the
+# edge-aware tilt correction since session 13 (estimation.tilt_correction_edge), whose estimate does not lag here.
+FLAT_TILT = ["estimation.tilt_correction_edge=false"]
+
+
 @pytest.fixture(scope="module", params=ARCHS)
 def estimate_run(request, tmp_path_factory):
     hip = NO_HIP if request.param.startswith("mpc") else []  # the feet tip as they did before session 8's strategy
-    return _run(tmp_path_factory.mktemp("estimate"), "run", SESSION6 + hip, arch=request.param)
+    return _run(tmp_path_factory.mktemp("estimate"), "run", SESSION6 + hip + FLAT_TILT, arch=request.param)
 
 
 def test_the_edge_aware_dcm_equals_the_estimate_while_the_feet_stand_flat(estimate_run):
@@ -76,6 +81,19 @@ def test_the_edge_aware_dcm_follows_the_truth_when_the_feet_tip_onto_their_toes(
     assert lag.min() > 0.015 and err.max() < 0.015 and np.all(err < 0.5 * lag)
     if s["architecture"] == {"dcm_controller": "mpc", "wholebody": "position"}:
         assert err.max() < 0.005
+
+
+def test_with_the_edge_aware_tilt_correction_the_estimate_itself_follows_the_truth_when_the_feet_tip(tmp_path):
+    """instantaneous+velocity, whose defaults have the edge-aware tilt correction since session 13: in the window of
+    the test above the estimate's DCM (dcm_x_meas) is within 1.5 cm of the truth at every tick (measured: 1.07 cm at
+    most), and with the flat-foot correction (the switch off) it lags by more than 1.5 cm (measured 1.9-3.6 cm)."""
+    errs = {}
+    for name, extra in (("edge", []), ("flat", FLAT_TILT)):
+        _, d = _run(tmp_path, name, SESSION6 + extra, arch="instantaneous+velocity")
+        w = (d["t"] >= PUSH_END_S + 0.02) & (d["t"] <= PUSH_END_S + 0.1)
+        assert d["lfoot_pitch_true_deg"][w].min() > 3.0  # the feet have tipped
+        errs[name] = _true_dcm_x(d)[w] - d["dcm_x_meas"][w]
+    assert np.abs(errs["edge"]).max() < 0.015 and errs["flat"].min() > 0.015, errs
 
 
 def test_the_edge_aware_trigger_starts_the_recovery_step_at_the_push_end_not_after_it(tmp_path):
