@@ -14,6 +14,9 @@ stance sole, lead 0.02 m, no torso factor):
   margin in every single support, cmp_outward false);
 - a plain walk (2 m at 0.2 m/s) never reaches the widened edge: log.csv is the same byte for byte as with `phases`,
   in mpc+velocity too (the robot file's same settings there, with the lateral gain 3).
+The push pair runs without mpc+position's session-13 hold of the MPC's ZMP under the DCM
+(step_adjustment.hold_lateral_error=0), with which the run at `phases` survives this push too (seed 0): the pair
+checks the strategy alone.
 Seed 0 by default; seeds 0-1 with DCMWALK_LONG_TESTS=1."""
 import filecmp
 import os
@@ -29,13 +32,14 @@ SEEDS = [0, 1] if LONG else [0]
 ARCH = "mpc+position"
 IMPULSE_NS = 7.0
 OFF = ["wholebody.angular_momentum_dcm_lateral_walking=phases"]
+NO_HOLD = ["step_adjustment.hold_lateral_error=0"]
 SOLE_HALF_WIDTH = 0.036  # [m] iCub's sole: its outer edge 3.6 cm from the sole frame's origin (docs/pushes.md)
 
 
 @pytest.mark.parametrize("seed", SEEDS)
 def test_a_push_out_over_the_stance_foot_is_survived_with_the_mpc_planning_past_the_edge_and_the_trunk_leaning(seed):
-    on, log, sched = single_support_push(ARCH, "right", IMPULSE_NS / pushes.PUSH_DURATION_S, seed)
-    off, _, _ = single_support_push(ARCH, "right", IMPULSE_NS / pushes.PUSH_DURATION_S, seed, OFF)
+    on, log, sched = single_support_push(ARCH, "right", IMPULSE_NS / pushes.PUSH_DURATION_S, seed, NO_HOLD)
+    off, _, _ = single_support_push(ARCH, "right", IMPULSE_NS / pushes.PUSH_DURATION_S, seed, NO_HOLD + OFF)
     assert not on["fell"], on.get("fall_reason")
     assert off["fell"]
     t0 = sched["push_time_s"]
