@@ -345,16 +345,12 @@ def test_an_outward_retarget_that_mostly_steps_back_is_not_taken(tmp_path):
     the robot pitches back and the DCM falls behind its plan; the adapter moves the swing foot back more than out.
     With step_adjustment.outward_cone_deg 45 (iCub's instantaneous+velocity) that retarget is not taken and the robot
     walks on; with 90 (any outward part) it is, the left foot lands behind its planned footstep and the robot falls.
-    Checked two ways: the fall detector, and the landed footsteps (footsteps.csv) against the default's. Both runs
-    without session 13's delay predictor in double support and edge-aware tilt correction (wholebody.predict_ticks,
-    estimation.tilt_correction_edge, on in instantaneous+velocity since, which save this push with 90 too): the cone
-    is checked alone."""
+    Checked two ways: the fall detector, and the landed footsteps (footsteps.csv) against the default's."""
     import numpy as np
     steps = {}
     for cone, fell in (("45", False), ("90", True)):
         s, _, _ = _walking_run("instantaneous+velocity", "double_support", "forward", 12.5, 1, tmp_path / cone,
-                               [f"step_adjustment.outward_cone_deg={cone}", "wholebody.predict_ticks=0",
-                                "estimation.tilt_correction_edge=false"])
+                               [f"step_adjustment.outward_cone_deg={cone}"])
         assert s["fell"] == fell, (cone, s["fall_reason"])
         assert (s["step_adjustments"] > 0) == (cone == "90"), s["step_adjustments"]
         steps[cone] = np.genfromtxt(tmp_path / cone / "footsteps.csv", delimiter=",", names=True, dtype=None,

@@ -72,24 +72,20 @@ def test_with_the_gyro_filtered_like_the_joints_a_plain_walk_adjusts_no_step_on_
     towards the swing foot, steps out and the robot falls; with the gyro through the same filter (the default) no
     step is adjusted and it walks. Checked two ways: the summary (falls, step adjustments), and the log's estimated
     DCM against the ground truth's (com_*_true and its central difference): its CoM-velocity part stays within 1.5
-    cm with the filter and is off by more than 4 cm without it. The pair runs without session 13's delay predictor in
-    double support and edge-aware tilt correction (wholebody.predict_ticks, estimation.tilt_correction_edge, on in
-    instantaneous+velocity since: with them the raw gyro's walk adjusts 12 steps and walks on), so the filter is checked
-    alone; the defaults' walk (the filter and both of those) adjusts no step and walks too."""
+    cm with the filter and is off by more than 4 cm without it."""
     import json
     import subprocess
     import sys
 
     import numpy as np
     out = {}
-    s13_off = ["--set", "wholebody.predict_ticks=0", "--set", "estimation.tilt_correction_edge=false"]
-    for gyro, extra in (("true", s13_off), ("false", s13_off), ("defaults", [])):
+    for gyro in ("true", "false"):
         run = tmp_path / gyro
         p = subprocess.run([sys.executable, "-m", "dcmwalk.cli", "walk", "--dcm-controller", "instantaneous",
                             "--wholebody", "velocity", "--speed", "0.2", "--distance", "2", "--seed", "0",
-                            "--no-figures", "--quiet", "--out", str(run), "--set", "planner.com_height=0.52"] +
-                           ([] if gyro == "defaults" else ["--set", f"estimation.joint_velocity_cutoff_gyro={gyro}"]) +
-                           extra, capture_output=True, text=True, timeout=600)
+                            "--no-figures", "--quiet", "--out", str(run), "--set", "planner.com_height=0.52",
+                            "--set", f"estimation.joint_velocity_cutoff_gyro={gyro}"],
+                           capture_output=True, text=True, timeout=600)
         assert p.returncode in (0, 1), p.stderr
         s = json.loads((run / "summary.json").read_text())
         d = np.genfromtxt(run / "log.csv", delimiter=",", names=True)
@@ -102,5 +98,4 @@ def test_with_the_gyro_filtered_like_the_joints_a_plain_walk_adjusts_no_step_on_
             err = max(err, np.abs(est - v_true / omega)[w].max())
         out[gyro] = (s["fell"], s["step_adjustments"], err)
     assert out["true"][:2] == (False, 0) and out["true"][2] < 0.015, out
-    assert out["defaults"][:2] == (False, 0) and out["defaults"][2] < 0.015, out
     assert out["false"][0] and out["false"][1] > 0 and out["false"][2] > 0.04, out
