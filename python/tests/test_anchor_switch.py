@@ -10,9 +10,6 @@ the switch times against planned's on the same run:
   planned tick in both (the desired DCM the same there: no reference jump of its own);
 - a plain walk (2 m at 0.2 m/s): every switch is at the planned tick or later by at most anchor_load_wait_max, onto
   a foot in contact, and the plan moves as often.
-Both with instantaneous+velocity's settings of session 10-12 (S12: the delay predictor and the edge-aware tilt correction
-off, which its defaults turned on in session 13): with those on, the 8.0 N s run's load switch lands once on a foot
-the plant has off the floor (seed 0), and the feature, off by default, was measured on the settings below.
 Seed 0 by default; seeds 0-1 with DCMWALK_LONG_TESTS=1."""
 import os
 
@@ -25,8 +22,7 @@ from push_runs import plain_walk, single_support_push
 LONG = os.environ.get("DCMWALK_LONG_TESTS") == "1"
 SEEDS = [0, 1] if LONG else [0]
 ARCH = "instantaneous+velocity"
-S12 = ["wholebody.predict_ticks=0", "estimation.tilt_correction_edge=false"]
-LOAD = S12 + ["estimation.anchor_switch=load"]
+LOAD = ["estimation.anchor_switch=load"]
 WAIT_MAX = 0.3  # estimation.anchor_load_wait_max's default
 DT = 0.01
 
@@ -46,7 +42,7 @@ def _off_the_floor(log, k, a):
 
 def test_on_load_the_anchor_waits_for_a_hovering_landed_foot_and_the_plan_still_moves_at_the_planned_time():
     force = 8.0 / pushes.PUSH_DURATION_S
-    s_p, log_p, sched = single_support_push(ARCH, "right", force, 0, S12)
+    s_p, log_p, sched = single_support_push(ARCH, "right", force, 0)
     s_l, log_l, _ = single_support_push(ARCH, "right", force, 0, LOAD)
     t0 = sched["push_time_s"]
     kp, ap = _switches(log_p, t0)
@@ -71,7 +67,7 @@ def _plain_walk(out, extra, seed):
 @pytest.mark.parametrize("seed", SEEDS)
 def test_in_a_plain_walk_the_load_switch_is_never_before_the_planned_one_nor_later_than_its_wait_and_lands_on_the_floor(
         tmp_path, seed):
-    s_p, log_p = _plain_walk(tmp_path / "planned", S12, seed)
+    s_p, log_p = _plain_walk(tmp_path / "planned", [], seed)
     s_l, log_l = _plain_walk(tmp_path / "load", LOAD, seed)
     assert not s_p["fell"] and not s_l["fell"]
     assert s_l["reanchors"] == s_p["reanchors"] > 10

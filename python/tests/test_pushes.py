@@ -321,14 +321,11 @@ def test_outward_step_adjustment_catches_a_push_towards_the_swing_foot_on_the_in
     adjustment on in both instantaneous architectures for outward steps only (step_adjustment.outward_only;
     instantaneous+velocity with its gyro filtered like the joint velocities, estimation.joint_velocity_cutoff_gyro):
     the left foot lands sooner and further out than planned and the robot walks on; with step adjustment off the
-    plan's step lands where planned and the robot falls. instantaneous+velocity at 12 N s: with its delay predictor in
-    double support (session 13) it walks 10 N s without step adjustment too (11 / 12 / 13 / 14 N s fall without it
-    and walk with it, seed 0). Checked two ways: the fall detector, and the left foot's landing in the log (its
-    reference back on the floor) against the plan's."""
+    plan's step lands where planned and the robot falls. Checked two ways: the fall detector, and the left foot's
+    landing in the log (its reference back on the floor) against the plan's."""
     landing = {}
-    impulse = 12.0 if arch == "instantaneous+velocity" else 10.0
     for enabled, fell in (("true", False), ("false", True)):
-        s, d, t_push = _walking_run(arch, "single_support", "left", impulse, 0, tmp_path / enabled,
+        s, d, t_push = _walking_run(arch, "single_support", "left", 10.0, 0, tmp_path / enabled,
                                     [f"step_adjustment.enabled={enabled}"])
         t_liftoff = t_push - pushes.PHASE_MARGIN_S
         td = (d["t"] > t_liftoff + 0.05) & (d["lfoot_z_des"] < 1e-4)

@@ -49,9 +49,10 @@ SESSION6 = ["step_adjustment.recovery_dcm=estimate", "step_adjustment.recovery_p
 NO_HIP = ["wholebody.angular_momentum_dcm_gain=0"]
 
 
-# The flat-foot tilt correction whose lag the edge-aware DCM removes: instantaneous+velocity's defaults have the
-# edge-aware tilt correction since session 13 (estimation.tilt_correction_edge), whose estimate does not lag here.
+# The flat-foot tilt correction whose lag the edge-aware DCM removes (every architecture's default), and session 11's
+# edge-aware tilt correction (estimation.tilt_correction_edge, off by default), whose estimate does not lag here.
 FLAT_TILT = ["estimation.tilt_correction_edge=false"]
+EDGE_TILT = ["estimation.tilt_correction_edge=true"]
 
 
 @pytest.fixture(scope="module", params=ARCHS)
@@ -84,11 +85,12 @@ def test_the_edge_aware_dcm_follows_the_truth_when_the_feet_tip_onto_their_toes(
 
 
 def test_with_the_edge_aware_tilt_correction_the_estimate_itself_follows_the_truth_when_the_feet_tip(tmp_path):
-    """instantaneous+velocity, whose defaults have the edge-aware tilt correction since session 13: in the window of
-    the test above the estimate's DCM (dcm_x_meas) is within 1.5 cm of the truth at every tick (measured: 1.07 cm at
-    most), and with the flat-foot correction (the switch off) it lags by more than 1.5 cm (measured 1.9-3.6 cm)."""
+    """instantaneous+velocity with the edge-aware tilt correction (estimation.tilt_correction_edge, off by default):
+    in the window of the test above the estimate's DCM (dcm_x_meas) is within 1.5 cm of the truth at every tick
+    (measured: 1.07 cm at most), and with the flat-foot correction (the default) it lags by more than 1.5 cm
+    (measured 1.9-3.6 cm)."""
     errs = {}
-    for name, extra in (("edge", []), ("flat", FLAT_TILT)):
+    for name, extra in (("edge", EDGE_TILT), ("flat", FLAT_TILT)):
         _, d = _run(tmp_path, name, SESSION6 + extra, arch="instantaneous+velocity")
         w = (d["t"] >= PUSH_END_S + 0.02) & (d["t"] <= PUSH_END_S + 0.1)
         assert d["lfoot_pitch_true_deg"][w].min() > 3.0  # the feet have tipped

@@ -268,11 +268,11 @@ architectures:
     wholebody:
       angular_momentum_weight: 50
       angular_momentum_axes: [2, 1, 0]
-      # The IK's delay predictor (wholebody.predict_ticks, as in mpc_velocity above) only while a plan runs with both
+      # Built and off (session 13; on: --set wholebody.predict_ticks=1 --set wholebody.predict_phases=walking_double_support
+      # --set estimation.tilt_correction_edge=true): the IK's delay predictor only while a plan runs with both
       # feet in contact (wholebody.predict_phases: walking_double_support; qp_ik.hpp "Delay prediction"), with the
       # tilt correction leaving out a foot on its sole's edge (estimation.tilt_correction_edge, session 11). Session
-      # 13, docs/pushes.md "Session 13: double support left in the instantaneous architectures"; off: --set
-      # wholebody.predict_ticks=0 --set estimation.tilt_correction_edge=false. Why: the predictor everywhere took the
+      # 13, docs/pushes.md "Session 13: double support left in the instantaneous architectures". Why it was built: the predictor everywhere took the
       # push out over the next stance foot (double support left) up, but cost the push out over the stance foot
       # (single support right); the part it buys is its action in double support, the part that costs is its action
       # in single support and a tilt correction that takes the pushed, rolled feet for flat. Measured on one build
@@ -291,8 +291,12 @@ architectures:
       #   6.64 -> 6.77 / 6.26 cm, drift 5.88 / 5.89 -> 6.01 / 5.46 cm. `dcmwalk robustness --arch
       #   instantaneous+velocity --jobs 1`: 0 of 84 not as expected. Table I (`dcmwalk benchmark --workers 1 --seeds 2
       #   --v-min 0.35`): 0.522 m/s either way (seeds 2-3: 0.537 either way).
-      predict_ticks: 1
-      predict_phases: walking_double_support
+      # Why it is off: with the edge-aware tilt correction the 2 deg IMU bias step of test_faults.py (a long test,
+      # `--set scenario.faults.imu_bias_step_time=4`, 2 m at 0.2 m/s) falls on seed 1 at 0.80 m and walks 1.71 m of 2 on
+      # seed 0 (the same with the correction alone: falls at 0.73 / 0.64 m); the defaults walk 1.99 m on both. Without
+      # that correction the predictor in double support costs single support right 8.0 -> 7.0 N s (`dcmwalk pushes
+      # --arch instantaneous+velocity --jobs 2 --set estimation.tilt_correction_edge=false`, seeds 0-1; double support
+      # left 8.5), so neither is on.
     # Desired ZMP clamped into the support polygon, 2 cm inside its edges (dcm_controller.instantaneous.clamp_to_polygon
     # with the integral's anti-windup, swing_zmp.polygon_margin; the margin acts only through the clamp here, at most
     # half the centroid's distance to an edge, so 1.8 cm across iCub's 7.2 cm sole). Why: at the speed limit eq. 7's
@@ -351,8 +355,6 @@ architectures:
     # and the plain walks' ground-truth DCM max grew 1-4 mm (docs/pushes.md, session 9).
     estimation:
       joint_velocity_cutoff_gyro: true
-      # With the predictor in double support above (session 13; off: false): its measurement is with both.
-      tilt_correction_edge: true
     step_adjustment:
       enabled: true
       outward_only: true
