@@ -127,7 +127,9 @@ struct EstimatorParams {
   /// single support keeps: the estimated CoM 1.6-2.2 cm off relative to the anchor sole. Off everywhere: with it
   /// the base roll error in those runs falls 0.50 -> 0.11 deg RMS (mpc+position) and 1.02 -> 0.16 (mpc+velocity), but
   /// the lateral DCM error does not (its larger part is the anchor in the air, below), and the cell loses 0.5 N s in
-  /// both (seeds 0-3: 7.0 -> 6.5, 7.5 -> 7.0); the plain walks move by at most 0.15 cm (ground truth).
+  /// both (seeds 0-3: 7.0 -> 6.5, 7.5 -> 7.0); the plain walks move by at most 0.15 cm (ground truth). Session 13:
+  /// it does not take a 2 deg step of the IMU's orientation bias (instantaneous+velocity, 2 m at 0.2 m/s, the bias
+  /// at 4 s: falls at 0.73 / 0.64 m on seeds 0 / 1, against 1.99 m walked without it; not traced; docs/pushes.md).
   bool tilt_correction_edge = false;
   /// The odometry's anchor foot when it carries nothing (0 = off): while the anchor foot (the caller's: the plan's
   /// stance foot, or the landed one after the switch) carries less than this share of the two feet's F/T normal

@@ -89,9 +89,10 @@
 // as the IK sees it without the predictor); n = 1, p = 1: 2/a again (6.7: the delay compensated exactly); n = 0, p = 1:
 // 2/(3a) (2.2, the predictor on a plant without delay, `ideal`). WholeBodyParams::check refuses p = 1 with a task
 // gain whose margin on the plant without delay is below 1 (K >= 2 / (3 dt)), naming the field.
-// Off by default, on in iCub's mpc+velocity architecture on every tick and in its instantaneous+velocity one in walking
-// double support (its robot file, with the measurements; session 11's measurement, iCub,
-// nominal, docs/pushes.md "Session 11: the path from the desired ZMP to the true CoP"):
+// Off by default, on in iCub's mpc+velocity architecture on every tick (its robot file, with the measurements; in
+// walking double support only with the edge-aware tilt correction it took instantaneous+velocity's double support left
+// 8.0 -> 9.0 N s, but that correction falls under a 2 deg IMU bias step, so it is off there too; session 11's
+// measurement, iCub, nominal, docs/pushes.md "Session 11: the path from the desired ZMP to the true CoP"):
 // on, the plain walks' ZMP error RMS drops by a third in both velocity architectures (2 m: 2.9 -> 2.0 cm, 10 m: 3.5 ->
 // 2.4 cm, seeds 0-1) and double support left goes 9.0 -> 10.5 / 8.0 -> 9.0 N s (mpc+velocity /
 // instantaneous+velocity, seeds 0-3), but mpc+velocity's double support right falls from 14.5 to 10.5 N s (grid 10-15
